@@ -1,0 +1,200 @@
+//! 7.2.4 distance attenuation, in the seed's clamped variant and OpenGL's.
+
+use crate::Real;
+use crate::error::{Error, Problem, check_coefficient, value_limit};
+
+/// Which form of the attenuation factor a light uses (7.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Falloff {
+    /// The seed's heuristic `min(1/(c0 + c1·d + c2·d²), 1)`: never amplifies.
+    Clamped,
+    /// OpenGL's `1/(c0 + c1·d + c2·d²)` without the min; amplifies near the light when `c0 < 1`.
+    OpenGl,
+}
+
+/// Distance attenuation coefficients `c_{l,0}`, `c_{l,1}`, `c_{l,2}` of one positional light
+/// and its [`Falloff`] (7.2.4), validated at construction.
+///
+/// - `c2` alone gives the inverse-square law (7.1): [`INVERSE_SQUARE`](Self::INVERSE_SQUARE).
+/// - `c0` keeps the intensity from varying too strongly near the light.
+/// - `c1` increases the variation further away.
+///
+/// ```
+/// use phong::Attenuation;
+/// let a = Attenuation::clamped(1.0_f32, 0.0, 0.25).unwrap();
+/// assert_eq!(a.factor(0.0), 1.0);
+/// assert_eq!(a.factor(2.0), 0.5);
+/// let gl = Attenuation::opengl(0.5_f32, 0.0, 0.0).unwrap();
+/// assert_eq!(gl.factor(3.0), 2.0);                          // OpenGL amplifies
+/// assert!(Attenuation::opengl(0.0_f32, 0.0, 1.0).is_err()); // would be 1/0 at d = 0
+/// assert_eq!(Attenuation::<f64>::NONE.factor(1e300), 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attenuation<T> {
+    constant: T,
+    linear: T,
+    quadratic: T,
+    /// 1 for [`Falloff::Clamped`], `MAX` for [`Falloff::OpenGl`]: the min of the seed,
+    /// applied branch-free (for OpenGL the factor never exceeds `1/c0 ≤ value_limit < MAX`).
+    cap: T,
+}
+
+impl<T: Real> Attenuation<T> {
+    /// No attenuation: `c = (1, 0, 0)`, the factor is exactly 1 at every distance.
+    pub const NONE: Self = Self {
+        constant: T::ONE,
+        linear: T::ZERO,
+        quadratic: T::ZERO,
+        cap: T::ONE,
+    };
+
+    /// The inverse-square law (7.1) with the seed's clamp: `c = (0, 0, 1)`, `min(1/d², 1)`.
+    pub const INVERSE_SQUARE: Self = Self {
+        constant: T::ZERO,
+        linear: T::ZERO,
+        quadratic: T::ONE,
+        cap: T::ONE,
+    };
+
+    /// The seed's clamped factor `min(1/(c0 + c1·d + c2·d²), 1)`.
+    ///
+    /// # Errors
+    /// A coefficient that is NaN, ±∞, negative or above [`value_limit`]; all three 0.
+    pub fn clamped(constant: T, linear: T, quadratic: T) -> Result<Self, Error> {
+        Self::checked(constant, linear, quadratic, T::ONE)
+    }
+
+    /// OpenGL's factor `1/(c0 + c1·d + c2·d²)` without the clamp (OpenGL's
+    /// `GL_CONSTANT_ATTENUATION`, `GL_LINEAR_ATTENUATION`, `GL_QUADRATIC_ATTENUATION`).
+    /// Choose `c0 ≥ 1` to prevent amplification, as the seed remarks.
+    ///
+    /// # Errors
+    /// As [`clamped`](Self::clamped), and `c0` must be at least `1/value_limit` so that the
+    /// largest factor, `1/c0` at `d = 0`, is finite and bounded (this rejects `c0 = 0`).
+    pub fn opengl(constant: T, linear: T, quadratic: T) -> Result<Self, Error> {
+        let a = Self::checked(constant, linear, quadratic, T::MAX)?;
+        let min = T::ONE / value_limit::<T>();
+        if !(constant >= min) {
+            return Err(Error::new(
+                "Attenuation::constant",
+                None,
+                constant.to_f64(),
+                Problem::TooSmall { min: min.to_f64() },
+            ));
+        }
+        Ok(a)
+    }
+
+    fn checked(constant: T, linear: T, quadratic: T, cap: T) -> Result<Self, Error> {
+        let constant = check_coefficient("Attenuation::constant", None, constant)?;
+        let linear = check_coefficient("Attenuation::linear", None, linear)?;
+        let quadratic = check_coefficient("Attenuation::quadratic", None, quadratic)?;
+        if constant == T::ZERO && linear == T::ZERO && quadratic == T::ZERO {
+            return Err(Error::new(
+                "Attenuation::constant",
+                None,
+                0.0,
+                Problem::AllZero,
+            ));
+        }
+        Ok(Self {
+            constant,
+            linear,
+            quadratic,
+            cap,
+        })
+    }
+
+    /// `c_{l,0}`.
+    #[must_use]
+    pub const fn constant(&self) -> T {
+        self.constant
+    }
+    /// `c_{l,1}`.
+    #[must_use]
+    pub const fn linear(&self) -> T {
+        self.linear
+    }
+    /// `c_{l,2}`.
+    #[must_use]
+    pub const fn quadratic(&self) -> T {
+        self.quadratic
+    }
+
+    /// Which variant this is.
+    #[must_use]
+    pub fn falloff(&self) -> Falloff {
+        if self.cap == T::ONE {
+            Falloff::Clamped
+        } else {
+            Falloff::OpenGl
+        }
+    }
+
+    /// `true` when the factor is exactly 1 at every distance (`c1 = c2 = 0` and the constant
+    /// term cannot lower it), so the evaluator can leave attenuation out.
+    #[must_use]
+    pub fn is_none(&self) -> bool {
+        self.linear == T::ZERO
+            && self.quadratic == T::ZERO
+            && (self.constant == T::ONE || (self.cap == T::ONE && self.constant <= T::ONE))
+    }
+
+    /// The largest value the factor takes: 1 for the clamped variant, `1/c0` for OpenGL's.
+    #[must_use]
+    pub fn max_factor(&self) -> T {
+        (T::ONE / self.constant).min(self.cap)
+    }
+
+    /// The attenuation factor `f_l` at distance `d = ‖P − L_l‖₂` (7.2.4).
+    ///
+    /// Precondition: `d ≥ 0`. Total for every input all the same: a negative or NaN `d` is
+    /// taken as 0, `+∞` as `MAX`.
+    ///
+    /// - Clamped: in `(0, 1]` for finite `d` (0 only where the exact value underflows), 1
+    ///   wherever `c0 + c1·d + c2·d² ≤ 1`, including `d = 0` with `c0 = 0`.
+    /// - OpenGL: `1/(c0 + c1·d + c2·d²)`, at most `1/c0`.
+    /// - Non-increasing in `d`.
+    /// - Where `c0 + c1·d + c2·d²` overflows (inverse-square at `d = 10²⁰` in f32), it is
+    ///   evaluated scaled by `ε²`, so the result is the correctly scaled tiny (possibly
+    ///   subnormal) factor instead of 0.
+    ///
+    /// Accuracy: within 3 ulp of the exact factor for the given `d` where the result is normal.
+    #[inline]
+    #[must_use]
+    pub fn factor(&self, distance: T) -> T {
+        let d = distance.max(T::ZERO).min(T::MAX);
+        let den = self.constant + d * (self.linear + self.quadratic * d);
+        let f = if den <= T::MAX {
+            T::ONE / den
+        } else {
+            self.factor_scaled(d)
+        };
+        f.min(self.cap)
+    }
+
+    /// `s / (s·c0 + d·(s·c1 + s·c2·d))` with `s = ε²`: the same value as the direct form, where
+    /// that is finite (scaling by a power of two is exact), without its overflow.
+    #[cold]
+    #[inline(never)]
+    fn factor_scaled(&self, d: T) -> T {
+        let s = T::EPSILON * T::EPSILON;
+        let den = self.constant * s + d * (self.linear * s + self.quadratic * s * d);
+        s / den
+    }
+}
+
+/// The attenuation factor `f_l(P)` of `attenuation` at `distance` (7.2.4); the same as
+/// [`Attenuation::factor`].
+///
+/// ```
+/// use phong::{attenuation, Attenuation};
+/// let a = Attenuation::clamped(0.0_f64, 0.0, 1.0).unwrap(); // inverse square
+/// assert_eq!(attenuation(&a, 4.0), 1.0 / 16.0);
+/// assert_eq!(attenuation(&a, 0.5), 1.0);                   // clamped
+/// ```
+#[inline]
+#[must_use]
+pub fn attenuation<T: Real>(attenuation: &Attenuation<T>, distance: T) -> T {
+    attenuation.factor(distance)
+}

@@ -1,0 +1,143 @@
+//! # phong — the classic illumination model as `no_std` shading math
+//!
+//! The lecture section 7.2 "Modellierung optischer Effekte" (ambient light, Lambert's diffuse
+//! reflection, Phong's angle-dependent reflection around the mirror direction, distance
+//! attenuation) as generic vector types and pure functions, composed into an evaluator that
+//! runs only the terms a scene calls for. For renderers (any band count, `f32` or `f64`, no
+//! allocation), for firmware shading LEDs (no `std`, no FPU needed), and for test suites that
+//! use it as a reference (every clamp and degenerate case specified, errors documented).
+//!
+//! Per wavelength band (Remark 7.6), at a surface point `P`:
+//!
+//! ```text
+//! I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )
+//!
+//! S_l  = clamp(v·s_l, 0, 1)^ν  if n·r_l > 0, else 0         s_l = 2(n·r_l)n − r_l
+//! f_l  = min(1/(c0 + c1·d + c2·d²), 1)  (seed)  or  1/(c0 + c1·d + c2·d²)  (OpenGL)
+//! ```
+//!
+//! | seed | meaning | here |
+//! | --- | --- | --- |
+//! | `P` | surface point | `point` |
+//! | `n_P` | unit surface normal | `normal` (any length; normalised by the evaluator) |
+//! | `r_l` | unit vector from `P` towards light `l` | `to_light` |
+//! | `v` | unit vector from `P` towards the eye | `to_eye` (the evaluator takes the eye's position) |
+//! | `s_l` | mirror direction | [`reflect`]`(normal, to_light)` |
+//! | `I_a`, `I_l` | ambient and light intensities | [`Scene::ambient`], [`Light::intensity`] |
+//! | `R_{k,a}`, `R_{k,d}`, `R_{k,w}` | reflection coefficients | [`Material::ambient`], [`Material::diffuse`], [`Material::specular`] |
+//! | `ν_k` | specular exponent | [`Material::shininess`] |
+//! | `d_l`, `c_{l,i}` | light distance, attenuation coefficients | [`Attenuation`] |
+//! | `f_l(P)` | attenuation factor | [`attenuation`], [`Attenuation::factor`] |
+//!
+//! ```
+//! use phong::{Attenuation, Light, Material, Scene, Spectrum, Vec3};
+//!
+//! let lights = [
+//!     Light::point(Vec3::new(2.0_f32, 2.0, 2.0), Spectrum::from([1.0, 1.0, 0.9]),
+//!                  Attenuation::clamped(1.0, 0.1, 0.01)?)?,
+//!     Light::directional(Vec3::new(-1.0, 1.0, 0.5), Spectrum::splat(0.3))?,
+//! ];
+//! let scene = Scene::new(Spectrum::splat(0.1), &lights)?;
+//! let red_plastic = Material::new(Spectrum::from([0.2, 0.0, 0.0]), Spectrum::from([0.8, 0.1, 0.1]),
+//!                                 Spectrum::splat(0.5), 40.0)?;
+//! let rgb = scene.shade(&red_plastic, Vec3::ZERO, Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.0, 5.0));
+//! assert!(rgb[0] > rgb[1] && rgb[1] > 0.0);
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! ## Decisions where the lecture is silent
+//!
+//! These follow `SPEC.md` of the project; each is also stated where it applies.
+//!
+//! 1. **Back faces**: both cosines are clamped at 0, and a light with `n·r_l ≤ 0` (behind or
+//!    exactly grazing) gives no specular light either (as OpenGL does).
+//! 2. **Rounding above one**: `v·s_l` (and Lambert's `n·r_l`) is clamped to at most 1 before use.
+//! 3. **ν = 0**: `x⁰ = 1` for every `x`, including 0.
+//! 4. **Directional lights** ([`Light::directional`]) have a fixed `r_l` and `f_l = 1`.
+//! 5. **Degenerate geometry** contributes nothing to the terms that need it: a zero (or
+//!    non-finite) normal gives no diffuse and no specular light; a light exactly at `P`
+//!    nothing; an eye exactly at `P` no specular light. Never NaN.
+//! 6. **Unnormalised input**: the evaluator normalises normals and directions itself, without
+//!    overflow or underflow for every representable length ([`Vec3::normalize_and_length`],
+//!    [`Vec3::direction_to`]). The term functions ([`lambert`], [`phong`], …) take unit
+//!    vectors as a precondition, checked by `debug_assert!` within [`UNIT_TOLERANCE`].
+//! 7. **Validation** happens once, in the constructors, which return [`Error`] naming the
+//!    field, the band or component, the value and the [`Problem`]. Beyond SPEC: every value
+//!    and every per-band sum of a scene's light is limited to [`value_limit`] (`√MAX/4`) so
+//!    that no product can overflow, and OpenGL attenuation needs `c0 ≥ 1/value_limit` (not
+//!    just `c0 > 0`) so that `1/c0` is finite and bounded.
+//! 8. **Output** is not clamped: values above 1 are legal (high dynamic range).
+//! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
+//!    and at most `I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)`.
+//!
+//! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
+//! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
+//! non-finite geometry is treated as degenerate (it yields the ambient part), so `shade` is
+//! total.
+//!
+//! ## Only the effects a scene calls for
+//!
+//! [`Scene::effects`] settles from the data which terms can be non-zero (no specular
+//! coefficient: no eye vector, no mirror direction, no power; no emitting positional light
+//! with a non-trivial [`Attenuation`]: no distance polynomial; no ambient light or
+//! coefficient: no ambient product). [`Scene::shade`] and [`Shader`] run a kernel compiled for
+//! exactly that set; [`Scene::shade_with`] takes the set as a type ([`AmbientOnly`],
+//! [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`], or any [`Terms`]) so that unused terms never
+//! reach a firmware binary. Results are bit-identical to evaluating every term.
+//!
+//! ## Features and platform
+//!
+//! `#![no_std]`, no allocation, no `unsafe`; the only dependency is `libm`. No optional
+//! features yet. MSRV: Rust 1.85 (edition 2024).
+
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs, rust_2018_idioms, unused_qualifications)]
+#![deny(unconditional_recursion)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "`!(x > 0)` is deliberate throughout: unlike `x <= 0` it is also true for NaN"
+)]
+
+mod ambient;
+mod attenuation;
+mod error;
+mod illumination;
+mod lambert;
+mod light;
+mod material;
+mod power;
+mod reflect;
+mod scalar;
+mod scene;
+mod spectrum;
+mod specular;
+mod vec3;
+
+pub use ambient::ambient;
+pub use attenuation::{Attenuation, Falloff, attenuation};
+pub use error::{Error, Problem, value_limit};
+pub use illumination::{
+    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full, Shader, Terms,
+};
+pub use lambert::lambert;
+pub use light::{Light, Source};
+pub use material::Material;
+pub use power::{Exact, Power};
+pub use reflect::reflect;
+pub use scalar::Real;
+pub use scene::Scene;
+pub use spectrum::{Mono, Rgb, Rgbw, Spectrum};
+pub use specular::{Specular, blinn_phong, phong};
+pub use vec3::{Vec3, Vec3d, Vec3f};
+
+/// How far from 1 the length of a vector may be where a term function takes a unit vector
+/// (`|‖v‖ − 1| ≤ 10⁻⁴`, checked by `debug_assert!` only).
+///
+/// It catches a forgotten normalisation, not rounding: a vector normalised in f32 is within
+/// `2ε ≈ 2.4·10⁻⁷` of unit length, 400 times closer than this.
+pub const UNIT_TOLERANCE: f64 = 1e-4;
+
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

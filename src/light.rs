@@ -1,0 +1,117 @@
+//! Light sources `L_l`: positional (with distance attenuation) and directional.
+
+use crate::error::{Error, Problem, check_point, check_spectrum};
+use crate::{Attenuation, Real, Spectrum, Vec3};
+
+/// Where the light of a [`Light`] comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Source<T> {
+    /// A light at a point (OpenGL's `w = 1`): `r_l = (L − P)/‖L − P‖`, attenuated with distance.
+    Point {
+        /// The light's position `L_l`.
+        position: Vec3<T>,
+        /// Its distance attenuation (7.2.4).
+        attenuation: Attenuation<T>,
+    },
+    /// A light at infinity (OpenGL's `w = 0`, direct sunlight): fixed `r_l`, `f_l = 1`
+    /// (SPEC decision 4).
+    Directional {
+        /// The unit vector towards the light, `r_l`.
+        towards_light: Vec3<T>,
+    },
+}
+
+/// A light source `L_l` with its intensity `I_l` per band, validated at construction.
+///
+/// ```
+/// use phong::{Rgb, Attenuation, Light, Vec3};
+/// let lamp = Light::point(Vec3::new(0.0_f32, 2.0, 0.0), Rgb::splat(1.0), Attenuation::NONE).unwrap();
+/// let sun = Light::directional(Vec3::new(0.0, 10.0, 0.0), Rgb::from([1.0, 0.9, 0.8])).unwrap();
+/// assert_eq!(sun.intensity()[2], 0.8);
+/// assert!(Light::directional(Vec3::ZERO, Rgb::splat(1.0_f32)).is_err());
+/// assert!(Light::point(Vec3::new(f32::NAN, 0.0, 0.0), Rgb::splat(1.0), Attenuation::NONE).is_err());
+/// # let _ = lamp;
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light<T, const N: usize> {
+    source: Source<T>,
+    intensity: Spectrum<T, N>,
+}
+
+impl<T: Real, const N: usize> Light<T, N> {
+    /// A positional light at `position` emitting `intensity`, attenuated by `attenuation`.
+    ///
+    /// # Errors
+    /// A non-finite position component; an intensity band that is NaN, ±∞, negative or above
+    /// [`value_limit`](crate::value_limit).
+    pub fn point(
+        position: Vec3<T>,
+        intensity: Spectrum<T, N>,
+        attenuation: Attenuation<T>,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            source: Source::Point {
+                position: check_point("Light::position", position)?,
+                attenuation,
+            },
+            intensity: check_spectrum("Light::intensity", intensity)?,
+        })
+    }
+
+    /// A directional light: `towards_light` points from the scene to the light and need not
+    /// have unit length (it is normalised here, once).
+    ///
+    /// # Errors
+    /// A non-finite or zero `towards_light`; an intensity band as for [`point`](Self::point).
+    pub fn directional(towards_light: Vec3<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
+        let dir = check_point("Light::towards_light", towards_light)?
+            .try_normalize()
+            .ok_or(Error::new(
+                "Light::towards_light",
+                None,
+                0.0,
+                Problem::ZeroLength,
+            ))?;
+        Ok(Self {
+            source: Source::Directional { towards_light: dir },
+            intensity: check_spectrum("Light::intensity", intensity)?,
+        })
+    }
+
+    /// Where the light comes from.
+    #[must_use]
+    pub const fn source(&self) -> &Source<T> {
+        &self.source
+    }
+
+    /// `I_l`, per band.
+    #[must_use]
+    pub const fn intensity(&self) -> Spectrum<T, N> {
+        self.intensity
+    }
+
+    /// This light with every band of its intensity multiplied by `k` (for linearity checks and
+    /// dimmers).
+    ///
+    /// # Errors
+    /// As for the constructors, for the scaled intensity.
+    pub fn scaled(&self, k: T) -> Result<Self, Error> {
+        Ok(Self {
+            intensity: check_spectrum("Light::intensity", self.intensity * k)?,
+            ..*self
+        })
+    }
+
+    /// The largest attenuation factor this light can have (1 for directional lights).
+    pub(crate) fn max_factor(&self) -> T {
+        match &self.source {
+            Source::Point { attenuation, .. } => attenuation.max_factor(),
+            Source::Directional { .. } => T::ONE,
+        }
+    }
+
+    /// `true` when the light's attenuation can differ from 1 somewhere.
+    pub(crate) fn attenuates(&self) -> bool {
+        matches!(&self.source, Source::Point { attenuation, .. } if !attenuation.is_none())
+    }
+}

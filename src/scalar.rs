@@ -1,0 +1,207 @@
+//! The crate's own small floating-point trait, [`Real`], and its one doorway to `libm`.
+//!
+//! `Real` is closed (sealed): it is implemented for `f32` and `f64` only, and it carries just
+//! the operators, constants and functions the illumination model needs. Every transcendental
+//! function goes through the forwarding table in this file to `libm`, so the crate behaves the
+//! same with and without `std`, on every target, and a forwarding function cannot call itself
+//! (`#![deny(unconditional_recursion)]` in `lib.rs`).
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A binary floating-point scalar: `f32` or `f64`.
+///
+/// The bound every generic item of the crate uses. It is sealed so that the set of types, and
+/// with it every error bound the crate documents, stays closed.
+///
+/// `min`, `max` and `clamp` are written as comparisons and selects rather than calls to
+/// `fminf`/`fmaxf`, so they compile to single `minss`/`maxss`-style instructions and the same
+/// generic code could later run on SIMD lane types. Their NaN rule is that of a select: when
+/// `self` is NaN the other operand is returned.
+///
+/// ```
+/// use phong::Real;
+/// assert_eq!(Real::sqrt(4.0_f32), 2.0);
+/// assert_eq!(Real::max(f64::NAN, 1.0), 1.0);
+/// assert_eq!(Real::clamp(1.5_f32, 0.0, 1.0), 1.0);
+/// assert!(!Real::is_finite(f32::INFINITY) && !Real::is_finite(f64::NAN));
+/// ```
+pub trait Real:
+    sealed::Sealed
+    + Copy
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Debug
+    + Display
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + 'static
+{
+    /// `0`.
+    const ZERO: Self;
+    /// `1`.
+    const ONE: Self;
+    /// `2`.
+    const TWO: Self;
+    /// `0.5`.
+    const HALF: Self;
+    /// Machine epsilon: the distance from 1 to the next larger value (`2⁻²³` for f32, `2⁻⁵²` for f64).
+    const EPSILON: Self;
+    /// Largest finite value.
+    const MAX: Self;
+    /// Smallest positive normal value.
+    const MIN_POSITIVE: Self;
+    /// Number of significand bits, including the implicit one (24 for f32, 53 for f64).
+    const MANTISSA_DIGITS: u32;
+
+    /// Rounds an `f64` to this type (exact for `f64`).
+    fn from_f64(x: f64) -> Self;
+    /// Converts to `f64` exactly.
+    fn to_f64(self) -> f64;
+
+    /// Square root, correctly rounded (IEEE 754).
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// `self^exponent` (libm `powf`/`pow`; `x^0 = 1` for every `x`, including 0 and NaN).
+    fn powf(self, exponent: Self) -> Self;
+    /// `e^self`.
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// `ln(1 + self)`, accurate also for `self` near 0.
+    fn ln_1p(self) -> Self;
+
+    /// The larger of two values (a select: returns `other` when `self` is NaN).
+    #[inline]
+    #[must_use]
+    fn max(self, other: Self) -> Self {
+        if self > other { self } else { other }
+    }
+
+    /// The smaller of two values (a select: returns `other` when `self` is NaN).
+    #[inline]
+    #[must_use]
+    fn min(self, other: Self) -> Self {
+        if self < other { self } else { other }
+    }
+
+    /// `self` limited to `[lo, hi]`; NaN maps to `lo`, so a NaN cosine means no light
+    /// (precondition `lo ≤ hi`).
+    #[inline]
+    #[must_use]
+    fn clamp(self, lo: Self, hi: Self) -> Self {
+        self.max(lo).min(hi)
+    }
+
+    /// `true` unless the value is infinite or NaN.
+    #[inline]
+    #[must_use]
+    fn is_finite(self) -> bool {
+        self.abs() <= Self::MAX
+    }
+}
+
+/// The forwarding table: one line per function, each to the libm routine for the type.
+macro_rules! forward_to_libm {
+    ($t:ty, $mantissa:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
+     exp: $exp:path, ln: $ln:path, ln_1p: $ln1p:path) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const HALF: Self = 0.5;
+            const EPSILON: Self = <$t>::EPSILON;
+            const MAX: Self = <$t>::MAX;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
+            const MANTISSA_DIGITS: u32 = $mantissa;
+
+            #[inline]
+            #[allow(
+                clippy::cast_possible_truncation,
+                reason = "rounding to the type is the documented behaviour"
+            )]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                f64::from(self)
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                $abs(self)
+            }
+            #[inline]
+            fn powf(self, exponent: Self) -> Self {
+                $pow(self, exponent)
+            }
+            #[inline]
+            fn exp(self) -> Self {
+                $exp(self)
+            }
+            #[inline]
+            fn ln(self) -> Self {
+                $ln(self)
+            }
+            #[inline]
+            fn ln_1p(self) -> Self {
+                $ln1p(self)
+            }
+        }
+    };
+}
+
+forward_to_libm!(f32, 24, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
+    exp: libm::expf, ln: libm::logf, ln_1p: libm::log1pf);
+forward_to_libm!(f64, 53, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
+    exp: libm::exp, ln: libm::log, ln_1p: libm::log1p);
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    fn check<T: Real>() {
+        assert_eq!(T::ONE + T::ONE, T::TWO);
+        assert_eq!(T::TWO * T::HALF, T::ONE);
+        assert!(T::ONE + T::EPSILON > T::ONE);
+        assert_eq!(T::ONE + T::EPSILON * T::HALF, T::ONE);
+        assert_eq!(T::ZERO.powf(T::ZERO), T::ONE);
+        assert_eq!(T::from_f64(f64::NAN).max(T::ONE), T::ONE);
+        assert_eq!(T::from_f64(f64::NAN).clamp(T::ZERO, T::ONE), T::ZERO);
+        assert!(!T::from_f64(f64::INFINITY).is_finite());
+        assert!(T::MAX.is_finite());
+        assert_eq!(
+            T::from_f64(2.0f64.powi(-(T::MANTISSA_DIGITS as i32) + 1)),
+            T::EPSILON
+        );
+    }
+
+    #[test]
+    fn f32_table() {
+        check::<f32>();
+    }
+
+    #[test]
+    fn f64_table() {
+        check::<f64>();
+    }
+}

@@ -1,0 +1,144 @@
+//! A scene: its ambient light `I_a` and its light sources.
+
+use crate::error::{Error, Problem, check_spectrum, value_limit};
+use crate::illumination::{EffectSet, Effects, Shader};
+use crate::power::Power;
+use crate::{Light, Material, Real, Spectrum, Vec3};
+
+/// The ambient light `I_a` of a scene and its lights, borrowed (no allocation), validated
+/// once at construction.
+///
+/// Shading evaluates SPEC's total, per band:
+///
+/// `I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )`
+///
+/// ```
+/// use phong::{Rgb, Light, Material, Scene, Spectrum, Vec3};
+/// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0)).unwrap()];
+/// let scene = Scene::new(Rgb::splat(0.1), &lights).unwrap();
+/// let matte = Material::new(Rgb::splat(1.0), Rgb::splat(0.5), Spectrum::ZERO, 1.0).unwrap();
+/// let lit = scene.shade(&matte, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 5.0));
+/// assert_eq!(<[f32; 3]>::from(lit), [0.6; 3]);             // 0.1·1 + 1·1·(0.5·1)
+/// let back = scene.shade(&matte, Vec3::ZERO, -Vec3::Z, Vec3::new(0.0, 0.0, 5.0));
+/// assert_eq!(<[f32; 3]>::from(back), [0.1; 3]);            // ambient only
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Scene<'a, T, const N: usize> {
+    ambient: Spectrum<T, N>,
+    lights: &'a [Light<T, N>],
+    /// Some light has a non-zero intensity band.
+    emits: bool,
+    /// Some emitting point light has an attenuation that is not identically 1.
+    attenuates: bool,
+}
+
+impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
+    /// A scene with ambient intensity `ambient` (`I_a`) and the lights `lights`.
+    ///
+    /// # Errors
+    /// An ambient band that is NaN, ±∞, negative or above [`value_limit`]; a band where
+    /// `I_a + Σ_l max(f_l)·I_l` (the most light that can arrive) exceeds [`value_limit`]:
+    /// `field() == "Scene::lights"`, `index()` the band.
+    pub fn new(ambient: Spectrum<T, N>, lights: &'a [Light<T, N>]) -> Result<Self, Error> {
+        let ambient = check_spectrum("Scene::ambient", ambient)?;
+        for band in 0..N {
+            let total = lights.iter().fold(ambient[band], |sum, l| {
+                sum + l.max_factor() * l.intensity()[band]
+            });
+            if !(total <= value_limit()) {
+                let limit = value_limit::<T>().to_f64();
+                return Err(Error::new(
+                    "Scene::lights",
+                    Some(band),
+                    total.to_f64(),
+                    Problem::TooLarge { limit },
+                ));
+            }
+        }
+        let emitting = || lights.iter().filter(|l| !l.intensity().is_zero());
+        Ok(Self {
+            ambient,
+            lights,
+            emits: emitting().next().is_some(),
+            attenuates: emitting().any(Light::attenuates),
+        })
+    }
+
+    /// `I_a`, per band.
+    #[must_use]
+    pub const fn ambient(&self) -> Spectrum<T, N> {
+        self.ambient
+    }
+
+    /// The lights.
+    #[must_use]
+    pub const fn lights(&self) -> &'a [Light<T, N>] {
+        self.lights
+    }
+
+    /// The terms that can be non-zero for `material` in this scene (settled from the data,
+    /// not per point).
+    #[must_use]
+    pub fn effects(&self, material: &Material<T, N>) -> Effects {
+        let diffuse = self.emits && !material.diffuse().is_zero();
+        let specular = self.emits && !material.specular().is_zero();
+        Effects {
+            ambient: !self.ambient.is_zero() && !material.ambient().is_zero(),
+            diffuse,
+            specular,
+            attenuation: self.attenuates && (diffuse || specular),
+        }
+    }
+
+    /// The light leaving `point` towards `eye`, per band (SPEC's total).
+    ///
+    /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
+    /// terms of [`effects`](Self::effects), with the exact power; the result is identical to
+    /// evaluating every term. To shade many points with one material, bind it once with
+    /// [`shader`](Self::shader).
+    ///
+    /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
+    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (SPEC decision 5): a
+    /// zero or non-finite normal leaves only the ambient part; a light at the point
+    /// contributes nothing; an eye at the point removes the specular part.
+    #[inline]
+    #[must_use]
+    pub fn shade(
+        &self,
+        material: &Material<T, N>,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+    ) -> Spectrum<T, N> {
+        self.shader(material).shade(point, normal, eye)
+    }
+
+    /// Like [`shade`](Self::shade), but evaluating exactly the terms of the compile-time set
+    /// `E` (for example [`DiffuseOnly`](crate::DiffuseOnly)); terms outside `E` are left out
+    /// even where the data would make them non-zero, and their code is never compiled in.
+    /// Equal to `shade` whenever `E` contains [`effects`](Self::effects).
+    #[inline]
+    #[must_use]
+    pub fn shade_with<E: EffectSet>(
+        &self,
+        material: &Material<T, N>,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+    ) -> Spectrum<T, N> {
+        crate::illumination::shade_fixed::<T, N, E>(self, material, point, normal, eye)
+    }
+
+    /// `material` bound to this scene with the exact power: the effect set, the ambient
+    /// product and the kernel are settled once, here.
+    #[must_use]
+    pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {
+        Shader::new(self, material)
+    }
+
+    /// `material` bound to this scene with the power strategy `P`.
+    #[must_use]
+    pub fn shader_with<P: Power<T>>(&self, material: &Material<T, N>) -> Shader<'a, T, N, P> {
+        Shader::new(self, material)
+    }
+}

@@ -1,0 +1,132 @@
+//! 7.2.3 angle-dependent (specular) reflection: Phong, and the Blinn–Phong variant.
+
+use crate::power::{Exact, Power};
+use crate::reflect::mirror;
+use crate::{Real, Vec3};
+
+/// Which specular lobe a [`Material`](crate::Material) uses.
+///
+/// - [`Phong`](Self::Phong) (the seed, 7.2.3): `S = clamp(v·s, 0, 1)^ν`, `s = 2(n·r)n − r`.
+/// - [`BlinnPhong`](Self::BlinnPhong) (optional variant of SPEC): `S = clamp(n·h, 0, 1)^ν`,
+///   `h = normalize(r + v)` — what OpenGL's fixed-function pipeline uses. For the same ν its
+///   highlight is broader than Phong's (roughly, Phong's ν matches Blinn–Phong's 4ν).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Specular {
+    /// The seed's model, around the mirror direction.
+    #[default]
+    Phong,
+    /// Around the half vector between light and eye.
+    BlinnPhong,
+}
+
+/// Phong's specular factor `S = clamp(v·s, 0, 1)^ν` with `s = 2(n·r)n − r`, and `S = 0` when
+/// the light is not in front of the surface (`n·r ≤ 0`) (7.2.3, SPEC decisions 1–3).
+///
+/// The specular light of one source is `S · I_l · R_w`.
+///
+/// Preconditions: `normal`, `to_light` and `to_eye` have unit length (`debug_assert!` within
+/// [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); `shininess` ν finite and `≥ 0`.
+///
+/// - `v = s`: 1 (the centre of the highlight). `v·s ≤ 0`: 0 (for ν > 0).
+/// - `v·s` rounded above 1 is clamped to 1 first, so a large ν cannot amplify light.
+/// - ν = 0: 1 wherever the light is in front, including `v·s ≤ 0` (`x⁰ = 1`).
+/// - light behind or grazing (`n·r ≤ 0`): 0, whatever ν.
+///
+/// Accuracy: that of [`Exact`] applied to `v·s`; an absolute error δ in `v·s` grows to about
+/// `ν·δ` in the result (see the crate's precision notes).
+///
+/// ```
+/// use phong::{phong, Vec3};
+/// let n = Vec3::new(0.0_f64, 0.0, 1.0);
+/// let r = Vec3::new(1.0, 0.0, 1.0).normalize();
+/// let mirror = Vec3::new(-1.0, 0.0, 1.0).normalize();
+/// assert!((phong(n, r, mirror, 40.0) - 1.0).abs() < 1e-13); // v = s, up to rounding
+/// assert_eq!(phong(n, -r, mirror, 40.0), 0.0);            // light behind
+/// assert_eq!(phong(n, r, r, 0.0), 1.0);                   // ν = 0
+/// let half_way = phong(n, r, n, 5.0);                     // 45° off the mirror direction
+/// assert!((half_way - 0.5_f64.sqrt().powi(5)).abs() < 1e-15);
+/// ```
+#[inline]
+#[must_use]
+pub fn phong<T: Real>(normal: Vec3<T>, to_light: Vec3<T>, to_eye: Vec3<T>, shininess: T) -> T {
+    specular_factor::<T, Exact, PhongLobe>(normal, to_light, to_eye, shininess)
+}
+
+/// Blinn–Phong's specular factor `S = clamp(n·h, 0, 1)^ν` with `h = normalize(r + v)`, and
+/// `S = 0` when `n·r ≤ 0` (SPEC optional variant).
+///
+/// Preconditions as for [`phong`].
+///
+/// - `v = r = n`: 1. Light and eye exactly opposite (`r + v = 0`, no half vector): the cosine
+///   is taken as 0, so `S = 0` for ν > 0 and 1 for ν = 0.
+///
+/// ```
+/// use phong::{blinn_phong, Vec3};
+/// let n = Vec3::new(0.0_f32, 0.0, 1.0);
+/// let r = Vec3::new(1.0, 0.0, 1.0).normalize();
+/// let mirror = Vec3::new(-1.0, 0.0, 1.0).normalize();
+/// assert!((blinn_phong(n, r, mirror, 40.0) - 1.0).abs() < 1e-5); // h = n
+/// assert_eq!(blinn_phong(n, -r, mirror, 40.0), 0.0);
+/// assert_eq!(blinn_phong(n, n, n, 128.0), 1.0);
+/// ```
+#[inline]
+#[must_use]
+pub fn blinn_phong<T: Real>(
+    normal: Vec3<T>,
+    to_light: Vec3<T>,
+    to_eye: Vec3<T>,
+    shininess: T,
+) -> T {
+    specular_factor::<T, Exact, BlinnPhongLobe>(normal, to_light, to_eye, shininess)
+}
+
+/// The shared body of the two public factors.
+#[inline]
+fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, nu: T) -> T {
+    let tol = T::from_f64(crate::UNIT_TOLERANCE);
+    debug_assert!(
+        n.is_normalized_within(tol),
+        "normal must have unit length, got {n:?}"
+    );
+    debug_assert!(
+        r.is_normalized_within(tol),
+        "to_light must have unit length, got {r:?}"
+    );
+    debug_assert!(
+        v.is_normalized_within(tol),
+        "to_eye must have unit length, got {v:?}"
+    );
+    let n_dot_r = n.dot(r);
+    if !(n_dot_r > T::ZERO) {
+        return T::ZERO;
+    }
+    P::pow(&P::prepare(nu), L::cosine(n, r, v, n_dot_r))
+}
+
+/// A specular lobe as a type, so the evaluator's kernel is compiled for one of them.
+pub(crate) trait Lobe {
+    /// The lobe's cosine, already clamped to `[0, 1]`, for unit `n`, `r`, `v` with `n·r > 0`.
+    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T) -> T;
+}
+
+/// `clamp(v·s, 0, 1)`, `s = 2(n·r)n − r`.
+pub(crate) struct PhongLobe;
+
+impl Lobe for PhongLobe {
+    #[inline]
+    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T) -> T {
+        v.dot(mirror(n, r, n_dot_r)).clamp(T::ZERO, T::ONE)
+    }
+}
+
+/// `clamp(n·h, 0, 1)`, `h = normalize(r + v)`.
+pub(crate) struct BlinnPhongLobe;
+
+impl Lobe for BlinnPhongLobe {
+    #[inline]
+    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, _n_dot_r: T) -> T {
+        (r + v)
+            .try_normalize()
+            .map_or(T::ZERO, |h| n.dot(h).clamp(T::ZERO, T::ONE))
+    }
+}

@@ -1,0 +1,331 @@
+//! [`Vec3`]: a point or direction in 3-space, with an overflow-safe length.
+
+use crate::Real;
+use core::ops::{Add, Mul, Neg, Sub};
+
+/// A 3-vector of [`Real`] components: a point (`P`, a light position, the eye) or a direction
+/// (`n_P`, `r_l`, `v`, `s_l` of section 7.2).
+///
+/// ```
+/// use phong::Vec3;
+/// let v = Vec3::new(3.0_f32, 0.0, 4.0);
+/// assert_eq!(v.length(), 5.0);
+/// assert_eq!(v.normalize(), Vec3::new(0.6, 0.0, 0.8));
+/// assert_eq!(Vec3::<f32>::ZERO.try_normalize(), None);
+/// assert_eq!(<[f32; 3]>::from(Vec3::from([1.0, 2.0, 3.0])), [1.0, 2.0, 3.0]);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vec3<T> {
+    /// x component.
+    pub x: T,
+    /// y component.
+    pub y: T,
+    /// z component.
+    pub z: T,
+}
+
+impl<T: Real> Vec3<T> {
+    /// `(0, 0, 0)`.
+    pub const ZERO: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
+    /// `(1, 1, 1)`.
+    pub const ONE: Self = Self::new(T::ONE, T::ONE, T::ONE);
+    /// The unit x axis.
+    pub const X: Self = Self::new(T::ONE, T::ZERO, T::ZERO);
+    /// The unit y axis.
+    pub const Y: Self = Self::new(T::ZERO, T::ONE, T::ZERO);
+    /// The unit z axis.
+    pub const Z: Self = Self::new(T::ZERO, T::ZERO, T::ONE);
+
+    /// The vector `(x, y, z)`.
+    #[inline]
+    #[must_use]
+    pub const fn new(x: T, y: T, z: T) -> Self {
+        Self { x, y, z }
+    }
+
+    /// `(v, v, v)`.
+    #[inline]
+    #[must_use]
+    pub const fn splat(v: T) -> Self {
+        Self::new(v, v, v)
+    }
+
+    /// Dot product `a·b = aₓbₓ + a_yb_y + a_zb_z` (the seed's `aᵀ·b`).
+    #[inline]
+    #[must_use]
+    pub fn dot(self, other: Self) -> T {
+        self.x * other.x + self.y * other.y + self.z * other.z
+    }
+
+    /// Cross product `a × b`.
+    #[inline]
+    #[must_use]
+    pub fn cross(self, other: Self) -> Self {
+        Self::new(
+            self.y * other.z - self.z * other.y,
+            self.z * other.x - self.x * other.z,
+            self.x * other.y - self.y * other.x,
+        )
+    }
+
+    /// `‖v‖²` computed directly; overflows or underflows for extreme components (use
+    /// [`length`](Self::length) when that matters).
+    #[inline]
+    #[must_use]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// The largest absolute component, `max(|x|, |y|, |z|)` (NaN components may be dropped).
+    #[inline]
+    #[must_use]
+    pub fn max_abs(self) -> T {
+        self.x.abs().max(self.y.abs()).max(self.z.abs())
+    }
+
+    /// `true` when every component is finite.
+    #[inline]
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+
+    /// Euclidean length `‖v‖₂`, overflow- and underflow-safe.
+    ///
+    /// - Components whose squares stay in the normal range take the direct path `√(v·v)`.
+    /// - Otherwise the vector is scaled by its largest component first, so the result is
+    ///   accurate for every representable length, from the smallest subnormal to `MAX`
+    ///   (a length above `MAX` gives `+∞`).
+    /// - NaN in, NaN out.
+    ///
+    /// Accuracy: at most 2 ulp on the direct path, 3 ulp on the scaled path.
+    #[inline]
+    #[must_use]
+    pub fn length(self) -> T {
+        let l2 = self.length_squared();
+        if in_direct_range(l2) {
+            return l2.sqrt();
+        }
+        let m = self.max_abs();
+        if !(m > T::ZERO) || !m.is_finite() {
+            // 0, ±∞ or NaN: scaling cannot help, and the direct path already has the answer
+            // (0 for the zero vector, ∞ for an infinite one, NaN for NaN).
+            return if self.is_finite() { m } else { l2.sqrt() };
+        }
+        let u = self.div_each(m);
+        m * u.length_squared().sqrt()
+    }
+
+    /// The unit direction from `self` to `target` and the distance between them, or `None`
+    /// when they coincide (or either is not finite).
+    ///
+    /// Safe where `target − self` overflows (points near `±MAX`): the difference is then
+    /// formed at half scale, so the direction stays exact and the distance may be `+∞`.
+    ///
+    /// ```
+    /// use phong::Vec3;
+    /// let (dir, d) = Vec3::new(1.0_f32, 1.0, 1.0).direction_to(Vec3::new(1.0, 1.0, 3.0)).unwrap();
+    /// assert_eq!((dir, d), (Vec3::Z, 2.0));
+    /// let far = Vec3::new(f32::MAX, 0.0, 0.0);
+    /// assert_eq!(far.direction_to(-far).unwrap().0, -Vec3::X);
+    /// assert!(Vec3::<f32>::ONE.direction_to(Vec3::ONE).is_none());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn direction_to(self, target: Self) -> Option<(Self, T)> {
+        match (target - self).normalize_and_length() {
+            Some(found) => Some(found),
+            None => self.direction_to_half_scale(target),
+        }
+    }
+
+    /// `None` from the direct difference: the points coincide, one is not finite, or the
+    /// difference overflowed; only the last is worth a second try.
+    #[cold]
+    #[inline(never)]
+    fn direction_to_half_scale(self, target: Self) -> Option<(Self, T)> {
+        if !(self.is_finite() && target.is_finite()) {
+            return None;
+        }
+        let (dir, half) = (target * T::HALF - self * T::HALF).normalize_and_length()?;
+        Some((dir, half * T::TWO))
+    }
+
+    /// The unit vector in the direction of `self` together with the original length, or `None`
+    /// when no direction can be formed (zero, infinite or NaN components).
+    ///
+    /// The robust core of [`try_normalize`](Self::try_normalize), used by the evaluator for
+    /// `r_l = (L − P)/‖L − P‖` where the distance `d_l` is needed as well. Overflow- and
+    /// underflow-safe like [`length`](Self::length); the returned length may be `+∞` when it
+    /// exceeds `MAX` (the direction is still exact then).
+    ///
+    /// ```
+    /// use phong::Vec3;
+    /// let (dir, len) = Vec3::new(0.0_f32, 1e-40, 0.0).normalize_and_length().unwrap();
+    /// assert_eq!(dir, Vec3::Y);
+    /// assert!((len - 1e-40).abs() <= 1e-45);
+    /// assert!(Vec3::new(f32::NAN, 0.0, 1.0).normalize_and_length().is_none());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn normalize_and_length(self) -> Option<(Self, T)> {
+        let l2 = self.length_squared();
+        if in_direct_range(l2) {
+            let len = l2.sqrt();
+            return Some((self.div_each(len), len));
+        }
+        self.normalize_scaled()
+    }
+
+    /// The slow path of [`normalize_and_length`](Self::normalize_and_length), out of line so the
+    /// common case stays small.
+    #[cold]
+    #[inline(never)]
+    fn normalize_scaled(self) -> Option<(Self, T)> {
+        let m = self.max_abs();
+        if !(m > T::ZERO) || !m.is_finite() {
+            return None;
+        }
+        let u = self.div_each(m);
+        let lu2 = u.length_squared();
+        // u has a component of magnitude 1, so lu2 is in [1, 3] unless a component was NaN.
+        if !(lu2 >= T::ONE) {
+            return None;
+        }
+        let lu = lu2.sqrt();
+        Some((u.div_each(lu), m * lu))
+    }
+
+    /// The unit vector in the direction of `self`, or `None` for a zero, infinite or NaN vector.
+    /// Overflow- and underflow-safe: every representable non-zero length normalises.
+    ///
+    /// Accuracy: each component within 2 ulp of the exact quotient on the direct path, 3 on the
+    /// scaled one; the result's length is within `2ε` of 1.
+    #[inline]
+    #[must_use]
+    pub fn try_normalize(self) -> Option<Self> {
+        self.normalize_and_length().map(|(dir, _)| dir)
+    }
+
+    /// The unit vector in the direction of `self`, or [`ZERO`](Self::ZERO) when there is none
+    /// (zero, infinite or NaN input). Never NaN, never panics.
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Self {
+        self.try_normalize().unwrap_or(Self::ZERO)
+    }
+
+    /// `true` when `|‖v‖ − 1| ≤ tolerance`.
+    #[inline]
+    #[must_use]
+    pub fn is_normalized_within(self, tolerance: T) -> bool {
+        (self.length() - T::ONE).abs() <= tolerance
+    }
+
+    /// Divides each component by `d`, rounding once per component (correctly rounded, unlike
+    /// a multiplication by `1/d`; dividing by the largest component makes it exactly ±1).
+    #[inline]
+    fn div_each(self, d: T) -> Self {
+        Self::new(self.x / d, self.y / d, self.z / d)
+    }
+}
+
+/// `true` when `√l2` of an unscaled vector is accurate: `l2` finite and large enough that its
+/// dominant square is a normal number (`l2 ≥ MIN_POSITIVE/ε`), so no significant bits were lost
+/// to underflow or overflow.
+#[inline]
+fn in_direct_range<T: Real>(l2: T) -> bool {
+    l2 >= T::MIN_POSITIVE / T::EPSILON && l2 <= T::MAX
+}
+
+impl<T: Real> Add for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl<T: Real> Sub for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl<T: Real> Neg for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new(-self.x, -self.y, -self.z)
+    }
+}
+
+impl<T: Real> Mul<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::new(self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl<T> From<[T; 3]> for Vec3<T> {
+    #[inline]
+    fn from([x, y, z]: [T; 3]) -> Self {
+        Self { x, y, z }
+    }
+}
+
+impl<T> From<Vec3<T>> for [T; 3] {
+    #[inline]
+    fn from(v: Vec3<T>) -> Self {
+        [v.x, v.y, v.z]
+    }
+}
+
+/// `Vec3<f32>`.
+pub type Vec3f = Vec3<f32>;
+/// `Vec3<f64>`.
+pub type Vec3d = Vec3<f64>;
+
+#[cfg(test)]
+mod tests {
+    use super::Vec3;
+    use crate::Real;
+
+    fn extremes<T: Real>() {
+        let tiny = T::MIN_POSITIVE * T::EPSILON; // smallest subnormal
+        let v = Vec3::new(tiny, T::ZERO, T::ZERO);
+        assert_eq!(v.length(), tiny);
+        assert_eq!(v.try_normalize(), Some(Vec3::X));
+        let big = Vec3::new(T::MAX, T::MAX, T::ZERO);
+        assert_eq!(big.length(), T::from_f64(f64::INFINITY)); // √2·MAX is not representable
+        let (dir, _) = big.normalize_and_length().unwrap();
+        assert!(dir.is_normalized_within(T::TWO * T::EPSILON));
+        assert_eq!(Vec3::<T>::ZERO.normalize(), Vec3::ZERO);
+        assert_eq!(
+            Vec3::new(T::from_f64(f64::NAN), T::ONE, T::ONE).try_normalize(),
+            None
+        );
+        assert_eq!(
+            Vec3::new(T::from_f64(f64::INFINITY), T::ONE, T::ONE).try_normalize(),
+            None
+        );
+        assert!(
+            !Vec3::new(T::from_f64(f64::NAN), T::ONE, T::ONE)
+                .length()
+                .is_finite()
+        );
+    }
+
+    #[test]
+    fn extremes_f32() {
+        extremes::<f32>();
+    }
+
+    #[test]
+    fn extremes_f64() {
+        extremes::<f64>();
+    }
+}
