@@ -1,0 +1,648 @@
+//! The hard-case catalogue: geometry and parameters at the edges of SPEC.md, each output
+//! checked for NaN and against decision 9's bounds, and every construction error.
+
+mod support;
+
+use phong::{
+    Attenuation, Error, Light, Material, Mono, Problem, Real, Rgb, Scene, Spectrum, Vec3,
+    attenuation, lambert, phong, reflect,
+};
+use support::*;
+
+/// Runs a generic hard case for f32 and for f64.
+macro_rules! both {
+    ($($name:ident),* $(,)?) => {
+        mod single { $( #[test] fn $name() { super::$name::<f32>(); } )* }
+        mod double { $( #[test] fn $name() { super::$name::<f64>(); } )* }
+    };
+}
+
+both!(
+    light_behind_and_grazing,
+    eye_behind_the_surface,
+    shininess_zero_and_ten_thousand,
+    mirror_cosine_rounding_above_one,
+    degenerate_geometry,
+    vanishing_constant_term,
+    extreme_lengths,
+    huge_distance_inverse_square,
+    construction_errors,
+    many_lights_stay_bounded,
+);
+
+fn f<T: Real>(x: f64) -> T {
+    T::from_f64(x)
+}
+
+fn white<T: Real>() -> Rgb<T> {
+    Spectrum::splat(T::ONE)
+}
+
+/// A material with every term on.
+fn shiny<T: Real>(nu: f64) -> Material<T, 3> {
+    Material::new(
+        Spectrum::splat(f(0.25)),
+        Spectrum::splat(f(0.5)),
+        Spectrum::splat(f(0.5)),
+        f(nu),
+    )
+    .unwrap()
+}
+
+/// Shades, checks decision 9 and returns the result as f64.
+fn shade_checked<T: Real>(
+    what: &str,
+    scene: &Scene<'_, T, 3>,
+    m: &Material<T, 3>,
+    p: Vec3<T>,
+    n: Vec3<T>,
+    e: Vec3<T>,
+) -> [f64; 3] {
+    let out = scene.shade(m, p, n, e);
+    check_bounds(what, out, scene, m, p);
+    assert_eq!(
+        out,
+        scene.shade_with::<phong::Full>(m, p, n, e),
+        "{what}: reduced and full evaluation differ"
+    );
+    sp64(out)
+}
+
+fn ambient_only<T: Real>(scene: &Scene<'_, T, 3>, m: &Material<T, 3>) -> [f64; 3] {
+    sp64(phong::ambient(scene.ambient(), m.ambient()))
+}
+
+fn light_behind_and_grazing<T: Real>() {
+    let n = Vec3::<T>::Z;
+    let behind = Vec3::new(f(1.0), T::ZERO, f(-1.0)).normalize();
+    assert_eq!(lambert(n, behind), T::ZERO);
+    assert_eq!(lambert(n, Vec3::X), T::ZERO, "grazing");
+    assert_eq!(phong(n, behind, Vec3::Z, f(5.0)), T::ZERO);
+    assert_eq!(
+        phong(n, Vec3::X, -Vec3::X, f(5.0)),
+        T::ZERO,
+        "grazing, eye on the mirror direction"
+    );
+    for (what, pos) in [
+        ("behind", Vec3::new(f(1.0), T::ZERO, f(-1.0))),
+        ("grazing", Vec3::new(f(3.0), T::ZERO, T::ZERO)),
+    ] {
+        let lights = [Light::point(pos, white(), Attenuation::NONE).unwrap()];
+        let scene = Scene::new(Spectrum::splat(f(0.5)), &lights).unwrap();
+        let m = shiny::<T>(5.0);
+        // The eye sits on the mirror direction of the light, where the highlight would be.
+        let eye = Vec3::new(-pos.x, pos.y, -pos.z);
+        let out = shade_checked(what, &scene, &m, Vec3::ZERO, n, eye);
+        assert_eq!(out, ambient_only(&scene, &m), "{what}: only ambient light");
+    }
+}
+
+fn eye_behind_the_surface<T: Real>() {
+    let lights = [Light::point(
+        Vec3::new(f(1.0), T::ZERO, f(1.0)),
+        white(),
+        Attenuation::NONE,
+    )
+    .unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    let m = shiny::<T>(5.0);
+    let front = shade_checked(
+        "eye in front",
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::new(f(-1.0), T::ZERO, f(1.0)),
+    );
+    // Below the surface but still on the mirror side: the model has no n·v test.
+    let behind = shade_checked(
+        "eye behind",
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::new(f(-1.0), T::ZERO, f(-0.1)),
+    );
+    let matte = Material::new(Spectrum::ZERO, m.diffuse(), Spectrum::ZERO, T::ONE).unwrap();
+    let diffuse = sp64(scene.shade(
+        &matte,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::new(f(-1.0), T::ZERO, f(-0.1)),
+    ));
+    let lambert_part = 0.5 * 0.5f64.sqrt();
+    for i in 0..3 {
+        assert_close(
+            "diffuse part seen from behind",
+            diffuse[i],
+            lambert_part,
+            8.0 * eps::<T>(),
+        );
+        assert!(front[i] > behind[i] && behind[i] >= diffuse[i]);
+    }
+}
+
+fn shininess_zero_and_ten_thousand<T: Real>() {
+    let n = Vec3::<T>::Z;
+    let r = Vec3::new(f(1.0), T::ZERO, f(1.0)).normalize();
+    // ν = 0: x⁰ = 1 wherever the light is in front, even for v·s ≤ 0.
+    assert_eq!(phong(n, r, r, T::ZERO), T::ONE, "v·s = 0");
+    assert_eq!(phong(n, r, -Vec3::X, T::ZERO), T::ONE, "v·s < 0");
+    assert_eq!(phong(n, -r, -Vec3::X, T::ZERO), T::ZERO, "light behind");
+    let lights = [Light::point(
+        Vec3::new(f(1.0), T::ZERO, f(1.0)),
+        white(),
+        Attenuation::NONE,
+    )
+    .unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    let zero = shade_checked(
+        "ν = 0",
+        &scene,
+        &shiny::<T>(0.0),
+        Vec3::ZERO,
+        n,
+        Vec3::new(f(1.0), T::ZERO, f(1.0)),
+    );
+    let diffuse = 0.5 * 0.5f64.sqrt();
+    for b in zero {
+        assert_close("ν = 0: diffuse + I·R_w", b, diffuse + 0.5, 8.0 * eps::<T>());
+    }
+    // ν = 10⁴: exactly 1 on the mirror direction, 0 where the base underflows, never above 1.
+    assert_eq!(phong(n, n, n, f(1e4)), T::ONE);
+    let off = phong(n, n, Vec3::new(f(0.1), T::ZERO, T::ONE).normalize(), f(1e4));
+    assert!(
+        off >= T::ZERO && off < f(1e-20),
+        "0.995^10⁴ ≈ 2·10⁻²² but got {off}"
+    );
+    for eye in [
+        Vec3::new(f(-1.0), T::ZERO, f(1.0)),
+        Vec3::new(f(-1.0), f(1e-3), f(1.0)),
+        Vec3::Z,
+    ] {
+        shade_checked("ν = 10⁴", &scene, &shiny::<T>(1e4), Vec3::ZERO, n, eye);
+    }
+}
+
+fn mirror_cosine_rounding_above_one<T: Real>() {
+    // Search a fixed grid for unit n, r whose computed v·s exceeds 1 with v = normalize(s).
+    let mut found = 0;
+    for i in 1..400 {
+        let a = f::<T>(f64::from(i) * 0.0123);
+        let n = Vec3::new(a.sqrt(), f(0.3), T::ONE).normalize();
+        let r = Vec3::new(f(0.2), a, f(0.9)).normalize();
+        let s = reflect(n, r);
+        let v = s.normalize();
+        if v.dot(s) > T::ONE && n.dot(r) > T::ZERO {
+            found += 1;
+            let high = phong(n, r, v, f(1e4));
+            assert_eq!(
+                high,
+                T::ONE,
+                "a base rounded above 1 is clamped to 1, so ν cannot amplify it"
+            );
+        }
+    }
+    assert!(
+        found > 0,
+        "the grid has no case of v·s > 1; widen it so the case is exercised"
+    );
+}
+
+fn degenerate_geometry<T: Real>() {
+    let p = Vec3::new(f(1.0), f(2.0), f(3.0));
+    let lamp = Light::point(
+        p + Vec3::Z,
+        white(),
+        Attenuation::clamped(T::ONE, f(0.5), f(0.25)).unwrap(),
+    )
+    .unwrap();
+    let at_p = Light::point(p, white(), Attenuation::INVERSE_SQUARE).unwrap();
+    let m = shiny::<T>(10.0);
+    let eye = p + Vec3::new(T::ZERO, T::ONE, T::ONE);
+    let one = [lamp];
+    let both = [lamp, at_p];
+    let scene = Scene::new(Spectrum::splat(f(0.1)), &both).unwrap();
+    // Zero normal: no diffuse, no specular.
+    assert_eq!(
+        shade_checked("zero normal", &scene, &m, p, Vec3::ZERO, eye),
+        ambient_only(&scene, &m)
+    );
+    // Light at P: nothing from that light.
+    let alone = Scene::new(Spectrum::splat(f(0.1)), &one).unwrap();
+    assert_eq!(
+        shade_checked("light at P", &scene, &m, p, Vec3::Z, eye),
+        sp64(alone.shade(&m, p, Vec3::Z, eye))
+    );
+    // Eye at P: no specular.
+    let matte = Material::new(m.ambient(), m.diffuse(), Spectrum::ZERO, m.shininess()).unwrap();
+    assert_eq!(
+        shade_checked("eye at P", &scene, &m, p, Vec3::Z, p),
+        sp64(scene.shade(&matte, p, Vec3::Z, eye))
+    );
+    // Non-finite geometry is treated as degenerate, never NaN.
+    let nan = Vec3::splat(f(f64::NAN));
+    for (what, pt, nn, ee) in [
+        ("NaN point", nan, Vec3::Z, eye),
+        ("NaN normal", p, nan, eye),
+        ("NaN eye", p, Vec3::Z, nan),
+    ] {
+        let out = sp64(scene.shade(&m, pt, nn, ee));
+        assert!(
+            out.iter().all(|b| b.is_finite() && *b >= 0.0),
+            "{what}: {out:?}"
+        );
+    }
+}
+
+fn vanishing_constant_term<T: Real>() {
+    for c in [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [0.0, 1.0, 1.0]] {
+        let a = Attenuation::clamped(f(c[0]), f(c[1]), f(c[2])).unwrap();
+        let tiny = T::MIN_POSITIVE * T::EPSILON;
+        for d in [T::ZERO, tiny, T::MIN_POSITIVE, f(1e-20), f(1e-6), f(0.5)] {
+            assert_eq!(
+                attenuation(&a, d),
+                T::ONE,
+                "c = {c:?}, d = {d}: the denominator is ≤ 1, so the factor is 1"
+            );
+        }
+        assert!(attenuation(&a, f(2.0)) < T::ONE);
+        let e = Attenuation::<T>::opengl(f(c[0]), f(c[1]), f(c[2])).unwrap_err();
+        assert_eq!(
+            (e.field(), e.problem()),
+            (
+                "Attenuation::constant",
+                Problem::TooSmall {
+                    min: 1.0 / phong::value_limit::<T>().to_f64()
+                }
+            )
+        );
+    }
+    let lights = [Light::point(
+        Vec3::new(T::ZERO, T::ZERO, T::MIN_POSITIVE),
+        white(),
+        Attenuation::INVERSE_SQUARE,
+    )
+    .unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    let m = shiny::<T>(5.0);
+    let out = shade_checked(
+        "light 1 MIN_POSITIVE above P, c0 = 0",
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Z,
+    );
+    for b in out {
+        assert_close("unattenuated head-on light", b, 1.0, 4.0 * eps::<T>());
+    }
+}
+
+fn extreme_lengths<T: Real>() {
+    // f32: 1e-40 (subnormal, its square underflows) and 1e30 (its square overflows); for f64
+    // the same situations at 1e-310 and 1e300.
+    let (tiny, huge) = if T::MANTISSA_DIGITS == 24 {
+        (1e-40, 1e30)
+    } else {
+        (1e-310, 1e300)
+    };
+    let dir = Vec3::new(f::<T>(1.0), f(2.0), f(2.0)); // length 3
+    for scale in [tiny, huge] {
+        let long = dir * f(scale / 3.0);
+        let (u, len) = long.normalize_and_length().unwrap();
+        assert_close("length", len.to_f64(), long.length().to_f64(), 0.0);
+        assert_close(
+            "length",
+            len.to_f64(),
+            scale,
+            4.0 * eps::<T>() * scale + 4.0 * eta::<T>(),
+        );
+        for (c, want) in v64(u).into_iter().zip([1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0]) {
+            // A subnormal input carries fewer bits: its own rounding to T dominates there.
+            let input_rounding = 2.0 * eta::<T>() / (scale / 3.0);
+            assert_close("unit component", c, want, 4.0 * eps::<T>() + input_rounding);
+        }
+    }
+    // In the evaluator: a normal of each length, a light and an eye at each distance.
+    let m = shiny::<T>(20.0);
+    let reference = {
+        let lights = [Light::point(
+            Vec3::new(T::ZERO, T::ZERO, T::ONE),
+            white(),
+            Attenuation::NONE,
+        )
+        .unwrap()];
+        let scene = Scene::new(Spectrum::splat(f(0.1)), &lights).unwrap();
+        sp64(scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::Z))
+    };
+    for scale in [tiny, huge] {
+        let s = f::<T>(scale);
+        let lights =
+            [Light::point(Vec3::new(T::ZERO, T::ZERO, s), white(), Attenuation::NONE).unwrap()];
+        let scene = Scene::new(Spectrum::splat(f(0.1)), &lights).unwrap();
+        let out = shade_checked(
+            "extreme lengths",
+            &scene,
+            &m,
+            Vec3::ZERO,
+            Vec3::new(T::ZERO, T::ZERO, s),
+            Vec3::new(T::ZERO, T::ZERO, s),
+        );
+        assert_eq!(
+            out, reference,
+            "scale {scale:e}: directions are exact, so the result is too"
+        );
+    }
+}
+
+fn huge_distance_inverse_square<T: Real>() {
+    // f32: d = 1e20, d² = 1e40 overflows, but 1/d² = 1e-40 is a (subnormal) f32.
+    let d = if T::MANTISSA_DIGITS == 24 {
+        1e20
+    } else {
+        1e160
+    };
+    let dt = f::<T>(d);
+    let got = attenuation(&Attenuation::INVERSE_SQUARE, dt).to_f64();
+    // (1/d)/d in f64: exact to 2 roundings for f32's d; for f64's d both are subnormal-range
+    // operations of the reference itself, so its error (2η) joins the tolerance.
+    let exact = (1.0 / dt.to_f64()) / dt.to_f64();
+    // The scaled evaluation has five operations; the result is subnormal, so each adds at most
+    // η absolute on top of the relative ε.
+    assert_close(
+        "1/d² at a huge d",
+        got,
+        exact,
+        5.0 * (eps::<T>() * exact + eta::<T>()) + 2.0 * eta::<f64>(),
+    );
+    assert!(got > 0.0, "a representable factor must not flush to 0");
+    let lights = [Light::point(
+        Vec3::new(T::ZERO, T::ZERO, dt),
+        Spectrum::splat(f(1e3)),
+        Attenuation::INVERSE_SQUARE,
+    )
+    .unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    shade_checked(
+        "inverse square far away",
+        &scene,
+        &shiny::<T>(5.0),
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Z,
+    );
+    // Monotone across the switch to the scaled form.
+    let mut prev = T::ONE;
+    for k in 0..2000 {
+        let x = dt * f(0.5 + k as f64 * 1e-3);
+        let y = attenuation(&Attenuation::INVERSE_SQUARE, x);
+        assert!(y <= prev, "not monotone at {x}: {prev} then {y}");
+        prev = y;
+    }
+}
+
+fn expect_err<T>(
+    what: &str,
+    r: Result<T, Error>,
+    field: &str,
+    index: Option<usize>,
+    problem: Problem,
+) -> Error {
+    let Err(e) = r else {
+        panic!("{what}: accepted")
+    };
+    assert_eq!(
+        (e.field(), e.index(), e.problem()),
+        (field, index, problem),
+        "{what}: {e}"
+    );
+    e
+}
+
+fn construction_errors<T: Real>() {
+    let bad = [
+        (f64::NAN, Problem::NotFinite),
+        (f64::INFINITY, Problem::NotFinite),
+        (f64::NEG_INFINITY, Problem::NotFinite),
+        (-0.5, Problem::Negative),
+    ];
+    let ok = Spectrum::<T, 3>::splat(f(0.5));
+    for (x, problem) in bad {
+        let mut s = ok;
+        s[2] = f(x);
+        let e = expect_err(
+            "ambient",
+            Material::new(s, ok, ok, T::ONE),
+            "Material::ambient",
+            Some(2),
+            problem,
+        );
+        assert!(
+            e.value().is_nan() == x.is_nan() && (x.is_nan() || e.value() == x),
+            "the error carries the value"
+        );
+        expect_err(
+            "diffuse",
+            Material::new(ok, s, ok, T::ONE),
+            "Material::diffuse",
+            Some(2),
+            problem,
+        );
+        expect_err(
+            "specular",
+            Material::new(ok, ok, s, T::ONE),
+            "Material::specular",
+            Some(2),
+            problem,
+        );
+        expect_err(
+            "shininess",
+            Material::new(ok, ok, ok, f(x)),
+            "Material::shininess",
+            None,
+            problem,
+        );
+        expect_err(
+            "scene ambient",
+            Scene::new(s, &[]),
+            "Scene::ambient",
+            Some(2),
+            problem,
+        );
+        expect_err(
+            "intensity",
+            Light::directional(Vec3::Z, s),
+            "Light::intensity",
+            Some(2),
+            problem,
+        );
+        expect_err(
+            "intensity",
+            Light::point(Vec3::Z, s, Attenuation::NONE),
+            "Light::intensity",
+            Some(2),
+            problem,
+        );
+        expect_err(
+            "c0",
+            Attenuation::clamped(f(x), T::ONE, T::ONE),
+            "Attenuation::constant",
+            None,
+            problem,
+        );
+        expect_err(
+            "c1",
+            Attenuation::opengl(T::ONE, f(x), T::ONE),
+            "Attenuation::linear",
+            None,
+            problem,
+        );
+        expect_err(
+            "c2",
+            Attenuation::clamped(T::ONE, T::ONE, f(x)),
+            "Attenuation::quadratic",
+            None,
+            problem,
+        );
+        if problem == Problem::NotFinite {
+            let p = Vec3::new(T::ZERO, f(x), T::ZERO);
+            expect_err(
+                "position",
+                Light::point(p, ok, Attenuation::NONE),
+                "Light::position",
+                Some(1),
+                problem,
+            );
+            expect_err(
+                "direction",
+                Light::directional(p, ok),
+                "Light::towards_light",
+                Some(1),
+                problem,
+            );
+        }
+    }
+    expect_err(
+        "all zero",
+        Attenuation::<T>::clamped(T::ZERO, T::ZERO, T::ZERO),
+        "Attenuation::constant",
+        None,
+        Problem::AllZero,
+    );
+    let min = 1.0 / phong::value_limit::<T>().to_f64();
+    expect_err(
+        "OpenGL c0 = 0",
+        Attenuation::<T>::opengl(T::ZERO, T::ONE, T::ONE),
+        "Attenuation::constant",
+        None,
+        Problem::TooSmall { min },
+    );
+    expect_err(
+        "zero direction",
+        Light::directional(Vec3::ZERO, ok),
+        "Light::towards_light",
+        None,
+        Problem::ZeroLength,
+    );
+    // Limits that keep products finite.
+    let limit = phong::value_limit::<T>();
+    let too_big = Spectrum::splat(limit * f(2.0));
+    let lim = limit.to_f64();
+    expect_err(
+        "huge coefficient",
+        Material::new(too_big, ok, ok, T::ONE),
+        "Material::ambient",
+        Some(0),
+        Problem::TooLarge { limit: lim },
+    );
+    let half = Spectrum::splat(limit * f(0.75));
+    expect_err(
+        "R_d + R_w",
+        Material::new(ok, half, half, T::ONE),
+        "Material::diffuse + Material::specular",
+        Some(0),
+        Problem::TooLarge { limit: lim },
+    );
+    let strong = [
+        Light::directional(Vec3::Z, half).unwrap(),
+        Light::directional(Vec3::X, half).unwrap(),
+    ];
+    expect_err(
+        "Σ I_l",
+        Scene::new(Spectrum::ZERO, &strong),
+        "Scene::lights",
+        Some(0),
+        Problem::TooLarge { limit: lim },
+    );
+    // The largest accepted values still shade to finite light.
+    let max_light = [Light::directional(Vec3::Z, Spectrum::splat(limit)).unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &max_light).unwrap();
+    let m = Material::new(
+        ok,
+        Spectrum::splat(limit * f(0.5)),
+        Spectrum::splat(limit * f(0.5)),
+        T::ZERO,
+    )
+    .unwrap();
+    shade_checked(
+        "largest accepted values",
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Z,
+    );
+}
+
+fn many_lights_stay_bounded<T: Real>() {
+    for count in [1usize, 10, 1000] {
+        let lights: Vec<Light<T, 3>> = (0..count)
+            .map(|i| {
+                let a = i as f64 * 2.399_963; // golden angle: lights spread over a hemisphere
+                let z = 1.0 - (i as f64 + 0.5) / count as f64;
+                let pos = Vec3::new(f(a.cos() * 3.0), f(a.sin() * 3.0), f(z * 3.0 + 0.1));
+                Light::point(
+                    pos,
+                    Spectrum::splat(f(1.0 / count as f64)),
+                    Attenuation::clamped(T::ONE, f(0.1), f(0.01)).unwrap(),
+                )
+                .unwrap()
+            })
+            .collect();
+        let scene = Scene::new(Spectrum::splat(f(0.05)), &lights).unwrap();
+        shade_checked(
+            "many lights",
+            &scene,
+            &shiny::<T>(40.0),
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::new(f(0.3), T::ZERO, f(2.0)),
+        );
+    }
+}
+
+#[test]
+fn one_band_and_many_bands() {
+    let lights = [Light::directional(Vec3::Z, Mono::splat(1.0_f32)).unwrap()];
+    let scene = Scene::new(Mono::splat(0.0), &lights).unwrap();
+    let m = Material::new(Mono::ZERO, Mono::splat(0.5), Mono::ZERO, 1.0).unwrap();
+    assert_eq!(
+        scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::Z),
+        Mono::splat(0.5)
+    );
+    let spectral = [Light::directional(Vec3::Z, Spectrum::<f64, 31>::splat(2.0)).unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &spectral).unwrap();
+    let m = Material::new(
+        Spectrum::ZERO,
+        Spectrum::from(core::array::from_fn(|i| i as f64 / 30.0)),
+        Spectrum::ZERO,
+        1.0,
+    )
+    .unwrap();
+    let out = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::Z);
+    assert_eq!(
+        out,
+        Spectrum::from(core::array::from_fn(|i| 2.0 * (i as f64 / 30.0)))
+    );
+}

@@ -1,0 +1,380 @@
+//! Shared test support: named tolerances, an approx assertion that reports expected, actual
+//! and difference, proptest strategies, and scene descriptors that build for f32 or f64.
+#![allow(
+    dead_code,
+    reason = "each test binary uses a different part of the support module"
+)]
+
+use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};
+use proptest::prelude::*;
+
+// ---------------------------------------------------------------------------------------
+// Tolerances, in units of the scalar type's ε. Each says where its value comes from.
+// ---------------------------------------------------------------------------------------
+
+/// A unit vector built in the tested type by `try_normalize` is within 2ε of unit length (its
+/// documented bound); an f64 unit vector rounded to f32 adds ½ε per component. 4ε covers both.
+pub const UNIT_ULPS: f64 = 4.0;
+
+/// One dot product of two (near-)unit vectors: 3 roundings of terms ≤ 1 (≤ 3ε), plus the
+/// inputs' unit-length error (2 × UNIT_ULPS). 12ε.
+pub const DOT_ULPS: f64 = 3.0 + 2.0 * UNIT_ULPS + 1.0;
+
+/// `s = 2(n·r)n − r` from near-unit inputs: the dot's error doubled plus two roundings per
+/// component and the unit errors of n and r once more: 2·DOT + 2 + 2·UNIT = 34ε.
+pub const REFLECT_ULPS: f64 = 2.0 * DOT_ULPS + 2.0 + 2.0 * UNIT_ULPS;
+
+/// Slack on SPEC decision 9's upper bound B, per light plus a fixed part: each light adds one
+/// rounded product chain (attenuation ≤ 3 ulp, two products, one sum: ≤ 6ε relative to its
+/// share of B), the ambient product and the first sum 2ε.
+pub const BOUND_ULPS_PER_LIGHT: f64 = 6.0;
+/// The fixed part of the bound slack (see [`BOUND_ULPS_PER_LIGHT`]).
+pub const BOUND_ULPS_FIXED: f64 = 2.0;
+
+/// OpenGL attenuation against the f64 formula: Horner's two products and two sums (4 ulp of
+/// the denominator, whose terms are all ≥ 0 so there is no cancellation) plus the division.
+pub const ATTENUATION_ULPS: f64 = 5.0;
+
+/// A bound on the absolute error of one operation whose result is subnormal: the spacing of
+/// subnormals, `MIN_POSITIVE·ε` (the η of the error model `fl(x∘y) = (x∘y)(1 + δ) + η`; the
+/// error is at most half of it, but half the f64 spacing is not representable in f64).
+/// Relative tolerances add `ops ×` this so that they also hold for tiny results.
+pub fn eta<T: Real>() -> f64 {
+    (T::MIN_POSITIVE * T::EPSILON).to_f64()
+}
+
+/// ε of `T` as f64.
+pub fn eps<T: Real>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+/// Asserts `|actual − expected| ≤ tol`, reporting all three and the difference.
+#[track_caller]
+pub fn assert_close(what: &str, actual: f64, expected: f64, tol: f64) {
+    let diff = (actual - expected).abs();
+    assert!(
+        diff <= tol,
+        "{what}: expected {expected:e}, actual {actual:e}, |diff| {diff:e} > tolerance {tol:e}"
+    );
+}
+
+/// The proptest version of [`assert_close`].
+pub fn prop_close(what: &str, actual: f64, expected: f64, tol: f64) -> Result<(), TestCaseError> {
+    let diff = (actual - expected).abs();
+    prop_assert!(
+        diff <= tol,
+        "{}: expected {:e}, actual {:e}, |diff| {:e} > tolerance {:e}",
+        what,
+        expected,
+        actual,
+        diff,
+        tol
+    );
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------
+// Conversions between f64 descriptors and the tested type.
+// ---------------------------------------------------------------------------------------
+
+pub fn v<T: Real>(a: [f64; 3]) -> Vec3<T> {
+    Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]))
+}
+
+pub fn v64<T: Real>(a: Vec3<T>) -> [f64; 3] {
+    [a.x.to_f64(), a.y.to_f64(), a.z.to_f64()]
+}
+
+pub fn sp<T: Real>(a: [f64; 3]) -> Rgb<T> {
+    Spectrum::from(a.map(T::from_f64))
+}
+
+pub fn sp64<T: Real, const N: usize>(s: Spectrum<T, N>) -> [f64; N] {
+    s.bands().map(Real::to_f64)
+}
+
+pub fn dot64(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub fn sub64(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub fn len64(a: [f64; 3]) -> f64 {
+    dot64(a, a).sqrt()
+}
+
+pub fn unit64(a: [f64; 3]) -> [f64; 3] {
+    let l = len64(a);
+    [a[0] / l, a[1] / l, a[2] / l]
+}
+
+// ---------------------------------------------------------------------------------------
+// Descriptors: plain f64 data a strategy generates; `build` makes the tested type's objects.
+// ---------------------------------------------------------------------------------------
+
+#[derive(Clone, Debug)]
+pub enum SourceSpec {
+    Point {
+        position: [f64; 3],
+        c: [f64; 3],
+        opengl: bool,
+    },
+    Directional {
+        towards: [f64; 3],
+    },
+}
+
+#[derive(Clone, Debug)]
+pub struct LightSpec {
+    pub source: SourceSpec,
+    pub intensity: [f64; 3],
+}
+
+impl LightSpec {
+    pub fn build<T: Real>(&self) -> Light<T, 3> {
+        match self.source {
+            SourceSpec::Point {
+                position,
+                c,
+                opengl,
+            } => {
+                let [c0, c1, c2] = c.map(T::from_f64);
+                let a = if opengl {
+                    Attenuation::opengl(c0, c1, c2)
+                } else {
+                    Attenuation::clamped(c0, c1, c2)
+                };
+                Light::point(v(position), sp(self.intensity), a.unwrap()).unwrap()
+            }
+            SourceSpec::Directional { towards } => {
+                Light::directional(v(towards), sp(self.intensity)).unwrap()
+            }
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct MaterialSpec {
+    pub ambient: [f64; 3],
+    pub diffuse: [f64; 3],
+    pub specular: [f64; 3],
+    pub shininess: f64,
+    pub blinn: bool,
+}
+
+impl MaterialSpec {
+    pub fn build<T: Real>(&self) -> Material<T, 3> {
+        let model = if self.blinn {
+            Specular::BlinnPhong
+        } else {
+            Specular::Phong
+        };
+        Material::new(
+            sp(self.ambient),
+            sp(self.diffuse),
+            sp(self.specular),
+            T::from_f64(self.shininess),
+        )
+        .unwrap()
+        .with_specular_model(model)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Case {
+    pub ambient: [f64; 3],
+    pub lights: Vec<LightSpec>,
+    pub material: MaterialSpec,
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+    pub eye: [f64; 3],
+}
+
+impl Case {
+    pub fn lights<T: Real>(&self) -> Vec<Light<T, 3>> {
+        self.lights.iter().map(LightSpec::build).collect()
+    }
+
+    /// Shades the case in `T`.
+    pub fn shade<T: Real>(&self) -> [f64; 3] {
+        let lights = self.lights::<T>();
+        let scene = Scene::new(sp(self.ambient), &lights).unwrap();
+        sp64(scene.shade(
+            &self.material.build(),
+            v(self.point),
+            v(self.normal),
+            v(self.eye),
+        ))
+    }
+}
+
+/// SPEC decision 9's upper bound `I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` per band, evaluated in
+/// f64 on the tested type's values (which convert to f64 exactly), with f_l at P.
+pub fn upper_bound<T: Real, const N: usize>(
+    scene: &Scene<'_, T, N>,
+    material: &Material<T, N>,
+    point: Vec3<T>,
+) -> [f64; N] {
+    let ia = sp64(scene.ambient());
+    let (ra, rd, rw) = (
+        sp64(material.ambient()),
+        sp64(material.diffuse()),
+        sp64(material.specular()),
+    );
+    let mut b: [f64; N] = core::array::from_fn(|i| ia[i] * ra[i]);
+    for light in scene.lights() {
+        let f = match *light.source() {
+            phong::Source::Directional { .. } => 1.0,
+            phong::Source::Point {
+                position,
+                attenuation,
+            } => factor64(&attenuation, len64(sub64(v64(position), v64(point)))),
+        };
+        let il = sp64(light.intensity());
+        for i in 0..N {
+            b[i] += f * il[i] * (rd[i] + rw[i]);
+        }
+    }
+    b
+}
+
+/// The attenuation factor in f64 for the tested type's coefficients.
+pub fn factor64<T: Real>(a: &Attenuation<T>, d: f64) -> f64 {
+    let den = a.constant().to_f64() + a.linear().to_f64() * d + a.quadratic().to_f64() * d * d;
+    match a.falloff() {
+        Falloff::Clamped => (1.0 / den).min(1.0),
+        Falloff::OpenGl => 1.0 / den,
+    }
+}
+
+/// Checks SPEC decision 9 for one result: finite, ≥ 0, ≤ B (with the named rounding slack).
+pub fn check_bounds<T: Real, const N: usize>(
+    what: &str,
+    out: Spectrum<T, N>,
+    scene: &Scene<'_, T, N>,
+    material: &Material<T, N>,
+    point: Vec3<T>,
+) {
+    let b = upper_bound(scene, material, point);
+    let slack =
+        (BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * scene.lights().len() as f64) * eps::<T>();
+    for (i, (&o, &bi)) in out.bands().iter().zip(&b).enumerate() {
+        let o = o.to_f64();
+        assert!(o.is_finite(), "{what}: band {i} is {o}");
+        assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
+        assert!(
+            o <= bi * (1.0 + slack),
+            "{what}: band {i} = {o:e} exceeds the bound {bi:e}"
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Strategies.
+// ---------------------------------------------------------------------------------------
+
+pub fn coord(scale: f64) -> impl Strategy<Value = f64> {
+    -scale..=scale
+}
+
+pub fn vec_in(scale: f64) -> impl Strategy<Value = [f64; 3]> {
+    [coord(scale), coord(scale), coord(scale)]
+}
+
+/// A unit vector in f64, uniformly enough distributed for invariants.
+pub fn unit() -> impl Strategy<Value = [f64; 3]> {
+    vec_in(1.0).prop_filter_map("too short to normalise well", |a| {
+        (len64(a) > 1e-3).then(|| unit64(a))
+    })
+}
+
+pub fn bands(max: f64) -> impl Strategy<Value = [f64; 3]> {
+    [0.0..=max, 0.0..=max, 0.0..=max]
+}
+
+/// A spectrum that is all zero a quarter of the time, so that reduced effect sets occur.
+pub fn bands_or_zero(max: f64) -> impl Strategy<Value = [f64; 3]> {
+    prop_oneof![1 => Just([0.0; 3]), 3 => bands(max)]
+}
+
+pub fn light() -> impl Strategy<Value = LightSpec> {
+    let point = (vec_in(10.0), bands(1.0), 0.0..=2.0f64, any::<bool>()).prop_map(
+        |(position, c, c0, opengl)| {
+            // OpenGL needs c0 > 0; keep it away from 0 so factors stay moderate (≤ 10).
+            let c = if opengl {
+                [0.1 + c0, c[1], c[2]]
+            } else if c == [0.0; 3] {
+                [1.0, 0.0, 0.0]
+            } else {
+                c
+            };
+            SourceSpec::Point {
+                position,
+                c,
+                opengl,
+            }
+        },
+    );
+    let none = vec_in(10.0).prop_map(|position| SourceSpec::Point {
+        position,
+        c: [1.0, 0.0, 0.0],
+        opengl: false,
+    });
+    let directional = unit().prop_map(|towards| SourceSpec::Directional { towards });
+    (
+        prop_oneof![2 => point, 1 => none, 1 => directional],
+        bands_or_zero(2.0),
+    )
+        .prop_map(|(source, intensity)| LightSpec { source, intensity })
+}
+
+pub fn material() -> impl Strategy<Value = MaterialSpec> {
+    (
+        bands_or_zero(1.0),
+        bands_or_zero(1.0),
+        bands_or_zero(1.0),
+        0.0..=200.0f64,
+        any::<bool>(),
+    )
+        .prop_map(
+            |(ambient, diffuse, specular, shininess, blinn)| MaterialSpec {
+                ambient,
+                diffuse,
+                specular,
+                shininess,
+                blinn,
+            },
+        )
+}
+
+pub fn case() -> impl Strategy<Value = Case> {
+    (
+        bands_or_zero(0.5),
+        proptest::collection::vec(light(), 0..5),
+        material(),
+        vec_in(5.0),
+        vec_in(1.0).prop_filter("normal too short", |n| len64(*n) > 1e-3),
+        vec_in(20.0),
+    )
+        .prop_map(|(ambient, lights, material, point, normal, eye)| Case {
+            ambient,
+            lights,
+            material,
+            point,
+            normal,
+            eye,
+        })
+}
+
+/// The proptest configuration of every property: a fixed seed source (the file's regressions
+/// and a deterministic RNG), so CI runs are repeatable.
+pub fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        rng_algorithm: proptest::test_runner::RngAlgorithm::ChaCha,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x7068_6f6e_6721),
+        ..ProptestConfig::default()
+    }
+}
