@@ -38,6 +38,11 @@ fn white<T: Real>() -> Rgb<T> {
     Spectrum::splat(T::ONE)
 }
 
+/// One white point light at `position`.
+fn lamp<T: Real>(position: Vec3<T>, attenuation: Attenuation<T>) -> [Light<T, 3>; 1] {
+    [Light::point(position, white(), attenuation).unwrap()]
+}
+
 /// A material with every term on.
 fn shiny<T: Real>(nu: f64) -> Material<T, 3> {
     Material::new(
@@ -98,12 +103,7 @@ fn light_behind_and_grazing<T: Real>() {
 }
 
 fn eye_behind_the_surface<T: Real>() {
-    let lights = [Light::point(
-        Vec3::new(f(1.0), T::ZERO, f(1.0)),
-        white(),
-        Attenuation::NONE,
-    )
-    .unwrap()];
+    let lights = lamp(Vec3::new(f(1.0), T::ZERO, f(1.0)), Attenuation::NONE);
     let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
     let m = shiny::<T>(5.0);
     let front = shade_checked(
@@ -149,12 +149,7 @@ fn shininess_zero_and_ten_thousand<T: Real>() {
     assert_eq!(phong(n, r, r, T::ZERO), T::ONE, "v·s = 0");
     assert_eq!(phong(n, r, -Vec3::X, T::ZERO), T::ONE, "v·s < 0");
     assert_eq!(phong(n, -r, -Vec3::X, T::ZERO), T::ZERO, "light behind");
-    let lights = [Light::point(
-        Vec3::new(f(1.0), T::ZERO, f(1.0)),
-        white(),
-        Attenuation::NONE,
-    )
-    .unwrap()];
+    let lights = lamp(Vec3::new(f(1.0), T::ZERO, f(1.0)), Attenuation::NONE);
     let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
     let zero = shade_checked(
         "ν = 0",
@@ -278,12 +273,10 @@ fn vanishing_constant_term<T: Real>() {
             )
         );
     }
-    let lights = [Light::point(
+    let lights = lamp(
         Vec3::new(T::ZERO, T::ZERO, T::MIN_POSITIVE),
-        white(),
         Attenuation::INVERSE_SQUARE,
-    )
-    .unwrap()];
+    );
     let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
     let m = shiny::<T>(5.0);
     let out = shade_checked(
@@ -327,12 +320,7 @@ fn extreme_lengths<T: Real>() {
     // In the evaluator: a normal of each length, a light and an eye at each distance.
     let m = shiny::<T>(20.0);
     let reference = {
-        let lights = [Light::point(
-            Vec3::new(T::ZERO, T::ZERO, T::ONE),
-            white(),
-            Attenuation::NONE,
-        )
-        .unwrap()];
+        let lights = lamp(Vec3::new(T::ZERO, T::ZERO, T::ONE), Attenuation::NONE);
         let scene = Scene::new(Spectrum::splat(f(0.1)), &lights).unwrap();
         sp64(scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::Z))
     };
