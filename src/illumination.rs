@@ -309,7 +309,7 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>>(
         }
         let lambert = cosine_factor(n_dot_r);
         let spec = match to_eye {
-            Some(v) if fx.specular => P::pow(&b.nu, L::cosine(n, r, v, n_dot_r)),
+            Some(v) if fx.specular => P::pow(&b.nu, L::base(n, r, v, n_dot_r, P::HIGHLIGHT)),
             _ => T::ZERO,
         };
         let intensity = light.intensity();

@@ -123,7 +123,7 @@ pub use illumination::{
 pub use lambert::lambert;
 pub use light::{Light, Source};
 pub use material::Material;
-pub use power::{Exact, Power};
+pub use power::{Base, Exact, Highlight, Naive, Power, Powf};
 pub use reflect::reflect;
 pub use scalar::Real;
 pub use scene::Scene;

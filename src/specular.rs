@@ -1,6 +1,6 @@
 //! 7.2.3 angle-dependent (specular) reflection: Phong, and the Blinn–Phong variant.
 
-use crate::power::{Exact, Power};
+use crate::power::{Base, Exact, Highlight, Power};
 use crate::reflect::mirror;
 use crate::{Real, Vec3};
 
@@ -32,8 +32,9 @@ pub enum Specular {
 /// - ν = 0: 1 wherever the light is in front, including `v·s ≤ 0` (`x⁰ = 1`).
 /// - light behind or grazing (`n·r ≤ 0`): 0, whatever ν.
 ///
-/// Accuracy: that of [`Exact`] applied to `v·s`; an absolute error δ in `v·s` grows to about
-/// `ν·δ` in the result (see the crate's precision notes).
+/// Evaluated with the [`Stable`](Highlight::Stable) highlight and the [`Exact`] power:
+/// `exp(ν·log1p(−h))` with `h = |v − s|²/(|v|² + |s|²)`, so the error grows like `√ν·ε`
+/// rather than `ν·ε` (see the crate's precision table for measured figures).
 ///
 /// ```
 /// use phong::{phong, Vec3};
@@ -100,33 +101,62 @@ fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec
     if !(n_dot_r > T::ZERO) {
         return T::ZERO;
     }
-    P::pow(&P::prepare(nu), L::cosine(n, r, v, n_dot_r))
+    P::pow(&P::prepare(nu), L::base(n, r, v, n_dot_r, P::HIGHLIGHT))
+}
+
+/// The base of the power for the cosine between the unit directions `a` and `b`.
+///
+/// [`Highlight::Stable`]: `h = |a − b|²/(|a|² + |b|²)`. Since `|a − b|² = |a|² + |b|² − 2a·b`,
+/// this is `1 − a·b/((|a|² + |b|²)/2)`, and `(|a|² + |b|²)/2 = |a||b| + (|a| − |b|)²/2`, so it
+/// is `1 − cos∠(a, b)` up to `O(ε²)`: the lengths' rounding enters relatively, not absolutely.
+#[inline]
+fn cosine_base<T: Real>(a: Vec3<T>, b: Vec3<T>, formula: Highlight) -> Base<T> {
+    match formula {
+        Highlight::Stable => {
+            let d = a - b;
+            Base::from_one_minus_cos(d.dot(d) / (a.dot(a) + b.dot(b)))
+        }
+        Highlight::Naive => Base::from_cos(a.dot(b)),
+    }
 }
 
 /// A specular lobe as a type, so the evaluator's kernel is compiled for one of them.
 pub(crate) trait Lobe {
-    /// The lobe's cosine, already clamped to `[0, 1]`, for unit `n`, `r`, `v` with `n·r > 0`.
-    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T) -> T;
+    /// The lobe's power base for unit `n`, `r`, `v` with `n·r > 0`.
+    fn base<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T, formula: Highlight)
+    -> Base<T>;
 }
 
-/// `clamp(v·s, 0, 1)`, `s = 2(n·r)n − r`.
+/// The cosine `v·s`, `s = 2(n·r)n − r`.
 pub(crate) struct PhongLobe;
 
 impl Lobe for PhongLobe {
     #[inline]
-    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T) -> T {
-        v.dot(mirror(n, r, n_dot_r)).clamp(T::ZERO, T::ONE)
+    fn base<T: Real>(
+        n: Vec3<T>,
+        r: Vec3<T>,
+        v: Vec3<T>,
+        n_dot_r: T,
+        formula: Highlight,
+    ) -> Base<T> {
+        cosine_base(v, mirror(n, r, n_dot_r), formula)
     }
 }
 
-/// `clamp(n·h, 0, 1)`, `h = normalize(r + v)`.
+/// The cosine `n·h`, `h = normalize(r + v)`; no half vector (`r = −v`) counts as cosine 0.
 pub(crate) struct BlinnPhongLobe;
 
 impl Lobe for BlinnPhongLobe {
     #[inline]
-    fn cosine<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, _n_dot_r: T) -> T {
+    fn base<T: Real>(
+        n: Vec3<T>,
+        r: Vec3<T>,
+        v: Vec3<T>,
+        _n_dot_r: T,
+        formula: Highlight,
+    ) -> Base<T> {
         (r + v)
             .try_normalize()
-            .map_or(T::ZERO, |h| n.dot(h).clamp(T::ZERO, T::ONE))
+            .map_or(Base::from_cos(T::ZERO), |h| cosine_base(n, h, formula))
     }
 }

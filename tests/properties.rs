@@ -122,7 +122,7 @@ fn phong_invariants<T: Real>(
         nu + dnu
     );
     // The same for the power alone, on a base drawn from the geometry.
-    let base = T::from_f64(psi.cos().abs().clamp(1e-6, 1.0 - 1e-6));
+    let base = phong::Base::from_cos(T::from_f64(psi.cos().abs().clamp(1e-6, 1.0 - 1e-6)));
     let p1 = Exact::pow(&<Exact as Power<T>>::prepare(nu_t), base).to_f64();
     let p2 = Exact::pow(&<Exact as Power<T>>::prepare(T::from_f64(nu + dnu)), base).to_f64();
     prop_assert!(
