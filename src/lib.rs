@@ -107,6 +107,7 @@ mod lambert;
 mod light;
 mod material;
 mod power;
+pub mod precision;
 mod reflect;
 mod scalar;
 mod scene;

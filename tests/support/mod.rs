@@ -5,6 +5,9 @@
     reason = "each test binary uses a different part of the support module"
 )]
 
+pub mod dd;
+pub mod reference;
+
 use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};
 use proptest::prelude::*;
 
@@ -376,5 +379,201 @@ pub fn config(cases: u32) -> ProptestConfig {
         rng_algorithm: proptest::test_runner::RngAlgorithm::ChaCha,
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x7068_6f6e_6721),
         ..ProptestConfig::default()
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// A seeded generator for large samples (proptest's machinery is too slow for 10⁶ cases):
+// the same distributions as the strategies above.
+// ---------------------------------------------------------------------------------------
+
+/// SplitMix64: small, fast, and the same sequence on every machine.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    pub fn coin(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    pub fn vec_in(&mut self, scale: f64) -> [f64; 3] {
+        [0; 3].map(|_| self.range(-scale, scale))
+    }
+    pub fn unit_vec(&mut self) -> [f64; 3] {
+        loop {
+            let a = self.vec_in(1.0);
+            if len64(a) > 1e-3 {
+                return unit64(a);
+            }
+        }
+    }
+    pub fn bands(&mut self, max: f64) -> [f64; 3] {
+        [0; 3].map(|_| self.range(0.0, max))
+    }
+    pub fn bands_or_zero(&mut self, max: f64) -> [f64; 3] {
+        if self.coin(0.25) { [0.0; 3] } else { self.bands(max) }
+    }
+    pub fn light(&mut self) -> LightSpec {
+        let source = match self.next_u64() % 4 {
+            0 | 1 => {
+                let (position, c, c0, opengl) = (self.vec_in(10.0), self.bands(1.0), self.range(0.0, 2.0), self.coin(0.5));
+                let c = if opengl { [0.1 + c0, c[1], c[2]] } else { c };
+                SourceSpec::Point { position, c, opengl }
+            }
+            2 => SourceSpec::Point { position: self.vec_in(10.0), c: [1.0, 0.0, 0.0], opengl: false },
+            _ => SourceSpec::Directional { towards: self.unit_vec() },
+        };
+        LightSpec { source, intensity: self.bands_or_zero(2.0) }
+    }
+    pub fn material(&mut self) -> MaterialSpec {
+        MaterialSpec {
+            ambient: self.bands_or_zero(1.0),
+            diffuse: self.bands_or_zero(1.0),
+            specular: self.bands_or_zero(1.0),
+            // ν ≥ 1: below 1, x^ν is not Lipschitz at 0 (an error δ in the cosine becomes up
+            // to δ^ν), so its forward error says nothing about the implementation.
+            shininess: self.range(1.0, 200.0),
+            blinn: self.coin(0.5),
+        }
+    }
+    /// A random well-posed scene: 0–4 lights, the geometry of [`case`].
+    pub fn case(&mut self) -> Case {
+        let lights = (0..self.next_u64() % 5).map(|_| self.light()).collect();
+        let normal = loop {
+            let n = self.vec_in(1.0);
+            if len64(n) > 1e-3 {
+                break n;
+            }
+        };
+        Case {
+            ambient: self.bands_or_zero(0.5),
+            lights,
+            material: self.material(),
+            point: self.vec_in(5.0),
+            normal,
+            eye: self.vec_in(20.0),
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The hard-case catalogue as data, for the precision measurements (hard_cases.rs checks the
+// same situations one by one, with their exact expectations).
+// ---------------------------------------------------------------------------------------
+
+fn white_point(position: [f64; 3], c: [f64; 3], opengl: bool) -> LightSpec {
+    LightSpec { source: SourceSpec::Point { position, c, opengl }, intensity: [1.0; 3] }
+}
+
+fn shiny(nu: f64) -> MaterialSpec {
+    MaterialSpec { ambient: [0.25; 3], diffuse: [0.5; 3], specular: [0.5; 3], shininess: nu, blinn: false }
+}
+
+/// Every situation of the hard-case catalogue, for f32 and f64 scales alike (a case whose
+/// values the tested type cannot hold is skipped by the caller).
+pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
+    let none = [1.0, 0.0, 0.0];
+    let base = |lights: Vec<LightSpec>, nu: f64, normal: [f64; 3], eye: [f64; 3]| Case {
+        ambient: [0.5; 3],
+        lights,
+        material: shiny(nu),
+        point: [0.0; 3],
+        normal,
+        eye,
+    };
+    let z = [0.0, 0.0, 1.0];
+    let mut cases = vec![
+        ("light behind", base(vec![white_point([1.0, 0.0, -1.0], none, false)], 5.0, z, [-1.0, 0.0, -1.0])),
+        ("light grazing", base(vec![white_point([3.0, 0.0, 0.0], none, false)], 5.0, z, [-3.0, 0.0, 0.0])),
+        ("eye behind", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, z, [-1.0, 0.0, -0.1])),
+        ("ν = 0", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 0.0, z, [1.0, 0.0, 1.0])),
+        ("ν = 10⁴ on the mirror direction", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 1e4, z, [-1.0, 0.0, 1.0])),
+        ("ν = 10⁴ just off it", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 1e4, z, [-1.0, 1e-3, 1.0])),
+        ("zero normal", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, [0.0; 3], [1.0, 0.0, 1.0])),
+        ("light at P", base(vec![white_point([0.0; 3], [0.0, 0.0, 1.0], false)], 5.0, z, [1.0, 0.0, 1.0])),
+        ("eye at P", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, z, [0.0; 3])),
+        ("c0 = 0, light 1e-30 away", base(vec![white_point([0.0, 0.0, 1e-30], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
+        ("inverse square at 1e20", base(vec![white_point([0.0, 0.0, 1e20], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
+        ("inverse square at 1e160", base(vec![white_point([0.0, 0.0, 1e160], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
+    ];
+    for scale in [1e-40, 1e30, 1e-310, 1e300] {
+        let s = [0.0, 0.0, scale];
+        cases.push(("extreme lengths", base(vec![white_point(s, none, false)], 20.0, s, [0.0, scale, scale])));
+    }
+    for count in [10usize, 1000] {
+        let lights = (0..count)
+            .map(|i| {
+                let a = i as f64 * 2.399_963;
+                let zc = 1.0 - (i as f64 + 0.5) / count as f64;
+                LightSpec {
+                    source: SourceSpec::Point {
+                        position: [a.cos() * 3.0, a.sin() * 3.0, zc * 3.0 + 0.1],
+                        c: [1.0, 0.1, 0.01],
+                        opengl: false,
+                    },
+                    intensity: [1.0 / count as f64; 3],
+                }
+            })
+            .collect();
+        cases.push(("many lights", base(lights, 40.0, z, [0.3, 0.0, 2.0])));
+    }
+    cases
+}
+
+/// The conditioning limits of a well-posed case (the precision table holds for these).
+///
+/// - The model is discontinuous where a light grazes the surface: the highlight switches off
+///   at `n·r = 0`. Within `GRAZING` of it, rounding may legitimately decide either way.
+pub const GRAZING: f64 = 1e-3;
+/// - Blinn–Phong's half vector `normalize(r + v)` amplifies rounding in `r` and `v` by
+///   `1/|r + v|`; keeping `|r̂ + v̂| ≥ HALF_VECTOR` caps that at 10.
+pub const HALF_VECTOR: f64 = 0.1;
+
+impl Case {
+    /// `true` when no light is within [`GRAZING`] of the tangent plane and, for Blinn–Phong,
+    /// no half vector is shorter than [`HALF_VECTOR`] (directions from the f64 descriptors).
+    pub fn is_well_posed(&self) -> bool {
+        let n = unit64(self.normal);
+        let v = sub64(self.eye, self.point);
+        let v = if len64(v) > 0.0 { Some(unit64(v)) } else { None };
+        self.lights.iter().all(|l| {
+            let r = match l.source {
+                SourceSpec::Point { position, .. } => sub64(position, self.point),
+                SourceSpec::Directional { towards } => towards,
+            };
+            if len64(r) == 0.0 {
+                return true;
+            }
+            let r = unit64(r);
+            let half_ok = match v {
+                Some(v) if self.material.blinn => len64([r[0] + v[0], r[1] + v[1], r[2] + v[2]]) >= HALF_VECTOR,
+                _ => true,
+            };
+            dot64(n, r).abs() >= GRAZING && half_ok
+        })
+    }
+
+    /// `true` when every value of the case is representable (finite) in `T`.
+    pub fn fits<T: Real>(&self) -> bool {
+        let ok = |a: [f64; 3]| a.iter().all(|&x| T::from_f64(x).is_finite());
+        ok(self.point)
+            && ok(self.normal)
+            && ok(self.eye)
+            && self.lights.iter().all(|l| match l.source {
+                SourceSpec::Point { position, .. } => ok(position),
+                SourceSpec::Directional { towards } => ok(towards) && v::<T>(towards).try_normalize().is_some(),
+            })
     }
 }

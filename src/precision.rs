@@ -1,0 +1,2 @@
+//! The crate's measured and enforced error bounds (documentation only).
+#![doc = include_str!("precision.md")]

@@ -1,0 +1,407 @@
+//! The precision table of `src/precision.md`, measured against a double-double evaluation of
+//! SPEC's model on the exact binary inputs, and enforced: every documented bound must hold,
+//! and must be tight (at most twice the measured maximum plus one ε), so the table cannot
+//! drift from the code in either direction.
+
+mod support;
+
+use phong::{
+    Attenuation, Exact, Light, Material, Naive, Power, Powf, Real, Rgb, Scene, Spectrum, Vec3, ambient, blinn_phong,
+    lambert, phong, reflect,
+};
+use support::dd::{self, Dd};
+use support::{Case, LightSpec, Rng, SourceSpec, reference, v, v64};
+
+/// Random samples per measured row (the table says 10⁶).
+const SAMPLES: usize = 1_000_000;
+
+// ---------------------------------------------------------------------------------------
+// The reference checked on closed forms.
+// ---------------------------------------------------------------------------------------
+
+/// Double-double arithmetic rounds at ~2⁻¹⁰⁵ ≈ 2.5·10⁻³²; `exp`'s four squarings double the
+/// relative error each time (×16 ≈ 4·10⁻³¹), `ln` inherits it, and `x^ν` multiplies `ln`'s
+/// error by ν (40 at most here): ≤ 2·10⁻²⁹. 1e-28 covers that and is still 10¹² times finer
+/// than f64's ε.
+const DD_TOL: f64 = 1e-28;
+
+fn dd_close(what: &str, got: Dd, want: Dd) {
+    let err = ((got - want).to_f64() / want.to_f64()).abs();
+    assert!(err <= DD_TOL, "{what}: {got:?} vs {want:?}, relative error {err:e}");
+}
+
+#[test]
+fn double_double_closed_forms() {
+    dd_close("e", Dd::ONE.exp(), dd::E);
+    dd_close("ln 2", Dd::from(2.0).ln(), dd::LN2);
+    dd_close("√2", Dd::from(2.0).sqrt(), dd::SQRT2);
+    dd_close("1/3·3", Dd::ONE / Dd::from(3.0) * Dd::from(3.0), Dd::ONE);
+    dd_close("e^-10 ·e^10", Dd::from(-10.0).exp() * Dd::from(10.0).exp(), Dd::ONE);
+    dd_close("0.5^10", Dd::from(0.5).powf(Dd::from(10.0)), Dd::from(2f64.powi(-10)));
+    let x = Dd::from(0.9);
+    let mut p = Dd::ONE;
+    for _ in 0..40 {
+        p = p * x;
+    }
+    dd_close("0.9^40", x.powf(Dd::from(40.0)), p);
+    dd_close("ln(e^-7.25)", Dd::from(-7.25).exp().ln(), Dd::from(-7.25));
+    let (u, l) = dd::normalize(dd::vdd([3e-310, 0.0, 4e-310])).unwrap();
+    // 3e-310 and 4e-310 are not exact multiples of 1e-310 in binary; compare with √(x² + z²)
+    // of the stored values, formed at a safe scale.
+    let (x, zz) = (Dd::from(3e-310).scale2(1100), Dd::from(4e-310).scale2(1100));
+    dd_close("subnormal length", l.scale2(1100), (x * x + zz * zz).sqrt());
+    dd_close("subnormal direction", u[2], zz / (x * x + zz * zz).sqrt());
+}
+
+#[test]
+fn reference_model_closed_forms() {
+    let z = [0.0, 0.0, 1.0];
+    // Exactly representable geometry: (3, 0, 4) is at cos φ = 4/5 from the normal, (1, 0, 1) at
+    // exactly 45° (the reference normalises in double-double).
+    let at_4_5 = [3.0, 0.0, 4.0];
+    let lambert_only = |light: LightSpec, eye: [f64; 3]| Case {
+        ambient: [0.0; 3],
+        lights: vec![light],
+        material: support::MaterialSpec { ambient: [0.0; 3], diffuse: [1.0; 3], specular: [0.0; 3], shininess: 1.0, blinn: false },
+        point: [0.0; 3],
+        normal: z,
+        eye,
+    };
+    let (out, _) = reference::shade::<f64>(&lambert_only(LightSpec { source: SourceSpec::Directional { towards: at_4_5 }, intensity: [1.0; 3] }, z));
+    dd_close("Lambert at cos φ = 4/5", out[0], Dd::from(4.0) / Dd::from(5.0));
+    // Point light at distance 2 straight above, c = (1, 1, 1): f = 1/7.
+    let lamp = LightSpec { source: SourceSpec::Point { position: [0.0, 0.0, 2.0], c: [1.0; 3], opengl: false }, intensity: [1.0; 3] };
+    let (out, bound) = reference::shade::<f64>(&lambert_only(lamp, z));
+    dd_close("attenuation 1/7", out[1], Dd::ONE / Dd::from(7.0));
+    dd_close("bound = 1/7 head-on", bound[1], Dd::ONE / Dd::from(7.0));
+    // Phong 45° off the mirror direction with ν = 5: cos⁵ 45° = 2^-2.5.
+    let r = [1.0, 0.0, 1.0];
+    let s = reference::phong(dd::vdd(z), dd::vdd(r), dd::vdd(z), Dd::from(5.0));
+    dd_close("Phong 45°, ν = 5: 2^-2.5 = √2/8", s, dd::SQRT2 / Dd::from(8.0));
+    dd_close("Phong at v = s", reference::phong(dd::vdd(z), dd::vdd(r), dd::vdd([-1.0, 0.0, 1.0]), Dd::from(40.0)), Dd::ONE);
+    // Blinn–Phong with v = r: h = r, n·h = cos 45°.
+    let b = reference::blinn_phong(dd::vdd(z), dd::vdd(r), dd::vdd(r), Dd::from(2.0));
+    dd_close("Blinn–Phong cos² 45°", b, Dd::from(0.5));
+}
+
+// ---------------------------------------------------------------------------------------
+// Measurements.
+// ---------------------------------------------------------------------------------------
+
+/// The largest error seen, in units of ε, and the case where it occurred.
+#[derive(Debug, Default, Clone)]
+struct Worst {
+    eps: f64,
+    at: String,
+}
+
+impl Worst {
+    fn see(&mut self, err_eps: f64, at: impl FnOnce() -> String) {
+        assert!(!err_eps.is_nan(), "NaN error at {}", at());
+        if err_eps > self.eps {
+            self.eps = err_eps;
+            self.at = at();
+        }
+    }
+}
+
+fn eps<T: Real>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+/// `|got − want| / B` in units of ε (0 when both are 0).
+fn err_eps<T: Real>(got: f64, want: Dd, b: f64) -> f64 {
+    let diff = (Dd::from(got) - want).to_f64().abs();
+    if diff == 0.0 { 0.0 } else { diff / b / eps::<T>() }
+}
+
+fn unit_t<T: Real>(rng: &mut Rng) -> Vec3<T> {
+    v::<T>(rng.unit_vec()).normalize()
+}
+
+fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst) {
+    let (mut len, mut unit) = (Worst::default(), Worst::default());
+    let lo = (T::MIN_POSITIVE * T::EPSILON).to_f64().log10();
+    let hi = T::MAX.to_f64().log10() - 0.5;
+    for _ in 0..SAMPLES {
+        let scale = 10f64.powf(rng.range(lo, hi));
+        let d = rng.unit_vec();
+        let x = v::<T>([d[0] * scale, d[1] * scale, d[2] * scale]);
+        let Some((u_ref, l_ref)) = dd::normalize(reference::vec_dd(x)) else { continue };
+        let l = x.length().to_f64();
+        // Relative error, with subnormal results measured against MIN_POSITIVE: a subnormal
+        // has fewer significant bits, so only its absolute error is meaningful.
+        let scale = l_ref.to_f64().max(T::MIN_POSITIVE.to_f64());
+        len.see(err_eps::<T>(l, l_ref, scale), || format!("{x:?}"));
+        let u = v64(x.normalize());
+        for i in 0..3 {
+            unit.see(err_eps::<T>(u[i], u_ref[i], 1.0), || format!("{x:?}"));
+        }
+    }
+    (len, unit)
+}
+
+fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
+    let (mut refl, mut lam, mut ph, mut bp) = Default::default();
+    let (refl_w, lam_w, ph_w, bp_w): (&mut Worst, &mut Worst, &mut Worst, &mut Worst) = (&mut refl, &mut lam, &mut ph, &mut bp);
+    for _ in 0..SAMPLES {
+        let (n, r) = (unit_t::<T>(rng), unit_t::<T>(rng));
+        let (nd, rd) = (reference::vec_dd(n), reference::vec_dd(r));
+        let well_posed_light = support::dot64(v64(n), v64(r)).abs() >= support::GRAZING;
+        let c = dd::dot(nd, rd);
+        let s_ref = dd::vsub(dd::vscale(nd, c + c), rd);
+        let s = v64(reflect(n, r));
+        for i in 0..3 {
+            refl_w.see(err_eps::<T>(s[i], s_ref[i], 1.0), || format!("{n:?} {r:?}"));
+        }
+        let l_ref = dd::dot(dd::normalize(nd).unwrap().0, dd::normalize(rd).unwrap().0).clamp01();
+        lam_w.see(err_eps::<T>(lambert(n, r).to_f64(), l_ref, 1.0), || format!("{n:?} {r:?}"));
+        let nu = rng.range(1.0, 200.0); // as in Rng::material: x^ν is ill-conditioned at 0 for ν < 1
+        let e = highlight_eye::<T>(rng, n, r, nu);
+        let ed = reference::vec_dd(e);
+        let nu_t = T::from_f64(nu);
+        let nu_d = Dd::from(nu_t.to_f64());
+        if !well_posed_light {
+            continue;
+        }
+        ph_w.see(err_eps::<T>(phong(n, r, e, nu_t).to_f64(), reference::phong(nd, rd, ed, nu_d), 1.0), || format!("{n:?} {r:?} {e:?} ν={nu}"));
+        if support::len64(v64(r + e)) >= support::HALF_VECTOR {
+            bp_w.see(err_eps::<T>(blinn_phong(n, r, e, nu_t).to_f64(), reference::blinn_phong(nd, rd, ed, nu_d), 1.0), || {
+                format!("{n:?} {r:?} {e:?} ν={nu}")
+            });
+        }
+    }
+    [refl, lam, ph, bp]
+}
+
+/// An eye direction: half the time uniform, half the time inside the highlight of width
+/// `~1/√ν` around the mirror direction, where the power's error matters.
+fn highlight_eye<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64) -> Vec3<T> {
+    if rng.coin(0.5) {
+        return unit_t::<T>(rng);
+    }
+    let s = support::unit64(v64(reflect(n, r)));
+    let t = loop {
+        let t = rng.unit_vec();
+        let k = support::dot64(t, s);
+        let p = [t[0] - k * s[0], t[1] - k * s[1], t[2] - k * s[2]];
+        if support::len64(p) > 1e-3 {
+            break support::unit64(p);
+        }
+    };
+    let psi = (2.0 * rng.range(0.0, 4.0) / nu.max(1.0)).sqrt();
+    let (sn, cs) = psi.sin_cos();
+    v::<T>([0, 1, 2].map(|i| cs * s[i] + sn * t[i])).normalize()
+}
+
+fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
+    let mut w = Worst::default();
+    for _ in 0..SAMPLES {
+        let c = rng.bands(10.0);
+        let c = if opengl { [c[0] + 0.1, c[1], c[2]] } else { c };
+        let [c0, c1, c2] = c.map(T::from_f64);
+        let a = if opengl { Attenuation::opengl(c0, c1, c2) } else { Attenuation::clamped(c0, c1, c2) };
+        let Ok(a) = a else { continue };
+        let d = T::from_f64(10f64.powf(rng.range(-6.0, 6.0)));
+        let cd = [c0, c1, c2].map(|x| Dd::from(x.to_f64()));
+        let want = reference::attenuation(cd, opengl, Dd::from(d.to_f64()));
+        let b = a.max_factor().to_f64();
+        w.see(err_eps::<T>(a.factor(d).to_f64(), want, b), || format!("{a:?} d={d}"));
+    }
+    w
+}
+
+fn measure_ambient<T: Real>(rng: &mut Rng) -> Worst {
+    let mut w = Worst::default();
+    for _ in 0..SAMPLES {
+        let (i, r): (Rgb<T>, Rgb<T>) = (support::sp(rng.bands(2.0)), support::sp(rng.bands(1.0)));
+        let out = ambient(i, r);
+        for b in 0..3 {
+            let want = Dd::from(i[b].to_f64()) * Dd::from(r[b].to_f64());
+            w.see(err_eps::<T>(out[b].to_f64(), want, want.to_f64()), || format!("{i:?} {r:?}"));
+        }
+    }
+    w
+}
+
+/// The evaluator's error on one case, per band relative to B, in ε.
+fn evaluator_error<T: Real>(case: &Case) -> f64 {
+    let got = case.shade::<T>();
+    let (want, bound) = reference::shade::<T>(case);
+    (0..3)
+        .map(|i| {
+            let b = bound[i].to_f64();
+            if b == 0.0 {
+                assert_eq!(got[i], 0.0, "B = 0 but the result is not 0: {case:?}");
+                0.0
+            } else {
+                err_eps::<T>(got[i], want[i], b)
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+fn measure_evaluator<T: Real>(rng: &mut Rng) -> Worst {
+    let mut w = Worst::default();
+    let mut seen = 0;
+    while seen < SAMPLES {
+        let case = rng.case();
+        if case.is_well_posed() {
+            seen += 1;
+            w.see(evaluator_error::<T>(&case), || format!("{case:?}"));
+        }
+    }
+    w
+}
+
+fn measure_catalogue<T: Real>() -> Worst {
+    let mut w = Worst::default();
+    for (name, case) in support::hard_catalogue() {
+        if case.fits::<T>() {
+            w.see(evaluator_error::<T>(&case), || name.to_owned());
+        }
+    }
+    w
+}
+
+// ---------------------------------------------------------------------------------------
+// The documented table, parsed from src/precision.md, and its enforcement.
+// ---------------------------------------------------------------------------------------
+
+const TABLE: &str = include_str!("../src/precision.md");
+
+/// The numeric cells of the table row whose first cell is `key`.
+fn documented(key: &str) -> Vec<f64> {
+    let row = TABLE
+        .lines()
+        .filter(|l| l.starts_with('|'))
+        .map(|l| l.split('|').map(str::trim).filter(|c| !c.is_empty()).collect::<Vec<_>>())
+        .find(|cells| cells.first() == Some(&key))
+        .unwrap_or_else(|| panic!("src/precision.md has no row {key}"));
+    row[1..].iter().filter_map(|c| c.parse().ok()).collect()
+}
+
+/// Enforces one figure both ways: it must hold, and it must not be loose.
+fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
+    let bound = documented(key)[column];
+    println!("{key} [{name}]: measured {:.3} ε, documented {bound} ε", w.eps);
+    assert!(w.eps <= bound, "{key} [{name}]: measured {} ε exceeds the documented {bound} ε at {}", w.eps, w.at);
+    assert!(bound <= 2.0 * w.eps + 1.0, "{key} [{name}]: documented {bound} ε is loose (measured {} ε); tighten the table", w.eps);
+}
+
+/// Every row of the first table for `T` (column 0 is f32, 1 is f64).
+fn table<T: Real>(column: usize, name: &str) {
+    let mut rng = Rng(0x7072_6563_6973_696f);
+    let (len, unit) = measure_length::<T>(&mut rng);
+    enforce("`Vec3::length`", column, name, &len);
+    enforce("`Vec3::normalize`", column, name, &unit);
+    let [refl, lam, ph, bp] = measure_terms::<T>(&mut rng);
+    enforce("`reflect`", column, name, &refl);
+    enforce("`lambert`", column, name, &lam);
+    enforce("`phong`", column, name, &ph);
+    enforce("`blinn_phong`", column, name, &bp);
+    enforce("`Attenuation::factor`, clamped", column, name, &measure_attenuation::<T>(&mut rng, false));
+    enforce("`Attenuation::factor`, OpenGL", column, name, &measure_attenuation::<T>(&mut rng, true));
+    enforce("`ambient`", column, name, &measure_ambient::<T>(&mut rng));
+    enforce("`Scene::shade`, random scenes", column, name, &measure_evaluator::<T>(&mut rng));
+    enforce("`Scene::shade`, hard cases", column, name, &measure_catalogue::<T>());
+}
+
+#[test]
+fn precision_table_f32() {
+    table::<f32>(0, "f32");
+}
+
+#[test]
+fn precision_table_f64() {
+    table::<f64>(1, "f64");
+}
+
+/// The exponents of the highlight curve.
+const NUS: [f64; 6] = [1.0, 10.0, 100.0, 1e3, 1e4, 1e5];
+/// Samples per exponent and strategy on the highlight curve.
+const CURVE_SAMPLES: usize = 200_000;
+
+/// The specular factor's error through the evaluator with power strategy `P`: one directional
+/// light, `R_w = I = 1`, eye direction inside the highlight.
+fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
+    let mut rng = Rng(0x6375_7276 ^ nu.to_bits());
+    let mut w = Worst::default();
+    let m = Material::new(Spectrum::ZERO, Spectrum::ZERO, Spectrum::<T, 1>::ONE, T::from_f64(nu)).unwrap();
+    for _ in 0..CURVE_SAMPLES {
+        let (n, r) = (unit_t::<T>(&mut rng), unit_t::<T>(&mut rng));
+        if n.dot(r).to_f64() < 0.05 {
+            continue;
+        }
+        let e = highlight_eye_always::<T>(&mut rng, n, r, nu);
+        let lights = [Light::directional(r, Spectrum::ONE).unwrap()];
+        let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+        let got = scene.shader_with::<P>(&m).shade(Vec3::ZERO, n, e)[0].to_f64();
+        // The light stores normalize(r); the reference takes that stored direction.
+        let stored = match *lights[0].source() {
+            phong::Source::Directional { towards_light } => towards_light,
+            phong::Source::Point { .. } => unreachable!(),
+        };
+        let want = reference::phong(reference::vec_dd(n), reference::vec_dd(stored), reference::vec_dd(e), Dd::from(T::from_f64(nu).to_f64()));
+        w.see(err_eps::<T>(got, want, 1.0), || format!("n={n:?} r={r:?} e={e:?}"));
+    }
+    w
+}
+
+fn highlight_eye_always<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64) -> Vec3<T> {
+    loop {
+        let e = highlight_eye::<T>(rng, n, r, nu);
+        let s = support::unit64(v64(reflect(n, r)));
+        if support::dot64(s, v64(e)) > 0.0 && (nu <= 1.0 || support::dot64(s, v64(e)) > 1.0 - 8.0 / nu) {
+            return e;
+        }
+    }
+}
+
+/// The evaluator's error against the number of lights (well-posed random scenes).
+fn light_count_error<T: Real>(count: usize, cases: usize) -> Worst {
+    let mut rng = Rng(0x6c69_6768 + count as u64);
+    let mut w = Worst::default();
+    let mut seen = 0;
+    while seen < cases {
+        let mut case = rng.case();
+        case.lights = (0..count).map(|_| rng.light()).collect();
+        if case.is_well_posed() {
+            seen += 1;
+            w.see(evaluator_error::<T>(&case), || format!("{count} lights"));
+        }
+    }
+    w
+}
+
+#[test]
+fn highlight_error_against_nu() {
+    let mut stable = Vec::new();
+    let mut naive = Vec::new();
+    for nu in NUS {
+        let key = format!("ν = {nu}");
+        let s = highlight_error::<f32, Exact>(nu);
+        enforce(&key, 0, "stable", &s);
+        let n = highlight_error::<f32, Naive<Exact>>(nu);
+        enforce(&key, 1, "Naive<Exact>", &n);
+        enforce(&key, 2, "Powf", &highlight_error::<f32, Powf>(nu));
+        stable.push(s.eps);
+        naive.push(n.eps);
+    }
+    // The growth laws over the four decades from ν = 10 to 10⁵: √ν gives ×100, ν gives ×10⁴.
+    let stable_growth = stable[5] / stable[1];
+    let naive_growth = naive[5] / naive[1];
+    println!("growth from ν = 10 to 10⁵: stable ×{stable_growth:.1}, naive ×{naive_growth:.1}");
+    assert!(stable_growth <= 1.5 * 100.0, "the stable highlight grows faster than √ν: ×{stable_growth}");
+    assert!(naive_growth >= 0.5 * 1e4, "the naive highlight no longer grows like ν (×{naive_growth}): update the docs");
+}
+
+#[test]
+fn error_against_light_count() {
+    for (count, cases) in [(1, 100_000), (10, 20_000), (100, 2_000), (1000, 200)] {
+        let key = if count == 1 { "1 light".to_owned() } else { format!("{count} lights") };
+        enforce(&key, 0, "f32", &light_count_error::<f32>(count, cases));
+        enforce(&key, 1, "f64", &light_count_error::<f64>(count, cases));
+    }
+}
+

@@ -1,0 +1,111 @@
+//! SPEC's model evaluated in double-double on the exact binary values of the inputs: the
+//! yardstick for the f32 and f64 evaluators and term functions.
+
+use super::dd::{self, Dd, V};
+use super::{Case, SourceSpec, v, v64};
+use phong::{Real, Vec3};
+
+/// The exact `T` value of an f64 descriptor coordinate, in dd.
+fn exact<T: Real>(x: f64) -> Dd {
+    Dd::from(T::from_f64(x).to_f64())
+}
+
+fn exact_v<T: Real>(a: [f64; 3]) -> V {
+    dd::vdd(v64(v::<T>(a)))
+}
+
+/// The attenuation factor in dd for coefficients `c` at distance `d`.
+pub fn attenuation(c: [Dd; 3], opengl: bool, d: Dd) -> Dd {
+    if d.hi > 1e100 {
+        // d² would leave f64's range: f = (1/d)·1/(c0/d + c1 + c2·d), and here f < 1.
+        let inv = Dd::ONE / d;
+        return inv * (Dd::ONE / (c[0] * inv + c[1] + c[2] * d));
+    }
+    let den = c[0] + c[1] * d + c[2] * d * d;
+    if opengl {
+        Dd::ONE / den
+    } else if den.hi <= 1.0 {
+        Dd::ONE // also covers den = 0 (c0 = 0 at d = 0)
+    } else {
+        Dd::ONE / den
+    }
+}
+
+/// `clamp(cos, 0, 1)^ν` with `x⁰ = 1`.
+pub fn power(cos: Dd, nu: Dd) -> Dd {
+    cos.clamp01().powf(nu)
+}
+
+/// Phong's factor on the directions of `n`, `r`, `v` (0 when `n·r ≤ 0`).
+pub fn phong(n: V, r: V, v: V, nu: Dd) -> Dd {
+    let (Some((n, _)), Some((r, _)), Some((v, _))) = (dd::normalize(n), dd::normalize(r), dd::normalize(v)) else {
+        return Dd::ZERO;
+    };
+    let c = dd::dot(n, r);
+    if c.hi <= 0.0 {
+        return Dd::ZERO;
+    }
+    let s = dd::vsub(dd::vscale(n, c + c), r);
+    power(dd::dot(v, s), nu)
+}
+
+/// Blinn–Phong's factor on the directions of `n`, `r`, `v` (0 when `n·r ≤ 0`).
+pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
+    let (Some((n, _)), Some((r, _)), Some((v, _))) = (dd::normalize(n), dd::normalize(r), dd::normalize(v)) else {
+        return Dd::ZERO;
+    };
+    if dd::dot(n, r).hi <= 0.0 {
+        return Dd::ZERO;
+    }
+    let cos = dd::normalize(dd::vadd(r, v)).map_or(Dd::ZERO, |(h, _)| dd::dot(n, h));
+    power(cos, nu)
+}
+
+/// The model's output and SPEC decision 9's bound B per band, in dd, for `case` as `T` sees it.
+pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
+    let ia = case.ambient.map(exact::<T>);
+    let m = &case.material;
+    let (ra, rd, rw) = (m.ambient.map(exact::<T>), m.diffuse.map(exact::<T>), m.specular.map(exact::<T>));
+    let nu = exact::<T>(m.shininess);
+    let mut out: [Dd; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
+    let mut bound = out;
+    let p = exact_v::<T>(case.point);
+    let normal = dd::normalize(exact_v::<T>(case.normal)).map(|(n, _)| n);
+    let to_eye = dd::normalize(dd::vsub(exact_v::<T>(case.eye), p)).map(|(e, _)| e);
+    for light in &case.lights {
+        let il = light.intensity.map(exact::<T>);
+        let (r, f) = match light.source {
+            SourceSpec::Directional { towards } => match dd::normalize(exact_v::<T>(towards)) {
+                Some((r, _)) => (Some(r), Dd::ONE),
+                None => (None, Dd::ZERO),
+            },
+            SourceSpec::Point { position, c, opengl } => match dd::normalize(dd::vsub(exact_v::<T>(position), p)) {
+                Some((r, d)) => (Some(r), attenuation(c.map(exact::<T>), opengl, d)),
+                None => (None, Dd::ZERO),
+            },
+        };
+        for i in 0..3 {
+            bound[i] = bound[i] + f * il[i] * (rd[i] + rw[i]);
+        }
+        let (Some(n), Some(r)) = (normal, r) else { continue };
+        let c = dd::dot(n, r);
+        if c.hi <= 0.0 {
+            continue;
+        }
+        let s = match to_eye {
+            None => Dd::ZERO,
+            Some(e) if m.blinn => blinn_phong(n, r, e, nu),
+            Some(e) => phong(n, r, e, nu),
+        };
+        let lambert = c.min(Dd::ONE);
+        for i in 0..3 {
+            out[i] = out[i] + f * il[i] * (rd[i] * lambert + rw[i] * s);
+        }
+    }
+    (out, bound)
+}
+
+/// The reference for the term functions' vector inputs, exact in dd.
+pub fn vec_dd<T: Real>(a: Vec3<T>) -> V {
+    dd::vdd(v64(a))
+}
