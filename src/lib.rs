@@ -85,6 +85,15 @@
 //! [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`], or any [`Terms`]) so that unused terms never
 //! reach a firmware binary. Results are bit-identical to evaluating every term.
 //!
+//! ## Accuracy
+//!
+//! Every term function and the evaluator have a measured, enforced error bound in f32 and f64
+//! against a double-double reference: see [`precision`]. In short, for well-posed scenes the
+//! evaluator is within 32 ε (f32) and 16 ε (f64) of the exact model, per band, relative to
+//! SPEC's bound B. The highlight uses a cancellation-free form of `1 − cos` by default
+//! ([`Highlight::Stable`]), so its error grows like `√ν·ε`, not `ν·ε`; the textbook form is
+//! available as [`Naive`] and [`Powf`].
+//!
 //! ## Features and platform
 //!
 //! `#![no_std]`, no allocation, no `unsafe`; the only dependency is `libm`. No optional

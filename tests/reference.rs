@@ -6,8 +6,8 @@
 mod support;
 
 use phong::{
-    Attenuation, Exact, Light, Material, Naive, Power, Powf, Real, Rgb, Scene, Spectrum, Vec3, ambient, blinn_phong,
-    lambert, phong, reflect,
+    Attenuation, Exact, Light, Material, Naive, Power, Powf, Real, Rgb, Scene, Spectrum, Vec3,
+    ambient, blinn_phong, lambert, phong, reflect,
 };
 use support::dd::{self, Dd};
 use support::{Case, LightSpec, Rng, SourceSpec, reference, v, v64};
@@ -27,7 +27,10 @@ const DD_TOL: f64 = 1e-28;
 
 fn dd_close(what: &str, got: Dd, want: Dd) {
     let err = ((got - want).to_f64() / want.to_f64()).abs();
-    assert!(err <= DD_TOL, "{what}: {got:?} vs {want:?}, relative error {err:e}");
+    assert!(
+        err <= DD_TOL,
+        "{what}: {got:?} vs {want:?}, relative error {err:e}"
+    );
 }
 
 #[test]
@@ -36,8 +39,16 @@ fn double_double_closed_forms() {
     dd_close("ln 2", Dd::from(2.0).ln(), dd::LN2);
     dd_close("√2", Dd::from(2.0).sqrt(), dd::SQRT2);
     dd_close("1/3·3", Dd::ONE / Dd::from(3.0) * Dd::from(3.0), Dd::ONE);
-    dd_close("e^-10 ·e^10", Dd::from(-10.0).exp() * Dd::from(10.0).exp(), Dd::ONE);
-    dd_close("0.5^10", Dd::from(0.5).powf(Dd::from(10.0)), Dd::from(2f64.powi(-10)));
+    dd_close(
+        "e^-10 ·e^10",
+        Dd::from(-10.0).exp() * Dd::from(10.0).exp(),
+        Dd::ONE,
+    );
+    dd_close(
+        "0.5^10",
+        Dd::from(0.5).powf(Dd::from(10.0)),
+        Dd::from(2f64.powi(-10)),
+    );
     let x = Dd::from(0.9);
     let mut p = Dd::ONE;
     for _ in 0..40 {
@@ -62,23 +73,59 @@ fn reference_model_closed_forms() {
     let lambert_only = |light: LightSpec, eye: [f64; 3]| Case {
         ambient: [0.0; 3],
         lights: vec![light],
-        material: support::MaterialSpec { ambient: [0.0; 3], diffuse: [1.0; 3], specular: [0.0; 3], shininess: 1.0, blinn: false },
+        material: support::MaterialSpec {
+            ambient: [0.0; 3],
+            diffuse: [1.0; 3],
+            specular: [0.0; 3],
+            shininess: 1.0,
+            blinn: false,
+        },
         point: [0.0; 3],
         normal: z,
         eye,
     };
-    let (out, _) = reference::shade::<f64>(&lambert_only(LightSpec { source: SourceSpec::Directional { towards: at_4_5 }, intensity: [1.0; 3] }, z));
-    dd_close("Lambert at cos φ = 4/5", out[0], Dd::from(4.0) / Dd::from(5.0));
+    let (out, _) = reference::shade::<f64>(&lambert_only(
+        LightSpec {
+            source: SourceSpec::Directional { towards: at_4_5 },
+            intensity: [1.0; 3],
+        },
+        z,
+    ));
+    dd_close(
+        "Lambert at cos φ = 4/5",
+        out[0],
+        Dd::from(4.0) / Dd::from(5.0),
+    );
     // Point light at distance 2 straight above, c = (1, 1, 1): f = 1/7.
-    let lamp = LightSpec { source: SourceSpec::Point { position: [0.0, 0.0, 2.0], c: [1.0; 3], opengl: false }, intensity: [1.0; 3] };
+    let lamp = LightSpec {
+        source: SourceSpec::Point {
+            position: [0.0, 0.0, 2.0],
+            c: [1.0; 3],
+            opengl: false,
+        },
+        intensity: [1.0; 3],
+    };
     let (out, bound) = reference::shade::<f64>(&lambert_only(lamp, z));
     dd_close("attenuation 1/7", out[1], Dd::ONE / Dd::from(7.0));
     dd_close("bound = 1/7 head-on", bound[1], Dd::ONE / Dd::from(7.0));
     // Phong 45° off the mirror direction with ν = 5: cos⁵ 45° = 2^-2.5.
     let r = [1.0, 0.0, 1.0];
     let s = reference::phong(dd::vdd(z), dd::vdd(r), dd::vdd(z), Dd::from(5.0));
-    dd_close("Phong 45°, ν = 5: 2^-2.5 = √2/8", s, dd::SQRT2 / Dd::from(8.0));
-    dd_close("Phong at v = s", reference::phong(dd::vdd(z), dd::vdd(r), dd::vdd([-1.0, 0.0, 1.0]), Dd::from(40.0)), Dd::ONE);
+    dd_close(
+        "Phong 45°, ν = 5: 2^-2.5 = √2/8",
+        s,
+        dd::SQRT2 / Dd::from(8.0),
+    );
+    dd_close(
+        "Phong at v = s",
+        reference::phong(
+            dd::vdd(z),
+            dd::vdd(r),
+            dd::vdd([-1.0, 0.0, 1.0]),
+            Dd::from(40.0),
+        ),
+        Dd::ONE,
+    );
     // Blinn–Phong with v = r: h = r, n·h = cos 45°.
     let b = reference::blinn_phong(dd::vdd(z), dd::vdd(r), dd::vdd(r), Dd::from(2.0));
     dd_close("Blinn–Phong cos² 45°", b, Dd::from(0.5));
@@ -112,7 +159,11 @@ fn eps<T: Real>() -> f64 {
 /// `|got − want| / B` in units of ε (0 when both are 0).
 fn err_eps<T: Real>(got: f64, want: Dd, b: f64) -> f64 {
     let diff = (Dd::from(got) - want).to_f64().abs();
-    if diff == 0.0 { 0.0 } else { diff / b / eps::<T>() }
+    if diff == 0.0 {
+        0.0
+    } else {
+        diff / b / eps::<T>()
+    }
 }
 
 fn unit_t<T: Real>(rng: &mut Rng) -> Vec3<T> {
@@ -127,7 +178,9 @@ fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst) {
         let scale = 10f64.powf(rng.range(lo, hi));
         let d = rng.unit_vec();
         let x = v::<T>([d[0] * scale, d[1] * scale, d[2] * scale]);
-        let Some((u_ref, l_ref)) = dd::normalize(reference::vec_dd(x)) else { continue };
+        let Some((u_ref, l_ref)) = dd::normalize(reference::vec_dd(x)) else {
+            continue;
+        };
         let l = x.length().to_f64();
         // Relative error, with subnormal results measured against MIN_POSITIVE: a subnormal
         // has fewer significant bits, so only its absolute error is meaningful.
@@ -143,7 +196,8 @@ fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst) {
 
 fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
     let (mut refl, mut lam, mut ph, mut bp) = Default::default();
-    let (refl_w, lam_w, ph_w, bp_w): (&mut Worst, &mut Worst, &mut Worst, &mut Worst) = (&mut refl, &mut lam, &mut ph, &mut bp);
+    let (refl_w, lam_w, ph_w, bp_w): (&mut Worst, &mut Worst, &mut Worst, &mut Worst) =
+        (&mut refl, &mut lam, &mut ph, &mut bp);
     for _ in 0..SAMPLES {
         let (n, r) = (unit_t::<T>(rng), unit_t::<T>(rng));
         let (nd, rd) = (reference::vec_dd(n), reference::vec_dd(r));
@@ -155,7 +209,9 @@ fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
             refl_w.see(err_eps::<T>(s[i], s_ref[i], 1.0), || format!("{n:?} {r:?}"));
         }
         let l_ref = dd::dot(dd::normalize(nd).unwrap().0, dd::normalize(rd).unwrap().0).clamp01();
-        lam_w.see(err_eps::<T>(lambert(n, r).to_f64(), l_ref, 1.0), || format!("{n:?} {r:?}"));
+        lam_w.see(err_eps::<T>(lambert(n, r).to_f64(), l_ref, 1.0), || {
+            format!("{n:?} {r:?}")
+        });
         let nu = rng.range(1.0, 200.0); // as in Rng::material: x^ν is ill-conditioned at 0 for ν < 1
         let e = highlight_eye::<T>(rng, n, r, nu);
         let ed = reference::vec_dd(e);
@@ -164,11 +220,23 @@ fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
         if !well_posed_light {
             continue;
         }
-        ph_w.see(err_eps::<T>(phong(n, r, e, nu_t).to_f64(), reference::phong(nd, rd, ed, nu_d), 1.0), || format!("{n:?} {r:?} {e:?} ν={nu}"));
+        ph_w.see(
+            err_eps::<T>(
+                phong(n, r, e, nu_t).to_f64(),
+                reference::phong(nd, rd, ed, nu_d),
+                1.0,
+            ),
+            || format!("{n:?} {r:?} {e:?} ν={nu}"),
+        );
         if support::len64(v64(r + e)) >= support::HALF_VECTOR {
-            bp_w.see(err_eps::<T>(blinn_phong(n, r, e, nu_t).to_f64(), reference::blinn_phong(nd, rd, ed, nu_d), 1.0), || {
-                format!("{n:?} {r:?} {e:?} ν={nu}")
-            });
+            bp_w.see(
+                err_eps::<T>(
+                    blinn_phong(n, r, e, nu_t).to_f64(),
+                    reference::blinn_phong(nd, rd, ed, nu_d),
+                    1.0,
+                ),
+                || format!("{n:?} {r:?} {e:?} ν={nu}"),
+            );
         }
     }
     [refl, lam, ph, bp]
@@ -200,13 +268,19 @@ fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
         let c = rng.bands(10.0);
         let c = if opengl { [c[0] + 0.1, c[1], c[2]] } else { c };
         let [c0, c1, c2] = c.map(T::from_f64);
-        let a = if opengl { Attenuation::opengl(c0, c1, c2) } else { Attenuation::clamped(c0, c1, c2) };
+        let a = if opengl {
+            Attenuation::opengl(c0, c1, c2)
+        } else {
+            Attenuation::clamped(c0, c1, c2)
+        };
         let Ok(a) = a else { continue };
         let d = T::from_f64(10f64.powf(rng.range(-6.0, 6.0)));
         let cd = [c0, c1, c2].map(|x| Dd::from(x.to_f64()));
         let want = reference::attenuation(cd, opengl, Dd::from(d.to_f64()));
         let b = a.max_factor().to_f64();
-        w.see(err_eps::<T>(a.factor(d).to_f64(), want, b), || format!("{a:?} d={d}"));
+        w.see(err_eps::<T>(a.factor(d).to_f64(), want, b), || {
+            format!("{a:?} d={d}")
+        });
     }
     w
 }
@@ -218,7 +292,9 @@ fn measure_ambient<T: Real>(rng: &mut Rng) -> Worst {
         let out = ambient(i, r);
         for b in 0..3 {
             let want = Dd::from(i[b].to_f64()) * Dd::from(r[b].to_f64());
-            w.see(err_eps::<T>(out[b].to_f64(), want, want.to_f64()), || format!("{i:?} {r:?}"));
+            w.see(err_eps::<T>(out[b].to_f64(), want, want.to_f64()), || {
+                format!("{i:?} {r:?}")
+            });
         }
     }
     w
@@ -275,7 +351,12 @@ fn documented(key: &str) -> Vec<f64> {
     let row = TABLE
         .lines()
         .filter(|l| l.starts_with('|'))
-        .map(|l| l.split('|').map(str::trim).filter(|c| !c.is_empty()).collect::<Vec<_>>())
+        .map(|l| {
+            l.split('|')
+                .map(str::trim)
+                .filter(|c| !c.is_empty())
+                .collect::<Vec<_>>()
+        })
         .find(|cells| cells.first() == Some(&key))
         .unwrap_or_else(|| panic!("src/precision.md has no row {key}"));
     row[1..].iter().filter_map(|c| c.parse().ok()).collect()
@@ -284,9 +365,21 @@ fn documented(key: &str) -> Vec<f64> {
 /// Enforces one figure both ways: it must hold, and it must not be loose.
 fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
     let bound = documented(key)[column];
-    println!("{key} [{name}]: measured {:.3} ε, documented {bound} ε", w.eps);
-    assert!(w.eps <= bound, "{key} [{name}]: measured {} ε exceeds the documented {bound} ε at {}", w.eps, w.at);
-    assert!(bound <= 2.0 * w.eps + 1.0, "{key} [{name}]: documented {bound} ε is loose (measured {} ε); tighten the table", w.eps);
+    println!(
+        "{key} [{name}]: measured {:.3} ε, documented {bound} ε",
+        w.eps
+    );
+    assert!(
+        w.eps <= bound,
+        "{key} [{name}]: measured {} ε exceeds the documented {bound} ε at {}",
+        w.eps,
+        w.at
+    );
+    assert!(
+        bound <= 2.0 * w.eps + 1.0,
+        "{key} [{name}]: documented {bound} ε is loose (measured {} ε); tighten the table",
+        w.eps
+    );
 }
 
 /// Every row of the first table for `T` (column 0 is f32, 1 is f64).
@@ -300,11 +393,31 @@ fn table<T: Real>(column: usize, name: &str) {
     enforce("`lambert`", column, name, &lam);
     enforce("`phong`", column, name, &ph);
     enforce("`blinn_phong`", column, name, &bp);
-    enforce("`Attenuation::factor`, clamped", column, name, &measure_attenuation::<T>(&mut rng, false));
-    enforce("`Attenuation::factor`, OpenGL", column, name, &measure_attenuation::<T>(&mut rng, true));
+    enforce(
+        "`Attenuation::factor`, clamped",
+        column,
+        name,
+        &measure_attenuation::<T>(&mut rng, false),
+    );
+    enforce(
+        "`Attenuation::factor`, OpenGL",
+        column,
+        name,
+        &measure_attenuation::<T>(&mut rng, true),
+    );
     enforce("`ambient`", column, name, &measure_ambient::<T>(&mut rng));
-    enforce("`Scene::shade`, random scenes", column, name, &measure_evaluator::<T>(&mut rng));
-    enforce("`Scene::shade`, hard cases", column, name, &measure_catalogue::<T>());
+    enforce(
+        "`Scene::shade`, random scenes",
+        column,
+        name,
+        &measure_evaluator::<T>(&mut rng),
+    );
+    enforce(
+        "`Scene::shade`, hard cases",
+        column,
+        name,
+        &measure_catalogue::<T>(),
+    );
 }
 
 #[test]
@@ -327,7 +440,13 @@ const CURVE_SAMPLES: usize = 200_000;
 fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
     let mut rng = Rng(0x6375_7276 ^ nu.to_bits());
     let mut w = Worst::default();
-    let m = Material::new(Spectrum::ZERO, Spectrum::ZERO, Spectrum::<T, 1>::ONE, T::from_f64(nu)).unwrap();
+    let m = Material::new(
+        Spectrum::ZERO,
+        Spectrum::ZERO,
+        Spectrum::<T, 1>::ONE,
+        T::from_f64(nu),
+    )
+    .unwrap();
     for _ in 0..CURVE_SAMPLES {
         let (n, r) = (unit_t::<T>(&mut rng), unit_t::<T>(&mut rng));
         if n.dot(r).to_f64() < 0.05 {
@@ -342,8 +461,15 @@ fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
             phong::Source::Directional { towards_light } => towards_light,
             phong::Source::Point { .. } => unreachable!(),
         };
-        let want = reference::phong(reference::vec_dd(n), reference::vec_dd(stored), reference::vec_dd(e), Dd::from(T::from_f64(nu).to_f64()));
-        w.see(err_eps::<T>(got, want, 1.0), || format!("n={n:?} r={r:?} e={e:?}"));
+        let want = reference::phong(
+            reference::vec_dd(n),
+            reference::vec_dd(stored),
+            reference::vec_dd(e),
+            Dd::from(T::from_f64(nu).to_f64()),
+        );
+        w.see(err_eps::<T>(got, want, 1.0), || {
+            format!("n={n:?} r={r:?} e={e:?}")
+        });
     }
     w
 }
@@ -352,7 +478,9 @@ fn highlight_eye_always<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64)
     loop {
         let e = highlight_eye::<T>(rng, n, r, nu);
         let s = support::unit64(v64(reflect(n, r)));
-        if support::dot64(s, v64(e)) > 0.0 && (nu <= 1.0 || support::dot64(s, v64(e)) > 1.0 - 8.0 / nu) {
+        if support::dot64(s, v64(e)) > 0.0
+            && (nu <= 1.0 || support::dot64(s, v64(e)) > 1.0 - 8.0 / nu)
+        {
             return e;
         }
     }
@@ -392,16 +520,25 @@ fn highlight_error_against_nu() {
     let stable_growth = stable[5] / stable[1];
     let naive_growth = naive[5] / naive[1];
     println!("growth from ν = 10 to 10⁵: stable ×{stable_growth:.1}, naive ×{naive_growth:.1}");
-    assert!(stable_growth <= 1.5 * 100.0, "the stable highlight grows faster than √ν: ×{stable_growth}");
-    assert!(naive_growth >= 0.5 * 1e4, "the naive highlight no longer grows like ν (×{naive_growth}): update the docs");
+    assert!(
+        stable_growth <= 1.5 * 100.0,
+        "the stable highlight grows faster than √ν: ×{stable_growth}"
+    );
+    assert!(
+        naive_growth >= 0.5 * 1e4,
+        "the naive highlight no longer grows like ν (×{naive_growth}): update the docs"
+    );
 }
 
 #[test]
 fn error_against_light_count() {
     for (count, cases) in [(1, 100_000), (10, 20_000), (100, 2_000), (1000, 200)] {
-        let key = if count == 1 { "1 light".to_owned() } else { format!("{count} lights") };
+        let key = if count == 1 {
+            "1 light".to_owned()
+        } else {
+            format!("{count} lights")
+        };
         enforce(&key, 0, "f32", &light_count_error::<f32>(count, cases));
         enforce(&key, 1, "f64", &light_count_error::<f64>(count, cases));
     }
 }
-

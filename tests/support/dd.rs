@@ -15,11 +15,20 @@ pub struct Dd {
 }
 
 /// ln 2 to double-double precision.
-pub const LN2: Dd = Dd { hi: 6.931_471_805_599_453e-1, lo: 2.319_046_813_846_299_6e-17 };
+pub const LN2: Dd = Dd {
+    hi: core::f64::consts::LN_2,
+    lo: 2.319_046_813_846_299_6e-17,
+};
 /// e to double-double precision.
-pub const E: Dd = Dd { hi: 2.718_281_828_459_045, lo: 1.445_646_891_729_250_2e-16 };
+pub const E: Dd = Dd {
+    hi: core::f64::consts::E,
+    lo: 1.445_646_891_729_250_2e-16,
+};
 /// √2 to double-double precision.
-pub const SQRT2: Dd = Dd { hi: 1.414_213_562_373_095_1, lo: -9.667_293_313_452_913e-17 };
+pub const SQRT2: Dd = Dd {
+    hi: core::f64::consts::SQRT_2,
+    lo: -9.667_293_313_452_913e-17,
+};
 
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
@@ -29,7 +38,10 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 fn quick_two_sum(a: f64, b: f64) -> Dd {
     let s = a + b;
-    Dd { hi: s, lo: b - (s - a) }
+    Dd {
+        hi: s,
+        lo: b - (s - a),
+    }
 }
 
 /// Exact product `a·b = p + e`: Dekker's split (no FMA needed, fast everywhere), or the FMA
@@ -80,7 +92,10 @@ impl Dd {
     /// factors so that |k| up to 2046 works (2^k alone overflows for |k| > 1023).
     pub fn scale2(self, k: i32) -> Dd {
         let (s1, s2) = (2f64.powi(k / 2), 2f64.powi(k - k / 2));
-        Dd { hi: self.hi * s1 * s2, lo: self.lo * s1 * s2 }
+        Dd {
+            hi: self.hi * s1 * s2,
+            lo: self.lo * s1 * s2,
+        }
     }
 
     pub fn sqrt(self) -> Dd {
@@ -136,7 +151,10 @@ impl Dd {
 impl Neg for Dd {
     type Output = Dd;
     fn neg(self) -> Dd {
-        Dd { hi: -self.hi, lo: -self.lo }
+        Dd {
+            hi: -self.hi,
+            lo: -self.lo,
+        }
     }
 }
 

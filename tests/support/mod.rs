@@ -423,19 +423,41 @@ impl Rng {
         [0; 3].map(|_| self.range(0.0, max))
     }
     pub fn bands_or_zero(&mut self, max: f64) -> [f64; 3] {
-        if self.coin(0.25) { [0.0; 3] } else { self.bands(max) }
+        if self.coin(0.25) {
+            [0.0; 3]
+        } else {
+            self.bands(max)
+        }
     }
     pub fn light(&mut self) -> LightSpec {
         let source = match self.next_u64() % 4 {
             0 | 1 => {
-                let (position, c, c0, opengl) = (self.vec_in(10.0), self.bands(1.0), self.range(0.0, 2.0), self.coin(0.5));
+                let (position, c, c0, opengl) = (
+                    self.vec_in(10.0),
+                    self.bands(1.0),
+                    self.range(0.0, 2.0),
+                    self.coin(0.5),
+                );
                 let c = if opengl { [0.1 + c0, c[1], c[2]] } else { c };
-                SourceSpec::Point { position, c, opengl }
+                SourceSpec::Point {
+                    position,
+                    c,
+                    opengl,
+                }
             }
-            2 => SourceSpec::Point { position: self.vec_in(10.0), c: [1.0, 0.0, 0.0], opengl: false },
-            _ => SourceSpec::Directional { towards: self.unit_vec() },
+            2 => SourceSpec::Point {
+                position: self.vec_in(10.0),
+                c: [1.0, 0.0, 0.0],
+                opengl: false,
+            },
+            _ => SourceSpec::Directional {
+                towards: self.unit_vec(),
+            },
         };
-        LightSpec { source, intensity: self.bands_or_zero(2.0) }
+        LightSpec {
+            source,
+            intensity: self.bands_or_zero(2.0),
+        }
     }
     pub fn material(&mut self) -> MaterialSpec {
         MaterialSpec {
@@ -474,11 +496,24 @@ impl Rng {
 // ---------------------------------------------------------------------------------------
 
 fn white_point(position: [f64; 3], c: [f64; 3], opengl: bool) -> LightSpec {
-    LightSpec { source: SourceSpec::Point { position, c, opengl }, intensity: [1.0; 3] }
+    LightSpec {
+        source: SourceSpec::Point {
+            position,
+            c,
+            opengl,
+        },
+        intensity: [1.0; 3],
+    }
 }
 
 fn shiny(nu: f64) -> MaterialSpec {
-    MaterialSpec { ambient: [0.25; 3], diffuse: [0.5; 3], specular: [0.5; 3], shininess: nu, blinn: false }
+    MaterialSpec {
+        ambient: [0.25; 3],
+        diffuse: [0.5; 3],
+        specular: [0.5; 3],
+        shininess: nu,
+        blinn: false,
+    }
 }
 
 /// Every situation of the hard-case catalogue, for f32 and f64 scales alike (a case whose
@@ -495,22 +530,126 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
     };
     let z = [0.0, 0.0, 1.0];
     let mut cases = vec![
-        ("light behind", base(vec![white_point([1.0, 0.0, -1.0], none, false)], 5.0, z, [-1.0, 0.0, -1.0])),
-        ("light grazing", base(vec![white_point([3.0, 0.0, 0.0], none, false)], 5.0, z, [-3.0, 0.0, 0.0])),
-        ("eye behind", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, z, [-1.0, 0.0, -0.1])),
-        ("ν = 0", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 0.0, z, [1.0, 0.0, 1.0])),
-        ("ν = 10⁴ on the mirror direction", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 1e4, z, [-1.0, 0.0, 1.0])),
-        ("ν = 10⁴ just off it", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 1e4, z, [-1.0, 1e-3, 1.0])),
-        ("zero normal", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, [0.0; 3], [1.0, 0.0, 1.0])),
-        ("light at P", base(vec![white_point([0.0; 3], [0.0, 0.0, 1.0], false)], 5.0, z, [1.0, 0.0, 1.0])),
-        ("eye at P", base(vec![white_point([1.0, 0.0, 1.0], none, false)], 5.0, z, [0.0; 3])),
-        ("c0 = 0, light 1e-30 away", base(vec![white_point([0.0, 0.0, 1e-30], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
-        ("inverse square at 1e20", base(vec![white_point([0.0, 0.0, 1e20], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
-        ("inverse square at 1e160", base(vec![white_point([0.0, 0.0, 1e160], [0.0, 0.0, 1.0], false)], 5.0, z, z)),
+        (
+            "light behind",
+            base(
+                vec![white_point([1.0, 0.0, -1.0], none, false)],
+                5.0,
+                z,
+                [-1.0, 0.0, -1.0],
+            ),
+        ),
+        (
+            "light grazing",
+            base(
+                vec![white_point([3.0, 0.0, 0.0], none, false)],
+                5.0,
+                z,
+                [-3.0, 0.0, 0.0],
+            ),
+        ),
+        (
+            "eye behind",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                5.0,
+                z,
+                [-1.0, 0.0, -0.1],
+            ),
+        ),
+        (
+            "ν = 0",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                0.0,
+                z,
+                [1.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "ν = 10⁴ on the mirror direction",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                1e4,
+                z,
+                [-1.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "ν = 10⁴ just off it",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                1e4,
+                z,
+                [-1.0, 1e-3, 1.0],
+            ),
+        ),
+        (
+            "zero normal",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                5.0,
+                [0.0; 3],
+                [1.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "light at P",
+            base(
+                vec![white_point([0.0; 3], [0.0, 0.0, 1.0], false)],
+                5.0,
+                z,
+                [1.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "eye at P",
+            base(
+                vec![white_point([1.0, 0.0, 1.0], none, false)],
+                5.0,
+                z,
+                [0.0; 3],
+            ),
+        ),
+        (
+            "c0 = 0, light 1e-30 away",
+            base(
+                vec![white_point([0.0, 0.0, 1e-30], [0.0, 0.0, 1.0], false)],
+                5.0,
+                z,
+                z,
+            ),
+        ),
+        (
+            "inverse square at 1e20",
+            base(
+                vec![white_point([0.0, 0.0, 1e20], [0.0, 0.0, 1.0], false)],
+                5.0,
+                z,
+                z,
+            ),
+        ),
+        (
+            "inverse square at 1e160",
+            base(
+                vec![white_point([0.0, 0.0, 1e160], [0.0, 0.0, 1.0], false)],
+                5.0,
+                z,
+                z,
+            ),
+        ),
     ];
     for scale in [1e-40, 1e30, 1e-310, 1e300] {
         let s = [0.0, 0.0, scale];
-        cases.push(("extreme lengths", base(vec![white_point(s, none, false)], 20.0, s, [0.0, scale, scale])));
+        cases.push((
+            "extreme lengths",
+            base(
+                vec![white_point(s, none, false)],
+                20.0,
+                s,
+                [0.0, scale, scale],
+            ),
+        ));
     }
     for count in [10usize, 1000] {
         let lights = (0..count)
@@ -547,7 +686,11 @@ impl Case {
     pub fn is_well_posed(&self) -> bool {
         let n = unit64(self.normal);
         let v = sub64(self.eye, self.point);
-        let v = if len64(v) > 0.0 { Some(unit64(v)) } else { None };
+        let v = if len64(v) > 0.0 {
+            Some(unit64(v))
+        } else {
+            None
+        };
         self.lights.iter().all(|l| {
             let r = match l.source {
                 SourceSpec::Point { position, .. } => sub64(position, self.point),
@@ -558,7 +701,9 @@ impl Case {
             }
             let r = unit64(r);
             let half_ok = match v {
-                Some(v) if self.material.blinn => len64([r[0] + v[0], r[1] + v[1], r[2] + v[2]]) >= HALF_VECTOR,
+                Some(v) if self.material.blinn => {
+                    len64([r[0] + v[0], r[1] + v[1], r[2] + v[2]]) >= HALF_VECTOR
+                }
                 _ => true,
             };
             dot64(n, r).abs() >= GRAZING && half_ok
@@ -573,7 +718,9 @@ impl Case {
             && ok(self.eye)
             && self.lights.iter().all(|l| match l.source {
                 SourceSpec::Point { position, .. } => ok(position),
-                SourceSpec::Directional { towards } => ok(towards) && v::<T>(towards).try_normalize().is_some(),
+                SourceSpec::Directional { towards } => {
+                    ok(towards) && v::<T>(towards).try_normalize().is_some()
+                }
             })
     }
 }

@@ -38,7 +38,9 @@ pub fn power(cos: Dd, nu: Dd) -> Dd {
 
 /// Phong's factor on the directions of `n`, `r`, `v` (0 when `n·r ≤ 0`).
 pub fn phong(n: V, r: V, v: V, nu: Dd) -> Dd {
-    let (Some((n, _)), Some((r, _)), Some((v, _))) = (dd::normalize(n), dd::normalize(r), dd::normalize(v)) else {
+    let (Some((n, _)), Some((r, _)), Some((v, _))) =
+        (dd::normalize(n), dd::normalize(r), dd::normalize(v))
+    else {
         return Dd::ZERO;
     };
     let c = dd::dot(n, r);
@@ -51,7 +53,9 @@ pub fn phong(n: V, r: V, v: V, nu: Dd) -> Dd {
 
 /// Blinn–Phong's factor on the directions of `n`, `r`, `v` (0 when `n·r ≤ 0`).
 pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
-    let (Some((n, _)), Some((r, _)), Some((v, _))) = (dd::normalize(n), dd::normalize(r), dd::normalize(v)) else {
+    let (Some((n, _)), Some((r, _)), Some((v, _))) =
+        (dd::normalize(n), dd::normalize(r), dd::normalize(v))
+    else {
         return Dd::ZERO;
     };
     if dd::dot(n, r).hi <= 0.0 {
@@ -65,7 +69,11 @@ pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
 pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
     let ia = case.ambient.map(exact::<T>);
     let m = &case.material;
-    let (ra, rd, rw) = (m.ambient.map(exact::<T>), m.diffuse.map(exact::<T>), m.specular.map(exact::<T>));
+    let (ra, rd, rw) = (
+        m.ambient.map(exact::<T>),
+        m.diffuse.map(exact::<T>),
+        m.specular.map(exact::<T>),
+    );
     let nu = exact::<T>(m.shininess);
     let mut out: [Dd; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
     let mut bound = out;
@@ -79,7 +87,11 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
                 Some((r, _)) => (Some(r), Dd::ONE),
                 None => (None, Dd::ZERO),
             },
-            SourceSpec::Point { position, c, opengl } => match dd::normalize(dd::vsub(exact_v::<T>(position), p)) {
+            SourceSpec::Point {
+                position,
+                c,
+                opengl,
+            } => match dd::normalize(dd::vsub(exact_v::<T>(position), p)) {
                 Some((r, d)) => (Some(r), attenuation(c.map(exact::<T>), opengl, d)),
                 None => (None, Dd::ZERO),
             },
@@ -87,7 +99,9 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
         for i in 0..3 {
             bound[i] = bound[i] + f * il[i] * (rd[i] + rw[i]);
         }
-        let (Some(n), Some(r)) = (normal, r) else { continue };
+        let (Some(n), Some(r)) = (normal, r) else {
+            continue;
+        };
         let c = dd::dot(n, r);
         if c.hi <= 0.0 {
             continue;

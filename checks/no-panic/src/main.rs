@@ -1,0 +1,81 @@
+//! Link-time proof that phong's evaluation path cannot panic.
+//!
+//! The panic handler calls `phong_evaluation_path_can_panic`, a symbol that exists nowhere.
+//! Every shading entry point is called from `_start` with inputs the optimiser cannot see
+//! (`black_box`). If any panic (a bounds check, an `unwrap`, an assertion, an overflow check)
+//! were reachable from them, the linker would have to resolve the symbol and fail:
+//!
+//! `cargo build --release --target thumbv6m-none-eabi` succeeds ⇔ no panic is reachable.
+//!
+//! `--features self-test` adds one reachable panic; then the build must fail.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use core::panic::PanicInfo;
+use phong::{
+    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, Exact, Full, Light, Material, Naive, Powf, Real, Scene,
+    Spectrum, Specular, Vec3, attenuation, blinn_phong, lambert, phong, reflect,
+};
+
+unsafe extern "C" {
+    /// Deliberately undefined: referencing it makes the link fail.
+    fn phong_evaluation_path_can_panic() -> !;
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo<'_>) -> ! {
+    // SAFETY: never runs; the symbol does not exist, which is the point.
+    unsafe { phong_evaluation_path_can_panic() }
+}
+
+fn v<T: Real>() -> Vec3<T> {
+    black_box(Vec3::new(black_box(T::ONE), black_box(T::HALF), black_box(T::TWO)))
+}
+
+fn s<T: Real, const N: usize>() -> Spectrum<T, N> {
+    black_box(Spectrum::splat(black_box(T::HALF)))
+}
+
+/// Every evaluation entry point for one scalar type and band count.
+fn exercise<T: Real, const N: usize>() -> T {
+    let mut acc = T::ZERO;
+    let att = Attenuation::clamped(black_box(T::ONE), black_box(T::HALF), black_box(T::HALF)).unwrap_or(Attenuation::NONE);
+    let gl = Attenuation::opengl(black_box(T::ONE), black_box(T::HALF), black_box(T::ZERO)).unwrap_or(Attenuation::NONE);
+    let (Ok(a), Ok(b), Ok(c)) = (Light::point(v(), s::<T, N>(), att), Light::point(v(), s(), gl), Light::directional(v(), s())) else {
+        return acc;
+    };
+    let lights = black_box([a, b, c]);
+    let Ok(scene) = Scene::new(s(), &lights) else { return acc };
+    let Ok(m) = Material::new(s(), s(), s(), black_box(T::TWO)) else { return acc };
+    let blinn = m.with_specular_model(Specular::BlinnPhong);
+    let (p, n, e) = (v::<T>(), v::<T>(), v::<T>());
+    let outs = [
+        scene.shade(&m, p, n, e),
+        scene.shade(&blinn, p, n, e),
+        scene.shader(&m).shade(p, n, e),
+        scene.shade_with::<Full>(&m, p, n, e),
+        scene.shade_with::<AmbientOnly>(&m, p, n, e),
+        scene.shade_with::<DiffuseOnly>(&m, p, n, e),
+        scene.shade_with::<DiffuseSpecular>(&blinn, p, n, e),
+        scene.shader_with::<Powf>(&m).shade(p, n, e),
+        scene.shader_with::<Naive<Exact>>(&blinn).shade(p, n, e),
+    ];
+    for o in outs {
+        acc += black_box(o).max_band();
+    }
+    acc += reflect(n, e).x + lambert(n, e) + phong(n, e, p, black_box(T::TWO)) + blinn_phong(n, e, p, T::ONE);
+    acc + attenuation(&att, black_box(T::TWO)) + p.normalize().x + p.length()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn _start() -> ! {
+    loop {
+        black_box(exercise::<f32, 3>());
+        black_box(exercise::<f32, 1>());
+        black_box(exercise::<f32, 4>());
+        black_box(exercise::<f64, 3>());
+        #[cfg(feature = "self-test")]
+        black_box([1u8, 2, 3][black_box(7usize)]);
+    }
+}

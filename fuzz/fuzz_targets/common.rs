@@ -1,0 +1,109 @@
+//! Decoding raw fuzzer bytes into scene data, and the oracle every shaded result must pass.
+
+use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
+
+/// Reads scalars from raw bytes as bit patterns: NaN payloads, subnormals and infinities all
+/// occur. Missing bytes read as 0.
+pub struct Bytes<'a>(pub &'a [u8]);
+
+pub trait FromBits: Real {
+    fn take(b: &mut Bytes<'_>) -> Self;
+}
+
+impl FromBits for f32 {
+    fn take(b: &mut Bytes<'_>) -> f32 {
+        let mut a = [0u8; 4];
+        let n = b.0.len().min(4);
+        a[..n].copy_from_slice(&b.0[..n]);
+        b.0 = &b.0[n..];
+        f32::from_bits(u32::from_le_bytes(a))
+    }
+}
+
+impl FromBits for f64 {
+    fn take(b: &mut Bytes<'_>) -> f64 {
+        let mut a = [0u8; 8];
+        let n = b.0.len().min(8);
+        a[..n].copy_from_slice(&b.0[..n]);
+        b.0 = &b.0[n..];
+        f64::from_bits(u64::from_le_bytes(a))
+    }
+}
+
+impl Bytes<'_> {
+    pub fn byte(&mut self) -> u8 {
+        let (first, rest) = self.0.split_first().map_or((0, &[][..]), |(f, r)| (*f, r));
+        self.0 = rest;
+        first
+    }
+    pub fn real<T: FromBits>(&mut self) -> T {
+        T::take(self)
+    }
+    pub fn vec<T: FromBits>(&mut self) -> Vec3<T> {
+        Vec3::new(self.real(), self.real(), self.real())
+    }
+    pub fn spectrum<T: FromBits>(&mut self) -> Spectrum<T, 3> {
+        Spectrum::from([self.real(), self.real(), self.real()])
+    }
+}
+
+/// Every constructor, fed decoded values: each returns `Ok` or `Err` and never panics.
+pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
+    let count = b.byte() % 5;
+    (0..count)
+        .filter_map(|_| {
+            let kind = b.byte();
+            let (p, i) = (b.vec::<T>(), b.spectrum::<T>());
+            let (c0, c1, c2) = (b.real::<T>(), b.real::<T>(), b.real::<T>());
+            let attenuation = match kind % 4 {
+                0 => Ok(Attenuation::NONE),
+                1 => Attenuation::clamped(c0, c1, c2),
+                2 => Attenuation::opengl(c0, c1, c2),
+                _ => return Light::directional(p, i).ok(),
+            };
+            Light::point(p, i, attenuation.ok()?).ok()
+        })
+        .collect()
+}
+
+pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
+    let model = if b.byte() % 2 == 0 { Specular::Phong } else { Specular::BlinnPhong };
+    let m = Material::new(b.spectrum(), b.spectrum(), b.spectrum(), b.real()).ok()?;
+    Some(m.with_specular_model(model))
+}
+
+/// SPEC decision 9 with every `f_l` at its largest (an upper bound of the bound), in f64, with
+/// a relative slack for rounding of 64 ε per light: far looser than the measured figures, and
+/// still tight enough to catch any overflow, sign error or missing clamp.
+pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material<T, 3>) {
+    let (ia, ra, rd, rw) = (scene.ambient(), m.ambient(), m.diffuse(), m.specular());
+    for band in 0..3 {
+        let mut bound = ia[band].to_f64() * ra[band].to_f64();
+        for l in scene.lights() {
+            let f = match l.source() {
+                phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
+                phong::Source::Directional { .. } => 1.0,
+            };
+            bound += f * l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64());
+        }
+        let slack = 1.0 + 64.0 * T::EPSILON.to_f64() * (1 + scene.lights().len()) as f64;
+        let o = out[band].to_f64();
+        assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
+        assert!(o <= bound * slack, "band {band} = {o} above the bound {bound}");
+    }
+}
+
+/// Shades with every entry point and power strategy, checking each result.
+pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
+    let lights = lights::<T>(b);
+    let Ok(scene) = Scene::new(b.spectrum(), &lights) else { return };
+    let Some(m) = material::<T>(b) else { return };
+    let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
+    let full = scene.shade(&m, p, n, e);
+    check(full, &scene, &m);
+    assert_eq!(full, scene.shade_with::<phong::Full>(&m, p, n, e), "reduced and full evaluation differ");
+    check(scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e), &scene, &m);
+    check(scene.shader_with::<phong::Powf>(&m).shade(p, n, e), &scene, &m);
+    check(scene.shader_with::<phong::Naive<phong::Exact>>(&m).shade(p, n, e), &scene, &m);
+    let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
+}

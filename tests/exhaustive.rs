@@ -1,0 +1,176 @@
+//! Exhaustive sweeps over f32 inputs. Opt-in: `PHONG_EXHAUSTIVE=1 cargo test --release --test
+//! exhaustive -- --nocapture` visits every value; without it every 4099th value is visited, so
+//! the same checks still run, in about a second, on half a million inputs.
+//!
+//! - attenuation, clamped and OpenGL, over every non-negative finite f32 distance for a set of
+//!   coefficient triples: never NaN, in range, non-increasing, and within the documented error;
+//! - the specular power over every f32 base in [0, 1] for ν ∈ {0, 1, 5, 40, 128, 1000}: never
+//!   NaN, in [0, 1], non-decreasing in the base, and within the documented error.
+
+mod support;
+
+use phong::{Attenuation, Base, Exact, Power};
+use std::time::Instant;
+
+/// Every non-negative finite f32, as bits, is in `0..=MAX_BITS`.
+const MAX_BITS: u32 = 0x7f7f_ffff;
+/// Every f32 in [0, 1], as bits, is in `0..=ONE_BITS`.
+const ONE_BITS: u32 = 0x3f80_0000;
+
+fn stride() -> u32 {
+    if std::env::var_os("PHONG_EXHAUSTIVE").is_some_and(|v| v == "1") {
+        1
+    } else {
+        4099
+    }
+}
+
+/// The attenuation factor's error bound relative to its largest value, in f32's ε: the
+/// precision table's figures (clamped 1.5, OpenGL 1), plus where the factor is subnormal one
+/// η (`support::eta`) for each of the five operations.
+const ATTENUATION_EPS: [f64; 2] = [1.5, 1.0];
+/// The power's error bound over every base, in f32's ε: `exp(y(1 + δ))` with `|δ| ≤ 2ε` is
+/// off by at most `2ε/e`, exp and log1p themselves by 1 ulp of a value ≤ 1, and `h = 1 − t`
+/// rounds (by ≤ ε/4) only for t < ½, where the power's slope is at most 1 for these ν: 3ε.
+const POWER_EPS: f64 = 3.0;
+
+/// What one half of a sweep saw.
+#[derive(Clone, Copy, Debug)]
+struct Summary {
+    first: f32,
+    last: f32,
+    worst_eps: f64,
+}
+
+/// Runs `half` on `[lo, mid]` and `(mid, hi]` on two threads (inputs `lo, lo + step, …`).
+fn sweep(
+    lo: u32,
+    hi: u32,
+    step: u32,
+    half: impl Fn(u32, u32) -> Summary + Sync,
+) -> (Summary, Summary) {
+    let mid = lo + (hi - lo) / 2 / step * step;
+    std::thread::scope(|s| {
+        let a = s.spawn(|| half(lo, mid));
+        let b = s.spawn(|| half(mid + step, hi));
+        (a.join().unwrap(), b.join().unwrap())
+    })
+}
+
+fn attenuation_half(a: &Attenuation<f32>, lo: u32, hi: u32, step: u32) -> Summary {
+    let (c, opengl) = (
+        [a.constant(), a.linear(), a.quadratic()].map(f64::from),
+        a.falloff() == phong::Falloff::OpenGl,
+    );
+    let max = f64::from(a.max_factor());
+    let bound = ATTENUATION_EPS[usize::from(opengl)];
+    let (mut prev, mut first, mut worst) = (f32::INFINITY, None, 0.0f64);
+    for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
+        let d = f32::from_bits(bits);
+        let f = a.factor(d);
+        assert!(
+            f.is_finite() && f >= 0.0 && f64::from(f) <= max,
+            "{a:?} at d = {d:e}: {f}"
+        );
+        assert!(f <= prev, "{a:?} rises at d = {d:e}: {prev} then {f}");
+        let dd = f64::from(d);
+        let den = c[0] + dd * (c[1] + c[2] * dd);
+        let exact = if opengl {
+            1.0 / den
+        } else {
+            (1.0 / den).min(1.0)
+        };
+        let err = (f64::from(f) - exact).abs();
+        let tol = bound * f64::from(f32::EPSILON) * max + 5.0 * support::eta::<f32>();
+        assert!(err <= tol, "{a:?} at d = {d:e}: {f} vs {exact}");
+        worst = worst.max(err / max / f64::from(f32::EPSILON));
+        first.get_or_insert(f);
+        prev = f;
+    }
+    Summary {
+        first: first.unwrap_or(prev),
+        last: prev,
+        worst_eps: worst,
+    }
+}
+
+#[test]
+fn attenuation_over_every_distance() {
+    let step = stride();
+    let triples = [
+        [0.0, 0.0, 1.0],
+        [1.0, 0.1, 0.01],
+        [0.5, 0.5, 0.0],
+        [1.0, 0.0, 1e-6],
+        [0.0, 1.0, 0.0],
+        [2.0, 1e3, 1e6],
+    ];
+    for c in triples {
+        for opengl in [false, true] {
+            let a = if opengl {
+                Attenuation::opengl(c[0], c[1], c[2])
+            } else {
+                Attenuation::clamped(c[0], c[1], c[2])
+            };
+            let Ok(a) = a else {
+                assert!(opengl && c[0] == 0.0, "{c:?} rejected");
+                continue;
+            };
+            let start = Instant::now();
+            let (x, y) = sweep(0, MAX_BITS, step, |lo, hi| {
+                attenuation_half(&a, lo, hi, step)
+            });
+            assert!(y.first <= x.last, "{a:?} rises across the seam");
+            println!(
+                "attenuation {:?} c = {c:?}: {} distances, worst {:.3} ε, {:.1} s",
+                a.falloff(),
+                (MAX_BITS / step) + 1,
+                x.worst_eps.max(y.worst_eps),
+                start.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
+
+fn power_half(nu: f32, lo: u32, hi: u32, step: u32) -> Summary {
+    let prepared = <Exact as Power<f32>>::prepare(nu);
+    let (mut prev, mut first, mut worst) = (0.0f32, None, 0.0f64);
+    for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
+        let t = f32::from_bits(bits);
+        let p = Exact::pow(&prepared, Base::from_cos(t));
+        assert!((0.0..=1.0).contains(&p), "ν = {nu}, t = {t:e}: {p}");
+        assert!(p >= prev, "ν = {nu}: falls at t = {t:e}: {prev} then {p}");
+        let exact = f64::from(t).powf(f64::from(nu));
+        let exact = if nu == 0.0 { 1.0 } else { exact };
+        let err = (f64::from(p) - exact).abs() / f64::from(f32::EPSILON);
+        assert!(
+            err <= POWER_EPS,
+            "ν = {nu}, t = {t:e}: {p} vs {exact} ({err} ε)"
+        );
+        worst = worst.max(err);
+        first.get_or_insert(p);
+        prev = p;
+    }
+    Summary {
+        first: first.unwrap_or(prev),
+        last: prev,
+        worst_eps: worst,
+    }
+}
+
+#[test]
+fn power_over_every_base() {
+    let step = stride();
+    for nu in [0.0f32, 1.0, 5.0, 40.0, 128.0, 1000.0] {
+        let start = Instant::now();
+        let (x, y) = sweep(0, ONE_BITS, step, |lo, hi| power_half(nu, lo, hi, step));
+        assert!(y.first >= x.last, "ν = {nu}: falls across the seam");
+        assert_eq!(y.last, 1.0, "1^ν = 1");
+        println!(
+            "power ν = {nu}: {} bases, worst {:.3} ε, {:.1} s",
+            (ONE_BITS / step) + 1,
+            x.worst_eps.max(y.worst_eps),
+            start.elapsed().as_secs_f64()
+        );
+    }
+}
