@@ -142,17 +142,17 @@ pub(crate) fn check_coefficient<T: Real>(
             limit: value_limit::<T>().to_f64(),
         })
     } else {
-        Ok(value)
+        Ok(value + T::ZERO) // −0 + 0 = +0 under round-to-nearest
     }
 }
 
 /// Every band finite and in `[0, value_limit]`.
 pub(crate) fn check_spectrum<T: Real, const N: usize>(
     field: &'static str,
-    s: Spectrum<T, N>,
+    mut s: Spectrum<T, N>,
 ) -> Result<Spectrum<T, N>, Error> {
-    for (band, &v) in s.bands().iter().enumerate() {
-        check_coefficient(field, Some(band), v)?;
+    for band in 0..N {
+        s[band] = check_coefficient(field, Some(band), s[band])?;
     }
     Ok(s)
 }

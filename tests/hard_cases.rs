@@ -28,6 +28,8 @@ both!(
     huge_distance_inverse_square,
     construction_errors,
     many_lights_stay_bounded,
+    fuzzer_finding_negative_zero,
+    fuzzer_finding_subnormal_product,
 );
 
 fn f<T: Real>(x: f64) -> T {
@@ -632,5 +634,72 @@ fn one_band_and_many_bands() {
     assert_eq!(
         out,
         Spectrum::from(core::array::from_fn(|i| 2.0 * (i as f64 / 30.0)))
+    );
+}
+
+/// Fuzzer finding (construct target): `-0.0` passed validation as "≥ 0" and then made
+/// `max_factor() = min(1/−0, 1) = −∞`. Validation now stores `+0` for every `−0`.
+fn fuzzer_finding_negative_zero<T: Real>() {
+    let neg = -T::ZERO;
+    let positive = |x: T| T::ONE / x > T::ZERO; // +0 gives +∞, −0 gives −∞
+    let tiny = T::MIN_POSITIVE * T::EPSILON;
+    let a = Attenuation::clamped(neg, tiny, T::ZERO).unwrap();
+    assert!(positive(a.constant()), "c0 is stored as +0");
+    assert_eq!(a.max_factor(), T::ONE);
+    let lights = [Light::point(Vec3::Z, Spectrum::from([neg, T::ONE, neg]), a).unwrap()];
+    assert!(
+        positive(lights[0].intensity()[0]),
+        "intensity −0 stored as +0"
+    );
+    let scene = Scene::new(Spectrum::from([neg; 3]), &lights).unwrap();
+    assert!(positive(scene.ambient()[2]), "ambient −0 stored as +0");
+    let m = Material::new(
+        Spectrum::from([neg; 3]),
+        Spectrum::splat(f(0.5)),
+        Spectrum::from([neg; 3]),
+        neg,
+    )
+    .unwrap();
+    assert!(positive(m.shininess()) && positive(m.ambient()[0]) && positive(m.specular()[1]));
+    let out = shade_checked("−0 coefficients", &scene, &m, Vec3::ZERO, Vec3::Z, Vec3::Z);
+    assert_close("head-on diffuse", out[1], 0.5, 2.0 * eps::<T>());
+}
+
+/// Fuzzer finding (shade target): an ambient product in the subnormal range is correctly
+/// rounded, which can lie a fraction of a subnormal ulp above the exact product; the bound
+/// check must allow for η there (see `support::check_bounds`).
+fn fuzzer_finding_subnormal_product<T: Real>() {
+    // The fuzzer's f32 values; for f64 the second factor is moved into f64's subnormal range.
+    let (i, r) = if T::MANTISSA_DIGITS == 24 {
+        (1.764_297_5e-4, 5.255_151e-39)
+    } else {
+        (1.764_297_5e-4, 5.255_151e-309)
+    };
+    let (it, rt) = (f::<T>(i), f::<T>(r));
+    let scene = Scene::new(Spectrum::from([it; 3]), &[]).unwrap();
+    let m = Material::new(
+        Spectrum::from([rt; 3]),
+        Spectrum::ZERO,
+        Spectrum::ZERO,
+        T::ONE,
+    )
+    .unwrap();
+    let out = shade_checked(
+        "subnormal ambient product",
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Z,
+    );
+    let product = it * rt;
+    assert!(
+        product < T::MIN_POSITIVE && product > T::ZERO,
+        "the case is subnormal"
+    );
+    assert_eq!(
+        out[0],
+        product.to_f64(),
+        "the ambient part is the one correctly rounded product"
     );
 }

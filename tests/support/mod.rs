@@ -261,14 +261,16 @@ pub fn check_bounds<T: Real, const N: usize>(
     point: Vec3<T>,
 ) {
     let b = upper_bound(scene, material, point);
-    let slack =
-        (BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * scene.lights().len() as f64) * eps::<T>();
+    let ulps = BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * scene.lights().len() as f64;
     for (i, (&o, &bi)) in out.bands().iter().zip(&b).enumerate() {
         let o = o.to_f64();
         assert!(o.is_finite(), "{what}: band {i} is {o}");
         assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
+        // Relative slack for normal results, plus η per operation for subnormal ones (a case
+        // the fuzzer found: an ambient product below MIN_POSITIVE).
+        let tol = ulps * (eps::<T>() * bi + eta::<T>());
         assert!(
-            o <= bi * (1.0 + slack),
+            o <= bi + tol,
             "{what}: band {i} = {o:e} exceeds the bound {bi:e}"
         );
     }
