@@ -669,37 +669,46 @@ fn fuzzer_finding_negative_zero<T: Real>() {
 /// rounded, which can lie a fraction of a subnormal ulp above the exact product; the bound
 /// check must allow for η there (see `support::check_bounds`).
 fn fuzzer_finding_subnormal_product<T: Real>() {
-    // The fuzzer's f32 values; for f64 the second factor is moved into f64's subnormal range.
-    let (i, r) = if T::MANTISSA_DIGITS == 24 {
-        (1.764_297_5e-4, 5.255_151e-39)
+    // The fuzzer's two f32 cases (the second rounds up to the smallest subnormal); for f64 the
+    // same situations are moved into f64's subnormal range.
+    let pairs = if T::MANTISSA_DIGITS == 24 {
+        [
+            (1.764_297_5e-4, 5.255_151e-39),
+            (3.184_645_4e-23, 3.186_753_8e-23),
+        ]
     } else {
-        (1.764_297_5e-4, 5.255_151e-309)
+        [
+            (1.764_297_5e-4, 5.255_151e-309),
+            (3.184_645_4e-162, 3.186_753_8e-162),
+        ]
     };
-    let (it, rt) = (f::<T>(i), f::<T>(r));
-    let scene = Scene::new(Spectrum::from([it; 3]), &[]).unwrap();
-    let m = Material::new(
-        Spectrum::from([rt; 3]),
-        Spectrum::ZERO,
-        Spectrum::ZERO,
-        T::ONE,
-    )
-    .unwrap();
-    let out = shade_checked(
-        "subnormal ambient product",
-        &scene,
-        &m,
-        Vec3::ZERO,
-        Vec3::Z,
-        Vec3::Z,
-    );
-    let product = it * rt;
-    assert!(
-        product < T::MIN_POSITIVE && product > T::ZERO,
-        "the case is subnormal"
-    );
-    assert_eq!(
-        out[0],
-        product.to_f64(),
-        "the ambient part is the one correctly rounded product"
-    );
+    for (i, r) in pairs {
+        let (it, rt) = (f::<T>(i), f::<T>(r));
+        let scene = Scene::new(Spectrum::from([it; 3]), &[]).unwrap();
+        let m = Material::new(
+            Spectrum::from([rt; 3]),
+            Spectrum::ZERO,
+            Spectrum::ZERO,
+            T::ONE,
+        )
+        .unwrap();
+        let out = shade_checked(
+            "subnormal ambient product",
+            &scene,
+            &m,
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::Z,
+        );
+        let product = it * rt;
+        assert!(
+            product < T::MIN_POSITIVE && product > T::ZERO,
+            "the case is subnormal: {product}"
+        );
+        assert_eq!(
+            out[0],
+            product.to_f64(),
+            "the ambient part is the one correctly rounded product"
+        );
+    }
 }

@@ -86,10 +86,14 @@ pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material
             };
             bound += f * l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64());
         }
-        let slack = 1.0 + 64.0 * T::EPSILON.to_f64() * (1 + scene.lights().len()) as f64;
+        // Relative slack for normal results, plus one subnormal spacing η per operation for
+        // results below MIN_POSITIVE (this target's first finding: a correctly rounded
+        // subnormal ambient product lies up to η/2 above the exact one).
+        let ops = 64.0 * (1 + scene.lights().len()) as f64;
+        let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
         let o = out[band].to_f64();
         assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
-        assert!(o <= bound * slack, "band {band} = {o} above the bound {bound}");
+        assert!(o <= bound + ops * (T::EPSILON.to_f64() * bound + eta), "band {band} = {o} above the bound {bound}");
     }
 }
 
