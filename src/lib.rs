@@ -113,6 +113,7 @@ mod attenuation;
 mod error;
 mod illumination;
 mod lambert;
+pub mod led;
 mod light;
 mod material;
 mod power;

@@ -1,0 +1,305 @@
+//! The explicit output step for LEDs (SPEC decision 8): clamp to `[0, 1]`, global
+//! brightness, gamma, quantisation to `[u8; N]`, an optional keep-lit rule, and RGB → RGBW.
+//!
+//! The evaluator returns *linear* light, possibly above 1. An LED's PWM duty is also linear in
+//! emitted light, so [`Gamma::Linear`] is the physically right mapping for shaded values.
+//! Apply [`Gamma::Table28`] (the smart-leds convention) or [`Gamma::Power`] when the values
+//! are meant perceptually, as hand-picked colours usually are.
+
+use crate::error::{Error, Problem, check_coefficient};
+use crate::{Real, Rgb, Rgbw, Spectrum};
+
+/// smart-leds' (and Adafruit's `gamma8`) gamma-2.8 table: `round((i/255)^2.8 · 255)`,
+/// derived entry by entry in this module's tests.
+pub const GAMMA_2_8: [u8; 256] = [
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 5, 5, 5,
+    5, 6, 6, 6, 6, 7, 7, 7, 7, 8, 8, 8, 9, 9, 9, 10, 10, 10, 11, 11, 11, 12, 12, 13, 13, 13, 14,
+    14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 20, 21, 21, 22, 22, 23, 24, 24, 25, 25, 26, 27,
+    27, 28, 29, 29, 30, 31, 32, 32, 33, 34, 35, 35, 36, 37, 38, 39, 39, 40, 41, 42, 43, 44, 45, 46,
+    47, 48, 49, 50, 50, 51, 52, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 66, 67, 68, 69, 70, 72,
+    73, 74, 75, 77, 78, 79, 81, 82, 83, 85, 86, 87, 89, 90, 92, 93, 95, 96, 98, 99, 101, 102, 104,
+    105, 107, 109, 110, 112, 114, 115, 117, 119, 120, 122, 124, 126, 127, 129, 131, 133, 135, 137,
+    138, 140, 142, 144, 146, 148, 150, 152, 154, 156, 158, 160, 162, 164, 167, 169, 171, 173, 175,
+    177, 180, 182, 184, 186, 189, 191, 193, 196, 198, 200, 203, 205, 208, 210, 213, 215, 218, 220,
+    223, 225, 228, 231, 233, 236, 239, 241, 244, 247, 249, 252, 255,
+];
+
+/// How a clamped linear value in `[0, 1]` becomes a PWM duty.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Gamma<T> {
+    /// Identity: the duty is the linear light (right for shaded intensities).
+    Linear,
+    /// Quantise to 8 bits, then look up [`GAMMA_2_8`] (smart-leds' `gamma()`): one table read,
+    /// no floating-point power; 8-bit resolution before the curve.
+    Table28,
+    /// `x^γ` by [`Real::powf`] before quantising: full resolution, costs a libm power.
+    Power(T),
+}
+
+/// The output configuration: brightness, gamma and the keep-lit rule, validated once.
+///
+/// Per band: `q = quantise(gamma(clamp(x, 0, 1) · brightness))`, where `quantise(y) =
+/// round(255·y)`; with [`keep_lit`](Self::keep_lit), a band whose `clamp(x)·brightness` is
+/// above 0 is at least 1 (FastLED's "video" scaling: a lit LED never rounds to black).
+///
+/// ```
+/// use phong::led::{Gamma, LedOutput};
+/// use phong::Rgb;
+/// let out = LedOutput::<f32>::new();
+/// assert_eq!(out.encode(Rgb::from([0.0, 0.5, 2.0])), [0, 128, 255]);   // clamped, rounded
+/// let dim = out.with_brightness(0.25).unwrap().keep_lit(true);
+/// assert_eq!(dim.encode(Rgb::from([0.001, 0.5, 1.0])), [1, 32, 64]);  // lit stays ≥ 1
+/// let gamma = out.with_gamma(Gamma::Table28);
+/// assert_eq!(gamma.encode(Rgb::from([0.1, 0.5, 1.0])), [0, 37, 255]);
+/// assert!(out.with_brightness(1.5).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LedOutput<T> {
+    brightness: T,
+    gamma: Gamma<T>,
+    keep_lit: bool,
+}
+
+impl<T: Real> Default for LedOutput<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<T: Real> LedOutput<T> {
+    /// Full brightness, [`Gamma::Linear`], no keep-lit rule.
+    #[must_use]
+    pub const fn new() -> Self {
+        Self {
+            brightness: T::ONE,
+            gamma: Gamma::Linear,
+            keep_lit: false,
+        }
+    }
+
+    /// The same output with a global brightness in `[0, 1]`, applied to linear light.
+    ///
+    /// # Errors
+    /// A brightness that is NaN, ±∞, negative or above 1.
+    pub fn with_brightness(self, brightness: T) -> Result<Self, Error> {
+        let b = check_coefficient("LedOutput::brightness", None, brightness)?;
+        if b > T::ONE {
+            return Err(Error::new(
+                "LedOutput::brightness",
+                None,
+                b.to_f64(),
+                Problem::TooLarge { limit: 1.0 },
+            ));
+        }
+        Ok(Self {
+            brightness: b,
+            ..self
+        })
+    }
+
+    /// The same output with another gamma.
+    #[must_use]
+    pub const fn with_gamma(self, gamma: Gamma<T>) -> Self {
+        Self { gamma, ..self }
+    }
+
+    /// The same output with the keep-lit rule on or off.
+    #[must_use]
+    pub const fn keep_lit(self, on: bool) -> Self {
+        Self {
+            keep_lit: on,
+            ..self
+        }
+    }
+
+    /// One band: clamp, brightness, gamma, quantise, keep-lit. Total: NaN maps to 0.
+    #[inline]
+    #[must_use]
+    pub fn encode_band(&self, x: T) -> u8 {
+        let lit = clamp01(x) * self.brightness;
+        let q = match self.gamma {
+            Gamma::Linear => quantise(lit),
+            Gamma::Table28 => GAMMA_2_8[usize::from(quantise(lit))],
+            Gamma::Power(g) => quantise(lit.powf(g)),
+        };
+        if self.keep_lit && q == 0 && lit > T::ZERO {
+            1
+        } else {
+            q
+        }
+    }
+
+    /// Every band of `s`.
+    #[inline]
+    #[must_use]
+    pub fn encode<const N: usize>(&self, s: Spectrum<T, N>) -> [u8; N] {
+        s.bands().map(|x| self.encode_band(x))
+    }
+
+    /// An RGB value for an RGBW LED: [`rgb_to_rgbw`], then every band.
+    #[inline]
+    #[must_use]
+    pub fn encode_rgbw(&self, s: Rgb<T>) -> [u8; 4] {
+        self.encode(rgb_to_rgbw(s))
+    }
+}
+
+/// `x` limited to `[0, 1]`; NaN maps to 0.
+#[inline]
+#[must_use]
+pub fn clamp01<T: Real>(x: T) -> T {
+    x.clamp(T::ZERO, T::ONE)
+}
+
+/// `round(255·x)` for `x` in `[0, 1]` (clamped first; NaN maps to 0). Exact: every `k/255`
+/// maps back to `k`.
+///
+/// ```
+/// use phong::led::quantise;
+/// assert_eq!((quantise(0.0_f32), quantise(0.5_f32), quantise(1.0_f32)), (0, 128, 255));
+/// assert!((0..=255u8).all(|k| quantise(f32::from(k) / 255.0) == k));
+/// ```
+#[inline]
+#[must_use]
+pub fn quantise<T: Real>(x: T) -> u8 {
+    let scaled = clamp01(x) * T::from_f64(255.0) + T::HALF;
+    // In [0.5, 255.5]: the conversion truncates to 0..=255.
+    scaled.to_f64() as u8
+}
+
+/// RGB → RGBW by moving the common part `min(R, G, B)` into the white channel:
+/// `(R − w, G − w, B − w, w)`. Linear and lossless: the light emitted stays the same for a
+/// white LED whose colour equals R + G + B at full duty.
+///
+/// ```
+/// use phong::led::rgb_to_rgbw;
+/// use phong::Rgb;
+/// assert_eq!(<[f32; 4]>::from(rgb_to_rgbw(Rgb::from([0.75, 0.5, 0.25]))), [0.5, 0.25, 0.0, 0.25]);
+/// ```
+#[inline]
+#[must_use]
+pub fn rgb_to_rgbw<T: Real>(s: Rgb<T>) -> Rgbw<T> {
+    let [r, g, b] = *s.bands();
+    let w = r.min(g).min(b).max(T::ZERO);
+    Spectrum::from([r - w, g - w, b - w, w])
+}
+
+/// The same split on 8-bit values.
+///
+/// ```
+/// assert_eq!(phong::led::rgb8_to_rgbw8([200, 120, 80]), [120, 40, 0, 80]);
+/// ```
+#[inline]
+#[must_use]
+pub fn rgb8_to_rgbw8([r, g, b]: [u8; 3]) -> [u8; 4] {
+    let w = r.min(g).min(b);
+    [r - w, g - w, b - w, w]
+}
+
+/// Conversions into the `rgb` crate's pixel types, which smart-leds drivers take through
+/// `SmartLedsWrite::write` (feature `rgb`).
+///
+/// smart-leds' `RGBW<u8>` is `rgb::RGBA<u8, White<u8>>`; [`to_rgbw`](rgb_pixels::to_rgbw) builds
+/// it from any white-channel constructor, so this crate does not depend on smart-leds:
+/// `to_rgbw(px, smart_leds::White)`.
+#[cfg(feature = "rgb")]
+pub mod rgb_pixels {
+    /// `[r, g, b]` as `rgb::RGB8`.
+    ///
+    /// ```
+    /// assert_eq!(phong::led::rgb_pixels::to_rgb8([1, 2, 3]), rgb::RGB8 { r: 1, g: 2, b: 3 });
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_rgb8([r, g, b]: [u8; 3]) -> rgb::RGB8 {
+        rgb::RGB8 { r, g, b }
+    }
+
+    /// `[r, g, b, w]` as `rgb::RGBA<u8, W>`, the white channel made by `white` (for smart-leds:
+    /// `smart_leds::White`, giving its `RGBW<u8>`).
+    ///
+    /// ```
+    /// #[derive(Debug, PartialEq)]
+    /// struct White(u8); // stands in for smart_leds::White
+    /// let px = phong::led::rgb_pixels::to_rgbw([1, 2, 3, 4], White);
+    /// assert_eq!((px.r, px.g, px.b, px.a), (1, 2, 3, White(4)));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_rgbw<W>([r, g, b, w]: [u8; 4], white: impl FnOnce(u8) -> W) -> rgb::RGBA<u8, W> {
+        rgb::RGBA {
+            r,
+            g,
+            b,
+            a: white(w),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gamma_table_is_derived() {
+        for (i, &g) in GAMMA_2_8.iter().enumerate() {
+            let exact = libm::pow(i as f64 / 255.0, 2.8) * 255.0;
+            assert_eq!(f64::from(g), libm::floor(exact + 0.5), "entry {i}");
+        }
+    }
+
+    #[test]
+    fn keep_lit_only_for_lit_values() {
+        let out = LedOutput::<f64>::new()
+            .keep_lit(true)
+            .with_gamma(Gamma::Table28);
+        assert_eq!(out.encode_band(0.0), 0);
+        assert_eq!(out.encode_band(-1.0), 0);
+        assert_eq!(out.encode_band(f64::NAN), 0);
+        assert_eq!(out.encode_band(1e-9), 1);
+        let zero = LedOutput::<f64>::new()
+            .with_brightness(0.0)
+            .unwrap()
+            .keep_lit(true);
+        assert_eq!(
+            zero.encode_band(1.0),
+            0,
+            "brightness 0 turns everything off"
+        );
+    }
+
+    #[test]
+    fn power_gamma_matches_table_where_both_are_exact() {
+        let table = LedOutput::<f64>::new().with_gamma(Gamma::Table28);
+        let power = LedOutput::<f64>::new().with_gamma(Gamma::Power(2.8));
+        for k in 0..=255u8 {
+            let x = f64::from(k) / 255.0;
+            assert_eq!(
+                table.encode_band(x),
+                power.encode_band(x),
+                "at {k}/255 both are round(255·x^2.8)"
+            );
+        }
+    }
+
+    #[test]
+    fn rgbw_split_preserves_the_sum_of_light() {
+        for rgb in [
+            [0.0, 0.0, 0.0],
+            [1.0, 1.0, 1.0],
+            [0.3, 0.7, 0.5],
+            [2.0, 0.0, 1.0],
+        ] {
+            let w = rgb_to_rgbw(Rgb::from(rgb));
+            for i in 0..3 {
+                assert!((w[i] + w[3] - rgb[i]).abs() <= 1e-15, "{rgb:?} → {w:?}");
+                assert!(w[i] >= 0.0);
+            }
+            assert!(
+                w[0].min(w[1]).min(w[2]) == 0.0,
+                "one colour channel is emptied"
+            );
+        }
+    }
+}
