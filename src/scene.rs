@@ -117,6 +117,11 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// `E` (for example [`DiffuseOnly`](crate::DiffuseOnly)); terms outside `E` are left out
     /// even where the data would make them non-zero, and their code is never compiled in.
     /// Equal to `shade` whenever `E` contains [`effects`](Self::effects).
+    ///
+    /// Leaving out *attenuation* means `f_l = 1` for every light: the result is then the
+    /// unattenuated light and can exceed decision 9's bound for the scene's own attenuation
+    /// (it stays within the bound with `f_l = 1`). Leaving out the other terms only removes
+    /// light.
     #[inline]
     #[must_use]
     pub fn shade_with<E: EffectSet>(

@@ -712,3 +712,45 @@ fn fuzzer_finding_subnormal_product<T: Real>() {
         );
     }
 }
+
+/// Fuzzer finding (shade target, f32): with a set that leaves attenuation out, the result was
+/// 10⁸ times above decision 9's bound. That is the set's meaning (`f_l = 1`), now documented
+/// on `Scene::shade_with`: the result equals the full evaluation of the same scene without
+/// attenuation, and the full evaluation stays within the bound.
+#[test]
+fn fuzzer_finding_reduced_set_without_attenuation() {
+    let strong = Attenuation::clamped(215_274_700.0_f32, 215_274_700.0, 0.050_122_55).unwrap();
+    let (pos, i) = (
+        Vec3::new(0.0_f32, -1.654_361_2e-24, 1.469_368e-39),
+        Spectrum::from([215_276_750.0_f32, 3.770_801_4e-38, 215_273_470.0]),
+    );
+    let attenuated = [Light::point(pos, i, strong).unwrap()];
+    let plain = [Light::point(pos, i, Attenuation::NONE).unwrap()];
+    let ambient = Spectrum::from([4.780_058_7e-8_f32, 1.882_332e-36, 9.757_82e-19]);
+    let m = Material::new(
+        Spectrum::from([1.882_332e-36_f32, 0.0, 0.0]),
+        Spectrum::from([2.350_988_7e-38, 2.369_355_8e-38, 4.247_194_7e-7]),
+        Spectrum::from([2.378_557e-38, 0.0, 0.0]),
+        0.0,
+    )
+    .unwrap();
+    let (p, n, e) = (
+        Vec3::new(0.0_f32, 0.0, 6.336_649e-39),
+        Vec3::new(0.0, -1.802_909_8e22, 1.625_506e-43),
+        Vec3::ZERO,
+    );
+    let scene = Scene::new(Spectrum::ZERO, &attenuated).unwrap();
+    let unattenuated = Scene::new(Spectrum::ZERO, &plain).unwrap();
+    let reduced = scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e);
+    assert_eq!(
+        reduced,
+        unattenuated.shade(&m, p, n, e),
+        "no attenuation term means f = 1"
+    );
+    let with_ambient = Scene::new(ambient, &attenuated).unwrap();
+    let full = shade_checked("the fuzzer's scene, every term", &with_ambient, &m, p, n, e);
+    assert!(
+        reduced[0].to_f64() > 1e8 * full[0],
+        "the case shows the difference"
+    );
+}

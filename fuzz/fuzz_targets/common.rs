@@ -75,14 +75,17 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
 /// SPEC decision 9 with every `f_l` at its largest (an upper bound of the bound), in f64, with
 /// a relative slack for rounding of 64 ε per light: far looser than the measured figures, and
 /// still tight enough to catch any overflow, sign error or missing clamp.
-pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material<T, 3>) {
+///
+/// `attenuated: false` checks a result that left attenuation out (`f_l = 1` for every light),
+/// as a compile-time effect set without it does by definition.
+pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material<T, 3>, attenuated: bool) {
     let (ia, ra, rd, rw) = (scene.ambient(), m.ambient(), m.diffuse(), m.specular());
     for band in 0..3 {
         let mut bound = ia[band].to_f64() * ra[band].to_f64();
         for l in scene.lights() {
             let f = match l.source() {
-                phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
-                phong::Source::Directional { .. } => 1.0,
+                phong::Source::Point { attenuation, .. } if attenuated => attenuation.max_factor().to_f64(),
+                _ => 1.0,
             };
             bound += f * l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64());
         }
@@ -104,10 +107,16 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let Some(m) = material::<T>(b) else { return };
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
-    check(full, &scene, &m);
+    check(full, &scene, &m, true);
     assert_eq!(full, scene.shade_with::<phong::Full>(&m, p, n, e), "reduced and full evaluation differ");
-    check(scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e), &scene, &m);
-    check(scene.shader_with::<phong::Powf>(&m).shade(p, n, e), &scene, &m);
-    check(scene.shader_with::<phong::Naive<phong::Exact>>(&m).shade(p, n, e), &scene, &m);
+    // A compile-time set without attenuation takes f_l = 1 (its documented meaning): equal to
+    // the full result where the set covers the scene's effects, else within the f = 1 bound.
+    let reduced = scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e);
+    if <phong::DiffuseSpecular as phong::EffectSet>::EFFECTS.contains(scene.effects(&m)) {
+        assert_eq!(reduced, full, "a covering effect set differs from the full evaluation");
+    }
+    check(reduced, &scene, &m, false);
+    check(scene.shader_with::<phong::Powf>(&m).shade(p, n, e), &scene, &m, true);
+    check(scene.shader_with::<phong::Naive<phong::Exact>>(&m).shade(p, n, e), &scene, &m, true);
     let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
 }
