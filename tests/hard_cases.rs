@@ -736,7 +736,7 @@ fn fuzzer_finding_reduced_set_without_attenuation() {
     .unwrap();
     let (p, n, e) = (
         Vec3::new(0.0_f32, 0.0, 6.336_649e-39),
-        Vec3::new(0.0, -1.802_909_8e22, 1.625_506e-43),
+        Vec3::new(0.0, -1.802_909_8e22, 1.63e-43),
         Vec3::ZERO,
     );
     let scene = Scene::new(Spectrum::ZERO, &attenuated).unwrap();
