@@ -5,6 +5,7 @@
 //! intensities. A kernel is an instance of one generic function with the set as compile-time
 //! constants, so a term that is off is not skipped at run time: its code is not there.
 
+use crate::inv_sqrt::{ExactSqrt, InvSqrt};
 use crate::lambert::cosine_factor;
 use crate::light::Source;
 use crate::power::{Exact, Power};
@@ -135,7 +136,8 @@ type Kernel<T, const N: usize, P> =
 /// A [`Material`] bound to a [`Scene`]: the effect set, the ambient product, the prepared power
 /// and the kernel are settled once, so [`shade`](Self::shade) does per-point work only.
 ///
-/// `P` is the power strategy ([`Exact`] by default).
+/// `P` is the power strategy ([`Exact`] by default), `R` the inverse square root used to
+/// normalise directions ([`ExactSqrt`] by default).
 ///
 /// ```
 /// use phong::{Rgb, Attenuation, Effects, Light, Material, Scene, Spectrum, Vec3};
@@ -147,19 +149,21 @@ type Kernel<T, const N: usize, P> =
 /// assert_eq!(shader.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0], 0.8);
 /// ```
 #[derive(Clone, Copy, Debug)]
-pub struct Shader<'a, T: Real, const N: usize, P: Power<T> = Exact> {
+pub struct Shader<'a, T: Real, const N: usize, P: Power<T> = Exact, R: InvSqrt<T> = ExactSqrt> {
     bound: Bound<'a, T, N, P>,
     kernel: Kernel<T, N, P>,
     effects: Effects,
+    rsqrt: core::marker::PhantomData<R>,
 }
 
-impl<'a, T: Real, const N: usize, P: Power<T>> Shader<'a, T, N, P> {
+impl<'a, T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>> Shader<'a, T, N, P, R> {
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
         let effects = scene.effects(material);
         Self {
             bound: Bound::new(scene, material, effects),
-            kernel: select::<T, N, P>(effects, material.specular_model()),
+            kernel: select::<T, N, P, R>(effects, material.specular_model()),
             effects,
+            rsqrt: core::marker::PhantomData,
         }
     }
 
@@ -189,51 +193,62 @@ pub(crate) fn shade_fixed<T: Real, const N: usize, E: EffectSet>(
 ) -> Spectrum<T, N> {
     let bound = Bound::<T, N, Exact>::new(scene, material, E::EFFECTS);
     if E::EFFECTS.specular && material.specular_model() == Specular::BlinnPhong {
-        kernel::<T, N, E, BlinnPhongLobe, Exact>(&bound, point, normal, eye)
+        kernel::<T, N, E, BlinnPhongLobe, Exact, ExactSqrt>(&bound, point, normal, eye)
     } else {
-        kernel::<T, N, E, PhongLobe, Exact>(&bound, point, normal, eye)
+        kernel::<T, N, E, PhongLobe, Exact, ExactSqrt>(&bound, point, normal, eye)
     }
 }
 
 /// The kernel for a run-time effect set: one flag at a time, each turned into a constant.
-fn select<T: Real, const N: usize, P: Power<T>>(e: Effects, m: Specular) -> Kernel<T, N, P> {
+fn select<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>>(
+    e: Effects,
+    m: Specular,
+) -> Kernel<T, N, P> {
     if e.ambient {
-        select_d::<T, N, P, true>(e, m)
+        select_d::<T, N, P, R, true>(e, m)
     } else {
-        select_d::<T, N, P, false>(e, m)
+        select_d::<T, N, P, R, false>(e, m)
     }
 }
 
-fn select_d<T: Real, const N: usize, P: Power<T>, const A: bool>(
+fn select_d<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>, const A: bool>(
     e: Effects,
     m: Specular,
 ) -> Kernel<T, N, P> {
     if e.diffuse {
-        select_s::<T, N, P, A, true>(e, m)
+        select_s::<T, N, P, R, A, true>(e, m)
     } else {
-        select_s::<T, N, P, A, false>(e, m)
+        select_s::<T, N, P, R, A, false>(e, m)
     }
 }
 
-fn select_s<T: Real, const N: usize, P: Power<T>, const A: bool, const D: bool>(
+fn select_s<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>, const A: bool, const D: bool>(
     e: Effects,
     m: Specular,
 ) -> Kernel<T, N, P> {
     if e.specular {
-        select_f::<T, N, P, A, D, true>(e, m)
+        select_f::<T, N, P, R, A, D, true>(e, m)
     } else {
-        select_f::<T, N, P, A, D, false>(e, m)
+        select_f::<T, N, P, R, A, D, false>(e, m)
     }
 }
 
-fn select_f<T: Real, const N: usize, P: Power<T>, const A: bool, const D: bool, const S: bool>(
+fn select_f<
+    T: Real,
+    const N: usize,
+    P: Power<T>,
+    R: InvSqrt<T>,
+    const A: bool,
+    const D: bool,
+    const S: bool,
+>(
     e: Effects,
     m: Specular,
 ) -> Kernel<T, N, P> {
     if e.attenuation {
-        select_lobe::<T, N, P, A, D, S, true>(m)
+        select_lobe::<T, N, P, R, A, D, S, true>(m)
     } else {
-        select_lobe::<T, N, P, A, D, S, false>(m)
+        select_lobe::<T, N, P, R, A, D, S, false>(m)
     }
 }
 
@@ -241,6 +256,7 @@ fn select_lobe<
     T: Real,
     const N: usize,
     P: Power<T>,
+    R: InvSqrt<T>,
     const A: bool,
     const D: bool,
     const S: bool,
@@ -249,18 +265,19 @@ fn select_lobe<
     m: Specular,
 ) -> Kernel<T, N, P> {
     if S && m == Specular::BlinnPhong {
-        kernel::<T, N, Terms<A, D, S, F>, BlinnPhongLobe, P>
+        kernel::<T, N, Terms<A, D, S, F>, BlinnPhongLobe, P, R>
     } else {
-        kernel::<T, N, Terms<A, D, S, F>, PhongLobe, P>
+        kernel::<T, N, Terms<A, D, S, F>, PhongLobe, P, R>
     }
 }
 
 /// SPEC's total for the terms of `E`, with lobe `L` and power `P`.
 ///
-/// A term that is off contributes exactly what the full formula gives for data that makes it
-/// zero (`x + 0·y = x`, `1·x = x`), so results are bit-identical to evaluating every term.
+/// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
+/// exactly what the full formula gives for data that makes it zero (`x + 0·y = x`, `1·x = x`),
+/// so results are bit-identical to evaluating every term.
 #[inline]
-fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>>(
+fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqrt<T>>(
     b: &Bound<'_, T, N, P>,
     point: Vec3<T>,
     normal: Vec3<T>,
@@ -275,11 +292,11 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>>(
     if !(fx.diffuse || fx.specular) {
         return total;
     }
-    let Some(n) = normal.try_normalize() else {
+    let Some(n) = normal.try_normalize_with::<R>() else {
         return total; // SPEC decision 5: no normal, no diffuse, no specular
     };
     let to_eye = if fx.specular {
-        point.direction_to(eye).map(|(v, _)| v)
+        point.direction_to_with::<R>(eye).map(|(v, _)| v)
     } else {
         None
     };
@@ -290,7 +307,7 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>>(
                 position,
                 attenuation,
             } => {
-                let Some((r, d)) = point.direction_to(position) else {
+                let Some((r, d)) = point.direction_to_with::<R>(position) else {
                     continue; // SPEC decision 5: a light at P contributes nothing
                 };
                 (
@@ -309,22 +326,30 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>>(
         }
         let lambert = cosine_factor(n_dot_r);
         let spec = match to_eye {
-            Some(v) if fx.specular => P::pow(&b.nu, L::base(n, r, v, n_dot_r, P::HIGHLIGHT)),
+            Some(v) if fx.specular => {
+                P::pow(&b.nu, L::base::<T, R>(n, r, v, n_dot_r, P::HIGHLIGHT))
+            }
             _ => T::ZERO,
+        };
+        // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation).
+        let (w_diffuse, w_specular) = if fx.attenuation {
+            (f * lambert, f * spec)
+        } else {
+            (lambert, spec)
         };
         let intensity = light.intensity();
         for band in 0..N {
-            let arriving = if fx.attenuation {
-                f * intensity[band]
-            } else {
-                intensity[band]
+            // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could
+            // round an intermediate into the subnormal range, where it has lost relative
+            // accuracy, and a large R would then carry that loss into a normal result (a
+            // fuzzer finding). Formed this way, an intermediate underflows only when the
+            // result is that small too.
+            let i = intensity[band];
+            total[band] += match (fx.diffuse, fx.specular) {
+                (true, true) => i * b.diffuse[band] * w_diffuse + i * b.specular[band] * w_specular,
+                (true, false) => i * b.diffuse[band] * w_diffuse,
+                (false, _) => i * b.specular[band] * w_specular,
             };
-            let reflected = match (fx.diffuse, fx.specular) {
-                (true, true) => b.diffuse[band] * lambert + b.specular[band] * spec,
-                (true, false) => b.diffuse[band] * lambert,
-                (false, _) => b.specular[band] * spec,
-            };
-            total[band] += arriving * reflected;
         }
     }
     total

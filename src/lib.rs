@@ -112,6 +112,7 @@ mod ambient;
 mod attenuation;
 mod error;
 mod illumination;
+mod inv_sqrt;
 mod lambert;
 pub mod led;
 mod light;
@@ -131,6 +132,7 @@ pub use error::{Error, Problem, value_limit};
 pub use illumination::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full, Shader, Terms,
 };
+pub use inv_sqrt::{ExactSqrt, FastInvSqrt, InvSqrt};
 pub use lambert::lambert;
 pub use light::{Light, Source};
 pub use material::Material;

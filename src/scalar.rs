@@ -85,6 +85,11 @@ pub trait Real:
     fn ln(self) -> Self;
     /// `ln(1 + self)`, accurate also for `self` near 0.
     fn ln_1p(self) -> Self;
+    /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
+    /// error ≤ 3.5 %): the exponent halved and negated by one integer subtraction
+    /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
+    /// [`FastInvSqrt`](crate::FastInvSqrt).
+    fn inv_sqrt_seed(self) -> Self;
 
     /// The larger of two values (a select: returns `other` when `self` is NaN).
     #[inline]
@@ -118,7 +123,7 @@ pub trait Real:
 
 /// The forwarding table: one line per function, each to the libm routine for the type.
 macro_rules! forward_to_libm {
-    ($t:ty, $mantissa:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
+    ($t:ty, $mantissa:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
      exp: $exp:path, ln: $ln:path, ln_1p: $ln1p:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
@@ -166,13 +171,17 @@ macro_rules! forward_to_libm {
             fn ln_1p(self) -> Self {
                 $ln1p(self)
             }
+            #[inline]
+            fn inv_sqrt_seed(self) -> Self {
+                <$t>::from_bits($magic - (self.to_bits() >> 1))
+            }
         }
     };
 }
 
-forward_to_libm!(f32, 24, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
+forward_to_libm!(f32, 24, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
     exp: libm::expf, ln: libm::logf, ln_1p: libm::log1pf);
-forward_to_libm!(f64, 53, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
+forward_to_libm!(f64, 53, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
     exp: libm::exp, ln: libm::log, ln_1p: libm::log1p);
 
 #[cfg(test)]

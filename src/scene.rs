@@ -2,6 +2,7 @@
 
 use crate::error::{Error, Problem, check_spectrum, value_limit};
 use crate::illumination::{EffectSet, Effects, Shader};
+use crate::inv_sqrt::InvSqrt;
 use crate::power::Power;
 use crate::{Light, Material, Real, Spectrum, Vec3};
 
@@ -144,6 +145,16 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// `material` bound to this scene with the power strategy `P`.
     #[must_use]
     pub fn shader_with<P: Power<T>>(&self, material: &Material<T, N>) -> Shader<'a, T, N, P> {
+        Shader::new(self, material)
+    }
+
+    /// `material` bound to this scene with the power strategy `P` and the inverse square root
+    /// `R` for normalising directions (see [`FastInvSqrt`](crate::FastInvSqrt)).
+    #[must_use]
+    pub fn shader_tuned<P: Power<T>, R: InvSqrt<T>>(
+        &self,
+        material: &Material<T, N>,
+    ) -> Shader<'a, T, N, P, R> {
         Shader::new(self, material)
     }
 }

@@ -1,5 +1,6 @@
 //! 7.2.3 angle-dependent (specular) reflection: Phong, and the Blinn–Phong variant.
 
+use crate::inv_sqrt::{ExactSqrt, InvSqrt};
 use crate::power::{Base, Exact, Highlight, Power};
 use crate::reflect::mirror;
 use crate::{Real, Vec3};
@@ -101,7 +102,10 @@ fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec
     if !(n_dot_r > T::ZERO) {
         return T::ZERO;
     }
-    P::pow(&P::prepare(nu), L::base(n, r, v, n_dot_r, P::HIGHLIGHT))
+    P::pow(
+        &P::prepare(nu),
+        L::base::<T, ExactSqrt>(n, r, v, n_dot_r, P::HIGHLIGHT),
+    )
 }
 
 /// The base of the power for the cosine between the unit directions `a` and `b`.
@@ -109,12 +113,18 @@ fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec
 /// [`Highlight::Stable`]: `h = |a − b|²/(|a|² + |b|²)`. Since `|a − b|² = |a|² + |b|² − 2a·b`,
 /// this is `1 − a·b/((|a|² + |b|²)/2)`, and `(|a|² + |b|²)/2 = |a||b| + (|a| − |b|)²/2`, so it
 /// is `1 − cos∠(a, b)` up to `O(ε²)`: the lengths' rounding enters relatively, not absolutely.
+/// The division by `x = |a|² + |b|² ≈ 2` is done as a multiplication by `1 − x/4`, exact to
+/// `O((x − 2)²)`, which for unit vectors within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE) is
+/// below `3·10⁻⁹` relative.
 #[inline]
 fn cosine_base<T: Real>(a: Vec3<T>, b: Vec3<T>, formula: Highlight) -> Base<T> {
     match formula {
         Highlight::Stable => {
+            // x = |a|² + |b|² = 2 + δ with |δ| of a few ε for unit inputs, and
+            // 1/x = (1 − x/4)·(1 + O(δ²)): a multiplication instead of a division.
             let d = a - b;
-            Base::from_one_minus_cos(d.dot(d) / (a.dot(a) + b.dot(b)))
+            let x = a.dot(a) + b.dot(b);
+            Base::from_one_minus_cos(d.dot(d) * (T::ONE - x * T::HALF * T::HALF))
         }
         Highlight::Naive => Base::from_cos(a.dot(b)),
     }
@@ -123,8 +133,13 @@ fn cosine_base<T: Real>(a: Vec3<T>, b: Vec3<T>, formula: Highlight) -> Base<T> {
 /// A specular lobe as a type, so the evaluator's kernel is compiled for one of them.
 pub(crate) trait Lobe {
     /// The lobe's power base for unit `n`, `r`, `v` with `n·r > 0`.
-    fn base<T: Real>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, n_dot_r: T, formula: Highlight)
-    -> Base<T>;
+    fn base<T: Real, R: InvSqrt<T>>(
+        n: Vec3<T>,
+        r: Vec3<T>,
+        v: Vec3<T>,
+        n_dot_r: T,
+        formula: Highlight,
+    ) -> Base<T>;
 }
 
 /// The cosine `v·s`, `s = 2(n·r)n − r`.
@@ -132,7 +147,7 @@ pub(crate) struct PhongLobe;
 
 impl Lobe for PhongLobe {
     #[inline]
-    fn base<T: Real>(
+    fn base<T: Real, R: InvSqrt<T>>(
         n: Vec3<T>,
         r: Vec3<T>,
         v: Vec3<T>,
@@ -148,7 +163,7 @@ pub(crate) struct BlinnPhongLobe;
 
 impl Lobe for BlinnPhongLobe {
     #[inline]
-    fn base<T: Real>(
+    fn base<T: Real, R: InvSqrt<T>>(
         n: Vec3<T>,
         r: Vec3<T>,
         v: Vec3<T>,
@@ -156,7 +171,7 @@ impl Lobe for BlinnPhongLobe {
         formula: Highlight,
     ) -> Base<T> {
         (r + v)
-            .try_normalize()
+            .try_normalize_with::<R>()
             .map_or(Base::from_cos(T::ZERO), |h| cosine_base(n, h, formula))
     }
 }

@@ -1,6 +1,7 @@
 //! [`Vec3`]: a point or direction in 3-space, with an overflow-safe length.
 
 use crate::Real;
+use crate::inv_sqrt::{ExactSqrt, InvSqrt};
 use core::ops::{Add, Mul, Neg, Sub};
 
 /// A 3-vector of [`Real`] components: a point (`P`, a light position, the eye) or a direction
@@ -133,7 +134,14 @@ impl<T: Real> Vec3<T> {
     #[inline]
     #[must_use]
     pub fn direction_to(self, target: Self) -> Option<(Self, T)> {
-        match (target - self).normalize_and_length() {
+        self.direction_to_with::<ExactSqrt>(target)
+    }
+
+    /// [`direction_to`](Self::direction_to) with the inverse square root strategy `R`.
+    #[inline]
+    #[must_use]
+    pub fn direction_to_with<R: InvSqrt<T>>(self, target: Self) -> Option<(Self, T)> {
+        match (target - self).normalize_and_length_with::<R>() {
             Some(found) => Some(found),
             None => self.direction_to_half_scale(target),
         }
@@ -169,10 +177,18 @@ impl<T: Real> Vec3<T> {
     #[inline]
     #[must_use]
     pub fn normalize_and_length(self) -> Option<(Self, T)> {
+        self.normalize_and_length_with::<ExactSqrt>()
+    }
+
+    /// [`normalize_and_length`](Self::normalize_and_length) with the inverse square root
+    /// strategy `R` on the direct path (the scaled path is exact whatever `R`).
+    #[inline]
+    #[must_use]
+    pub fn normalize_and_length_with<R: InvSqrt<T>>(self) -> Option<(Self, T)> {
         let l2 = self.length_squared();
         if in_direct_range(l2) {
-            let len = l2.sqrt();
-            return Some((self.div_each(len), len));
+            let (inv, len) = R::inv_sqrt_and_sqrt(l2);
+            return Some((self * inv, len));
         }
         self.normalize_scaled()
     }
@@ -199,12 +215,19 @@ impl<T: Real> Vec3<T> {
     /// The unit vector in the direction of `self`, or `None` for a zero, infinite or NaN vector.
     /// Overflow- and underflow-safe: every representable non-zero length normalises.
     ///
-    /// Accuracy: each component within 2 ulp of the exact quotient on the direct path, 3 on the
-    /// scaled one; the result's length is within `2ε` of 1.
+    /// Accuracy: each component within 1.5 ε of the exact unit vector (measured, see the
+    /// precision table); the result's length is within `2ε` of 1.
     #[inline]
     #[must_use]
     pub fn try_normalize(self) -> Option<Self> {
-        self.normalize_and_length().map(|(dir, _)| dir)
+        self.try_normalize_with::<ExactSqrt>()
+    }
+
+    /// [`try_normalize`](Self::try_normalize) with the inverse square root strategy `R`.
+    #[inline]
+    #[must_use]
+    pub fn try_normalize_with<R: InvSqrt<T>>(self) -> Option<Self> {
+        self.normalize_and_length_with::<R>().map(|(dir, _)| dir)
     }
 
     /// The unit vector in the direction of `self`, or [`ZERO`](Self::ZERO) when there is none

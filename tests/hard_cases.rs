@@ -754,3 +754,43 @@ fn fuzzer_finding_reduced_set_without_attenuation() {
         "the case shows the difference"
     );
 }
+
+/// Fuzzer finding (shade target, f32): a subnormal intensity (8.7e-44, exact as given) times
+/// the attenuation factor 1/8 was rounded on the subnormal grid (3 % off) before a huge
+/// specular coefficient (9.4e13) carried that error into a normal result. The kernel now forms
+/// `I·R` first; the result is within a few ε of the double-double reference.
+#[test]
+fn fuzzer_finding_subnormal_intermediate() {
+    use support::{Case, LightSpec, MaterialSpec, SourceSpec};
+    let case = Case {
+        ambient: [0.0, 2.755_064_9e-40, 1.050_973_8e-43],
+        lights: vec![LightSpec {
+            source: SourceSpec::Point {
+                position: [0.0, 3.587_324e-43, -3.522_870_9e-9],
+                c: [8.0, 4.591_788_8e-40, 0.0],
+                opengl: false,
+            },
+            intensity: [8.688_050_5e-44, 9.803_429e-19, 1.479_771_2e-42],
+        }],
+        material: MaterialSpec {
+            ambient: [0.0, 2.833_986e-41, 2.0],
+            diffuse: [1.829_535_3e-41, 0.0, 1.136_868_4e-13],
+            specular: [93_602_059_386_880.0, 4.561_366_6e-41, 1.551_836_2e-36],
+            shininess: 560_759_654_318_080.0,
+            blinn: false,
+        },
+        point: [-2.997_226e-18, 1.219_129_7e-43, 2.870_772_3e35],
+        normal: [2.592_801_8e-6, 2.715_166_8e-6, -1.342_929e22],
+        eye: [4.536_283_4e-41, 0.0, 0.0],
+    };
+    let got = case.shade::<f32>();
+    let (want, _) = support::reference::shade::<f32>(&case);
+    let want0 = want[0].to_f64();
+    assert!(want0 > 1e-31, "the case has a normal result: {want0:e}");
+    assert_close(
+        "band 0 against the reference",
+        got[0],
+        want0,
+        8.0 * eps::<f32>() * want0,
+    );
+}

@@ -92,8 +92,14 @@ pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material
         // Relative slack for normal results, plus one subnormal spacing η per operation for
         // results below MIN_POSITIVE (this target's first finding: a correctly rounded
         // subnormal ambient product lies up to η/2 above the exact one).
+        // (Since the third finding the kernel forms I·R before any factor ≤ 1, so a subnormal
+        // intermediate can only be amplified afterwards by an OpenGL factor f > 1: η·f_max.)
         let ops = 64.0 * (1 + scene.lights().len()) as f64;
-        let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
+        let f_max = scene.lights().iter().map(|l| match l.source() {
+            phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
+            phong::Source::Directional { .. } => 1.0,
+        }).fold(1.0, f64::max);
+        let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
         let o = out[band].to_f64();
         assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
         assert!(o <= bound + ops * (T::EPSILON.to_f64() * bound + eta), "band {band} = {o} above the bound {bound}");
