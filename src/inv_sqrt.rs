@@ -3,31 +3,35 @@
 //! Only the common, direct path of normalisation uses it (squared lengths in the normal range);
 //! the overflow- and underflow-safe scaled path is always exact.
 
-use crate::Real;
+use crate::{Real, Vec3};
 
-/// A way to compute `1/√x` and `√x` for `x` in `[MIN_POSITIVE/ε, MAX]`.
+/// A way to turn a vector `v` with `x = v·v` in `[MIN_POSITIVE/ε, MAX]` into its direction and
+/// length.
 pub trait InvSqrt<T: Real> {
-    /// `(1/√x, √x)`.
-    fn inv_sqrt_and_sqrt(x: T) -> (T, T);
+    /// `(v/√x, √x)`.
+    fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T);
 }
 
-/// `s = √x` correctly rounded, then `1/s`: one square root and one division.
+/// `s = √x` correctly rounded, then every component divided by `s`: one square root and three
+/// divisions, each correctly rounded.
 ///
-/// Accuracy: `√x` within ½ ulp, `1/√x` within 1 ulp; a normalised vector's components within
-/// 1.5 ε (see the precision table). The default.
+/// Accuracy: the length within ½ ulp, each component within 1.5 ε of the exact unit vector
+/// (the precision table). The default. Measured no slower than multiplying by `1/s` on x86-64
+/// (the divisions overlap), and one ulp more accurate.
 ///
 /// ```
-/// use phong::{ExactSqrt, InvSqrt};
-/// assert_eq!(<ExactSqrt as InvSqrt<f32>>::inv_sqrt_and_sqrt(4.0), (0.5, 2.0));
+/// use phong::{ExactSqrt, InvSqrt, Vec3};
+/// let v = Vec3::new(3.0_f32, 0.0, 4.0);
+/// assert_eq!(<ExactSqrt as InvSqrt<f32>>::unit_and_length(v, 25.0), (Vec3::new(0.6, 0.0, 0.8), 5.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ExactSqrt;
 
 impl<T: Real> InvSqrt<T> for ExactSqrt {
     #[inline]
-    fn inv_sqrt_and_sqrt(x: T) -> (T, T) {
+    fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
         let s = x.sqrt();
-        (T::ONE / s, s)
+        (Vec3::new(v.x / s, v.y / s, v.z / s), s)
     }
 }
 
@@ -39,16 +43,16 @@ impl<T: Real> InvSqrt<T> for ExactSqrt {
 /// as accurate. Directions are then unit vectors to that accuracy.
 ///
 /// ```
-/// use phong::{FastInvSqrt, InvSqrt};
-/// let (inv, s) = <FastInvSqrt as InvSqrt<f32>>::inv_sqrt_and_sqrt(4.0);
-/// assert!((inv - 0.5).abs() < 3e-6 && (s - 2.0).abs() < 1e-5);
+/// use phong::{FastInvSqrt, InvSqrt, Vec3};
+/// let (u, s) = <FastInvSqrt as InvSqrt<f32>>::unit_and_length(Vec3::new(0.0, 2.0, 0.0), 4.0);
+/// assert!((u.y - 1.0).abs() < 5e-6 && (s - 2.0).abs() < 1e-5);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FastInvSqrt;
 
 impl<T: Real> InvSqrt<T> for FastInvSqrt {
     #[inline]
-    fn inv_sqrt_and_sqrt(x: T) -> (T, T) {
+    fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
         let half = x * T::HALF;
         let three_halves = T::ONE + T::HALF;
         let mut y = x.inv_sqrt_seed();
@@ -56,6 +60,6 @@ impl<T: Real> InvSqrt<T> for FastInvSqrt {
         for _ in 0..steps {
             y = y * (three_halves - half * y * y);
         }
-        (y, x * y)
+        (v * y, x * y)
     }
 }

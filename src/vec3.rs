@@ -187,8 +187,7 @@ impl<T: Real> Vec3<T> {
     pub fn normalize_and_length_with<R: InvSqrt<T>>(self) -> Option<(Self, T)> {
         let l2 = self.length_squared();
         if in_direct_range(l2) {
-            let (inv, len) = R::inv_sqrt_and_sqrt(l2);
-            return Some((self * inv, len));
+            return Some(R::unit_and_length(self, l2));
         }
         self.normalize_scaled()
     }

@@ -794,3 +794,57 @@ fn fuzzer_finding_subnormal_intermediate() {
         8.0 * eps::<f32>() * want0,
     );
 }
+
+/// Fuzzer finding (shade target, f64): the smallest subnormal intensity 5e-324 with a
+/// coefficient of 1.7e98 and OpenGL attenuation 1/2. The crate's 3.03e-226 was right; the
+/// fuzzer's bound, the test bound and the double-double reference had each formed `f·I` first,
+/// which underflows to 0. All now form `I·R` first, like the kernel.
+#[test]
+fn fuzzer_finding_underflowing_oracle() {
+    use support::{Case, LightSpec, MaterialSpec, SourceSpec};
+    let big = 1.736_934_399_092_391_7e98;
+    let case = Case {
+        ambient: [
+            2.052_268_400_649_188e-289,
+            1.390_944_360_9e-312,
+            7.7153e-320,
+        ],
+        lights: vec![LightSpec {
+            source: SourceSpec::Point {
+                position: [
+                    3.836_903_139_971_542_4e117,
+                    3.836_982_815_172_03e117,
+                    9.734_698_165_938_42e-309,
+                ],
+                c: [2.0, 1.903_925e-317, 0.0],
+                opengl: true,
+            },
+            intensity: [5e-324, 0.0, 6.4758e-319],
+        }],
+        material: MaterialSpec {
+            ambient: [1.6443e-319, 9.740_130_440_193_877e-309, 0.0],
+            diffuse: [big; 3],
+            specular: [big, 3.131_256_720_251_032_6e-294, 1.737_131_196_078_156e98],
+            shininess: big,
+            blinn: false,
+        },
+        point: [2.730_509e-317, 0.0, 0.0],
+        normal: [0.0, 7.291_122_019_556_398e-304, 3.149_837_5e-315],
+        eye: [5.776_624_326_883_596e-275, -8.109_562_212_591_617e298, 0.0],
+    };
+    let got = case.shade::<f64>();
+    let (want, bound) = support::reference::shade::<f64>(&case);
+    for band in [0, 2] {
+        let (w, b) = (want[band].to_f64(), bound[band].to_f64());
+        assert!(
+            w > 1e-230 && b >= w,
+            "band {band}: the reference and the bound no longer underflow ({w:e}, {b:e})"
+        );
+        assert_close(
+            "against the reference",
+            got[band],
+            w,
+            8.0 * eps::<f64>() * w,
+        );
+    }
+}

@@ -2,6 +2,9 @@
 //! SPEC's model on the exact binary inputs, and enforced: every documented bound must hold,
 //! and must be tight (at most twice the measured maximum plus one ε), so the table cannot
 //! drift from the code in either direction.
+//!
+//! To refresh the table after a change: `PHONG_TABLE_REPORT=1 cargo test --test reference --
+//! --nocapture` prints every measured figure without enforcing any.
 
 mod support;
 
@@ -369,6 +372,9 @@ fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
         "{key} [{name}]: measured {:.3} ε, documented {bound} ε",
         w.eps
     );
+    if std::env::var_os("PHONG_TABLE_REPORT").is_some() {
+        return; // refreshing the table: print every figure, enforce none
+    }
     assert!(
         w.eps <= bound,
         "{key} [{name}]: measured {} ε exceeds the documented {bound} ε at {}",

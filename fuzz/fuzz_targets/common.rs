@@ -87,7 +87,8 @@ pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material
                 phong::Source::Point { attenuation, .. } if attenuated => attenuation.max_factor().to_f64(),
                 _ => 1.0,
             };
-            bound += f * l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64());
+            // I·R first, as the kernel does: f·I can underflow where I·R·f does not (a finding).
+            bound += l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64()) * f;
         }
         // Relative slack for normal results, plus one subnormal spacing η per operation for
         // results below MIN_POSITIVE (this target's first finding: a correctly rounded

@@ -237,7 +237,7 @@ pub fn upper_bound<T: Real, const N: usize>(
         };
         let il = sp64(light.intensity());
         for i in 0..N {
-            b[i] += f * il[i] * (rd[i] + rw[i]);
+            b[i] += il[i] * (rd[i] + rw[i]) * f; // I·R first: f·I may underflow where the product does not
         }
     }
     b

@@ -97,7 +97,9 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
             },
         };
         for i in 0..3 {
-            bound[i] = bound[i] + f * il[i] * (rd[i] + rw[i]);
+            // I·R first: double-double has f64's exponent range, so f·I can underflow
+            // where the whole product does not.
+            bound[i] = bound[i] + il[i] * (rd[i] + rw[i]) * f;
         }
         let (Some(n), Some(r)) = (normal, r) else {
             continue;
@@ -113,7 +115,7 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
         };
         let lambert = c.min(Dd::ONE);
         for i in 0..3 {
-            out[i] = out[i] + f * il[i] * (rd[i] * lambert + rw[i] * s);
+            out[i] = out[i] + (il[i] * rd[i] * lambert + il[i] * rw[i] * s) * f;
         }
     }
     (out, bound)
