@@ -136,7 +136,9 @@ pub use inv_sqrt::{ExactSqrt, FastInvSqrt, InvSqrt};
 pub use lambert::lambert;
 pub use light::{Light, Source};
 pub use material::Material;
-pub use power::{Base, Exact, Highlight, Naive, Power, Powf};
+pub use power::{
+    Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,
+};
 pub use reflect::reflect;
 pub use scalar::Real;
 pub use scene::Scene;

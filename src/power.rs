@@ -181,3 +181,267 @@ impl<T: Real, P: Power<T>> Power<T> for Naive<P> {
         P::pow(prepared, base)
     }
 }
+
+/// `t^n` by repeated squaring, with `n = round(ν)`: about `2·log₂ n` multiplications, no
+/// transcendental function. It uses the [`Naive`](Highlight::Naive) cosine (it needs `t`, and
+/// forming `t = 1 − h` from a stable `h` rounds the same way).
+///
+/// - Integral ν: `t^ν` up to the multiplications' rounding (relative error at most about
+///   `n·ε/2`; see the strategies table in [`precision`](crate::precision) for the measured figure).
+/// - Non-integral ν is **rounded to the nearest integer**: the exponent moves by up to ½,
+///   which changes `t^ν` by up to about `1/(2e·ν)` absolute (0.018 at ν = 10).
+/// - ν above 2³²−1 saturates there (`t^ν` is then 0 unless `t = 1`).
+///
+/// ```
+/// use phong::{Base, IntegerPower, Power};
+/// let n = <IntegerPower as Power<f64>>::prepare(40.0);
+/// assert_eq!(n, 40);
+/// assert!((IntegerPower::pow(&n, Base::from_cos(0.9_f64)) - 0.9_f64.powi(40)).abs() < 1e-16);
+/// assert_eq!(IntegerPower::pow(&<IntegerPower as Power<f64>>::prepare(0.0), Base::from_cos(0.0)), 1.0);
+/// assert_eq!(<IntegerPower as Power<f32>>::prepare(5.5), 6);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct IntegerPower;
+
+impl<T: Real> Power<T> for IntegerPower {
+    type Prepared = u32;
+    const HIGHLIGHT: Highlight = Highlight::Naive;
+
+    #[inline]
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "`as` saturates: documented"
+    )]
+    fn prepare(exponent: T) -> u32 {
+        (exponent.to_f64() + 0.5) as u32
+    }
+
+    #[inline]
+    fn pow(n: &u32, base: Base<T>) -> T {
+        let (mut result, mut square, mut e) = (T::ONE, base.cos, *n);
+        while e > 0 {
+            if e & 1 == 1 {
+                result *= square;
+            }
+            square *= square;
+            e >>= 1;
+        }
+        result
+    }
+}
+
+/// The range of `u = ν·h` a [`Table`] covers: beyond it `(1 − h)^ν < e^(−20) ≈ 2·10⁻⁹`, which
+/// the table returns as 0.
+const TABLE_RANGE: f64 = 20.0;
+
+/// `t^ν` from a table of `SIZE` values with linear interpolation, built once per material.
+///
+/// The table is indexed by `u = ν·h` (`h = 1 − t`, from the stable highlight) over
+/// `[0, min(ν, 20)]`, where `(1 − u/ν)^ν` has a second derivative at most 1 for every ν:
+/// the interpolation error is about `Δu²/8` with `Δu = min(ν, 20)/(SIZE − 1)` — measured
+/// `8·10⁻⁴` for `SIZE = 256` and `5·10⁻⁵` for 1024 — *whatever ν*. (Mesa's old software
+/// lighting tabulated `cos^ν` uniformly in `cos`, 256 entries, and fell back to `powf` in the
+/// last interval; that layout's error grows with ν, as the highlight narrows to a few
+/// intervals.) Costs `SIZE` values of storage in the bound [`Shader`](crate::Shader).
+///
+/// Precondition: `SIZE ≥ 2` (checked at compile time).
+///
+/// ```
+/// use phong::{Base, Power, Table};
+/// let t = <Table<1024> as Power<f32>>::prepare(40.0);
+/// let exact = 0.95_f32.powf(40.0);
+/// assert!((Table::<1024>::pow(&t, Base::from_cos(0.95_f32)) - exact).abs() < 5e-5);
+/// assert_eq!(Table::<1024>::pow(&t, Base::from_cos(1.0_f32)), 1.0);
+/// assert_eq!(Table::<1024>::pow(&t, Base::from_cos(0.0_f32)), 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Table<const SIZE: usize>;
+
+/// A [`Table`]'s values for one exponent.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TableValues<T, const SIZE: usize> {
+    values: [T; SIZE],
+    /// `(SIZE − 1)/h_max`: from `h` to a fractional index.
+    scale: T,
+}
+
+impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
+    type Prepared = TableValues<T, SIZE>;
+
+    fn prepare(exponent: T) -> Self::Prepared {
+        const { assert!(SIZE >= 2, "a Table needs at least 2 entries") };
+        let h_max = if exponent > T::ZERO {
+            (T::from_f64(TABLE_RANGE) / exponent).min(T::ONE)
+        } else {
+            T::ONE
+        };
+        let last = T::from_f64((SIZE - 1) as f64);
+        let values = core::array::from_fn(|i| {
+            Exact::pow(
+                &exponent,
+                Base::from_one_minus_cos(h_max * T::from_f64(i as f64) / last),
+            )
+        });
+        TableValues {
+            values,
+            scale: last / h_max,
+        }
+    }
+
+    #[inline]
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "x is in [0, SIZE − 1] here"
+    )]
+    fn pow(t: &Self::Prepared, base: Base<T>) -> T {
+        let x = base.one_minus_cos * t.scale;
+        if !(x < T::from_f64((SIZE - 1) as f64)) {
+            // Past the table: the last entry is either (1 − 1)^ν = 0 (h_max = 1) or below
+            // e^(−20), and the function only falls further.
+            return if x == T::from_f64((SIZE - 1) as f64) {
+                t.values[SIZE - 1]
+            } else {
+                T::ZERO
+            };
+        }
+        let i = x.to_f64() as usize;
+        let frac = x - T::from_f64(i as f64);
+        let (a, b) = (t.values[i], t.values[i + 1]);
+        a + (b - a) * frac
+    }
+}
+
+/// Schlick's rational approximation `t/(ν − ν·t + t) = t/(ν·h + t)` (1994): one division.
+///
+/// Not a close approximation of `t^ν` — it falls off more slowly (a broader tail) — but
+/// monotone, exact at `t = 0` and `t = 1`, and in `[0, 1]`. Its maximum absolute error against
+/// `t^ν` is about 0.2 for ν ≥ 5 (the strategies table has the figures).
+///
+/// ```
+/// use phong::{Base, Power, Schlick};
+/// let nu = <Schlick as Power<f32>>::prepare(10.0);
+/// assert_eq!(Schlick::pow(&nu, Base::from_cos(1.0_f32)), 1.0);
+/// assert_eq!(Schlick::pow(&nu, Base::from_cos(0.5_f32)), 0.5 / 5.5);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Schlick;
+
+impl<T: Real> Power<T> for Schlick {
+    type Prepared = T;
+
+    #[inline]
+    fn prepare(exponent: T) -> T {
+        exponent
+    }
+
+    #[inline]
+    fn pow(nu: &T, base: Base<T>) -> T {
+        let den = *nu * base.one_minus_cos + base.cos;
+        // ν = 0, or t = 0 with ν·h = 0: both mean x⁰ = 1 or 0/0; SPEC decision 3 says 1 for ν = 0.
+        if !(den > T::ZERO) {
+            return if *nu == T::ZERO { T::ONE } else { T::ZERO };
+        }
+        if *nu == T::ZERO {
+            T::ONE
+        } else {
+            (base.cos / den).min(T::ONE)
+        }
+    }
+}
+
+/// `t^ν = 2^(ν·log₂ t)` with polynomial `log₂` and `exp2` of this crate's own design: no libm
+/// call, one division, about 30 operations.
+///
+/// - `ln(1 − h)` for `h ≤ 1 − √½` as `2·atanh(s)`, `s = −h/(2 − h)`, from the stable `h` (so a
+///   sharp highlight keeps its digits); otherwise `t = m·2^e` (`m` in `[√½, √2)`) and
+///   `ln t = e·ln 2 + 2·atanh((m − 1)/(m + 1))`. Both series, `2s(1 + s²/3 + s⁴/5 + s⁶/7 + s⁸/9)`,
+///   have `|s| ≤ 0.172`: truncation below `2·10⁻⁹` relative.
+/// - `2^y` for `y = ν·log₂ t ≤ 0`: `y = k + f`, `k = round(y)`, `|f| ≤ ½`, `2^f` by its
+///   Taylor polynomial of degree 7 (error below `10⁻⁹`), times `2^k` built from the exponent
+///   bits. Results below the type's smallest normal are returned as 0.
+///
+/// Accuracy (measured, the strategies table in [`precision`](crate::precision)): below
+/// `1.1·10⁻⁷` absolute in f32 for every ν — as accurate as [`Exact`] — and `5.5·10⁻⁹` in f64,
+/// where the polynomials' truncation, chosen for f32, dominates.
+///
+/// ```
+/// use phong::{Base, FastPow, Power};
+/// let nu = <FastPow as Power<f32>>::prepare(40.0);
+/// assert!((FastPow::pow(&nu, Base::from_cos(0.95_f32)) - 0.95_f32.powf(40.0)).abs() < 1e-6);
+/// assert_eq!(FastPow::pow(&nu, Base::from_cos(1.0_f32)), 1.0);
+/// assert_eq!(FastPow::pow(&nu, Base::from_cos(0.0_f32)), 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FastPow;
+
+/// `2·atanh(s)/s − 2 = 2(s²/3 + s⁴/5 + s⁶/7 + s⁸/9)` as a polynomial in `z = s²`, so that
+/// `ln((1 + s)/(1 − s)) = 2s + s·atanh_tail(s²)`.
+#[inline]
+fn atanh_tail<T: Real>(z: T) -> T {
+    let c = |x: f64| T::from_f64(x);
+    z * (c(2.0 / 3.0) + z * (c(2.0 / 5.0) + z * (c(2.0 / 7.0) + z * c(2.0 / 9.0))))
+}
+
+/// `(ln 2)^k / k!` for `k = 1..=7`: the Taylor coefficients of `2^f = e^(f·ln 2)`.
+const EXP2_TAYLOR: [f64; 7] = [
+    0.693_147_180_559_945_3,
+    0.240_226_506_959_100_7,
+    0.055_504_108_664_821_576,
+    0.009_618_129_107_628_477,
+    0.001_333_355_814_642_844_1,
+    0.000_154_035_303_933_816_06,
+    1.525_273_380_405_983_8e-5,
+];
+
+/// `2^f` for `|f| ≤ ½`: Taylor series of `e^(f·ln 2)` to degree 7 (truncation below `10⁻⁹`),
+/// in Horner form.
+#[inline]
+fn exp2_unit<T: Real>(f: T) -> T {
+    EXP2_TAYLOR
+        .iter()
+        .rev()
+        .fold(T::ZERO, |acc, &c| (acc + T::from_f64(c)) * f)
+        + T::ONE
+}
+
+impl<T: Real> Power<T> for FastPow {
+    type Prepared = T;
+
+    #[inline]
+    fn prepare(exponent: T) -> T {
+        exponent * T::from_f64(core::f64::consts::LOG2_E)
+    }
+
+    #[inline]
+    #[allow(
+        clippy::cast_possible_truncation,
+        reason = "y is limited to the exponent range first"
+    )]
+    fn pow(nu_log2e: &T, base: Base<T>) -> T {
+        if *nu_log2e == T::ZERO {
+            return T::ONE;
+        }
+        let h = base.one_minus_cos;
+        let ln_t = if h <= T::from_f64(1.0 - core::f64::consts::FRAC_1_SQRT_2) {
+            let s = h / (h - T::TWO); // in [−0.172, 0]
+            s * (T::TWO + atanh_tail(s * s))
+        } else {
+            if !(base.cos > T::ZERO) {
+                return T::ZERO;
+            }
+            let (m, e) = base.cos.split_exponent();
+            let s = (m - T::ONE) / (m + T::ONE);
+            T::from_f64(f64::from(e) * core::f64::consts::LN_2) + s * (T::TWO + atanh_tail(s * s))
+        };
+        let y = *nu_log2e * ln_t; // log₂(t^ν) = ν·log₂e·ln t ≤ 0
+        let lowest = T::from_f64(f64::from(T::MIN_EXP - 1));
+        if !(y >= lowest) {
+            return T::ZERO;
+        }
+        // k = round(y) for y in [MIN_EXP − 1, 0]: the cast truncates the non-negative −y + ½.
+        let k = -((T::HALF - y).to_f64() as i32);
+        (exp2_unit(y - T::from_f64(f64::from(k))).times_pow2(k)).min(T::ONE)
+    }
+}

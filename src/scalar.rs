@@ -67,6 +67,9 @@ pub trait Real:
     const MIN_POSITIVE: Self;
     /// Number of significand bits, including the implicit one (24 for f32, 53 for f64).
     const MANTISSA_DIGITS: u32;
+    /// One more than the smallest normal exponent: `MIN_POSITIVE = 2^(MIN_EXP − 1)` (−125 for
+    /// f32, −1021 for f64, as in `core`).
+    const MIN_EXP: i32;
 
     /// Rounds an `f64` to this type (exact for `f64`).
     fn from_f64(x: f64) -> Self;
@@ -90,6 +93,12 @@ pub trait Real:
     /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
     /// [`FastInvSqrt`](crate::FastInvSqrt).
     fn inv_sqrt_seed(self) -> Self;
+    /// `(m, e)` with `self = m·2^e` and `m` in `[√½, √2)`, for positive normal `self` (a bit
+    /// split, exact). Used by [`FastPow`](crate::FastPow)'s logarithm.
+    fn split_exponent(self) -> (Self, i32);
+    /// `self·2^k` for `k` in `[-126, 127]` (f32) or `[-1022, 1023]` (f64): the exponent bits
+    /// of `2^k` built directly (exact). Used by [`FastPow`](crate::FastPow)'s `exp2`.
+    fn times_pow2(self, k: i32) -> Self;
 
     /// The larger of two values (a select: returns `other` when `self` is NaN).
     #[inline]
@@ -123,7 +132,7 @@ pub trait Real:
 
 /// The forwarding table: one line per function, each to the libm routine for the type.
 macro_rules! forward_to_libm {
-    ($t:ty, $mantissa:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
+    ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
      exp: $exp:path, ln: $ln:path, ln_1p: $ln1p:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
@@ -134,6 +143,7 @@ macro_rules! forward_to_libm {
             const MAX: Self = <$t>::MAX;
             const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
             const MANTISSA_DIGITS: u32 = $mantissa;
+            const MIN_EXP: i32 = <$t>::MIN_EXP;
 
             #[inline]
             #[allow(
@@ -175,13 +185,53 @@ macro_rules! forward_to_libm {
             fn inv_sqrt_seed(self) -> Self {
                 <$t>::from_bits($magic - (self.to_bits() >> 1))
             }
+            #[inline]
+            #[allow(
+                clippy::cast_possible_wrap,
+                clippy::cast_possible_truncation,
+                reason = "exponent field fits i32"
+            )]
+            fn split_exponent(self) -> (Self, i32) {
+                const FRACTION: u32 = $mantissa - 1;
+                let bits = self.to_bits();
+                let biased =
+                    ((bits >> FRACTION) & ((1 << (<$t>::BITS_WIDTH - $mantissa)) - 1)) as i32;
+                // m in [1, 2), then moved to [√½, √2) so that ln m is small.
+                let mut e = biased - $bias;
+                let mut m = <$t>::from_bits(
+                    (bits & ((1 << FRACTION) - 1)) | (($bias as $bits) << FRACTION),
+                );
+                if m > core::f64::consts::SQRT_2 as $t {
+                    m *= 0.5;
+                    e += 1;
+                }
+                (m, e)
+            }
+            #[inline]
+            #[allow(
+                clippy::cast_sign_loss,
+                reason = "k + bias is positive for k in the documented range"
+            )]
+            fn times_pow2(self, k: i32) -> Self {
+                self * <$t>::from_bits(((k + $bias) as $bits) << ($mantissa - 1))
+            }
         }
     };
 }
 
-forward_to_libm!(f32, 24, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
+trait BitsWidth {
+    const BITS_WIDTH: u32;
+}
+impl BitsWidth for f32 {
+    const BITS_WIDTH: u32 = 32;
+}
+impl BitsWidth for f64 {
+    const BITS_WIDTH: u32 = 64;
+}
+
+forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
     exp: libm::expf, ln: libm::logf, ln_1p: libm::log1pf);
-forward_to_libm!(f64, 53, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
+forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
     exp: libm::exp, ln: libm::log, ln_1p: libm::log1p);
 
 #[cfg(test)]

@@ -548,3 +548,90 @@ fn error_against_light_count() {
         enforce(&key, 1, "f64", &light_count_error::<f64>(count, cases));
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The power strategies: maximum absolute error over t in [0, 1] for each documented ν.
+// ---------------------------------------------------------------------------------------
+
+/// The exponents of the strategies table.
+const STRATEGY_NUS: [f64; 6] = [1.0, 5.0, 10.0, 40.0, 128.0, 1000.0];
+
+/// Bases: 2¹⁶ values of t spread uniformly over [0, 1], and 2¹⁶ values of h = x/ν with x in
+/// [0, 30], where the power falls from 1 to e^(−30) and a strategy's error shows.
+fn bases<T: Real>(nu: f64) -> Vec<phong::Base<T>> {
+    let n = 1 << 16;
+    let uniform = (0..=n).map(|i| phong::Base::from_cos(T::from_f64(f64::from(i) / f64::from(n))));
+    let highlight = (0..n).map(|i| {
+        phong::Base::from_one_minus_cos(T::from_f64(
+            30.0 * f64::from(i) / f64::from(n) / nu.max(1.0),
+        ))
+    });
+    uniform.chain(highlight).collect()
+}
+
+/// The largest `|P(t) − t^ν|` for the strategy `P`, exact against the input it uses: `1 − h`
+/// for the stable strategies, `t` itself for the naive ones.
+fn strategy_error<T: Real, P: Power<T>>(nu: f64) -> f64 {
+    let nu_t = T::from_f64(nu);
+    let prepared = P::prepare(nu_t);
+    let nu_dd = Dd::from(nu_t.to_f64());
+    let mut worst = 0.0f64;
+    for b in bases::<T>(nu) {
+        let got = P::pow(&prepared, b).to_f64();
+        assert!(
+            (0.0..=1.0).contains(&got),
+            "{} at {b:?}, ν = {nu}: {got}",
+            core::any::type_name::<P>()
+        );
+        let x = match P::HIGHLIGHT {
+            phong::Highlight::Stable => Dd::ONE - Dd::from(b.one_minus_cos.to_f64()),
+            phong::Highlight::Naive => Dd::from(b.cos.to_f64()),
+        };
+        let want = x.powf(nu_dd);
+        worst = worst.max((Dd::from(got) - want).to_f64().abs());
+    }
+    worst
+}
+
+/// Enforces one strategy row (absolute errors): every figure holds, none is looser than twice
+/// the measurement plus one ε of the type.
+fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
+    let documented = documented(key);
+    assert_eq!(
+        documented.len(),
+        STRATEGY_NUS.len(),
+        "{key}: one figure per ν"
+    );
+    for (nu, bound) in STRATEGY_NUS.into_iter().zip(documented) {
+        let measured = strategy_error::<T, P>(nu);
+        println!("{key} ν = {nu}: measured {measured:.2e}, documented {bound:.2e}");
+        if std::env::var_os("PHONG_TABLE_REPORT").is_some() {
+            continue;
+        }
+        assert!(
+            measured <= bound,
+            "{key} ν = {nu}: measured {measured:e} exceeds the documented {bound:e}"
+        );
+        assert!(
+            bound <= 2.0 * measured + eps::<T>(),
+            "{key} ν = {nu}: documented {bound:e} is loose (measured {measured:e})"
+        );
+    }
+}
+
+#[test]
+fn power_strategies() {
+    use phong::{FastPow, IntegerPower, Schlick, Table};
+    enforce_strategy::<f32, Exact>("`Exact` f32");
+    enforce_strategy::<f64, Exact>("`Exact` f64");
+    enforce_strategy::<f32, Powf>("`Powf` f32");
+    enforce_strategy::<f64, Powf>("`Powf` f64");
+    enforce_strategy::<f32, IntegerPower>("`IntegerPower` f32");
+    enforce_strategy::<f64, IntegerPower>("`IntegerPower` f64");
+    enforce_strategy::<f32, Table<256>>("`Table<256>` f32");
+    enforce_strategy::<f32, Table<1024>>("`Table<1024>` f32");
+    enforce_strategy::<f64, Table<1024>>("`Table<1024>` f64");
+    enforce_strategy::<f32, Schlick>("`Schlick` f32");
+    enforce_strategy::<f32, FastPow>("`FastPow` f32");
+    enforce_strategy::<f64, FastPow>("`FastPow` f64");
+}
