@@ -386,7 +386,7 @@ fn atanh_tail<T: Real>(z: T) -> T {
 
 /// `(ln 2)^k / k!` for `k = 1..=7`: the Taylor coefficients of `2^f = e^(f·ln 2)`.
 const EXP2_TAYLOR: [f64; 7] = [
-    0.693_147_180_559_945_3,
+    core::f64::consts::LN_2,
     0.240_226_506_959_100_7,
     0.055_504_108_664_821_576,
     0.009_618_129_107_628_477,
