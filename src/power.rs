@@ -94,7 +94,7 @@ pub trait Power<T: Real> {
 ///
 /// Accuracy: `exp(y(1 + δ))` with `|δ| ≤ 2ε` (log1p and the product) is off by `|y|·2ε·e^y`,
 /// at most `2ε/e` absolute for every ν: the power adds less than one ε to the base's own
-/// error. See the crate's precision table.
+/// error. Results that would be subnormal are returned as 0. See the crate's precision table.
 ///
 /// ```
 /// use phong::{Base, Exact, Power};
@@ -122,8 +122,15 @@ impl<T: Real> Power<T> for Exact {
         if *nu == T::ZERO {
             return T::ONE; // x⁰ = 1, also where ln(1 − h) = −∞
         }
-        // h = 1 gives ln 0 = −∞ and exp(−∞) = 0; the product ν·(−∞) stays −∞ for ν > 0.
-        (*nu * (-base.one_minus_cos).ln_1p()).exp().min(T::ONE)
+        // h = 1 gives ln 0 = −∞; the product ν·(−∞) stays −∞ for ν > 0.
+        let y = *nu * (-base.one_minus_cos).ln_1p();
+        // Below ln(MIN_POSITIVE) the result would be subnormal: return 0 (an error below
+        // MIN_POSITIVE) instead, which skips exp for most points outside a highlight and keeps
+        // subnormal arithmetic (slow on x86) out of the kernel.
+        if !(y >= T::MIN_POSITIVE.ln()) {
+            return T::ZERO;
+        }
+        y.exp().min(T::ONE)
     }
 }
 

@@ -110,6 +110,39 @@ mod check {
         let (i, f) = per_led(shaded - empty);
         hprintln!("cost: {}.{} instructions per shaded LED (one point light, diffuse + specular, f32)", i, f);
 
+        // The same scene with each power strategy (through a bound Shader, run-time selection).
+        macro_rules! strategy {
+            ($name:literal, $p:ty) => {{
+                let shader = cost_scene.shader_with::<$p>(&m);
+                let t = ticks(&p.SYST, || {
+                    for &(pt, n) in &leds {
+                        let (pt, n) = black_box((pt, n));
+                        sink += shader.shade(pt, n, scene::EYE)[0];
+                    }
+                });
+                let (i, f) = per_led(t.saturating_sub(empty));
+                hprintln!("cost: {}.{} instructions per shaded LED with {} (Shader)", i, f, $name);
+            }};
+        }
+        strategy!("Exact", phong::Exact);
+        strategy!("FastPow", phong::FastPow);
+        strategy!("IntegerPower", phong::IntegerPower);
+        strategy!("Table<256>", phong::Table<256>);
+        strategy!("Schlick", phong::Schlick);
+        strategy!("Powf", phong::Powf);
+        {
+            let shader = cost_scene.shader_tuned::<phong::FastPow, phong::FastInvSqrt>(&m);
+            let t = ticks(&p.SYST, || {
+                for &(pt, n) in &leds {
+                    let (pt, n) = black_box((pt, n));
+                    sink += shader.shade(pt, n, scene::EYE)[0];
+                }
+            });
+            let (i, f) = per_led(t.saturating_sub(empty));
+            hprintln!("cost: {}.{} instructions per shaded LED with FastPow + FastInvSqrt (Shader)", i, f);
+        }
+        black_box(sink);
+
         // The same scene in f64, for the docs' "what f64 costs" figure.
         let light64 = [Light::point(scene::moving_light(5).into_f64(), Rgb::splat(1.0f64), Attenuation::NONE).unwrap()];
         let scene64 = Scene::new(Spectrum::ZERO, &light64).unwrap();

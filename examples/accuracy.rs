@@ -1,0 +1,502 @@
+//! What accuracy costs in time: every power strategy and knob, and every effect set, measured
+//! on one fixed, seeded set of scenes against the exact f64 evaluation.
+//!
+//! `cargo run --release --example accuracy [-- --quick] [--out DIR]` prints two Markdown tables
+//! (strategy, scalar, max abs error, mean abs error, share of 8-bit outputs that differ from
+//! the reference, ns per evaluation, speed-up against `Exact`) and writes `DIR/accuracy.svg`
+//! and `DIR/effects.svg` (error against time, log-log, Pareto front marked). `DIR` defaults to
+//! `target/`. Times are in-process: one warm-up pass, then the median of repeated passes.
+//! `--quick` (for CI) uses fewer scenes and repeats.
+
+use phong::led::quantise;
+use phong::{
+    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt,
+    FastInvSqrt, FastPow, Full, IntegerPower, InvSqrt, Light, Material, Naive, Power, Powf, Real,
+    Scene, Schlick, Spectrum, Table, Vec3,
+};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::Instant;
+
+/// One scene: lights, a material, and the points (with normals) of a unit sphere seen by it.
+struct SceneSpec {
+    lights: Vec<([f64; 3], [f64; 3], [f64; 3])>, // position, intensity, attenuation c
+    ambient: [f64; 3],
+    material: [[f64; 3]; 3],
+    shininess: f64,
+}
+
+const EYE: [f64; 3] = [0.0, 0.0, 5.0];
+
+/// SplitMix64, so the scene set is the same on every run and machine.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+fn scenes(count: usize) -> Vec<SceneSpec> {
+    let mut rng = Rng(0x6163_6375_7261_6379);
+    const NUS: [f64; 6] = [5.0, 10.0, 20.0, 40.0, 80.0, 128.0];
+    (0..count)
+        .map(|_| {
+            let lights = (0..1 + (rng.next() * 3.0) as usize)
+                .map(|_| {
+                    let pos = [
+                        rng.range(-4.0, 4.0),
+                        rng.range(-4.0, 4.0),
+                        rng.range(1.0, 6.0),
+                    ];
+                    let i = [0; 3].map(|_| rng.range(0.2, 1.0));
+                    (pos, i, [1.0, rng.range(0.0, 0.2), rng.range(0.0, 0.05)])
+                })
+                .collect();
+            SceneSpec {
+                lights,
+                ambient: [0; 3].map(|_| rng.range(0.0, 0.15)),
+                material: [
+                    [0; 3].map(|_| rng.range(0.0, 0.3)),
+                    [0; 3].map(|_| rng.range(0.2, 0.8)),
+                    [0; 3].map(|_| rng.range(0.1, 0.6)),
+                ],
+                shininess: NUS[(rng.next() * NUS.len() as f64) as usize],
+            }
+        })
+        .collect()
+}
+
+/// Points on the visible half of the unit sphere, on a fixed spiral.
+fn sphere_points(count: usize) -> Vec<[f64; 3]> {
+    (0..count)
+        .map(|i| {
+            let z = 1.0 - (i as f64 + 0.5) / count as f64; // visible hemisphere, z in (0, 1)
+            let r = (1.0 - z * z).sqrt();
+            let a = i as f64 * 2.399_963_229_728_653;
+            [r * a.cos(), r * a.sin(), z]
+        })
+        .collect()
+}
+
+fn v<T: Real>(a: [f64; 3]) -> Vec3<T> {
+    Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]))
+}
+
+fn sp<T: Real>(a: [f64; 3]) -> Spectrum<T, 3> {
+    Spectrum::from(a.map(T::from_f64))
+}
+
+/// The scenes of the set, built in `T`, and the sphere points.
+struct Built<T> {
+    lights: Vec<Vec<Light<T, 3>>>,
+    materials: Vec<Material<T, 3>>,
+    ambient: Vec<Spectrum<T, 3>>,
+    points: Vec<Vec3<T>>,
+}
+
+impl<T: Real> Built<T> {
+    fn new(specs: &[SceneSpec], pts: &[[f64; 3]]) -> Self {
+        let light = |&(p, i, c): &([f64; 3], [f64; 3], [f64; 3])| {
+            let a = Attenuation::clamped(T::from_f64(c[0]), T::from_f64(c[1]), T::from_f64(c[2]))
+                .unwrap();
+            Light::point(v(p), sp(i), a).unwrap()
+        };
+        Self {
+            lights: specs
+                .iter()
+                .map(|s| s.lights.iter().map(light).collect())
+                .collect(),
+            materials: specs
+                .iter()
+                .map(|s| {
+                    Material::new(
+                        sp(s.material[0]),
+                        sp(s.material[1]),
+                        sp(s.material[2]),
+                        T::from_f64(s.shininess),
+                    )
+                    .unwrap()
+                })
+                .collect(),
+            ambient: specs.iter().map(|s| sp(s.ambient)).collect(),
+            points: pts.iter().map(|&p| v(p)).collect(),
+        }
+    }
+
+    fn scenes(&self) -> Vec<Scene<'_, T, 3>> {
+        self.lights
+            .iter()
+            .zip(&self.ambient)
+            .map(|(l, a)| Scene::new(*a, l).unwrap())
+            .collect()
+    }
+
+    /// Runs `pass` once to warm up and `repeats` times timed: every output band as f64 and the
+    /// median ns per evaluation.
+    fn time(&self, repeats: usize, mut pass: impl FnMut(&mut Vec<[T; 3]>)) -> (Vec<f64>, f64) {
+        let evaluations = self.materials.len() * self.points.len();
+        let mut out = Vec::with_capacity(evaluations);
+        pass(&mut out);
+        let mut times: Vec<f64> = (0..repeats)
+            .map(|_| {
+                out.clear();
+                let start = Instant::now();
+                pass(&mut out);
+                black_box(&out);
+                start.elapsed().as_secs_f64() * 1e9 / evaluations as f64
+            })
+            .collect();
+        times.sort_by(f64::total_cmp);
+        (
+            out.into_iter().flatten().map(Real::to_f64).collect(),
+            times[times.len() / 2],
+        )
+    }
+}
+
+/// Strategy `P` with inverse square root `R`; each scene is bound once, before timing, so a
+/// strategy's per-material set-up (a table) is not counted per point.
+fn strategy<T: Real, P: Power<T>, R: InvSqrt<T>>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
+    let scenes = b.scenes();
+    let shaders: Vec<_> = scenes
+        .iter()
+        .zip(&b.materials)
+        .map(|(s, m)| s.shader_tuned::<P, R>(m))
+        .collect();
+    let eye = v(EYE);
+    b.time(repeats, |out| {
+        for sh in &shaders {
+            out.extend(
+                b.points
+                    .iter()
+                    .map(|&p| <[T; 3]>::from(sh.shade(black_box(p), p, eye))),
+            );
+        }
+    })
+}
+
+/// The compile-time effect set `E` with the exact power.
+fn effect_set<T: Real, E: EffectSet>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
+    let scenes = b.scenes();
+    let eye = v(EYE);
+    b.time(repeats, |out| {
+        for (s, m) in scenes.iter().zip(&b.materials) {
+            out.extend(
+                b.points
+                    .iter()
+                    .map(|&p| <[T; 3]>::from(s.shade_with::<E>(m, black_box(p), p, eye))),
+            );
+        }
+    })
+}
+
+struct Row {
+    name: String,
+    scalar: &'static str,
+    max: f64,
+    mean: f64,
+    share: f64,
+    ns: f64,
+}
+
+fn row(name: &str, scalar: &'static str, (values, ns): (Vec<f64>, f64), reference: &[f64]) -> Row {
+    let (mut max, mut sum, mut differ) = (0.0f64, 0.0, 0usize);
+    for (&x, &r) in values.iter().zip(reference) {
+        let e = (x - r).abs();
+        max = max.max(e);
+        sum += e;
+        differ += usize::from(quantise(x) != quantise(r));
+    }
+    Row {
+        name: name.to_owned(),
+        scalar,
+        max,
+        mean: sum / values.len() as f64,
+        share: differ as f64 / values.len() as f64,
+        ns,
+    }
+}
+
+fn table(title: &str, rows: &[Row], baseline: &str) -> String {
+    let base = rows
+        .iter()
+        .find(|r| r.name == baseline && r.scalar == "f32")
+        .map_or(1.0, |r| r.ns);
+    let mut s = format!(
+        "### {title}\n\n| strategy | scalar | max abs error | mean abs error | 8-bit outputs differing | ns / evaluation | speed-up vs {baseline} f32 |\n| --- | --- | --- | --- | --- | --- | --- |\n"
+    );
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.1e} | {:.1e} | {:.4} % | {:.1} | {:.2}× |",
+            r.name,
+            r.scalar,
+            r.max,
+            r.mean,
+            100.0 * r.share,
+            r.ns,
+            base / r.ns
+        );
+    }
+    s
+}
+
+/// Error against time on log-log axes; the Pareto front (no other point both faster and more
+/// accurate) is drawn as a line and its points filled.
+fn svg(title: &str, rows: &[Row]) -> String {
+    let (w, h, left, right, top, bottom) = (760.0, 480.0, 80.0, 220.0, 40.0, 60.0);
+    let floor = 1e-17; // an error of 0 (the reference itself) is drawn here
+    let pts: Vec<(f64, f64, &Row)> = rows.iter().map(|r| (r.ns, r.max.max(floor), r)).collect();
+    let (tmin, tmax) = pts
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let (xl, xh) = ((tmin * 0.8).log10().floor(), (tmax * 1.25).log10().ceil());
+    let (el, eh) = (
+        pts.iter()
+            .map(|p| p.1)
+            .fold(f64::MAX, f64::min)
+            .log10()
+            .floor(),
+        pts.iter().map(|p| p.1).fold(0.0, f64::max).log10().ceil(),
+    );
+    let x = |t: f64| left + (t.log10() - xl) / (xh - xl) * (w - left - right);
+    let y = |e: f64| top + (eh - e.log10()) / (eh - el) * (h - top - bottom);
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{left}\" y=\"22\" font-size=\"15\">{title}</text>\n"
+    );
+    for d in xl as i32..=xh as i32 {
+        let px = x(10f64.powi(d));
+        let _ = writeln!(
+            s,
+            "<line x1=\"{px}\" y1=\"{top}\" x2=\"{px}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{px}\" y=\"{}\" text-anchor=\"middle\">1e{d} ns</text>",
+            h - bottom,
+            h - bottom + 18.0
+        );
+    }
+    for d in el as i32..=eh as i32 {
+        let py = y(10f64.powi(d));
+        let _ = writeln!(
+            s,
+            "<line x1=\"{left}\" y1=\"{py}\" x2=\"{}\" y2=\"{py}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{d}</text>",
+            w - right,
+            left - 6.0,
+            py + 4.0
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time per evaluation (log)</text>",
+        (left + w - right) / 2.0,
+        h - 14.0
+    );
+    let _ = writeln!(
+        s,
+        "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">max abs error vs exact f64 (log; 0 drawn at 1e-17)</text>",
+        (top + h - bottom) / 2.0,
+        (top + h - bottom) / 2.0
+    );
+    let mut front: Vec<&(f64, f64, &Row)> = pts
+        .iter()
+        .filter(|p| {
+            !pts.iter()
+                .any(|q| (q.0 < p.0 && q.1 <= p.1) || (q.0 <= p.0 && q.1 < p.1))
+        })
+        .collect();
+    front.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let path: Vec<String> = front
+        .iter()
+        .map(|p| format!("{:.1},{:.1}", x(p.0), y(p.1)))
+        .collect();
+    let _ = writeln!(
+        s,
+        "<polyline points=\"{}\" fill=\"none\" stroke=\"#c33\" stroke-width=\"2\"/>",
+        path.join(" ")
+    );
+    for (i, p) in pts.iter().enumerate() {
+        let on = front.iter().any(|f| std::ptr::eq(f.2, p.2));
+        let (px, py) = (x(p.0), y(p.1));
+        let colour = if p.2.scalar == "f64" { "#36c" } else { "#333" };
+        let fill = if on { colour } else { "white" };
+        let _ = writeln!(
+            s,
+            "<circle cx=\"{px:.1}\" cy=\"{py:.1}\" r=\"5\" fill=\"{fill}\" stroke=\"{colour}\" stroke-width=\"2\"/>"
+        );
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"{colour}\">{} {}</text>",
+            px + 8.0,
+            py + 4.0 + if i % 2 == 0 { 0.0 } else { 11.0 },
+            p.2.name.replace('<', "&lt;").replace('>', "&gt;"),
+            p.2.scalar
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" fill=\"#c33\">— Pareto front (filled)</text>",
+        w - right + 10.0,
+        top + 10.0
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let quick = args.iter().any(|a| a == "--quick");
+    let out = args
+        .iter()
+        .position(|a| a == "--out")
+        .and_then(|i| args.get(i + 1))
+        .cloned()
+        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/target").to_owned());
+    let (n_scenes, n_points, repeats) = if quick { (32, 64, 3) } else { (512, 256, 11) };
+    let specs = scenes(n_scenes);
+    let pts = sphere_points(n_points);
+    let started = Instant::now();
+
+    let (b32, b64) = (
+        Built::<f32>::new(&specs, &pts),
+        Built::<f64>::new(&specs, &pts),
+    );
+    let reference = strategy::<f64, Exact, ExactSqrt>(&b64, repeats);
+    let r = &reference.0;
+    let mut rows = vec![row("Exact (reference)", "f64", reference.clone(), r)];
+    rows.push(row(
+        "Exact",
+        "f32",
+        strategy::<f32, Exact, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Naive<Exact>",
+        "f32",
+        strategy::<f32, Naive<Exact>, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Powf",
+        "f32",
+        strategy::<f32, Powf, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "IntegerPower",
+        "f32",
+        strategy::<f32, IntegerPower, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Table<256>",
+        "f32",
+        strategy::<f32, Table<256>, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Table<1024>",
+        "f32",
+        strategy::<f32, Table<1024>, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Schlick",
+        "f32",
+        strategy::<f32, Schlick, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "FastPow",
+        "f32",
+        strategy::<f32, FastPow, ExactSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "Exact+FastInvSqrt",
+        "f32",
+        strategy::<f32, Exact, FastInvSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "FastPow+FastInvSqrt",
+        "f32",
+        strategy::<f32, FastPow, FastInvSqrt>(&b32, repeats),
+        r,
+    ));
+    rows.push(row(
+        "IntegerPower",
+        "f64",
+        strategy::<f64, IntegerPower, ExactSqrt>(&b64, repeats),
+        r,
+    ));
+    rows.push(row(
+        "FastPow",
+        "f64",
+        strategy::<f64, FastPow, ExactSqrt>(&b64, repeats),
+        r,
+    ));
+
+    let effects = vec![
+        row("Full", "f32", effect_set::<f32, Full>(&b32, repeats), r),
+        row(
+            "DiffuseSpecular",
+            "f32",
+            effect_set::<f32, DiffuseSpecular>(&b32, repeats),
+            r,
+        ),
+        row(
+            "DiffuseOnly",
+            "f32",
+            effect_set::<f32, DiffuseOnly>(&b32, repeats),
+            r,
+        ),
+        row(
+            "AmbientOnly",
+            "f32",
+            effect_set::<f32, AmbientOnly>(&b32, repeats),
+            r,
+        ),
+        row("Full", "f64", effect_set::<f64, Full>(&b64, repeats), r),
+    ];
+
+    let evaluations = n_scenes * n_points;
+    println!(
+        "{n_scenes} scenes × {n_points} sphere points = {evaluations} evaluations, 3 bands each; median of {repeats} passes after one warm-up.\n"
+    );
+    println!(
+        "{}",
+        table(
+            "Power strategies and knobs (every term, 1–3 point lights)",
+            &rows,
+            "Exact"
+        )
+    );
+    println!(
+        "{}",
+        table(
+            "Effect sets (exact power; error is what leaving terms out changes)",
+            &effects,
+            "Full"
+        )
+    );
+    std::fs::create_dir_all(&out)?;
+    std::fs::write(
+        format!("{out}/accuracy.svg"),
+        svg("phong: error against time per strategy", &rows),
+    )?;
+    std::fs::write(
+        format!("{out}/effects.svg"),
+        svg("phong: error against time per effect set", &effects),
+    )?;
+    println!(
+        "wrote {out}/accuracy.svg and {out}/effects.svg in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
