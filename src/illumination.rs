@@ -301,8 +301,11 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
         None
     };
     for light in b.lights {
-        let (r, f) = match *light.source() {
-            Source::Directional { towards_light } => (towards_light, T::ONE),
+        // The direction is merged from the two arms as three scalars: merged as a `Vec3<f32>`,
+        // LLVM packs the arms differently and reconciles them through the stack with a
+        // store-forwarding stall on every light (measured; f64 is not affected).
+        let (rx, ry, rz, f) = match *light.source() {
+            Source::Directional { towards_light: t } => (t.x, t.y, t.z, T::ONE),
             Source::Point {
                 position,
                 attenuation,
@@ -311,7 +314,9 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
                     continue; // SPEC decision 5: a light at P contributes nothing
                 };
                 (
-                    r,
+                    r.x,
+                    r.y,
+                    r.z,
                     if fx.attenuation {
                         attenuation.factor(d)
                     } else {
@@ -320,9 +325,15 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
                 )
             }
         };
+        let r = Vec3::new(rx, ry, rz);
         let n_dot_r = n.dot(r);
-        if !(n_dot_r > T::ZERO) {
-            continue; // SPEC decision 1: behind or grazing, neither diffuse nor specular
+        // SPEC decision 1: a light behind or grazing gives neither diffuse nor specular light.
+        // Diffuse needs no branch for it (the clamp gives 0, and adding 0 changes nothing),
+        // which matters: about half the lights of a curved surface are behind it, at random,
+        // and a mispredicted branch per light costs more than the diffuse term itself. With
+        // a specular term the branch stays, as it skips the power.
+        if fx.specular && !(n_dot_r > T::ZERO) {
+            continue;
         }
         let lambert = cosine_factor(n_dot_r);
         let spec = match to_eye {

@@ -141,22 +141,31 @@ impl<T: Real> Vec3<T> {
     #[inline]
     #[must_use]
     pub fn direction_to_with<R: InvSqrt<T>>(self, target: Self) -> Option<(Self, T)> {
-        match (target - self).normalize_and_length_with::<R>() {
-            Some(found) => Some(found),
-            None => self.direction_to_half_scale(target),
-        }
+        let diff = target - self;
+        let l2 = diff.length_squared();
+        let (dir, len) = if in_direct_range(l2) {
+            R::unit_and_length(diff, l2)
+        } else {
+            self.direction_to_slow(target)
+        };
+        found(dir, len)
     }
 
-    /// `None` from the direct difference: the points coincide, one is not finite, or the
-    /// difference overflowed; only the last is worth a second try.
+    /// The slow paths of [`direction_to`](Self::direction_to): the scaled normalisation and,
+    /// where the difference overflowed, the same at half scale. Length 0 means "no direction".
+    ///
+    /// It returns a plain pair rather than an `Option`: an out-of-line function returning
+    /// `Option<(Vec3<f32>, f32)>` does so through memory, and LLVM then routed the fast path's
+    /// result through the same stack slot, with a store-forwarding stall on every call.
     #[cold]
     #[inline(never)]
-    fn direction_to_half_scale(self, target: Self) -> Option<(Self, T)> {
-        if !(self.is_finite() && target.is_finite()) {
-            return None;
+    fn direction_to_slow(self, target: Self) -> (Self, T) {
+        let (dir, len) = (target - self).normalize_scaled();
+        if len > T::ZERO || !(self.is_finite() && target.is_finite()) {
+            return (dir, len);
         }
-        let (dir, half) = (target * T::HALF - self * T::HALF).normalize_and_length()?;
-        Some((dir, half * T::TWO))
+        let (dir, half) = (target * T::HALF - self * T::HALF).normalize_scaled();
+        (dir, half * T::TWO)
     }
 
     /// The unit vector in the direction of `self` together with the original length, or `None`
@@ -186,29 +195,34 @@ impl<T: Real> Vec3<T> {
     #[must_use]
     pub fn normalize_and_length_with<R: InvSqrt<T>>(self) -> Option<(Self, T)> {
         let l2 = self.length_squared();
-        if in_direct_range(l2) {
-            return Some(R::unit_and_length(self, l2));
-        }
-        self.normalize_scaled()
+        let (dir, len) = if in_direct_range(l2) {
+            R::unit_and_length(self, l2)
+        } else {
+            self.normalize_scaled()
+        };
+        found(dir, len)
     }
 
     /// The slow path of [`normalize_and_length`](Self::normalize_and_length), out of line so the
-    /// common case stays small.
+    /// common case stays small: scaled by the largest component first. Length 0 means "no
+    /// direction" (zero, infinite or NaN input); a plain pair for the reason given at
+    /// [`direction_to_slow`](Self::direction_to_slow).
     #[cold]
     #[inline(never)]
-    fn normalize_scaled(self) -> Option<(Self, T)> {
+    fn normalize_scaled(self) -> (Self, T) {
+        let none = (Self::ZERO, T::ZERO);
         let m = self.max_abs();
         if !(m > T::ZERO) || !m.is_finite() {
-            return None;
+            return none;
         }
         let u = self.div_each(m);
         let lu2 = u.length_squared();
         // u has a component of magnitude 1, so lu2 is in [1, 3] unless a component was NaN.
         if !(lu2 >= T::ONE) {
-            return None;
+            return none;
         }
         let lu = lu2.sqrt();
-        Some((u.div_each(lu), m * lu))
+        (u.div_each(lu), m * lu)
     }
 
     /// The unit vector in the direction of `self`, or `None` for a zero, infinite or NaN vector.
@@ -249,6 +263,16 @@ impl<T: Real> Vec3<T> {
     #[inline]
     fn div_each(self, d: T) -> Self {
         Self::new(self.x / d, self.y / d, self.z / d)
+    }
+}
+
+/// `Some((dir, len))` for a found direction (`len > 0`), else `None`.
+#[inline]
+fn found<T: Real>(dir: Vec3<T>, len: T) -> Option<(Vec3<T>, T)> {
+    if len > T::ZERO {
+        Some((dir, len))
+    } else {
+        None
     }
 }
 
