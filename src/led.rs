@@ -5,6 +5,71 @@
 //! emitted light, so [`Gamma::Linear`] is the physically right mapping for shaded values.
 //! Apply [`Gamma::Table28`] (the smart-leds convention) or [`Gamma::Power`] when the values
 //! are meant perceptually, as hand-picked colours usually are.
+//!
+//! # For firmware authors
+//!
+//! Figures from `firmware/run` (QEMU with `-icount`, instructions counted through SysTick and
+//! calibrated on a loop of known length; one point light, diffuse + specular, per LED):
+//!
+//! - **Use f32, also without an FPU.** On a Cortex-M0 (soft float) a shaded LED costs about
+//!   8 100 instructions in f32 and 23 800 in f64 (2.9×); on a Cortex-M4F about 430 in f32 and
+//!   6 600 in f64 (15×: its FPU is single precision, f64 is software). f32's error after 8-bit
+//!   quantisation is invisible (see below); f64 buys nothing an LED can show.
+//! - **The power strategy barely matters on a chip.** Normalising three directions in soft
+//!   float dominates: on the M0 every strategy costs 7 400–8 200 instructions per LED. On the
+//!   M4F, [`FastInvSqrt`](crate::FastInvSqrt) cuts the cost from about 430 to 260 instructions
+//!   (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`); on the M0 it costs
+//!   more (9 300), as soft-float multiplications are dearer than libm's integer square root.
+//! - **8-bit exact strategies.** On the accuracy example's fixed scene set, no 8-bit output of
+//!   [`Exact`](crate::Exact), [`FastPow`](crate::FastPow), [`IntegerPower`](crate::IntegerPower)
+//!   (integral ν) or [`Table<1024>`](crate::Table) differs from the exact f64 evaluation;
+//!   `Table<256>` differs in about 0.05 % of outputs, [`Schlick`](crate::Schlick) in about a
+//!   quarter (it is a different curve). `FastPow` is the general-purpose choice: exact to
+//!   `1.1·10⁻⁷` for every ν and no libm call.
+//! - **Fix the effect set at compile time** with [`Scene::shade_with`](crate::Scene::shade_with)
+//!   so unused terms never reach flash: the shading path is about 3.9 KB (ambient only),
+//!   4.6 KB (diffuse only) and 6.7 KB (every term) on the M0.
+//!
+//! A strip, shaded and handed to a smart-leds driver (`SmartLedsWrite` is smart-leds' trait,
+//! mirrored here so the example runs without it; with the `rgb` feature,
+//! `rgb_pixels::to_rgb8` makes the driver's colour type):
+//!
+//! ```
+//! use phong::led::LedOutput;
+//! use phong::{Attenuation, Full, Light, Material, Rgb, Scene, Spectrum, Vec3};
+//!
+//! // smart-leds' trait, in miniature: a driver takes an iterator of colours.
+//! trait SmartLedsWrite {
+//!     type Color;
+//!     fn write<I: IntoIterator<Item = Self::Color>>(&mut self, colors: I) -> Result<(), ()>;
+//! }
+//! struct Ws2812 { sent: Vec<[u8; 3]> }
+//! impl SmartLedsWrite for Ws2812 {
+//!     type Color = [u8; 3];
+//!     fn write<I: IntoIterator<Item = [u8; 3]>>(&mut self, colors: I) -> Result<(), ()> {
+//!         self.sent = colors.into_iter().collect();
+//!         Ok(())
+//!     }
+//! }
+//!
+//! const LEDS: usize = 30;
+//! let lamp = [Light::point(Vec3::new(0.0_f32, 0.5, 1.0), Rgb::splat(1.0), Attenuation::clamped(1.0, 0.0, 2.0)?)?];
+//! let scene = Scene::new(Rgb::splat(0.02), &lamp)?;
+//! let paint = Material::new(Spectrum::splat(1.0), Rgb::from([1.0, 0.6, 0.2]), Rgb::splat(0.3), 16.0)?;
+//! let out = LedOutput::new().with_brightness(0.5)?.keep_lit(true);
+//!
+//! // The strip lies along x, facing +z; the eye looks at it from the front.
+//! let strip = (0..LEDS).map(|i| {
+//!     let p = Vec3::new(i as f32 / LEDS as f32 - 0.5, 0.0, 0.0);
+//!     out.encode(scene.shade_with::<Full>(&paint, p, Vec3::Z, Vec3::new(0.0, 0.0, 2.0)))
+//! });
+//! let mut driver = Ws2812 { sent: Vec::new() };
+//! driver.write(strip).unwrap();
+//! assert_eq!(driver.sent.len(), LEDS);
+//! assert!(driver.sent[LEDS / 2][0] > driver.sent[0][0], "brightest under the lamp");
+//! assert!(driver.sent.iter().all(|px| px[0] >= 1), "lit LEDs never black");
+//! # Ok::<(), phong::Error>(())
+//! ```
 
 use crate::error::{Error, Problem, check_coefficient};
 use crate::{Real, Rgb, Rgbw, Spectrum};
