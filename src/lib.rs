@@ -94,10 +94,41 @@
 //! ([`Highlight::Stable`]), so its error grows like `√ν·ε`, not `ν·ε`; the textbook form is
 //! available as [`Naive`] and [`Powf`].
 //!
+//! ## Choosing accuracy and speed
+//!
+//! Costs are types the user picks, each with its measured error in [`precision`] and its time
+//! in the repository's `BENCHMARKS.md`:
+//!
+//! - the power `t^ν` ([`Power`]): [`Exact`] (default: libm's `exp`/`log1p` on the stable
+//!   `1 − cos`), [`FastPow`] (own polynomials, as accurate in f32), [`IntegerPower`]
+//!   (repeated squaring), [`Table`] (lookup with linear interpolation), [`Schlick`]
+//!   (rational approximation), [`Powf`] (libm `powf`);
+//! - the highlight formula ([`Highlight`]): stable by default, [`Naive`] on request;
+//! - the inverse square root in normalisation ([`InvSqrt`]): [`ExactSqrt`] or [`FastInvSqrt`];
+//! - the scalar: `f32` or `f64`; and the effect set ([`Scene::shade_with`]).
+//!
+//! ```
+//! use phong::{FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Vec3};
+//! let lamp = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
+//! let scene = Scene::new(Rgb::splat(0.0), &lamp)?;
+//! let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 32.0)?;
+//! let exact = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! let fast = scene.shader_tuned::<FastPow, FastInvSqrt>(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! assert!((exact[0] - fast[0]).abs() < 1e-5);
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! ## LEDs
+//!
+//! The output step is explicit and separate ([`led`]): clamp, brightness, gamma, quantisation,
+//! keep-lit, RGB → RGBW. The repository's `firmware/` runs the crate on a Cortex-M0 and a
+//! Cortex-M4F under QEMU; [`led`] has the figures for firmware authors.
+//!
 //! ## Features and platform
 //!
-//! `#![no_std]`, no allocation, no `unsafe`; the only dependency is `libm`. No optional
-//! features yet. MSRV: Rust 1.85 (edition 2024).
+//! `#![no_std]`, no allocation, no `unsafe`; the only dependency is `libm`. One optional
+//! feature: `rgb` adds conversions into the `rgb` crate's pixel types (what smart-leds drivers
+//! take). MSRV: Rust 1.85 (edition 2024).
 
 #![no_std]
 #![forbid(unsafe_code)]
