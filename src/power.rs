@@ -431,17 +431,23 @@ impl<T: Real> Power<T> for FastPow {
             return T::ONE;
         }
         let h = base.one_minus_cos;
-        let ln_t = if h <= T::from_f64(1.0 - core::f64::consts::FRAC_1_SQRT_2) {
-            let s = h / (h - T::TWO); // in [−0.172, 0]
-            s * (T::TWO + atanh_tail(s * s))
+        if !(base.cos > T::ZERO) {
+            return T::ZERO; // t = 0: ln t = −∞
+        }
+        // Both arms of the logarithm are s = num/den; selecting num and den first keeps one
+        // division and no data-dependent branch (inside a highlight, h crosses 1 − √½ at
+        // random): near t = 1, s = −h/(2 − h) from the stable h; below, t = m·2^e and
+        // s = (m − 1)/(m + 1).
+        let near = h <= T::from_f64(1.0 - core::f64::consts::FRAC_1_SQRT_2);
+        let (m, e) = base.cos.split_exponent();
+        let (num, den, e) = if near {
+            (h, h - T::TWO, 0)
         } else {
-            if !(base.cos > T::ZERO) {
-                return T::ZERO;
-            }
-            let (m, e) = base.cos.split_exponent();
-            let s = (m - T::ONE) / (m + T::ONE);
-            T::from_f64(f64::from(e) * core::f64::consts::LN_2) + s * (T::TWO + atanh_tail(s * s))
+            (m - T::ONE, m + T::ONE, e)
         };
+        let s = num / den; // |s| ≤ 0.172
+        let ln_t =
+            T::from_f64(f64::from(e) * core::f64::consts::LN_2) + s * (T::TWO + atanh_tail(s * s));
         let y = *nu_log2e * ln_t; // log₂(t^ν) = ν·log₂e·ln t ≤ 0
         let lowest = T::from_f64(f64::from(T::MIN_EXP - 1));
         if !(y >= lowest) {
