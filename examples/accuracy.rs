@@ -250,15 +250,16 @@ fn table(title: &str, rows: &[Row], baseline: &str) -> String {
 }
 
 /// Error against time on log-log axes; the Pareto front (no other point both faster and more
-/// accurate) is drawn as a line and its points filled.
+/// accurate) is drawn as a line and its points filled. Points are numbered; the legend on the
+/// right names them with their figures.
 fn svg(title: &str, rows: &[Row]) -> String {
-    let (w, h, left, right, top, bottom) = (760.0, 480.0, 80.0, 220.0, 40.0, 60.0);
+    let (w, h, left, right, top, bottom) = (900.0, 500.0, 80.0, 330.0, 40.0, 60.0);
     let floor = 1e-17; // an error of 0 (the reference itself) is drawn here
     let pts: Vec<(f64, f64, &Row)> = rows.iter().map(|r| (r.ns, r.max.max(floor), r)).collect();
     let (tmin, tmax) = pts
         .iter()
         .fold((f64::MAX, 0.0f64), |(a, b), p| (a.min(p.0), b.max(p.0)));
-    let (xl, xh) = ((tmin * 0.8).log10().floor(), (tmax * 1.25).log10().ceil());
+    let (xl, xh) = ((tmin / 1.15).log10(), (tmax * 1.15).log10());
     let (el, eh) = (
         pts.iter()
             .map(|p| p.1)
@@ -272,11 +273,21 @@ fn svg(title: &str, rows: &[Row]) -> String {
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{left}\" y=\"22\" font-size=\"15\">{title}</text>\n"
     );
-    for d in xl as i32..=xh as i32 {
-        let px = x(10f64.powi(d));
+    // Time ticks on the 1-2-5 sequence (and every 10 in between when the range is narrow).
+    let mut ticks = Vec::new();
+    for d in (xl.floor() as i32)..=(xh.ceil() as i32) {
+        for m in [1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0] {
+            let t = m * 10f64.powi(d);
+            if t.log10() >= xl && t.log10() <= xh {
+                ticks.push(t);
+            }
+        }
+    }
+    for t in ticks {
+        let px = x(t);
         let _ = writeln!(
             s,
-            "<line x1=\"{px}\" y1=\"{top}\" x2=\"{px}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{px}\" y=\"{}\" text-anchor=\"middle\">1e{d} ns</text>",
+            "<line x1=\"{px:.1}\" y1=\"{top}\" x2=\"{px:.1}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{px:.1}\" y=\"{}\" text-anchor=\"middle\">{t}</text>",
             h - bottom,
             h - bottom + 18.0
         );
@@ -285,7 +296,7 @@ fn svg(title: &str, rows: &[Row]) -> String {
         let py = y(10f64.powi(d));
         let _ = writeln!(
             s,
-            "<line x1=\"{left}\" y1=\"{py}\" x2=\"{}\" y2=\"{py}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{d}</text>",
+            "<line x1=\"{left}\" y1=\"{py:.1}\" x2=\"{}\" y2=\"{py:.1}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">1e{d}</text>",
             w - right,
             left - 6.0,
             py + 4.0
@@ -293,14 +304,13 @@ fn svg(title: &str, rows: &[Row]) -> String {
     }
     let _ = writeln!(
         s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time per evaluation (log)</text>",
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">ns per evaluation (log)</text>",
         (left + w - right) / 2.0,
         h - 14.0
     );
     let _ = writeln!(
         s,
-        "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">max abs error vs exact f64 (log; 0 drawn at 1e-17)</text>",
-        (top + h - bottom) / 2.0,
+        "<text x=\"16\" y=\"{0}\" transform=\"rotate(-90 16 {0})\" text-anchor=\"middle\">max abs error vs exact f64 (log; 0 drawn at 1e-17)</text>",
         (top + h - bottom) / 2.0
     );
     let mut front: Vec<&(f64, f64, &Row)> = pts
@@ -320,32 +330,89 @@ fn svg(title: &str, rows: &[Row]) -> String {
         "<polyline points=\"{}\" fill=\"none\" stroke=\"#c33\" stroke-width=\"2\"/>",
         path.join(" ")
     );
+    let legend_x = w - right + 20.0;
+    let _ = writeln!(
+        s,
+        "<text x=\"{legend_x}\" y=\"{top}\" fill=\"#c33\">red line, filled: Pareto front</text>"
+    );
     for (i, p) in pts.iter().enumerate() {
         let on = front.iter().any(|f| std::ptr::eq(f.2, p.2));
         let (px, py) = (x(p.0), y(p.1));
         let colour = if p.2.scalar == "f64" { "#36c" } else { "#333" };
         let fill = if on { colour } else { "white" };
+        let text = if on { "white" } else { colour };
         let _ = writeln!(
             s,
-            "<circle cx=\"{px:.1}\" cy=\"{py:.1}\" r=\"5\" fill=\"{fill}\" stroke=\"{colour}\" stroke-width=\"2\"/>"
+            "<circle cx=\"{px:.1}\" cy=\"{py:.1}\" r=\"9\" fill=\"{fill}\" stroke=\"{colour}\" stroke-width=\"2\"/><text x=\"{px:.1}\" y=\"{:.1}\" text-anchor=\"middle\" font-size=\"10\" fill=\"{text}\">{}</text>",
+            py + 3.5,
+            i + 1
         );
+        let name = p.2.name.replace('<', "&lt;").replace('>', "&gt;");
         let _ = writeln!(
             s,
-            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"{colour}\">{} {}</text>",
-            px + 8.0,
-            py + 4.0 + if i % 2 == 0 { 0.0 } else { 11.0 },
-            p.2.name.replace('<', "&lt;").replace('>', "&gt;"),
-            p.2.scalar
+            "<text x=\"{legend_x}\" y=\"{:.1}\" fill=\"{colour}\">{}. {} {}: {:.1} ns, {:.1e}</text>",
+            top + 22.0 + 17.0 * i as f64,
+            i + 1,
+            name,
+            p.2.scalar,
+            p.2.ns,
+            p.2.max
         );
     }
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" fill=\"#c33\">— Pareto front (filled)</text>",
-        w - right + 10.0,
-        top + 10.0
-    );
     s.push_str("</svg>\n");
     s
+}
+
+/// The power step alone: `P::pow` on `2¹⁶` uniform cosines and `2¹⁶` highlight bases per ν in
+/// {5, 10, 40, 128}, each against the exact f64 power of the same input; 8-bit mismatches
+/// count `quantise(P(t)) ≠ quantise(t^ν)`.
+fn power_step<P: Power<f32>>(name: &str, repeats: usize, quick: bool) -> Row {
+    let n: u32 = if quick { 1 << 12 } else { 1 << 16 };
+    let (mut max, mut sum, mut differ, mut count) = (0.0f64, 0.0, 0usize, 0usize);
+    let mut ns = Vec::new();
+    for nu in [5.0f32, 10.0, 40.0, 128.0] {
+        let prepared = P::prepare(nu);
+        let bases: Vec<phong::Base<f32>> = (0..=n)
+            .map(|i| phong::Base::from_cos(i as f32 / n as f32))
+            .chain((0..n).map(|i| phong::Base::from_one_minus_cos(30.0 * i as f32 / n as f32 / nu)))
+            .collect();
+        for b in &bases {
+            let x = match P::HIGHLIGHT {
+                phong::Highlight::Stable => 1.0 - f64::from(b.one_minus_cos),
+                phong::Highlight::Naive => f64::from(b.cos),
+            };
+            let exact = x.powf(f64::from(nu));
+            let got = f64::from(P::pow(&prepared, *b));
+            let e = (got - exact).abs();
+            max = max.max(e);
+            sum += e;
+            differ += usize::from(quantise(got) != quantise(exact));
+            count += 1;
+        }
+        black_box(bases.iter().map(|&b| P::pow(&prepared, b)).sum::<f32>()); // warm-up
+        let mut t: Vec<f64> = (0..repeats)
+            .map(|_| {
+                let start = Instant::now();
+                black_box(
+                    bases
+                        .iter()
+                        .map(|&b| P::pow(&prepared, black_box(b)))
+                        .sum::<f32>(),
+                );
+                start.elapsed().as_secs_f64() * 1e9 / bases.len() as f64
+            })
+            .collect();
+        t.sort_by(f64::total_cmp);
+        ns.push(t[t.len() / 2]);
+    }
+    Row {
+        name: name.to_owned(),
+        scalar: "f32",
+        max,
+        mean: sum / count as f64,
+        share: differ as f64 / count as f64,
+        ns: ns.iter().sum::<f64>() / ns.len() as f64,
+    }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -465,6 +532,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         row("Full", "f64", effect_set::<f64, Full>(&b64, repeats), r),
     ];
 
+    let steps = vec![
+        power_step::<Exact>("Exact", repeats, quick),
+        power_step::<Powf>("Powf", repeats, quick),
+        power_step::<IntegerPower>("IntegerPower", repeats, quick),
+        power_step::<Table<256>>("Table<256>", repeats, quick),
+        power_step::<Table<1024>>("Table<1024>", repeats, quick),
+        power_step::<Schlick>("Schlick", repeats, quick),
+        power_step::<FastPow>("FastPow", repeats, quick),
+    ];
+
     let evaluations = n_scenes * n_points;
     println!(
         "{n_scenes} scenes × {n_points} sphere points = {evaluations} evaluations, 3 bands each; median of {repeats} passes after one warm-up.\n"
@@ -483,6 +560,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "Effect sets (exact power; error is what leaving terms out changes)",
             &effects,
             "Full"
+        )
+    );
+    println!(
+        "{}",
+        table(
+            "The power step alone (t^ν for ν in {5, 10, 40, 128}; error against the exact power of the same input)",
+            &steps,
+            "Exact"
         )
     );
     std::fs::create_dir_all(&out)?;
