@@ -345,16 +345,11 @@ impl<T: Real> Power<T> for Schlick {
 
     #[inline]
     fn pow(nu: &T, base: Base<T>) -> T {
-        let den = *nu * base.one_minus_cos + base.cos;
-        // ν = 0, or t = 0 with ν·h = 0: both mean x⁰ = 1 or 0/0; SPEC decision 3 says 1 for ν = 0.
-        if !(den > T::ZERO) {
-            return if *nu == T::ZERO { T::ONE } else { T::ZERO };
-        }
         if *nu == T::ZERO {
-            T::ONE
-        } else {
-            (base.cos / den).min(T::ONE)
+            return T::ONE; // SPEC decision 3, also at t = 0 (where the formula is 0/0)
         }
+        // For ν > 0 the denominator ν·h + t is positive: h and t are in [0, 1] with h + t ≈ 1.
+        (base.cos / (*nu * base.one_minus_cos + base.cos)).min(T::ONE)
     }
 }
 
