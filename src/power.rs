@@ -11,6 +11,9 @@ use crate::Real;
 /// With the default [`Stable`](Highlight::Stable) formula, `h` is computed as
 /// `|a − b|²/(|a|² + |b|²)` from the lobe's two directions, so it has a small *relative*
 /// error even when `t` rounds to 1; with [`Naive`] it is `1 − t`.
+///
+/// Invariant (kept by the constructors, assumed by the strategies): both in `[0, 1]` and
+/// `t + h = 1` up to one rounding.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Base<T> {
     /// The cosine `t = clamp(v·s, 0, 1)` (Phong) or `clamp(n·h, 0, 1)` (Blinn–Phong).
