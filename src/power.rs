@@ -130,7 +130,9 @@ impl<T: Real> Power<T> for Exact {
         // Below ln(MIN_POSITIVE) the result would be subnormal: return 0 (an error below
         // MIN_POSITIVE) instead, which skips exp for most points outside a highlight and keeps
         // subnormal arithmetic (slow on x86) out of the kernel.
-        if !(y >= T::MIN_POSITIVE.ln()) {
+        // ln(MIN_POSITIVE) = (MIN_EXP − 1)·ln 2, a constant the compiler folds (a call to
+        // libm's log here would cost a second logarithm per evaluation).
+        if !(y >= T::from_f64(f64::from(T::MIN_EXP - 1) * core::f64::consts::LN_2)) {
             return T::ZERO;
         }
         y.exp().min(T::ONE)
