@@ -301,11 +301,8 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
         None
     };
     for light in b.lights {
-        // The direction is merged from the two arms as three scalars: merged as a `Vec3<f32>`,
-        // LLVM packs the arms differently and reconciles them through the stack with a
-        // store-forwarding stall on every light (measured; f64 is not affected).
-        let (rx, ry, rz, f) = match *light.source() {
-            Source::Directional { towards_light: t } => (t.x, t.y, t.z, T::ONE),
+        let (r, f) = match *light.source() {
+            Source::Directional { towards_light } => (towards_light, T::ONE),
             Source::Point {
                 position,
                 attenuation,
@@ -314,9 +311,7 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
                     continue; // SPEC decision 5: a light at P contributes nothing
                 };
                 (
-                    r.x,
-                    r.y,
-                    r.z,
+                    r,
                     if fx.attenuation {
                         attenuation.factor(d)
                     } else {
@@ -325,7 +320,6 @@ fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqr
                 )
             }
         };
-        let r = Vec3::new(rx, ry, rz);
         let n_dot_r = n.dot(r);
         // SPEC decision 1: a light behind or grazing gives neither diffuse nor specular light.
         // Diffuse needs no branch for it (the clamp gives 0, and adding 0 changes nothing),
