@@ -107,14 +107,14 @@ impl<T: Real> Vec3<T> {
         if in_direct_range(l2) {
             return l2.sqrt();
         }
-        let m = self.max_abs();
-        if !(m > T::ZERO) || !m.is_finite() {
-            // 0, ±∞ or NaN: scaling cannot help, and the direct path already has the answer
-            // (0 for the zero vector, ∞ for an infinite one, NaN for NaN).
-            return if self.is_finite() { m } else { l2.sqrt() };
+        // The scaled path's length; where it finds none, the vector is zero (its length 0) or
+        // not finite, and √(v·v) is then already the answer (∞ or NaN).
+        let (_, len) = self.normalize_scaled();
+        if len > T::ZERO || self.is_finite() {
+            len
+        } else {
+            l2.sqrt()
         }
-        let u = self.div_each(m);
-        m * u.length_squared().sqrt()
     }
 
     /// The unit direction from `self` to `target` and the distance between them, or `None`
