@@ -26,6 +26,18 @@ pub struct Material<T, const N: usize> {
     specular: Spectrum<T, N>,
     shininess: T,
     model: Specular,
+    /// Which of the three coefficients have a non-zero band, settled in [`new`](Self::new) so
+    /// that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a scan of
+    /// the spectra per shaded point.
+    reflects: Reflects,
+}
+
+/// Which reflection terms a material can contribute to (its coefficient is not all zero).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Reflects {
+    pub(crate) ambient: bool,
+    pub(crate) diffuse: bool,
+    pub(crate) specular: bool,
 }
 
 impl<T: Real, const N: usize> Material<T, N> {
@@ -50,12 +62,18 @@ impl<T: Real, const N: usize> Material<T, N> {
         let specular = check_spectrum("Material::specular", specular)?;
         let shininess = check_coefficient("Material::shininess", None, shininess)?;
         check_spectrum("Material::diffuse + Material::specular", diffuse + specular)?;
+        let reflects = Reflects {
+            ambient: !ambient.is_zero(),
+            diffuse: !diffuse.is_zero(),
+            specular: !specular.is_zero(),
+        };
         Ok(Self {
             ambient,
             diffuse,
             specular,
             shininess,
             model: Specular::Phong,
+            reflects,
         })
     }
 
@@ -85,6 +103,11 @@ impl<T: Real, const N: usize> Material<T, N> {
     pub const fn shininess(&self) -> T {
         self.shininess
     }
+    /// Which terms this material can contribute to.
+    pub(crate) const fn reflects(&self) -> Reflects {
+        self.reflects
+    }
+
     /// The specular lobe.
     #[must_use]
     pub const fn specular_model(&self) -> Specular {

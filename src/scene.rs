@@ -27,6 +27,8 @@ use crate::{Light, Material, Real, Spectrum, Vec3};
 pub struct Scene<'a, T, const N: usize> {
     ambient: Spectrum<T, N>,
     lights: &'a [Light<T, N>],
+    /// Some ambient band is non-zero.
+    has_ambient: bool,
     /// Some light has a non-zero intensity band.
     emits: bool,
     /// Some emitting point light has an attenuation that is not identically 1.
@@ -60,6 +62,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         Ok(Self {
             ambient,
             lights,
+            has_ambient: !ambient.is_zero(),
             emits: emitting().next().is_some(),
             attenuates: emitting().any(Light::attenuates),
         })
@@ -81,10 +84,10 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        let diffuse = self.emits && !material.diffuse().is_zero();
-        let specular = self.emits && !material.specular().is_zero();
+        let m = material.reflects();
+        let (diffuse, specular) = (self.emits && m.diffuse, self.emits && m.specular);
         Effects {
-            ambient: !self.ambient.is_zero() && !material.ambient().is_zero(),
+            ambient: self.has_ambient && m.ambient,
             diffuse,
             specular,
             attenuation: self.attenuates && (diffuse || specular),
