@@ -1,5 +1,6 @@
 //! 7.2.2 diffuse reflection (Lambert's cosine law).
 
+use crate::vec3::debug_assert_unit;
 use crate::{Real, Vec3};
 
 /// Lambert's cosine factor `max(0, n·r)`, limited to `[0, 1]` (7.2.2).
@@ -27,15 +28,8 @@ use crate::{Real, Vec3};
 #[inline]
 #[must_use]
 pub fn lambert<T: Real>(normal: Vec3<T>, to_light: Vec3<T>) -> T {
-    let tol = T::from_f64(crate::UNIT_TOLERANCE);
-    debug_assert!(
-        normal.is_normalized_within(tol),
-        "lambert: normal must have unit length, got {normal:?}"
-    );
-    debug_assert!(
-        to_light.is_normalized_within(tol),
-        "lambert: to_light must have unit length, got {to_light:?}"
-    );
+    debug_assert_unit(normal, "lambert: normal");
+    debug_assert_unit(to_light, "lambert: to_light");
     cosine_factor(normal.dot(to_light))
 }
 

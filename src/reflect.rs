@@ -1,5 +1,6 @@
 //! 7.2.3 the mirror direction ("Spiegelgesetz": angle of incidence = angle of reflection).
 
+use crate::vec3::debug_assert_unit;
 use crate::{Real, Vec3};
 
 /// Mirror direction of `to_light` about `normal`: `s = 2(n·r)n − r` (7.2.3).
@@ -27,10 +28,7 @@ use crate::{Real, Vec3};
 #[inline]
 #[must_use]
 pub fn reflect<T: Real>(normal: Vec3<T>, to_light: Vec3<T>) -> Vec3<T> {
-    debug_assert!(
-        normal.is_normalized_within(T::from_f64(crate::UNIT_TOLERANCE)),
-        "reflect: normal must have unit length, got {normal:?}"
-    );
+    debug_assert_unit(normal, "reflect: normal");
     mirror(normal, to_light, normal.dot(to_light))
 }
 

@@ -3,6 +3,7 @@
 use crate::inv_sqrt::{ExactSqrt, InvSqrt};
 use crate::power::{Base, Exact, Highlight, Power};
 use crate::reflect::mirror;
+use crate::vec3::debug_assert_unit;
 use crate::{Real, Vec3};
 
 /// Which specular lobe a [`Material`](crate::Material) uses.
@@ -85,19 +86,9 @@ pub fn blinn_phong<T: Real>(
 /// The shared body of the two public factors.
 #[inline]
 fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec3<T>, nu: T) -> T {
-    let tol = T::from_f64(crate::UNIT_TOLERANCE);
-    debug_assert!(
-        n.is_normalized_within(tol),
-        "normal must have unit length, got {n:?}"
-    );
-    debug_assert!(
-        r.is_normalized_within(tol),
-        "to_light must have unit length, got {r:?}"
-    );
-    debug_assert!(
-        v.is_normalized_within(tol),
-        "to_eye must have unit length, got {v:?}"
-    );
+    debug_assert_unit(n, "normal");
+    debug_assert_unit(r, "to_light");
+    debug_assert_unit(v, "to_eye");
     let n_dot_r = n.dot(r);
     if !(n_dot_r > T::ZERO) {
         return T::ZERO;

@@ -266,6 +266,17 @@ impl<T: Real> Vec3<T> {
     }
 }
 
+/// The term functions' precondition, checked in debug builds only: `v` has unit length
+/// within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE). `what` names the argument in the message.
+#[inline]
+#[track_caller]
+pub(crate) fn debug_assert_unit<T: Real>(v: Vec3<T>, what: &str) {
+    debug_assert!(
+        v.is_normalized_within(T::from_f64(crate::UNIT_TOLERANCE)),
+        "{what} must have unit length, got {v:?}"
+    );
+}
+
 /// `Some((dir, len))` for a found direction (`len > 0`), else `None`.
 #[inline]
 fn found<T: Real>(dir: Vec3<T>, len: T) -> Option<(Vec3<T>, T)> {
@@ -363,6 +374,13 @@ mod tests {
                 .length()
                 .is_finite()
         );
+    }
+
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "lambert: to_light must have unit length")]
+    fn term_functions_check_unit_length_in_debug_builds() {
+        let _ = crate::lambert(Vec3::<f32>::Z, Vec3::new(0.0, 0.0, 2.0));
     }
 
     #[test]
