@@ -194,8 +194,7 @@ macro_rules! forward_to_libm {
             fn split_exponent(self) -> (Self, i32) {
                 const FRACTION: u32 = $mantissa - 1;
                 let bits = self.to_bits();
-                let biased =
-                    ((bits >> FRACTION) & ((1 << (<$t>::BITS_WIDTH - $mantissa)) - 1)) as i32;
+                let biased = ((bits >> FRACTION) & ((1 << (<$bits>::BITS - $mantissa)) - 1)) as i32;
                 // m in [1, 2), then moved to [√½, √2) so that ln m is small.
                 let mut e = biased - $bias;
                 let mut m = <$t>::from_bits(
@@ -217,16 +216,6 @@ macro_rules! forward_to_libm {
             }
         }
     };
-}
-
-trait BitsWidth {
-    const BITS_WIDTH: u32;
-}
-impl BitsWidth for f32 {
-    const BITS_WIDTH: u32 = 32;
-}
-impl BitsWidth for f64 {
-    const BITS_WIDTH: u32 = 64;
 }
 
 forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
