@@ -3,7 +3,11 @@ use std::{env, fs, path::PathBuf};
 
 fn main() {
     let target = env::var("TARGET").unwrap_or_default();
-    let layout = if target.starts_with("thumbv6m") { "memory-microbit.x" } else { "memory-mps2-an386.x" };
+    let layout = if target.starts_with("thumbv6m") {
+        "memory-microbit.x"
+    } else {
+        "memory-mps2-an386.x"
+    };
     let out = PathBuf::from(env::var_os("OUT_DIR").unwrap());
     fs::copy(layout, out.join("memory.x")).unwrap();
     println!("cargo:rustc-link-search={}", out.display());

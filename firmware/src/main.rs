@@ -13,7 +13,12 @@
 #![no_main]
 
 #[cfg_attr(
-    any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full"),
+    any(
+        feature = "size-none",
+        feature = "size-ambient-only",
+        feature = "size-diffuse-only",
+        feature = "size-full"
+    ),
     allow(dead_code, reason = "the size probes use only part of the scene")
 )]
 mod scene;
@@ -21,26 +26,46 @@ mod scene;
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
-#[cfg(not(any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full")))]
+#[cfg(not(any(
+    feature = "size-none",
+    feature = "size-ambient-only",
+    feature = "size-diffuse-only",
+    feature = "size-full"
+)))]
 use cortex_m_semihosting::hprintln;
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo<'_>) -> ! {
     // The size probes do not format the message, so formatting code does not blur their sizes.
-    #[cfg(not(any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full")))]
+    #[cfg(not(any(
+        feature = "size-none",
+        feature = "size-ambient-only",
+        feature = "size-diffuse-only",
+        feature = "size-full"
+    )))]
     hprintln!("panic: {}", info);
     let _ = info;
     debug::exit(debug::EXIT_FAILURE);
     loop {}
 }
 
-#[cfg(not(any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full")))]
+#[cfg(not(any(
+    feature = "size-none",
+    feature = "size-ambient-only",
+    feature = "size-diffuse-only",
+    feature = "size-full"
+)))]
 #[entry]
 fn main() -> ! {
     check::run()
 }
 
-#[cfg(not(any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full")))]
+#[cfg(not(any(
+    feature = "size-none",
+    feature = "size-ambient-only",
+    feature = "size-diffuse-only",
+    feature = "size-full"
+)))]
 mod check {
     use super::*;
     use cortex_m::peripheral::{SYST, syst::SystClkSource};
@@ -50,7 +75,11 @@ mod check {
     static GOLDEN: &[u8; GOLDEN_LEN] = include_bytes!("../golden/ring.bin");
 
     pub fn run() -> ! {
-        let target = if cfg!(target_abi = "eabihf") { "thumbv7em-none-eabihf (Cortex-M4F)" } else { "thumbv6m-none-eabi (Cortex-M0)" };
+        let target = if cfg!(target_abi = "eabihf") {
+            "thumbv7em-none-eabihf (Cortex-M4F)"
+        } else {
+            "thumbv6m-none-eabi (Cortex-M0)"
+        };
         hprintln!("phong firmware on {}", target);
         let mut mismatches = 0usize;
         let mut frame: Frame = [[0; 3]; LEDS];
@@ -62,12 +91,22 @@ mod check {
                 if px[..] != *want {
                     mismatches += 1;
                     if mismatches <= 5 {
-                        hprintln!("MISMATCH frame {} led {}: got {:?}, golden {:?}", f, i, px, want);
+                        hprintln!(
+                            "MISMATCH frame {} led {}: got {:?}, golden {:?}",
+                            f,
+                            i,
+                            px,
+                            want
+                        );
                     }
                 }
             }
         }
-        hprintln!("golden: {} of {} LEDs differ", mismatches, GOLDEN_FRAMES as usize * LEDS);
+        hprintln!(
+            "golden: {} of {} LEDs differ",
+            mismatches,
+            GOLDEN_FRAMES as usize * LEDS
+        );
 
         let mut p = cortex_m::Peripherals::take().unwrap();
         p.SYST.set_clock_source(SystClkSource::Core);
@@ -82,12 +121,23 @@ mod check {
         let t_long = ticks(&p.SYST, || spin(long));
         let loop_instructions = 2 * (long - short);
         let ticks_delta = t_long - t_short;
-        hprintln!("calibration: {} loop instructions took {} SysTick ticks", loop_instructions, ticks_delta);
+        hprintln!(
+            "calibration: {} loop instructions took {} SysTick ticks",
+            loop_instructions,
+            ticks_delta
+        );
 
         // One point light, diffuse + specular, f32; the LED normals and positions of the ring.
-        let light = [Light::point(scene::moving_light(5), Rgb::splat(1.0), Attenuation::NONE).unwrap()];
+        let light =
+            [Light::point(scene::moving_light(5), Rgb::splat(1.0), Attenuation::NONE).unwrap()];
         let cost_scene = Scene::new(Spectrum::ZERO, &light).unwrap();
-        let m = Material::new(Spectrum::ZERO, Spectrum::splat(0.9), Spectrum::splat(0.6), 24.0).unwrap();
+        let m = Material::new(
+            Spectrum::ZERO,
+            Spectrum::splat(0.9),
+            Spectrum::splat(0.6),
+            24.0,
+        )
+        .unwrap();
         let leds: [_; LEDS] = core::array::from_fn(scene::led);
         let mut sink = 0.0f32;
         let empty = ticks(&p.SYST, || {
@@ -104,16 +154,21 @@ mod check {
         black_box(sink);
         let per_led = |t: u32| {
             // instructions = ticks · (loop instructions / loop ticks), per LED, in tenths.
-            let x10 = (u64::from(t) * u64::from(loop_instructions) * 10) / (u64::from(ticks_delta) * LEDS as u64);
+            let x10 = (u64::from(t) * u64::from(loop_instructions) * 10)
+                / (u64::from(ticks_delta) * LEDS as u64);
             (x10 / 10, x10 % 10)
         };
         let (i, f) = per_led(shaded - empty);
-        hprintln!("cost: {}.{} instructions per shaded LED (one point light, diffuse + specular, f32)", i, f);
+        hprintln!(
+            "cost: {}.{} instructions per shaded LED (one point light, diffuse + specular, f32)",
+            i,
+            f
+        );
 
         // The same scene with each power strategy (through a bound Shader, run-time selection).
         macro_rules! strategy {
-            ($name:literal, $p:ty) => {{
-                let shader = cost_scene.shader_with::<$p>(&m);
+            ($name:literal, $shader:expr) => {{
+                let shader = $shader;
                 let t = ticks(&p.SYST, || {
                     for &(pt, n) in &leds {
                         let (pt, n) = black_box((pt, n));
@@ -121,43 +176,63 @@ mod check {
                     }
                 });
                 let (i, f) = per_led(t.saturating_sub(empty));
-                hprintln!("cost: {}.{} instructions per shaded LED with {} (Shader)", i, f, $name);
+                hprintln!(
+                    "cost: {}.{} instructions per shaded LED with {} (Shader)",
+                    i,
+                    f,
+                    $name
+                );
             }};
         }
-        strategy!("Exact", phong::Exact);
-        strategy!("FastPow", phong::FastPow);
-        strategy!("IntegerPower", phong::IntegerPower);
-        strategy!("Table<256>", phong::Table<256>);
-        strategy!("Schlick", phong::Schlick);
-        strategy!("Powf", phong::Powf);
-        {
-            let shader = cost_scene.shader_tuned::<phong::FastPow, phong::FastInvSqrt>(&m);
-            let t = ticks(&p.SYST, || {
-                for &(pt, n) in &leds {
-                    let (pt, n) = black_box((pt, n));
-                    sink += shader.shade(pt, n, scene::EYE)[0];
-                }
-            });
-            let (i, f) = per_led(t.saturating_sub(empty));
-            hprintln!("cost: {}.{} instructions per shaded LED with FastPow + FastInvSqrt (Shader)", i, f);
-        }
+        strategy!("Exact", cost_scene.shader_with::<phong::Exact>(&m));
+        strategy!("FastPow", cost_scene.shader_with::<phong::FastPow>(&m));
+        strategy!(
+            "IntegerPower",
+            cost_scene.shader_with::<phong::IntegerPower>(&m)
+        );
+        strategy!(
+            "Table<256>",
+            cost_scene.shader_with::<phong::Table<256>>(&m)
+        );
+        strategy!("Schlick", cost_scene.shader_with::<phong::Schlick>(&m));
+        strategy!("Powf", cost_scene.shader_with::<phong::Powf>(&m));
+        strategy!(
+            "FastPow + FastInvSqrt",
+            cost_scene.shader_tuned::<phong::FastPow, phong::FastInvSqrt>(&m)
+        );
         black_box(sink);
 
         // The same scene in f64, for the docs' "what f64 costs" figure.
-        let light64 = [Light::point(scene::moving_light(5).into_f64(), Rgb::splat(1.0f64), Attenuation::NONE).unwrap()];
+        let light64 = [Light::point(
+            scene::moving_light(5).into_f64(),
+            Rgb::splat(1.0f64),
+            Attenuation::NONE,
+        )
+        .unwrap()];
         let scene64 = Scene::new(Spectrum::ZERO, &light64).unwrap();
-        let m64 = Material::new(Spectrum::ZERO, Spectrum::splat(0.9f64), Spectrum::splat(0.6), 24.0).unwrap();
+        let m64 = Material::new(
+            Spectrum::ZERO,
+            Spectrum::splat(0.9f64),
+            Spectrum::splat(0.6),
+            24.0,
+        )
+        .unwrap();
         let leds64 = leds.map(|(pt, n)| (pt.into_f64(), n.into_f64()));
         let mut sink64 = 0.0f64;
         let shaded64 = ticks(&p.SYST, || {
             for &(pt, n) in &leds64 {
                 let (pt, n) = black_box((pt, n));
-                sink64 += scene64.shade_with::<DiffuseSpecular>(&m64, pt, n, scene::EYE.into_f64())[0];
+                sink64 +=
+                    scene64.shade_with::<DiffuseSpecular>(&m64, pt, n, scene::EYE.into_f64())[0];
             }
         });
         black_box(sink64);
         let (i, f) = per_led(shaded64.saturating_sub(empty));
-        hprintln!("cost: {}.{} instructions per shaded LED (the same in f64)", i, f);
+        hprintln!(
+            "cost: {}.{} instructions per shaded LED (the same in f64)",
+            i,
+            f
+        );
         if mismatches == 0 {
             hprintln!("PASS");
             debug::exit(debug::EXIT_SUCCESS);
@@ -199,7 +274,12 @@ mod check {
 /// step in every probe. `size-none` only encodes a fixed colour per LED; the others build the
 /// scene and shade with one effect set. So a probe's text minus `size-none`'s is the shading
 /// path: scene set-up (validation) plus the kernel for that set and the libm routines it needs.
-#[cfg(any(feature = "size-none", feature = "size-ambient-only", feature = "size-diffuse-only", feature = "size-full"))]
+#[cfg(any(
+    feature = "size-none",
+    feature = "size-ambient-only",
+    feature = "size-diffuse-only",
+    feature = "size-full"
+))]
 #[entry]
 fn main() -> ! {
     let mut frame: scene::Frame = [[0; 3]; scene::LEDS];
