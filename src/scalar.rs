@@ -84,8 +84,6 @@ pub trait Real:
     fn powf(self, exponent: Self) -> Self;
     /// `e^self`.
     fn exp(self) -> Self;
-    /// Natural logarithm.
-    fn ln(self) -> Self;
     /// `ln(1 + self)`, accurate also for `self` near 0.
     fn ln_1p(self) -> Self;
     /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
@@ -133,7 +131,7 @@ pub trait Real:
 /// The forwarding table: one line per function, each to the libm routine for the type.
 macro_rules! forward_to_libm {
     ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
-     exp: $exp:path, ln: $ln:path, ln_1p: $ln1p:path) => {
+     exp: $exp:path, ln_1p: $ln1p:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -172,10 +170,6 @@ macro_rules! forward_to_libm {
             #[inline]
             fn exp(self) -> Self {
                 $exp(self)
-            }
-            #[inline]
-            fn ln(self) -> Self {
-                $ln(self)
             }
             #[inline]
             fn ln_1p(self) -> Self {
@@ -219,9 +213,9 @@ macro_rules! forward_to_libm {
 }
 
 forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
-    exp: libm::expf, ln: libm::logf, ln_1p: libm::log1pf);
+    exp: libm::expf, ln_1p: libm::log1pf);
 forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
-    exp: libm::exp, ln: libm::log, ln_1p: libm::log1p);
+    exp: libm::exp, ln_1p: libm::log1p);
 
 #[cfg(test)]
 mod tests {

@@ -58,17 +58,6 @@ impl<T: Real> Vec3<T> {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
 
-    /// Cross product `a × b`.
-    #[inline]
-    #[must_use]
-    pub fn cross(self, other: Self) -> Self {
-        Self::new(
-            self.y * other.z - self.z * other.y,
-            self.z * other.x - self.x * other.z,
-            self.x * other.y - self.y * other.x,
-        )
-    }
-
     /// `‖v‖²` computed directly; overflows or underflows for extreme components (use
     /// [`length`](Self::length) when that matters).
     #[inline]
