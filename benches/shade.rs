@@ -11,7 +11,7 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use phong::{
     AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt,
-    FastInvSqrt, FastPow, Full, IntegerPower, InvSqrt, Light, Material, Naive, Power, Powf, Rgb,
+    FastInvSqrt, FastPow, Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Rgb,
     Scene, Schlick, Spectrum, Table, Vec3,
 };
 use std::hint::black_box;
@@ -170,7 +170,7 @@ fn bench_effects(c: &mut Criterion) {
                 let (scene, m) = (&$scene, &$m);
                 let shader = scene.shader(m);
                 assert_eq!(
-                    shader.effects(),
+                    shader.terms(),
                     <$set as EffectSet>::EFFECTS,
                     "the data selects the set"
                 );
@@ -193,7 +193,7 @@ fn bench_effects(c: &mut Criterion) {
                         b.iter(|| {
                             for &p in pts {
                                 let p = Vec3::from(black_box(p));
-                                black_box(scene.shade_with::<$set>(m, p, p, eye));
+                                black_box(scene.shader(&m).effects::<$set>().shade(p, p, eye));
                             }
                         })
                     },
@@ -282,7 +282,7 @@ fn bench_strategies(c: &mut Criterion) {
     .unwrap();
     let mut group = c.benchmark_group("strategies");
     group.throughput(Throughput::Elements(POINTS as u64));
-    fn run<P: Power<f32>, R: InvSqrt<f32>>(
+    fn run<P: Power<f32>, R: Normalizer<f32>>(
         group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
         name: &str,
         scene: &Scene<'_, f32, 3>,
@@ -290,7 +290,7 @@ fn bench_strategies(c: &mut Criterion) {
         pts: &[[f32; 3]],
         eye: Vec3<f32>,
     ) {
-        let shader = scene.shader_tuned::<P, R>(m);
+        let shader = scene.shader(m).power::<P>().normalizer::<R>();
         group.bench_function(name, |b| {
             b.iter(|| {
                 for &p in pts {

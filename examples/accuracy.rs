@@ -11,8 +11,8 @@
 use phong::led::quantise;
 use phong::{
     AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt,
-    FastInvSqrt, FastPow, Full, IntegerPower, InvSqrt, Light, Material, Naive, Power, Powf, Real,
-    Scene, Schlick, Spectrum, Table, Vec3,
+    FastInvSqrt, FastPow, Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf,
+    Real, Scene, Schlick, Spectrum, Table, Vec3,
 };
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -164,12 +164,15 @@ impl<T: Real> Built<T> {
 
 /// Strategy `P` with inverse square root `R`; each scene is bound once, before timing, so a
 /// strategy's per-material set-up (a table) is not counted per point.
-fn strategy<T: Real, P: Power<T>, R: InvSqrt<T>>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
+fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
+    b: &Built<T>,
+    repeats: usize,
+) -> (Vec<f64>, f64) {
     let scenes = b.scenes();
     let shaders: Vec<_> = scenes
         .iter()
         .zip(&b.materials)
-        .map(|(s, m)| s.shader_tuned::<P, R>(m))
+        .map(|(s, m)| s.shader(m).power::<P>().normalizer::<R>())
         .collect();
     let eye = v(EYE);
     b.time(repeats, |out| {
@@ -190,9 +193,9 @@ fn effect_set<T: Real, E: EffectSet>(b: &Built<T>, repeats: usize) -> (Vec<f64>,
     b.time(repeats, |out| {
         for (s, m) in scenes.iter().zip(&b.materials) {
             out.extend(
-                b.points
-                    .iter()
-                    .map(|&p| <[T; 3]>::from(s.shade_with::<E>(m, black_box(p), p, eye))),
+                b.points.iter().map(|&p| {
+                    <[T; 3]>::from(s.shader(m).effects::<E>().shade(black_box(p), p, eye))
+                }),
             );
         }
     })

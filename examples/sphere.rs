@@ -71,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 rgb[i..i + 3].copy_from_slice(&c);
             }
         }
-        println!("panel {}: {name}; effects {:?}", k + 1, shader.effects());
+        println!("panel {}: {name}; effects {:?}", k + 1, shader.terms());
     }
     // The gaps stay black (zero-initialised).
     let file = std::io::BufWriter::new(std::fs::File::create(&out)?);

@@ -163,14 +163,24 @@ impl<T: Real> Attenuation<T> {
     #[inline]
     #[must_use]
     pub fn factor(&self, distance: T) -> T {
+        self.factor_lane::<true>(distance).0
+    }
+
+    /// The factor for the evaluator's lane code: `(f, slow)`. `ROBUST = false`: the direct
+    /// form only, straight-line; `slow` where its denominator overflowed (the robust path must
+    /// decide). `ROBUST = true`: [`factor`](Self::factor), never `slow`. Same bits where both
+    /// decide.
+    #[inline]
+    pub(crate) fn factor_lane<const ROBUST: bool>(&self, distance: T) -> (T, bool) {
         let d = distance.max(T::ZERO).min(T::MAX);
         let den = self.constant + d * (self.linear + self.quadratic * d);
-        let f = if den <= T::MAX {
-            T::ONE / den
-        } else {
+        let direct = den <= T::MAX;
+        let f = if ROBUST && !direct {
             self.factor_scaled(d)
+        } else {
+            T::ONE / den
         };
-        f.min(self.cap)
+        (f.min(self.cap), !ROBUST && !direct)
     }
 
     /// `s / (s·c0 + d·(s·c1 + s·c2·d))` with `s = ε²`: the same value as the direct form, where

@@ -26,6 +26,16 @@ pub enum Problem {
     },
     /// A direction of length 0: no direction can be formed.
     ZeroLength,
+    /// [`Shader::shade_batch`](crate::Shader::shade_batch) was given slices of different
+    /// lengths (nothing was written).
+    LengthMismatch {
+        /// `points.len()`.
+        points: usize,
+        /// `normals.len()`.
+        normals: usize,
+        /// `out.len()`.
+        out: usize,
+    },
 }
 
 /// A rejected constructor argument: which field, which band or light, which value, and why.
@@ -91,6 +101,18 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Problem::LengthMismatch {
+            points,
+            normals,
+            out,
+        } = self.problem
+        {
+            return write!(
+                f,
+                "{}: {points} points, {normals} normals and {out} outputs; the three slices must have the same length",
+                self.field
+            );
+        }
         f.write_str(self.field)?;
         if let Some(i) = self.index {
             write!(f, "[{i}]")?;
@@ -103,6 +125,7 @@ impl fmt::Display for Error {
             Problem::TooLarge { limit } => write!(f, "must be <= {limit:e}"),
             Problem::TooSmall { min } => write!(f, "must be >= {min:e}"),
             Problem::ZeroLength => f.write_str("a direction needs a non-zero length"),
+            Problem::LengthMismatch { .. } => Ok(()), // written above
         }
     }
 }

@@ -1,16 +1,27 @@
 //! The evaluator: composes the terms, evaluating only the effects a scene calls for.
 //!
 //! Data flows one way: [`Scene`] and [`Material`] (validated) → [`Effects`] (which terms can
-//! be non-zero, settled from the data) → a kernel compiled for exactly that set → per-band
-//! intensities. A kernel is an instance of one generic function with the set as compile-time
-//! constants, so a term that is off is not skipped at run time: its code is not there.
+//! be non-zero, settled from the data, or fixed as a type) → a kernel compiled for exactly
+//! that set → per-band intensities. A kernel is an instance of one generic function with the
+//! set as compile-time constants, so a term that is off is not skipped at run time: its code
+//! is not there.
+//!
+//! One kernel serves one point and many: it is written over `L` lanes (arrays of `L` points)
+//! as straight-line code, every case split a select, so that for `L = 8` the compiler turns
+//! each step into packed instructions, and for `L = 1` it is the per-point shader. The
+//! arithmetic of a lane does not depend on `L`, so [`Shader::shade_batch`] gives the bits of
+//! [`Shader::shade`]. Rare inputs that need the overflow- and underflow-safe slow paths
+//! (huge or tiny lengths, non-finite geometry) are detected per lane and redone by the same
+//! kernel in its robust form, for one point.
 
-use crate::inv_sqrt::{ExactSqrt, InvSqrt};
+use crate::error::{Error, Problem};
 use crate::lambert::cosine_factor;
 use crate::light::Source;
+use crate::normalizer::{ExactSqrt, Normalizer};
 use crate::power::{Exact, Power};
 use crate::specular::{BlinnPhongLobe, Lobe, PhongLobe};
 use crate::{Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+use core::marker::PhantomData;
 
 /// Which terms of the model an evaluation runs.
 ///
@@ -59,7 +70,7 @@ impl Effects {
 }
 
 /// A set of terms fixed at compile time (see [`Terms`] and the aliases [`AmbientOnly`],
-/// [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`]), for [`Scene::shade_with`].
+/// [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`]), for [`Shader::effects`].
 pub trait EffectSet {
     /// The terms.
     const EFFECTS: Effects;
@@ -75,7 +86,8 @@ pub trait EffectSet {
 /// let m = Material::new(Rgb::splat(1.0), Rgb::splat(0.5), Spectrum::ZERO, 1.0).unwrap();
 /// assert!(AmbientDiffuse::EFFECTS.contains(scene.effects(&m)));
 /// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1.0));
-/// assert_eq!(scene.shade_with::<AmbientDiffuse>(&m, p, n, eye), scene.shade(&m, p, n, eye));
+/// let fixed = scene.shader(&m).effects::<AmbientDiffuse>();
+/// assert_eq!(fixed.shade(p, n, eye), scene.shade(&m, p, n, eye));
 /// ```
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Terms<
@@ -103,259 +115,663 @@ pub type DiffuseSpecular = Terms<false, true, true, false>;
 /// Every term (7.2.1–7.2.4).
 pub type Full = Terms<true, true, true, true>;
 
-/// What a kernel reads: the scene and material data it needs, settled once per binding.
-#[derive(Clone, Copy, Debug)]
-struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
-    lights: &'a [Light<T, N>],
-    /// `I_a·R_a` when the ambient term is on, else 0.
-    ambient: Spectrum<T, N>,
-    diffuse: Spectrum<T, N>,
-    specular: Spectrum<T, N>,
-    nu: P::Prepared,
+/// How a [`Shader`] chooses the terms it evaluates: from the data ([`FromData`], the
+/// default) or fixed at compile time (any [`EffectSet`]: [`Terms`], [`Full`], [`DiffuseOnly`],
+/// …), chosen with [`Shader::effects`].
+///
+/// Implemented for [`FromData`] and every [`EffectSet`] (so for every [`Terms`]); its hidden
+/// methods name crate-private types, so it cannot be implemented elsewhere.
+pub trait Selection {
+    /// The terms evaluated when the data can make `data` non-zero.
+    fn terms(data: Effects) -> Effects;
+    /// The kernel to run, settled once per binding.
+    #[doc(hidden)]
+    fn plan(data: Effects, model: Specular) -> Plan;
+    /// Runs `call` with the kernel's compile-time parameters for `plan`.
+    #[doc(hidden)]
+    fn run<C: Call>(plan: Plan, call: C) -> C::Output;
 }
 
-impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
-    fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>, effects: Effects) -> Self {
-        Self {
-            lights: scene.lights(),
-            ambient: if effects.ambient {
-                crate::ambient(scene.ambient(), material.ambient())
-            } else {
-                Spectrum::ZERO
-            },
-            diffuse: material.diffuse(),
-            specular: material.specular(),
-            nu: P::prepare(material.shininess()),
+/// The default [`Selection`]: the terms are settled from the scene's and the material's data
+/// ([`Scene::effects`]), once per binding, and the kernel compiled for them runs. The results
+/// are bit-identical to evaluating every term.
+///
+/// The choice is made among six kernels: no light term (ambient only), or Lambert with no
+/// specular term, Phong or Blinn–Phong, each with or without attenuation. The ambient product
+/// and the diffuse term cost nothing to leave on (a constant, and one product per band next to
+/// the specular one), so they are not kernel dimensions.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct FromData;
+
+/// Which kernel a binding runs (crate-internal; public in a private module).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Plan {
+    /// No light term.
+    Unlit,
+    /// Light terms: the specular lobe, if any, and whether attenuation is evaluated.
+    Lit {
+        /// `None`: no specular term.
+        specular: Option<Specular>,
+        /// Distance attenuation on.
+        attenuation: bool,
+    },
+}
+
+/// A kernel invocation, generic over the compile-time parameters (crate-internal).
+#[doc(hidden)]
+pub trait Call {
+    /// What the kernel returns.
+    type Output;
+    /// Runs the kernel for the terms `E` and the lobe `L`.
+    fn call<E: EffectSet, L: Lobe>(self) -> Self::Output;
+}
+
+impl Selection for FromData {
+    #[inline]
+    fn terms(data: Effects) -> Effects {
+        data
+    }
+
+    fn plan(data: Effects, model: Specular) -> Plan {
+        if data.diffuse || data.specular {
+            Plan::Lit {
+                specular: data.specular.then_some(model),
+                attenuation: data.attenuation,
+            }
+        } else {
+            Plan::Unlit
+        }
+    }
+
+    #[inline]
+    fn run<C: Call>(plan: Plan, call: C) -> C::Output {
+        use Specular::{BlinnPhong, Phong};
+        type Lit<const S: bool, const F: bool> = Terms<true, true, S, F>;
+        match plan {
+            Plan::Unlit => call.call::<AmbientOnly, PhongLobe>(),
+            Plan::Lit {
+                specular: None,
+                attenuation: false,
+            } => call.call::<Lit<false, false>, PhongLobe>(),
+            Plan::Lit {
+                specular: None,
+                attenuation: true,
+            } => call.call::<Lit<false, true>, PhongLobe>(),
+            Plan::Lit {
+                specular: Some(Phong),
+                attenuation: false,
+            } => call.call::<Lit<true, false>, PhongLobe>(),
+            Plan::Lit {
+                specular: Some(Phong),
+                attenuation: true,
+            } => call.call::<Lit<true, true>, PhongLobe>(),
+            Plan::Lit {
+                specular: Some(BlinnPhong),
+                attenuation: false,
+            } => call.call::<Lit<true, false>, BlinnPhongLobe>(),
+            Plan::Lit {
+                specular: Some(BlinnPhong),
+                attenuation: true,
+            } => call.call::<Lit<true, true>, BlinnPhongLobe>(),
         }
     }
 }
 
-type Kernel<T, const N: usize, P> =
-    fn(&Bound<'_, T, N, P>, Vec3<T>, Vec3<T>, Vec3<T>) -> Spectrum<T, N>;
+impl<E: EffectSet> Selection for E {
+    #[inline]
+    fn terms(_data: Effects) -> Effects {
+        Self::EFFECTS
+    }
 
-/// A [`Material`] bound to a [`Scene`]: the effect set, the ambient product, the prepared power
-/// and the kernel are settled once, so [`shade`](Self::shade) does per-point work only.
+    fn plan(_data: Effects, model: Specular) -> Plan {
+        Plan::Lit {
+            specular: Self::EFFECTS.specular.then_some(model),
+            attenuation: Self::EFFECTS.attenuation,
+        }
+    }
+
+    #[inline]
+    fn run<C: Call>(plan: Plan, call: C) -> C::Output {
+        let blinn = matches!(
+            plan,
+            Plan::Lit {
+                specular: Some(Specular::BlinnPhong),
+                ..
+            }
+        );
+        if Self::EFFECTS.specular && blinn {
+            call.call::<Self, BlinnPhongLobe>()
+        } else {
+            call.call::<Self, PhongLobe>()
+        }
+    }
+}
+
+/// What a kernel reads: the scene and material data it needs, settled once per binding.
+#[derive(Clone, Copy, Debug)]
+struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
+    lights: &'a [Light<T, N>],
+    /// `I_a·R_a` (0 where the data has no ambient term).
+    ambient: Spectrum<T, N>,
+    diffuse: Spectrum<T, N>,
+    specular: Spectrum<T, N>,
+    shininess: T,
+    model: Specular,
+    /// The terms the data can make non-zero.
+    data: Effects,
+    nu: P::Prepared,
+}
+
+impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
+    /// The same binding with the power strategy `Q` (prepared anew).
+    fn with_power<Q: Power<T>>(&self) -> Bound<'a, T, N, Q> {
+        Bound {
+            lights: self.lights,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            shininess: self.shininess,
+            model: self.model,
+            data: self.data,
+            nu: Q::prepare(self.shininess),
+        }
+    }
+}
+
+/// A [`Material`] bound to a [`Scene`], with every knob of the evaluation chosen by type:
+/// [`shade`](Self::shade) shades one point, [`shade_batch`](Self::shade_batch) a buffer of
+/// them with the same bits.
 ///
-/// `P` is the power strategy ([`Exact`] by default), `R` the inverse square root used to
-/// normalise directions ([`ExactSqrt`] by default).
+/// [`Scene::shader`] binds with the defaults, and type-changing builder methods choose each
+/// knob independently, in any order:
+///
+/// - [`power::<P>()`](Self::power): how `t^ν` is computed ([`Exact`] by default; [`FastPow`](crate::FastPow),
+///   [`IntegerPower`](crate::IntegerPower), [`Table`](crate::Table), [`Schlick`](crate::Schlick),
+///   [`Powf`](crate::Powf), [`Naive`](crate::Naive));
+/// - [`normalizer::<R>()`](Self::normalizer): how directions are normalised ([`ExactSqrt`] by
+///   default, [`FastInvSqrt`](crate::FastInvSqrt));
+/// - [`effects::<E>()`](Self::effects): which terms run — [`FromData`] by default (settled from
+///   the data, bit-identical to every term), or a compile-time [`EffectSet`] such as
+///   [`DiffuseOnly`]: then the kernel is called directly (no dispatch) and the terms outside
+///   `E` are not compiled in, which is what firmware wants.
+///
+/// The effect set, the ambient product, the prepared power and the kernel are settled once,
+/// here, so shading does per-point work only. A `Shader` is `Copy` and borrows the scene's
+/// lights.
 ///
 /// ```
-/// use phong::{Rgb, Attenuation, Effects, Light, Material, Scene, Spectrum, Vec3};
+/// use phong::{Attenuation, DiffuseOnly, Effects, FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Spectrum, Vec3};
 /// let lights = [Light::point(Vec3::new(0.0_f64, 0.0, 2.0), Rgb::splat(1.0), Attenuation::NONE).unwrap()];
 /// let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
 /// let m = Material::new(Spectrum::ZERO, Rgb::splat(0.8), Spectrum::ZERO, 1.0).unwrap();
 /// let shader = scene.shader(&m);
-/// assert_eq!(shader.effects(), Effects { diffuse: true, ..Effects::NONE });
+/// assert_eq!(shader.terms(), Effects { diffuse: true, ..Effects::NONE });
 /// assert_eq!(shader.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0], 0.8);
+/// // Every knob, in any order; the result here is the same.
+/// let tuned = shader.effects::<DiffuseOnly>().power::<FastPow>().normalizer::<FastInvSqrt>();
+/// assert!((tuned.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0] - 0.8).abs() < 1e-9);
 /// ```
 #[derive(Clone, Copy, Debug)]
-pub struct Shader<'a, T: Real, const N: usize, P: Power<T> = Exact, R: InvSqrt<T> = ExactSqrt> {
+pub struct Shader<
+    'a,
+    T: Real,
+    const N: usize,
+    P: Power<T> = Exact,
+    R: Normalizer<T> = ExactSqrt,
+    E: Selection = FromData,
+> {
     bound: Bound<'a, T, N, P>,
-    kernel: Kernel<T, N, P>,
-    effects: Effects,
-    rsqrt: core::marker::PhantomData<R>,
+    plan: Plan,
+    knobs: PhantomData<(R, E)>,
 }
 
-impl<'a, T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>> Shader<'a, T, N, P, R> {
+impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
-        let effects = scene.effects(material);
+        let data = scene.effects(material);
+        let model = material.specular_model();
         Self {
-            bound: Bound::new(scene, material, effects),
-            kernel: select::<T, N, P, R>(effects, material.specular_model()),
-            effects,
-            rsqrt: core::marker::PhantomData,
+            bound: Bound {
+                lights: scene.lights(),
+                ambient: crate::ambient(scene.ambient(), material.ambient()),
+                diffuse: material.diffuse(),
+                specular: material.specular(),
+                shininess: material.shininess(),
+                model,
+                data,
+                nu: Exact::prepare(material.shininess()),
+            },
+            plan: FromData::plan(data, model),
+            knobs: PhantomData,
+        }
+    }
+}
+
+impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
+    Shader<'a, T, N, P, R, E>
+{
+    /// The same binding with the power strategy `Q` for `t^ν` (the exponent is prepared for
+    /// `Q` here, once).
+    #[must_use]
+    pub fn power<Q: Power<T>>(self) -> Shader<'a, T, N, Q, R, E> {
+        Shader {
+            bound: self.bound.with_power::<Q>(),
+            plan: self.plan,
+            knobs: PhantomData,
+        }
+    }
+
+    /// The same binding with the normalisation strategy `Q` (for example
+    /// [`FastInvSqrt`](crate::FastInvSqrt)).
+    #[must_use]
+    pub fn normalizer<Q: Normalizer<T>>(self) -> Shader<'a, T, N, P, Q, E> {
+        Shader {
+            bound: self.bound,
+            plan: self.plan,
+            knobs: PhantomData,
+        }
+    }
+
+    /// The same binding evaluating the terms chosen by `F`: a compile-time [`EffectSet`]
+    /// (for example [`DiffuseOnly`]) or [`FromData`] again.
+    ///
+    /// With a compile-time set, the terms outside it are left out even where the data would
+    /// make them non-zero, and their code is never compiled in; the result equals the
+    /// run-time selection whenever the set contains [`Scene::effects`]. Leaving out
+    /// *attenuation* means `f_l = 1` for every light: the result is then the unattenuated
+    /// light and can exceed decision 9's bound for the scene's own attenuation (it stays
+    /// within the bound with `f_l = 1`). Leaving out the other terms only removes light.
+    #[must_use]
+    pub fn effects<F: Selection>(self) -> Shader<'a, T, N, P, R, F> {
+        Shader {
+            plan: F::plan(self.bound.data, self.bound.model),
+            bound: self.bound,
+            knobs: PhantomData,
         }
     }
 
     /// The terms this shader evaluates.
     #[must_use]
-    pub const fn effects(&self) -> Effects {
-        self.effects
+    pub fn terms(&self) -> Effects {
+        E::terms(self.bound.data)
     }
 
     /// The light leaving `point` towards `eye`, per band; see [`Scene::shade`] for the
-    /// contract.
+    /// contract (it holds for every knob).
     #[inline]
     #[must_use]
     pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        (self.kernel)(&self.bound, point, normal, eye)
+        E::run(
+            self.plan,
+            One::<'_, 'a, T, N, P, R> {
+                bound: &self.bound,
+                point,
+                normal,
+                eye,
+                knob: PhantomData,
+            },
+        )
+    }
+
+    /// Shades a buffer: `out[i] = self.shade(points[i], normals[i], eye)` for every `i`, with
+    /// exactly those bits, at SIMD speed.
+    ///
+    /// The slices are what a renderer holds (arrays of structs, a G-buffer's positions and
+    /// normals). Points are shaded eight at a time by the same straight-line kernel as
+    /// [`shade`](Self::shade), which the compiler vectorises for the target (SSE2 by default
+    /// on x86-64, wider with `-C target-cpu`); a point that needs a slow path (huge or tiny
+    /// lengths, non-finite geometry) is redone alone. Any length works; the tail is shaded
+    /// point by point. No allocation, no panic, no validation per point.
+    ///
+    /// For the default knobs and the straight-line strategies ([`Exact`], [`FastPow`](crate::FastPow),
+    /// [`Schlick`](crate::Schlick)) the whole kernel vectorises; [`IntegerPower`](crate::IntegerPower)
+    /// (a loop), [`Table`](crate::Table) (a gather) and [`Powf`](crate::Powf) (libm) keep their
+    /// power scalar, with the same bits.
+    ///
+    /// # Errors
+    /// The three slices differ in length: [`Problem::LengthMismatch`] with all three lengths;
+    /// `out` is then left untouched.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Spectrum, Vec3};
+    /// let lights = [Light::directional(Vec3::new(1.0_f32, 1.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.05), &lights)?;
+    /// let m = Material::new(Rgb::splat(1.0), Rgb::from([0.8, 0.2, 0.2]), Rgb::splat(0.4), 20.0)?;
+    /// let shader = scene.shader(&m);
+    /// let points: Vec<Vec3<f32>> = (0..100).map(|i| Vec3::new(i as f32 * 0.01, 0.0, 0.0)).collect();
+    /// let normals = vec![Vec3::new(0.0, 0.3, 1.0); 100];
+    /// let eye = Vec3::new(0.0, 0.0, 4.0);
+    /// let mut out = vec![Spectrum::ZERO; 100];
+    /// shader.shade_batch(&points, &normals, eye, &mut out)?;
+    /// assert!(out.iter().zip(&points).all(|(o, &p)| *o == shader.shade(p, normals[0], eye)));
+    /// assert!(shader.shade_batch(&points, &normals[..99], eye, &mut out).is_err());
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_batch(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: Vec3<T>,
+        out: &mut [Spectrum<T, N>],
+    ) -> Result<(), Error> {
+        if points.len() != normals.len() || points.len() != out.len() {
+            return Err(Error::new(
+                "Shader::shade_batch",
+                None,
+                f64::NAN,
+                Problem::LengthMismatch {
+                    points: points.len(),
+                    normals: normals.len(),
+                    out: out.len(),
+                },
+            ));
+        }
+        E::run(
+            self.plan,
+            Batch::<'_, 'a, T, N, P, R> {
+                bound: &self.bound,
+                points,
+                normals,
+                eye,
+                out,
+                knob: PhantomData,
+            },
+        );
+        Ok(())
     }
 }
 
-/// [`Scene::shade_with`]: the kernel for the compile-time set `E`, called directly.
-#[inline]
-pub(crate) fn shade_fixed<T: Real, const N: usize, E: EffectSet>(
-    scene: &Scene<'_, T, N>,
-    material: &Material<T, N>,
+/// How many points the batch kernel shades at once: enough for a 256-bit register of f32
+/// (and two of f64); the compiler splits or fuses as the target needs.
+const LANES: usize = 8;
+
+/// One point: the lane kernel for `L = 1`, redone by its robust form where needed.
+struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+    bound: &'s Bound<'a, T, N, P>,
     point: Vec3<T>,
     normal: Vec3<T>,
     eye: Vec3<T>,
-) -> Spectrum<T, N> {
-    let bound = Bound::<T, N, Exact>::new(scene, material, E::EFFECTS);
-    if E::EFFECTS.specular && material.specular_model() == Specular::BlinnPhong {
-        kernel::<T, N, E, BlinnPhongLobe, Exact, ExactSqrt>(&bound, point, normal, eye)
-    } else {
-        kernel::<T, N, E, PhongLobe, Exact, ExactSqrt>(&bound, point, normal, eye)
+    knob: PhantomData<R>,
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_, T, N, P, R> {
+    type Output = Spectrum<T, N>;
+
+    #[inline]
+    fn call<E: EffectSet, L: Lobe>(self) -> Spectrum<T, N> {
+        shade_one::<T, N, E, L, P, R>(self.bound, self.point, self.normal, self.eye)
     }
 }
 
-/// The kernel for a run-time effect set: one flag at a time, each turned into a constant.
-fn select<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>>(
-    e: Effects,
-    m: Specular,
-) -> Kernel<T, N, P> {
-    if e.ambient {
-        select_d::<T, N, P, R, true>(e, m)
-    } else {
-        select_d::<T, N, P, R, false>(e, m)
-    }
-}
-
-fn select_d<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>, const A: bool>(
-    e: Effects,
-    m: Specular,
-) -> Kernel<T, N, P> {
-    if e.diffuse {
-        select_s::<T, N, P, R, A, true>(e, m)
-    } else {
-        select_s::<T, N, P, R, A, false>(e, m)
-    }
-}
-
-fn select_s<T: Real, const N: usize, P: Power<T>, R: InvSqrt<T>, const A: bool, const D: bool>(
-    e: Effects,
-    m: Specular,
-) -> Kernel<T, N, P> {
-    if e.specular {
-        select_f::<T, N, P, R, A, D, true>(e, m)
-    } else {
-        select_f::<T, N, P, R, A, D, false>(e, m)
-    }
-}
-
-fn select_f<
-    T: Real,
-    const N: usize,
-    P: Power<T>,
-    R: InvSqrt<T>,
-    const A: bool,
-    const D: bool,
-    const S: bool,
->(
-    e: Effects,
-    m: Specular,
-) -> Kernel<T, N, P> {
-    if e.attenuation {
-        select_lobe::<T, N, P, R, A, D, S, true>(m)
-    } else {
-        select_lobe::<T, N, P, R, A, D, S, false>(m)
-    }
-}
-
-fn select_lobe<
-    T: Real,
-    const N: usize,
-    P: Power<T>,
-    R: InvSqrt<T>,
-    const A: bool,
-    const D: bool,
-    const S: bool,
-    const F: bool,
->(
-    m: Specular,
-) -> Kernel<T, N, P> {
-    if S && m == Specular::BlinnPhong {
-        kernel::<T, N, Terms<A, D, S, F>, BlinnPhongLobe, P, R>
-    } else {
-        kernel::<T, N, Terms<A, D, S, F>, PhongLobe, P, R>
-    }
-}
-
-/// SPEC's total for the terms of `E`, with lobe `L` and power `P`.
-///
-/// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
-/// exactly what the full formula gives for data that makes it zero (`x + 0·y = x`, `1·x = x`),
-/// so results are bit-identical to evaluating every term.
 #[inline]
-fn kernel<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: InvSqrt<T>>(
+fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
     b: &Bound<'_, T, N, P>,
     point: Vec3<T>,
     normal: Vec3<T>,
     eye: Vec3<T>,
 ) -> Spectrum<T, N> {
+    let mut out = [Spectrum::ZERO; 1];
+    let slow = lanes::<T, N, 1, false, E, L, P, R>(b, &[point], &[normal], eye, &mut out);
+    if slow[0] {
+        shade_robust::<T, N, E, L, P, R>(b, point, normal, eye)
+    } else {
+        out[0]
+    }
+}
+
+/// The robust form for one point, out of line: the rare case.
+#[cold]
+#[inline(never)]
+fn shade_robust<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
+    b: &Bound<'_, T, N, P>,
+    point: Vec3<T>,
+    normal: Vec3<T>,
+    eye: Vec3<T>,
+) -> Spectrum<T, N> {
+    let mut out = [Spectrum::ZERO; 1];
+    lanes::<T, N, 1, true, E, L, P, R>(b, &[point], &[normal], eye, &mut out);
+    out[0]
+}
+
+/// A buffer of points.
+struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+    bound: &'s Bound<'a, T, N, P>,
+    points: &'s [Vec3<T>],
+    normals: &'s [Vec3<T>],
+    eye: Vec3<T>,
+    out: &'s mut [Spectrum<T, N>],
+    knob: PhantomData<R>,
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, '_, T, N, P, R> {
+    type Output = ();
+
+    fn call<E: EffectSet, L: Lobe>(self) {
+        let b = self.bound;
+        let chunks = self
+            .points
+            .chunks_exact(LANES)
+            .zip(self.normals.chunks_exact(LANES))
+            .zip(self.out.chunks_exact_mut(LANES));
+        for ((p, n), o) in chunks {
+            let (Ok(p), Ok(n), Ok(o)) = (
+                <&[Vec3<T>; LANES]>::try_from(p),
+                <&[Vec3<T>; LANES]>::try_from(n),
+                <&mut [Spectrum<T, N>; LANES]>::try_from(o),
+            ) else {
+                continue; // never: chunks_exact yields exactly LANES
+            };
+            let slow = lanes::<T, N, LANES, false, E, L, P, R>(b, p, n, self.eye, o);
+            if slow.iter().any(|&s| s) {
+                for (i, _) in slow.iter().enumerate().filter(|(_, s)| **s) {
+                    o[i] = shade_robust::<T, N, E, L, P, R>(b, p[i], n[i], self.eye);
+                }
+            }
+        }
+        let done = self.points.len() / LANES * LANES;
+        let tail = self.points[done..]
+            .iter()
+            .zip(&self.normals[done..])
+            .zip(&mut self.out[done..]);
+        for ((&p, &n), o) in tail {
+            *o = shade_one::<T, N, E, L, P, R>(b, p, n, self.eye);
+        }
+    }
+}
+
+/// SPEC's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
+/// returns which lanes need the robust form (always none when `ROBUST`).
+///
+/// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
+/// exactly what the full formula gives for data that makes it zero (`x + 0·y = x`, `1·x = x`),
+/// so results are bit-identical to evaluating every term; a light that gives a lane nothing
+/// (behind it, or at the point) adds `+0` there, which changes no bit either.
+///
+/// Every per-lane step is a loop over `0..L` of straight-line code on that lane's values, so
+/// each lane's arithmetic is the same whatever `L` is.
+#[inline(always)]
+#[allow(
+    clippy::needless_range_loop,
+    reason = "lane loops index several arrays in step"
+)]
+fn lanes<
+    T: Real,
+    const N: usize,
+    const L: usize,
+    const ROBUST: bool,
+    E: EffectSet,
+    Lb: Lobe,
+    P: Power<T>,
+    R: Normalizer<T>,
+>(
+    b: &Bound<'_, T, N, P>,
+    points: &[Vec3<T>; L],
+    normals: &[Vec3<T>; L],
+    eye: Vec3<T>,
+    out: &mut [Spectrum<T, N>; L],
+) -> [bool; L] {
     let fx = E::EFFECTS;
-    let mut total = if fx.ambient {
+    let ambient = if fx.ambient {
         b.ambient
     } else {
         Spectrum::ZERO
     };
+    let mut slow = [false; L];
     if !(fx.diffuse || fx.specular) {
-        return total;
+        *out = [ambient; L];
+        return slow;
     }
-    let Some(n) = normal.try_normalize_with::<R>() else {
-        return total; // SPEC decision 5: no normal, no diffuse, no specular
-    };
-    let to_eye = if fx.specular {
-        point.direction_to_with::<R>(eye).map(|(v, _)| v)
-    } else {
-        None
-    };
+    // The unit normal and, with a specular term, the unit vector towards the eye, per lane.
+    let mut n = [Vec3::ZERO; L];
+    let mut n_ok = [false; L];
+    let mut n_slow = [false; L];
+    let mut v = [Vec3::ZERO; L];
+    let mut v_ok = [false; L];
+    for i in 0..L {
+        let u = normals[i].unit_lane::<R, ROBUST>();
+        (n[i], n_ok[i], n_slow[i]) = (u.dir, u.found, u.slow);
+        if fx.specular {
+            let e = points[i].toward_lane::<R, ROBUST>(eye);
+            (v[i], v_ok[i], slow[i]) = (e.dir, e.found, e.slow);
+        }
+    }
+    let mut total = [[T::ZERO; L]; N];
+    for band in 0..N {
+        total[band] = [ambient[band]; L];
+    }
     for light in b.lights {
-        let (r, f) = match *light.source() {
-            Source::Directional { towards_light } => (towards_light, T::ONE),
+        let intensity = light.intensity();
+        // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could round an
+        // intermediate into the subnormal range, where it has lost relative accuracy, and a
+        // large R would then carry that loss into a normal result (a fuzzer finding).
+        let id: [T; N] = core::array::from_fn(|band| intensity[band] * b.diffuse[band]);
+        let is: [T; N] = core::array::from_fn(|band| intensity[band] * b.specular[band]);
+        match *light.source() {
+            Source::Directional { towards_light } => {
+                for i in 0..L {
+                    let to = Reach {
+                        r: towards_light,
+                        f: T::ONE,
+                        found: true,
+                    };
+                    slow[i] |= add::<T, N, L, ROBUST, E, Lb, P, R>(
+                        b, &mut total, i, n[i], v[i], v_ok[i], to, &id, &is,
+                    );
+                }
+            }
             Source::Point {
                 position,
                 attenuation,
             } => {
-                let Some((r, d)) = point.direction_to_with::<R>(position) else {
-                    continue; // SPEC decision 5: a light at P contributes nothing
-                };
-                (
-                    r,
-                    if fx.attenuation {
-                        attenuation.factor(d)
+                for i in 0..L {
+                    let d = points[i].toward_lane::<R, ROBUST>(position);
+                    let (f, f_slow) = if fx.attenuation {
+                        attenuation.factor_lane::<ROBUST>(d.len)
                     } else {
-                        T::ONE
-                    },
-                )
+                        (T::ONE, false)
+                    };
+                    let to = Reach {
+                        r: d.dir,
+                        f,
+                        found: d.found,
+                    };
+                    slow[i] |= d.slow
+                        | (f_slow & d.found)
+                        | add::<T, N, L, ROBUST, E, Lb, P, R>(
+                            b, &mut total, i, n[i], v[i], v_ok[i], to, &id, &is,
+                        );
+                }
             }
-        };
-        let n_dot_r = n.dot(r);
-        // SPEC decision 1: a light behind or grazing gives neither diffuse nor specular light.
-        // Diffuse needs no branch for it (the clamp gives 0, and adding 0 changes nothing),
-        // which matters: about half the lights of a curved surface are behind it, at random,
-        // and a mispredicted branch per light costs more than the diffuse term itself. With
-        // a specular term the branch stays, as it skips the power.
-        if fx.specular && !(n_dot_r > T::ZERO) {
-            continue;
-        }
-        let lambert = cosine_factor(n_dot_r);
-        let spec = match to_eye {
-            Some(v) if fx.specular => {
-                P::pow(&b.nu, L::base::<T, R>(n, r, v, n_dot_r, P::HIGHLIGHT))
-            }
-            _ => T::ZERO,
-        };
-        // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation).
-        let (w_diffuse, w_specular) = if fx.attenuation {
-            (f * lambert, f * spec)
-        } else {
-            (lambert, spec)
-        };
-        let intensity = light.intensity();
-        for band in 0..N {
-            // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could
-            // round an intermediate into the subnormal range, where it has lost relative
-            // accuracy, and a large R would then carry that loss into a normal result (a
-            // fuzzer finding). Formed this way, an intermediate underflows only when the
-            // result is that small too.
-            let i = intensity[band];
-            total[band] += match (fx.diffuse, fx.specular) {
-                (true, true) => i * b.diffuse[band] * w_diffuse + i * b.specular[band] * w_specular,
-                (true, false) => i * b.diffuse[band] * w_diffuse,
-                (false, _) => i * b.specular[band] * w_specular,
-            };
         }
     }
-    total
+    for i in 0..L {
+        for band in 0..N {
+            // SPEC decision 5: no normal, no diffuse, no specular.
+            out[i][band] = if n_ok[i] {
+                total[band][i]
+            } else {
+                ambient[band]
+            };
+        }
+        // Without a normal nothing else matters; with one that needs the slow path, all does.
+        slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
+    }
+    slow
+}
+
+/// The light `l` as lane `i` sees it: the unit vector towards it, its attenuation factor, and
+/// whether the direction exists (SPEC decision 5: a light at the point contributes nothing).
+#[derive(Clone, Copy)]
+struct Reach<T> {
+    r: Vec3<T>,
+    f: T,
+    found: bool,
+}
+
+/// Adds light `l`'s contribution to lane `i`'s total; returns whether the lane needs the
+/// robust form for it.
+#[inline(always)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the lane's state, passed apart so the lane loop stays flat"
+)]
+fn add<
+    T: Real,
+    const N: usize,
+    const L: usize,
+    const ROBUST: bool,
+    E: EffectSet,
+    Lb: Lobe,
+    P: Power<T>,
+    R: Normalizer<T>,
+>(
+    b: &Bound<'_, T, N, P>,
+    total: &mut [[T; L]; N],
+    i: usize,
+    n: Vec3<T>,
+    v: Vec3<T>,
+    v_ok: bool,
+    to: Reach<T>,
+    id: &[T; N],
+    is: &[T; N],
+) -> bool {
+    let fx = E::EFFECTS;
+    let n_dot_r = n.dot(to.r);
+    // SPEC decision 1: a light behind or grazing gives neither diffuse nor specular light.
+    let front = to.found & (n_dot_r > T::ZERO);
+    // One point at a time, a light that gives nothing is skipped (it would add +0); in a
+    // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
+    // (about half the lights of a curved surface are behind it, at random).
+    if L == 1 && !(if fx.specular { front } else { to.found }) {
+        return false;
+    }
+    let lambert = cosine_factor(n_dot_r);
+    let (spec, lobe_slow) = if fx.specular {
+        let (base, s) = Lb::base::<T, R, ROBUST>(n, to.r, v, n_dot_r, P::HIGHLIGHT);
+        let lit = front & v_ok;
+        let p = P::pow(&b.nu, base);
+        (if lit { p } else { T::ZERO }, s & lit)
+    } else {
+        (T::ZERO, false)
+    };
+    // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
+    // without the light gets 0 by a select (its f may be NaN).
+    let (w_diffuse, w_specular) = if fx.attenuation {
+        (to.f * lambert, to.f * spec)
+    } else {
+        (lambert, spec)
+    };
+    let (w_diffuse, w_specular) = if to.found {
+        (w_diffuse, w_specular)
+    } else {
+        (T::ZERO, T::ZERO)
+    };
+    for band in 0..N {
+        total[band][i] += match (fx.diffuse, fx.specular) {
+            (true, true) => id[band] * w_diffuse + is[band] * w_specular,
+            (true, false) => id[band] * w_diffuse,
+            (false, _) => is[band] * w_specular,
+        };
+    }
+    lobe_slow
 }

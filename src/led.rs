@@ -61,7 +61,7 @@
 //! // The strip lies along x, facing +z; the eye looks at it from the front.
 //! let strip = (0..LEDS).map(|i| {
 //!     let p = Vec3::new(i as f32 / LEDS as f32 - 0.5, 0.0, 0.0);
-//!     out.encode(scene.shade_with::<Full>(&paint, p, Vec3::Z, Vec3::new(0.0, 0.0, 2.0)))
+//!     out.encode(scene.shader(&paint).effects::<Full>().shade(p, Vec3::Z, Vec3::new(0.0, 0.0, 2.0)))
 //! });
 //! let mut driver = Ws2812 { sent: Vec::new() };
 //! driver.write(strip).unwrap();

@@ -104,7 +104,7 @@
 //!   (repeated squaring), [`Table`] (lookup with linear interpolation), [`Schlick`]
 //!   (rational approximation), [`Powf`] (libm `powf`);
 //! - the highlight formula ([`Highlight`]): stable by default, [`Naive`] on request;
-//! - the inverse square root in normalisation ([`InvSqrt`]): [`ExactSqrt`] or [`FastInvSqrt`];
+//! - the inverse square root in normalisation ([`Normalizer`]): [`ExactSqrt`] or [`FastInvSqrt`];
 //! - the scalar: `f32` or `f64`; and the effect set ([`Scene::shade_with`]).
 //!
 //! ```
@@ -113,7 +113,7 @@
 //! let scene = Scene::new(Rgb::splat(0.0), &lamp)?;
 //! let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 32.0)?;
 //! let exact = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
-//! let fast = scene.shader_tuned::<FastPow, FastInvSqrt>(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! let fast = scene.shader(&m).power::<FastPow>().normalizer::<FastInvSqrt>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
 //! assert!((exact[0] - fast[0]).abs() < 1e-5);
 //! # Ok::<(), phong::Error>(())
 //! ```
@@ -141,13 +141,14 @@
 
 mod ambient;
 mod attenuation;
+mod elementary;
 mod error;
 mod illumination;
-mod inv_sqrt;
 mod lambert;
 pub mod led;
 mod light;
 mod material;
+mod normalizer;
 mod power;
 pub mod precision;
 mod reflect;
@@ -161,12 +162,13 @@ pub use ambient::ambient;
 pub use attenuation::{Attenuation, Falloff, attenuation};
 pub use error::{Error, Problem, value_limit};
 pub use illumination::{
-    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full, Shader, Terms,
+    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, FromData, Full, Selection,
+    Shader, Terms,
 };
-pub use inv_sqrt::{ExactSqrt, FastInvSqrt, InvSqrt};
 pub use lambert::lambert;
 pub use light::{Light, Source};
 pub use material::Material;
+pub use normalizer::{ExactSqrt, FastInvSqrt, Normalizer};
 pub use power::{
     Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,
 };

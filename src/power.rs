@@ -89,20 +89,24 @@ pub trait Power<T: Real> {
     fn pow(prepared: &Self::Prepared, base: Base<T>) -> T;
 }
 
-/// `t^ν = exp(ν·ln(1 − h))` through libm's `log1p` and `exp`, from the stable `h`.
+/// `t^ν = exp(ν·ln(1 − h))` from the stable `h`, through the crate's own branch-free
+/// logarithm and exponential ([`Real::one_minus_pow`]).
 ///
 /// The default. It is libm's own way of computing a power, without first rounding the base:
 /// for `t = 1 − h` near 1 the rounded `t` has lost the digits of `h` that decide a sharp
-/// highlight, while `log1p(−h)` keeps them.
+/// highlight, while `ln(1 − h)` formed from `h` keeps them. Straight-line code, so a batch of
+/// points vectorises ([`Shader::shade_batch`](crate::Shader::shade_batch)).
 ///
-/// Accuracy: `exp(y(1 + δ))` with `|δ| ≤ 2ε` (log1p and the product) is off by `|y|·2ε·e^y`,
-/// at most `2ε/e` absolute for every ν: the power adds less than one ε to the base's own
-/// error. Results that would be subnormal are returned as 0. See the crate's precision table.
+/// Accuracy: in f32 the logarithm, the product `ν·ln(1 − h)` and the exponential are formed
+/// in f64 and rounded once: within half an ulp of `(1 − h)^ν` plus `10⁻⁹`, for every ν. In f64,
+/// `exp(y(1 + δ))` with `|δ| ≤ 2ε` (the logarithm and the product) is off by `|y|·2ε·e^y`, at
+/// most `2ε/e` absolute, plus the exponential's ulp. Results that would be subnormal are
+/// returned as 0. See the crate's precision table.
 ///
 /// ```
 /// use phong::{Base, Exact, Power};
 /// let nu = <Exact as Power<f32>>::prepare(2.0);
-/// assert!((Exact::pow(&nu, Base::from_cos(0.5_f32)) - 0.25).abs() <= 2.0 * f32::EPSILON);
+/// assert_eq!(Exact::pow(&nu, Base::from_cos(0.5_f32)), 0.25);
 /// let zero = <Exact as Power<f32>>::prepare(0.0);
 /// assert_eq!(Exact::pow(&zero, Base::from_cos(0.0_f32)), 1.0);          // 0⁰ = 1
 /// let sharp = <Exact as Power<f32>>::prepare(1e5);
@@ -122,20 +126,7 @@ impl<T: Real> Power<T> for Exact {
 
     #[inline]
     fn pow(nu: &T, base: Base<T>) -> T {
-        if *nu == T::ZERO {
-            return T::ONE; // x⁰ = 1, also where ln(1 − h) = −∞
-        }
-        // h = 1 gives ln 0 = −∞; the product ν·(−∞) stays −∞ for ν > 0.
-        let y = *nu * (-base.one_minus_cos).ln_1p();
-        // Below ln(MIN_POSITIVE) the result would be subnormal: return 0 (an error below
-        // MIN_POSITIVE) instead, which skips exp for most points outside a highlight and keeps
-        // subnormal arithmetic (slow on x86) out of the kernel.
-        // ln(MIN_POSITIVE) = (MIN_EXP − 1)·ln 2, a constant the compiler folds (a call to
-        // libm's log here would cost a second logarithm per evaluation).
-        if !(y >= T::from_f64(f64::from(T::MIN_EXP - 1) * core::f64::consts::LN_2)) {
-            return T::ZERO;
-        }
-        y.exp().min(T::ONE)
+        base.one_minus_cos.one_minus_pow(*nu)
     }
 }
 
@@ -350,11 +341,10 @@ impl<T: Real> Power<T> for Schlick {
 
     #[inline]
     fn pow(nu: &T, base: Base<T>) -> T {
-        if *nu == T::ZERO {
-            return T::ONE; // SPEC decision 3, also at t = 0 (where the formula is 0/0)
-        }
         // For ν > 0 the denominator ν·h + t is positive: h and t are in [0, 1] with h + t ≈ 1.
-        (base.cos / (*nu * base.one_minus_cos + base.cos)).min(T::ONE)
+        let s = (base.cos / (*nu * base.one_minus_cos + base.cos)).min(T::ONE);
+        // SPEC decision 3, also at t = 0 (where the formula is 0/0); a select, not a branch.
+        if *nu == T::ZERO { T::ONE } else { s }
     }
 }
 
@@ -427,17 +417,11 @@ impl<T: Real> Power<T> for FastPow {
         reason = "y is limited to the exponent range first"
     )]
     fn pow(nu_log2e: &T, base: Base<T>) -> T {
-        if *nu_log2e == T::ZERO {
-            return T::ONE;
-        }
+        // Straight-line code: every case is a select, so a loop over lanes vectorises.
         let h = base.one_minus_cos;
-        if !(base.cos > T::ZERO) {
-            return T::ZERO; // t = 0: ln t = −∞
-        }
         // Both arms of the logarithm are s = num/den; selecting num and den first keeps one
-        // division and no data-dependent branch (inside a highlight, h crosses 1 − √½ at
-        // random): near t = 1, s = −h/(2 − h) from the stable h; below, t = m·2^e and
-        // s = (m − 1)/(m + 1).
+        // division: near t = 1, s = −h/(2 − h) from the stable h; below, t = m·2^e and
+        // s = (m − 1)/(m + 1). (t = 0 splits into a finite garbage logarithm, selected away.)
         let near = h <= T::from_f64(1.0 - core::f64::consts::FRAC_1_SQRT_2);
         let (m, e) = base.cos.split_exponent();
         let (num, den, e) = if near {
@@ -450,11 +434,16 @@ impl<T: Real> Power<T> for FastPow {
             T::from_f64(f64::from(e) * core::f64::consts::LN_2) + s * (T::TWO + atanh_tail(s * s));
         let y = *nu_log2e * ln_t; // log₂(t^ν) = ν·log₂e·ln t ≤ 0
         let lowest = T::from_f64(f64::from(T::MIN_EXP - 1));
-        if !(y >= lowest) {
-            return T::ZERO;
-        }
-        // k = round(y) for y in [MIN_EXP − 1, 0]: the cast truncates the non-negative −y + ½.
-        let k = -((T::HALF - y).to_f64() as i32);
-        (exp2_unit(y - T::from_f64(f64::from(k))).times_pow2(k)).min(T::ONE)
+        // k = round(y) for y in [MIN_EXP − 1, 0]: the cast truncates the non-negative −y + ½;
+        // y is limited to that range first so that 2^k is a normal number.
+        let yc = y.clamp(lowest, T::ZERO);
+        let k = -((T::HALF - yc).to_f64() as i32);
+        let p = (exp2_unit(yc - T::from_f64(f64::from(k))).times_pow2(k)).min(T::ONE);
+        let p = if y >= lowest && base.cos > T::ZERO {
+            p
+        } else {
+            T::ZERO // t = 0 (ln t = −∞), or a result below MIN_POSITIVE
+        };
+        if *nu_log2e == T::ZERO { T::ONE } else { p }
     }
 }

@@ -82,10 +82,24 @@ pub trait Real:
     fn abs(self) -> Self;
     /// `self^exponent` (libm `powf`/`pow`; `x^0 = 1` for every `x`, including 0 and NaN).
     fn powf(self, exponent: Self) -> Self;
-    /// `e^self`.
+    /// `e^self`, the crate's own branch-free exponential (not libm's), for `self ≤ 0`; where
+    /// the result would be subnormal, and for NaN, it returns 0.
+    ///
+    /// Accuracy: f32 within 0.501 ulp over every f32 in `[−87.34, 0]` (measured exhaustively:
+    /// `PHONG_EXHAUSTIVE=1 cargo test --release --test exhaustive`); f64 within 1 ulp
+    /// (FreeBSD msun's method; sampled against a double-double reference).
     fn exp(self) -> Self;
-    /// `ln(1 + self)`, accurate also for `self` near 0.
+    /// `ln(1 + self)` for `self` in `[−1, 0]`, the crate's own branch-free logarithm, accurate
+    /// also for `self` near 0 (`−1` gives `−∞`).
+    ///
+    /// Accuracy: f32 within 0.501 ulp over every f32 in `[−1, 0]` (measured exhaustively);
+    /// f64 within 1 ulp (msun's `log1p`; sampled).
     fn ln_1p(self) -> Self;
+    /// `(1 − h)^ν = e^(ν·ln(1 − h))` for `h = self` in `[0, 1]` and `ν ≥ 0`, rounded once for
+    /// f32 (the logarithm, the product and the exponential are formed in f64); 1 for `ν = 0`
+    /// (also at `h = 1`), 0 where the result would be subnormal, never above 1. Branch-free.
+    /// The core of [`Exact`](crate::Exact).
+    fn one_minus_pow(self, nu: Self) -> Self;
     /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
     /// error ≤ 3.5 %): the exponent halved and negated by one integer subtraction
     /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
@@ -128,10 +142,11 @@ pub trait Real:
     }
 }
 
-/// The forwarding table: one line per function, each to the libm routine for the type.
+/// The forwarding table: one line per function, each to the libm routine for the type (or,
+/// for `exp`, `ln_1p` and `one_minus_pow`, to the crate's own branch-free [`elementary`](crate::elementary) code).
 macro_rules! forward_to_libm {
     ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
-     exp: $exp:path, ln_1p: $ln1p:path) => {
+     exp: $exp:path, ln_1p: $ln1p:path, one_minus_pow: $omp:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -176,6 +191,10 @@ macro_rules! forward_to_libm {
                 $ln1p(self)
             }
             #[inline]
+            fn one_minus_pow(self, nu: Self) -> Self {
+                $omp(self, nu)
+            }
+            #[inline]
             fn inv_sqrt_seed(self) -> Self {
                 <$t>::from_bits($magic - (self.to_bits() >> 1))
             }
@@ -213,9 +232,11 @@ macro_rules! forward_to_libm {
 }
 
 forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
-    exp: libm::expf, ln_1p: libm::log1pf);
+    exp: crate::elementary::exp_f32, ln_1p: crate::elementary::ln_1p_f32,
+    one_minus_pow: crate::elementary::one_minus_pow_f32);
 forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
-    exp: libm::exp, ln_1p: libm::log1p);
+    exp: crate::elementary::exp_f64, ln_1p: crate::elementary::ln_1p_f64,
+    one_minus_pow: crate::elementary::one_minus_pow_f64);
 
 #[cfg(test)]
 mod tests {

@@ -1,9 +1,7 @@
 //! A scene: its ambient light `I_a` and its light sources.
 
 use crate::error::{Error, Problem, check_spectrum, value_limit};
-use crate::illumination::{EffectSet, Effects, Shader};
-use crate::inv_sqrt::InvSqrt;
-use crate::power::Power;
+use crate::illumination::{Effects, Shader};
 use crate::{Light, Material, Real, Spectrum, Vec3};
 
 /// The ambient light `I_a` of a scene and its lights, borrowed (no allocation), validated
@@ -97,9 +95,10 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// The light leaving `point` towards `eye`, per band (SPEC's total).
     ///
     /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
-    /// terms of [`effects`](Self::effects), with the exact power; the result is identical to
-    /// evaluating every term. To shade many points with one material, bind it once with
-    /// [`shader`](Self::shader).
+    /// terms of [`effects`](Self::effects), with the default knobs; the result is identical to
+    /// evaluating every term, and to `self.shader(material).shade(point, normal, eye)`. To
+    /// shade many points with one material, bind it once with [`shader`](Self::shader) and
+    /// use [`Shader::shade_batch`].
     ///
     /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
     /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (SPEC decision 5): a
@@ -117,47 +116,13 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         self.shader(material).shade(point, normal, eye)
     }
 
-    /// Like [`shade`](Self::shade), but evaluating exactly the terms of the compile-time set
-    /// `E` (for example [`DiffuseOnly`](crate::DiffuseOnly)); terms outside `E` are left out
-    /// even where the data would make them non-zero, and their code is never compiled in.
-    /// Equal to `shade` whenever `E` contains [`effects`](Self::effects).
-    ///
-    /// Leaving out *attenuation* means `f_l = 1` for every light: the result is then the
-    /// unattenuated light and can exceed decision 9's bound for the scene's own attenuation
-    /// (it stays within the bound with `f_l = 1`). Leaving out the other terms only removes
-    /// light.
-    #[inline]
-    #[must_use]
-    pub fn shade_with<E: EffectSet>(
-        &self,
-        material: &Material<T, N>,
-        point: Vec3<T>,
-        normal: Vec3<T>,
-        eye: Vec3<T>,
-    ) -> Spectrum<T, N> {
-        crate::illumination::shade_fixed::<T, N, E>(self, material, point, normal, eye)
-    }
-
-    /// `material` bound to this scene with the exact power: the effect set, the ambient
-    /// product and the kernel are settled once, here.
+    /// `material` bound to this scene with the default knobs ([`Exact`](crate::Exact) power,
+    /// [`ExactSqrt`](crate::ExactSqrt) normalisation, terms [`FromData`](crate::FromData)): the
+    /// effect set, the ambient product and the kernel are settled once, here. Choose other
+    /// knobs with the [`Shader`]'s builder methods; shade a buffer with
+    /// [`Shader::shade_batch`].
     #[must_use]
     pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {
-        Shader::new(self, material)
-    }
-
-    /// `material` bound to this scene with the power strategy `P`.
-    #[must_use]
-    pub fn shader_with<P: Power<T>>(&self, material: &Material<T, N>) -> Shader<'a, T, N, P> {
-        Shader::new(self, material)
-    }
-
-    /// `material` bound to this scene with the power strategy `P` and the inverse square root
-    /// `R` for normalising directions (see [`FastInvSqrt`](crate::FastInvSqrt)).
-    #[must_use]
-    pub fn shader_tuned<P: Power<T>, R: InvSqrt<T>>(
-        &self,
-        material: &Material<T, N>,
-    ) -> Shader<'a, T, N, P, R> {
         Shader::new(self, material)
     }
 }

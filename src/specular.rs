@@ -1,6 +1,6 @@
 //! 7.2.3 angle-dependent (specular) reflection: Phong, and the Blinn–Phong variant.
 
-use crate::inv_sqrt::{ExactSqrt, InvSqrt};
+use crate::normalizer::{ExactSqrt, Normalizer};
 use crate::power::{Base, Exact, Highlight, Power};
 use crate::reflect::mirror;
 use crate::vec3::debug_assert_unit;
@@ -95,7 +95,7 @@ fn specular_factor<T: Real, P: Power<T>, L: Lobe>(n: Vec3<T>, r: Vec3<T>, v: Vec
     }
     P::pow(
         &P::prepare(nu),
-        L::base::<T, ExactSqrt>(n, r, v, n_dot_r, P::HIGHLIGHT),
+        L::base::<T, ExactSqrt, true>(n, r, v, n_dot_r, P::HIGHLIGHT).0,
     )
 }
 
@@ -122,47 +122,53 @@ fn cosine_base<T: Real>(a: Vec3<T>, b: Vec3<T>, formula: Highlight) -> Base<T> {
 }
 
 /// A specular lobe as a type, so the evaluator's kernel is compiled for one of them.
-pub(crate) trait Lobe {
-    /// The lobe's power base for unit `n`, `r`, `v` with `n·r > 0`.
-    fn base<T: Real, R: InvSqrt<T>>(
+/// (Public in a private module: nameable by the crate's public traits, not by users.)
+pub trait Lobe {
+    /// The lobe's power base for unit `n`, `r`, `v` with `n·r > 0`, and whether the lane
+    /// code's direct path could not decide it (see `Vec3::unit_lane`).
+    fn base<T: Real, R: Normalizer<T>, const ROBUST: bool>(
         n: Vec3<T>,
         r: Vec3<T>,
         v: Vec3<T>,
         n_dot_r: T,
         formula: Highlight,
-    ) -> Base<T>;
+    ) -> (Base<T>, bool);
 }
 
 /// The cosine `v·s`, `s = 2(n·r)n − r`.
-pub(crate) struct PhongLobe;
+pub struct PhongLobe;
 
 impl Lobe for PhongLobe {
     #[inline]
-    fn base<T: Real, R: InvSqrt<T>>(
+    fn base<T: Real, R: Normalizer<T>, const ROBUST: bool>(
         n: Vec3<T>,
         r: Vec3<T>,
         v: Vec3<T>,
         n_dot_r: T,
         formula: Highlight,
-    ) -> Base<T> {
-        cosine_base(v, mirror(n, r, n_dot_r), formula)
+    ) -> (Base<T>, bool) {
+        (cosine_base(v, mirror(n, r, n_dot_r), formula), false)
     }
 }
 
 /// The cosine `n·h`, `h = normalize(r + v)`; no half vector (`r = −v`) counts as cosine 0.
-pub(crate) struct BlinnPhongLobe;
+pub struct BlinnPhongLobe;
 
 impl Lobe for BlinnPhongLobe {
     #[inline]
-    fn base<T: Real, R: InvSqrt<T>>(
+    fn base<T: Real, R: Normalizer<T>, const ROBUST: bool>(
         n: Vec3<T>,
         r: Vec3<T>,
         v: Vec3<T>,
         _n_dot_r: T,
         formula: Highlight,
-    ) -> Base<T> {
-        (r + v)
-            .try_normalize_with::<R>()
-            .map_or(Base::from_cos(T::ZERO), |h| cosine_base(n, h, formula))
+    ) -> (Base<T>, bool) {
+        let h = (r + v).unit_lane::<R, ROBUST>();
+        let base = if h.found {
+            cosine_base(n, h.dir, formula)
+        } else {
+            Base::from_cos(T::ZERO)
+        };
+        (base, h.slow)
     }
 }

@@ -1,7 +1,7 @@
 //! [`Vec3`]: a point or direction in 3-space, with an overflow-safe length.
 
 use crate::Real;
-use crate::inv_sqrt::{ExactSqrt, InvSqrt};
+use crate::normalizer::{ExactSqrt, Normalizer};
 use core::ops::{Add, Mul, Neg, Sub};
 
 /// A 3-vector of [`Real`] components: a point (`P`, a light position, the eye) or a direction
@@ -129,7 +129,7 @@ impl<T: Real> Vec3<T> {
     /// [`direction_to`](Self::direction_to) with the inverse square root strategy `R`.
     #[inline]
     #[must_use]
-    pub fn direction_to_with<R: InvSqrt<T>>(self, target: Self) -> Option<(Self, T)> {
+    pub fn direction_to_with<R: Normalizer<T>>(self, target: Self) -> Option<(Self, T)> {
         let diff = target - self;
         let l2 = diff.length_squared();
         let (dir, len) = if in_direct_range(l2) {
@@ -182,7 +182,7 @@ impl<T: Real> Vec3<T> {
     /// strategy `R` on the direct path (the scaled path is exact whatever `R`).
     #[inline]
     #[must_use]
-    pub fn normalize_and_length_with<R: InvSqrt<T>>(self) -> Option<(Self, T)> {
+    pub fn normalize_and_length_with<R: Normalizer<T>>(self) -> Option<(Self, T)> {
         let l2 = self.length_squared();
         let (dir, len) = if in_direct_range(l2) {
             R::unit_and_length(self, l2)
@@ -228,7 +228,7 @@ impl<T: Real> Vec3<T> {
     /// [`try_normalize`](Self::try_normalize) with the inverse square root strategy `R`.
     #[inline]
     #[must_use]
-    pub fn try_normalize_with<R: InvSqrt<T>>(self) -> Option<Self> {
+    pub fn try_normalize_with<R: Normalizer<T>>(self) -> Option<Self> {
         self.normalize_and_length_with::<R>().map(|(dir, _)| dir)
     }
 
@@ -264,6 +264,74 @@ pub(crate) fn debug_assert_unit<T: Real>(v: Vec3<T>, what: &str) {
         v.is_normalized_within(T::from_f64(crate::UNIT_TOLERANCE)),
         "{what} must have unit length, got {v:?}"
     );
+}
+
+/// A direction as the evaluator's lane code finds it: the unit vector and the length, whether
+/// a direction exists, and whether the direct path could not decide (the robust path must).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Found<T> {
+    pub dir: Vec3<T>,
+    pub len: T,
+    pub found: bool,
+    pub slow: bool,
+}
+
+impl<T: Real> Vec3<T> {
+    /// The direction of `self` for the evaluator. `ROBUST = false`: the direct path only, as
+    /// straight-line code; a vector whose squared length is outside the direct range is
+    /// `slow` (unless it is exactly zero: no direction). `ROBUST = true`:
+    /// [`normalize_and_length_with`](Self::normalize_and_length_with), never `slow`. Where
+    /// both decide, they give the same bits.
+    #[inline]
+    pub(crate) fn unit_lane<R: Normalizer<T>, const ROBUST: bool>(self) -> Found<T> {
+        if ROBUST {
+            return Found::from_option(self.normalize_and_length_with::<R>());
+        }
+        let l2 = self.length_squared();
+        let (dir, len) = R::unit_and_length(self, l2);
+        let found = in_direct_range(l2);
+        let zero = (self.x == T::ZERO) & (self.y == T::ZERO) & (self.z == T::ZERO);
+        Found {
+            dir,
+            len,
+            found,
+            slow: !found & !zero,
+        }
+    }
+
+    /// The direction and distance from `self` to `target` for the evaluator, as
+    /// [`unit_lane`](Self::unit_lane) (robust: [`direction_to_with`](Self::direction_to_with)).
+    #[inline]
+    pub(crate) fn toward_lane<R: Normalizer<T>, const ROBUST: bool>(
+        self,
+        target: Self,
+    ) -> Found<T> {
+        if ROBUST {
+            Found::from_option(self.direction_to_with::<R>(target))
+        } else {
+            (target - self).unit_lane::<R, false>()
+        }
+    }
+}
+
+impl<T: Real> Found<T> {
+    #[inline]
+    fn from_option(o: Option<(Vec3<T>, T)>) -> Self {
+        match o {
+            Some((dir, len)) => Self {
+                dir,
+                len,
+                found: true,
+                slow: false,
+            },
+            None => Self {
+                dir: Vec3::ZERO,
+                len: T::ZERO,
+                found: false,
+                slow: false,
+            },
+        }
+    }
 }
 
 /// `Some((dir, len))` for a found direction (`len > 0`), else `None`.

@@ -69,7 +69,7 @@ fn shade_checked<T: Real>(
     check_bounds(what, out, scene, m, p);
     assert_eq!(
         out,
-        scene.shade_with::<phong::Full>(m, p, n, e),
+        scene.shader(m).effects::<phong::Full>().shade(p, n, e),
         "{what}: reduced and full evaluation differ"
     );
     sp64(out)
@@ -741,7 +741,10 @@ fn fuzzer_finding_reduced_set_without_attenuation() {
     );
     let scene = Scene::new(Spectrum::ZERO, &attenuated).unwrap();
     let unattenuated = Scene::new(Spectrum::ZERO, &plain).unwrap();
-    let reduced = scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e);
+    let reduced = scene
+        .shader(&m)
+        .effects::<phong::DiffuseSpecular>()
+        .shade(p, n, e);
     assert_eq!(
         reduced,
         unattenuated.shade(&m, p, n, e),

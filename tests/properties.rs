@@ -187,7 +187,11 @@ fn ambient_invariants<T: Real>(case: &Case, other: &Case) -> Result<(), TestCase
         let expected = ambient(scene.ambient(), m.ambient());
         // Moving P, turning n, moving the eye: the ambient part stays the same, exactly.
         for g in [case, other] {
-            let out = scene.shade_with::<AmbientOnly>(m, v(g.point), v(g.normal), v(g.eye));
+            let out =
+                scene
+                    .shader(m)
+                    .effects::<AmbientOnly>()
+                    .shade(v(g.point), v(g.normal), v(g.eye));
             prop_assert_eq!(out, expected);
         }
         // Adding lights: an ambient-only material shades to I_a·R_a whatever the lights.
@@ -354,22 +358,22 @@ fn bounds<T: Real>(case: &Case) -> Result<(), TestCaseError> {
 fn only_needed_effects<T: Real>(case: &Case) -> Result<(), TestCaseError> {
     with_scene::<T, _>(case, |scene, m| {
         let (p, n, e) = (v(case.point), v(case.normal), v(case.eye));
-        let all = scene.shade_with::<Full>(m, p, n, e);
+        let all = scene.shader(m).effects::<Full>().shade(p, n, e);
         prop_assert_eq!(scene.shade(m, p, n, e), all);
         prop_assert_eq!(scene.shader(m).shade(p, n, e), all);
         let needed = scene.effects(m);
         let fixed = [
             (
                 AmbientOnly::EFFECTS,
-                scene.shade_with::<AmbientOnly>(m, p, n, e),
+                scene.shader(m).effects::<AmbientOnly>().shade(p, n, e),
             ),
             (
                 DiffuseOnly::EFFECTS,
-                scene.shade_with::<DiffuseOnly>(m, p, n, e),
+                scene.shader(m).effects::<DiffuseOnly>().shade(p, n, e),
             ),
             (
                 DiffuseSpecular::EFFECTS,
-                scene.shade_with::<DiffuseSpecular>(m, p, n, e),
+                scene.shader(m).effects::<DiffuseSpecular>().shade(p, n, e),
             ),
         ];
         for (set, out) in fixed {

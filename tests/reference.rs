@@ -461,7 +461,7 @@ fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
         let e = highlight_eye_always::<T>(&mut rng, n, r, nu);
         let lights = [Light::directional(r, Spectrum::ONE).unwrap()];
         let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
-        let got = scene.shader_with::<P>(&m).shade(Vec3::ZERO, n, e)[0].to_f64();
+        let got = scene.shader(&m).power::<P>().shade(Vec3::ZERO, n, e)[0].to_f64();
         // The light stores normalize(r); the reference takes that stored direction.
         let stored = match *lights[0].source() {
             phong::Source::Directional { towards_light } => towards_light,

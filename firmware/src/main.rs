@@ -148,7 +148,7 @@ mod check {
         let shaded = ticks(&p.SYST, || {
             for &(pt, n) in &leds {
                 let (pt, n) = black_box((pt, n));
-                sink += cost_scene.shade_with::<DiffuseSpecular>(&m, pt, n, scene::EYE)[0];
+                sink += cost_scene.shader(&m).effects::<DiffuseSpecular>().shade(pt, n, scene::EYE)[0];
             }
         });
         black_box(sink);
@@ -184,21 +184,21 @@ mod check {
                 );
             }};
         }
-        strategy!("Exact", cost_scene.shader_with::<phong::Exact>(&m));
-        strategy!("FastPow", cost_scene.shader_with::<phong::FastPow>(&m));
+        strategy!("Exact", cost_scene.shader(&m).power::<phong::Exact>());
+        strategy!("FastPow", cost_scene.shader(&m).power::<phong::FastPow>());
         strategy!(
             "IntegerPower",
-            cost_scene.shader_with::<phong::IntegerPower>(&m)
+            cost_scene.shader(&m).power::<phong::IntegerPower>()
         );
         strategy!(
             "Table<256>",
-            cost_scene.shader_with::<phong::Table<256>>(&m)
+            cost_scene.shader(&m).power::<phong::Table<256>>()
         );
-        strategy!("Schlick", cost_scene.shader_with::<phong::Schlick>(&m));
-        strategy!("Powf", cost_scene.shader_with::<phong::Powf>(&m));
+        strategy!("Schlick", cost_scene.shader(&m).power::<phong::Schlick>());
+        strategy!("Powf", cost_scene.shader(&m).power::<phong::Powf>());
         strategy!(
             "FastPow + FastInvSqrt",
-            cost_scene.shader_tuned::<phong::FastPow, phong::FastInvSqrt>(&m)
+            cost_scene.shader(&m).power::<phong::FastPow>().normalizer::<phong::FastInvSqrt>()
         );
         black_box(sink);
 
@@ -223,7 +223,7 @@ mod check {
             for &(pt, n) in &leds64 {
                 let (pt, n) = black_box((pt, n));
                 sink64 +=
-                    scene64.shade_with::<DiffuseSpecular>(&m64, pt, n, scene::EYE.into_f64())[0];
+                    scene64.shader(&m64).effects::<DiffuseSpecular>().shade(pt, n, scene::EYE.into_f64())[0];
             }
         });
         black_box(sink64);

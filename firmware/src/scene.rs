@@ -7,7 +7,7 @@
 //! bit-identical inputs.
 
 use phong::led::LedOutput;
-use phong::{Attenuation, EffectSet, Light, Material, Rgb, Scene, Spectrum, Vec3};
+use phong::{Attenuation, Light, Material, Rgb, Scene, Selection, Spectrum, Vec3};
 
 /// LEDs on the ring.
 pub const LEDS: usize = 60;
@@ -74,12 +74,12 @@ pub fn leds() -> [(Vec3<f32>, Vec3<f32>); LEDS] {
 }
 
 /// Shades `frame` with the compile-time effect set `E` into `out`.
-pub fn shade_frame<E: EffectSet>(frame: u32, out: &mut Frame) {
+pub fn shade_frame<E: Selection>(frame: u32, out: &mut Frame) {
     shade_leds::<E>(frame, &leds(), out);
 }
 
 /// Shades the given LEDs in `frame` with the effect set `E` into `out`.
-pub fn shade_leds<E: EffectSet>(
+pub fn shade_leds<E: Selection>(
     frame: u32,
     leds: &[(Vec3<f32>, Vec3<f32>); LEDS],
     out: &mut Frame,
@@ -88,7 +88,7 @@ pub fn shade_leds<E: EffectSet>(
     let scene = Scene::new(Spectrum::splat(AMBIENT), &lights).unwrap();
     let (m, o) = (material(), output());
     for (px, &(p, n)) in out.iter_mut().zip(leds) {
-        *px = o.encode(scene.shade_with::<E>(&m, p, n, EYE));
+        *px = o.encode(scene.shader(&m).effects::<E>().shade(p, n, EYE));
     }
 }
 

@@ -115,15 +115,15 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
     check(full, &scene, &m, true);
-    assert_eq!(full, scene.shade_with::<phong::Full>(&m, p, n, e), "reduced and full evaluation differ");
+    assert_eq!(full, scene.shader(&m).effects::<phong::Full>().shade(p, n, e), "reduced and full evaluation differ");
     // A compile-time set without attenuation takes f_l = 1 (its documented meaning): equal to
     // the full result where the set covers the scene's effects, else within the f = 1 bound.
-    let reduced = scene.shade_with::<phong::DiffuseSpecular>(&m, p, n, e);
+    let reduced = scene.shader(&m).effects::<phong::DiffuseSpecular>().shade(p, n, e);
     if <phong::DiffuseSpecular as phong::EffectSet>::EFFECTS.contains(scene.effects(&m)) {
         assert_eq!(reduced, full, "a covering effect set differs from the full evaluation");
     }
     check(reduced, &scene, &m, false);
-    check(scene.shader_with::<phong::Powf>(&m).shade(p, n, e), &scene, &m, true);
-    check(scene.shader_with::<phong::Naive<phong::Exact>>(&m).shade(p, n, e), &scene, &m, true);
+    check(scene.shader(&m).power::<phong::Powf>().shade(p, n, e), &scene, &m, true);
+    check(scene.shader(&m).power::<phong::Naive<phong::Exact>>().shade(p, n, e), &scene, &m, true);
     let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
 }

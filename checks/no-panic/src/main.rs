@@ -54,12 +54,12 @@ fn exercise<T: Real, const N: usize>() -> T {
         scene.shade(&m, p, n, e),
         scene.shade(&blinn, p, n, e),
         scene.shader(&m).shade(p, n, e),
-        scene.shade_with::<Full>(&m, p, n, e),
-        scene.shade_with::<AmbientOnly>(&m, p, n, e),
-        scene.shade_with::<DiffuseOnly>(&m, p, n, e),
-        scene.shade_with::<DiffuseSpecular>(&blinn, p, n, e),
-        scene.shader_with::<Powf>(&m).shade(p, n, e),
-        scene.shader_with::<Naive<Exact>>(&blinn).shade(p, n, e),
+        scene.shader(&m).effects::<Full>().shade(p, n, e),
+        scene.shader(&m).effects::<AmbientOnly>().shade(p, n, e),
+        scene.shader(&m).effects::<DiffuseOnly>().shade(p, n, e),
+        scene.shader(&blinn).effects::<DiffuseSpecular>().shade(p, n, e),
+        scene.shader(&m).power::<Powf>().shade(p, n, e),
+        scene.shader(&blinn).power::<Naive<Exact>>().shade(p, n, e),
     ];
     for o in outs {
         acc += black_box(o).max_band();

@@ -1,4 +1,5 @@
-//! How `1/√x` is computed when a vector is normalised: the strategy is a type the user picks.
+//! How a vector is normalised (`v/‖v‖` and `‖v‖`): the strategy is a type the user picks with
+//! [`Shader::normalizer`](crate::Shader::normalizer).
 //!
 //! Only the common, direct path of normalisation uses it (squared lengths in the normal range);
 //! the overflow- and underflow-safe scaled path is always exact.
@@ -6,8 +7,10 @@
 use crate::{Real, Vec3};
 
 /// A way to turn a vector `v` with `x = v·v` in `[MIN_POSITIVE/ε, MAX]` into its direction and
-/// length.
-pub trait InvSqrt<T: Real> {
+/// length: how the evaluator normalises the normal, `r_l` and `v`.
+///
+/// Implementations are straight-line code (no branch), so a batch of points vectorises.
+pub trait Normalizer<T: Real> {
     /// `(v/√x, √x)`.
     fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T);
 }
@@ -20,14 +23,14 @@ pub trait InvSqrt<T: Real> {
 /// (the divisions overlap), and one ulp more accurate.
 ///
 /// ```
-/// use phong::{ExactSqrt, InvSqrt, Vec3};
+/// use phong::{ExactSqrt, Normalizer, Vec3};
 /// let v = Vec3::new(3.0_f32, 0.0, 4.0);
-/// assert_eq!(<ExactSqrt as InvSqrt<f32>>::unit_and_length(v, 25.0), (Vec3::new(0.6, 0.0, 0.8), 5.0));
+/// assert_eq!(<ExactSqrt as Normalizer<f32>>::unit_and_length(v, 25.0), (Vec3::new(0.6, 0.0, 0.8), 5.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ExactSqrt;
 
-impl<T: Real> InvSqrt<T> for ExactSqrt {
+impl<T: Real> Normalizer<T> for ExactSqrt {
     #[inline]
     fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
         let s = x.sqrt();
@@ -43,14 +46,14 @@ impl<T: Real> InvSqrt<T> for ExactSqrt {
 /// as accurate. Directions are then unit vectors to that accuracy.
 ///
 /// ```
-/// use phong::{FastInvSqrt, InvSqrt, Vec3};
-/// let (u, s) = <FastInvSqrt as InvSqrt<f32>>::unit_and_length(Vec3::new(0.0, 2.0, 0.0), 4.0);
+/// use phong::{FastInvSqrt, Normalizer, Vec3};
+/// let (u, s) = <FastInvSqrt as Normalizer<f32>>::unit_and_length(Vec3::new(0.0, 2.0, 0.0), 4.0);
 /// assert!((u.y - 1.0).abs() < 5e-6 && (s - 2.0).abs() < 1e-5);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FastInvSqrt;
 
-impl<T: Real> InvSqrt<T> for FastInvSqrt {
+impl<T: Real> Normalizer<T> for FastInvSqrt {
     #[inline]
     fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
         let half = x * T::HALF;

@@ -1,0 +1,299 @@
+//! The crate's own `exp` and `ln(1 + x)`: branch-free, so that a loop over lanes vectorises.
+//!
+//! libm's `expf`/`log1pf` are scalar routines with data-dependent branches: a loop that calls
+//! them cannot be vectorised, and the default power `t^ν = exp(ν·ln(1 − h))` needs both per
+//! lit point. The functions here are straight-line code: every case split is a select, every
+//! conversion between integers and floats a bit operation that packed instructions have on
+//! the baseline x86-64 and AArch64 targets (no `f64 → i64` conversion, no `round`, no `fma`).
+//! So the same arithmetic runs for one point and for many, with the same bits.
+//!
+//! - **f64**: the reductions and polynomials of FreeBSD's `msun` (as in musl): Cody–Waite
+//!   `x = k·ln 2 + r` with a two-part `ln 2` and the rational form `1 + r + r·c/(2 − c)` for
+//!   `exp`; `1 + x = m·2^k`, `m` in `[√½, √2)`, the correction `c = (x − (u − 1))/u` for the
+//!   rounding of `u = 1 + x`, and the degree-14 series in `s = f/(2 + f)` for `ln`.
+//! - **f32**: evaluated in f64 with shorter polynomials (truncation below `10⁻⁹` relative) and
+//!   rounded to f32 once, so the result is within half an ulp plus that truncation. The
+//!   power's product `ν·ln(1 − h)` is formed in f64 too, so `t^ν` is rounded once in all.
+//!
+//! Errors (ulps of the result; `tests/exhaustive.rs` measures the f32 functions over every
+//! input of their domain with `PHONG_EXHAUSTIVE=1`, `tests/reference.rs` samples the f64 ones
+//! against a double-double reference): see [`Real::exp`](crate::Real::exp) and
+//! [`Real::ln_1p`](crate::Real::ln_1p).
+
+#![allow(
+    clippy::excessive_precision,
+    reason = "msun's published constants, digit for digit, as its error analysis assumes"
+)]
+
+/// `1.5·2⁵²`: adding it to `|x| < 2⁵¹` rounds `x` to an integer, which then sits in the low
+/// bits of the sum's representation (round to nearest, ties to even).
+const ROUND_F64: f64 = 6_755_399_441_055_744.0;
+/// `2⁵²`: `from_bits(bits(2⁵²) | k) − 2⁵²` is `k` as an f64, for `0 ≤ k < 2⁵²`.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+/// `ln 2` split so that `k·LN2_HI` is exact for `|k| < 2¹¹` (its low 21 bits are zero).
+const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
+/// `ln 2 − LN2_HI`.
+const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+/// `√½ − 1`: at and above it, `1 + x` is in `[√½, 1]` and `x` itself is the reduced argument.
+const SQRT_HALF_MINUS_1: f64 = -0.292_893_218_813_452_5;
+/// The smallest argument whose exponential is a normal f64: `(MIN_EXP − 1)·ln 2 = −1022·ln 2`.
+const EXP_LOWEST_F64: f64 = -708.396_418_532_264_1;
+/// Above this, `e^x` overflows f64.
+const EXP_HIGHEST_F64: f64 = 709.782_712_893_384;
+/// The smallest argument whose exponential is a normal f32: `−126·ln 2`.
+const EXP_LOWEST_F32: f64 = -87.336_544_750_553_1;
+/// Above this, `e^x` overflows f32 (`ln(f32::MAX)`); f64 arithmetic is still exact-range there.
+const EXP_HIGHEST_F32: f64 = 88.722_839_052_068_35;
+
+/// `2^k` for the integer `k` that `t = x·log₂e + ROUND_F64` holds in its low bits,
+/// `−1022 ≤ k ≤ 1023`: `k + 1023` is the biased exponent, built by an integer add and shift.
+#[inline]
+fn pow2_from_rounded(t: f64) -> f64 {
+    f64::from_bits(t.to_bits().wrapping_add(1023) << 52)
+}
+
+/// `e^x` for f64 (msun's `exp` on the reduced argument, branch-free).
+///
+/// `x` below `−1022·ln 2` (where the result would be subnormal) and NaN give 0; above
+/// `ln(MAX)` the result is `+∞`.
+#[inline]
+pub(crate) fn exp_f64(x: f64) -> f64 {
+    const P1: f64 = 1.666_666_666_666_660_190_37e-1;
+    const P2: f64 = -2.777_777_777_701_559_338_42e-3;
+    const P3: f64 = 6.613_756_321_437_934_361_17e-5;
+    const P4: f64 = -1.653_390_220_546_525_153_90e-6;
+    const P5: f64 = 4.138_136_797_057_238_460_39e-8;
+    let xc = clamp(x, EXP_LOWEST_F64, EXP_HIGHEST_F64);
+    let t = xc * core::f64::consts::LOG2_E + ROUND_F64;
+    let k = t - ROUND_F64;
+    let hi = xc - k * LN2_HI; // exact: k has at most 11 bits
+    let lo = k * LN2_LO;
+    let r = hi - lo; // |r| ≤ ½·ln 2 (and a little)
+    let rr = r * r;
+    let c = r - rr * (P1 + rr * (P2 + rr * (P3 + rr * (P4 + rr * P5))));
+    let y = 1.0 + (r * c / (2.0 - c) - lo + hi);
+    let e = y * pow2_from_rounded(t);
+    if x > EXP_HIGHEST_F64 {
+        f64::INFINITY
+    } else if x >= EXP_LOWEST_F64 {
+        e
+    } else {
+        0.0
+    }
+}
+
+/// `e^x` to about `2·10⁻¹⁰` relative, in f64, for the f32 functions: the reduction of
+/// [`exp_f64`] with one-part `ln 2` (the error of `k·ln 2` is below `10⁻¹⁴` for the f32
+/// range) and the Taylor polynomial of degree 8 on `|r| ≤ ½·ln 2` (truncation
+/// `(ln 2/2)⁹/9! < 2·10⁻¹⁰`). Arguments are clamped to the f32 range; the caller selects.
+#[inline]
+fn exp_wide(x: f64) -> f64 {
+    // 1/k! for k = 8 down to 2.
+    const TAYLOR: [f64; 7] = [
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+    ];
+    let xc = clamp(x, EXP_LOWEST_F32, EXP_HIGHEST_F32 + 1.0);
+    let t = xc * core::f64::consts::LOG2_E + ROUND_F64;
+    let k = t - ROUND_F64;
+    let r = xc - k * core::f64::consts::LN_2;
+    let mut p = TAYLOR[0];
+    for c in &TAYLOR[1..] {
+        p = p * r + c;
+    }
+    let y = (p * r + 1.0) * r + 1.0;
+    y * pow2_from_rounded(t)
+}
+
+/// `e^x` for f32: [`exp_wide`] rounded once. Below `−126·ln 2` and NaN: 0; above `ln(MAX)`:
+/// `+∞`.
+#[inline]
+#[allow(
+    clippy::cast_possible_truncation,
+    reason = "rounding the f64 result to f32 once is the method"
+)]
+pub(crate) fn exp_f32(x: f32) -> f32 {
+    let xw = f64::from(x);
+    let e = exp_wide(xw) as f32;
+    if xw > EXP_HIGHEST_F32 {
+        f32::INFINITY
+    } else if xw >= EXP_LOWEST_F32 {
+        e
+    } else {
+        0.0
+    }
+}
+
+/// The reduction of `ln(1 + x)` for `x` in `[−1, 0]`: `(f, k, c)` with
+/// `ln(1 + x) = ln(1 + f) + k·ln 2 + c`, `f` in `[√½ − 1, √2 − 1)`, `k` an integer.
+///
+/// Where `1 + x ≥ √½` it is `(x, 0, 0)`: `x` itself, exact, so that `ln(1 − h)` keeps every
+/// digit of a tiny `h`. Below, `u = 1 + x = m·2^k` and `f = m − 1` (exact); `c` corrects the
+/// rounding of `u`.
+#[inline]
+fn ln_1p_reduce(x: f64) -> (f64, f64, f64) {
+    let u = 1.0 + x;
+    // Adding 1 − √½ to the high word moves [√½, √2)·2^k to [1, 2)·2^k: the exponent field is
+    // then k + 1023, and the mantissa with √½'s high word added back is m.
+    let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
+    let m = f64::from_bits((b & 0x000f_ffff_ffff_ffff).wrapping_add(0x3fe6_a09e_u64 << 32));
+    let k = f64::from_bits(TWO_52.to_bits() | (b >> 52)) - (TWO_52 + 1023.0);
+    let c = (x - (u - 1.0)) / u;
+    if x >= SQRT_HALF_MINUS_1 {
+        (x, 0.0, 0.0)
+    } else {
+        (m - 1.0, k, c)
+    }
+}
+
+/// `ln(1 + x)` for f64, `x` in `[−1, 0]` (msun's `log1p`, branch-free). `x ≤ −1` gives `−∞`.
+#[inline]
+pub(crate) fn ln_1p_f64(x: f64) -> f64 {
+    const LG1: f64 = 6.666_666_666_666_735_130e-1;
+    const LG2: f64 = 3.999_999_999_940_941_908e-1;
+    const LG3: f64 = 2.857_142_874_366_239_149e-1;
+    const LG4: f64 = 2.222_219_843_214_978_396e-1;
+    const LG5: f64 = 1.818_357_216_161_805_012e-1;
+    const LG6: f64 = 1.531_383_769_920_937_332e-1;
+    const LG7: f64 = 1.479_819_860_511_658_591e-1;
+    let (f, k, c) = ln_1p_reduce(x);
+    let hfsq = 0.5 * f * f;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let t1 = w * (LG2 + w * (LG4 + w * LG6));
+    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
+    let r = t2 + t1;
+    let ln = s * (hfsq + r) + (k * LN2_LO + c) - hfsq + f + k * LN2_HI;
+    if x > -1.0 { ln } else { f64::NEG_INFINITY }
+}
+
+/// `ln(1 + x)` to about `10⁻¹⁰` relative, in f64, for an f32 `x` in `[−1, 0]`: the
+/// reduction of [`ln_1p_f64`] (where `c = 0`: `1 + x` is exact in f64 for an f32 `x`) and
+/// msun's four-term polynomial of `logf` (error `2⁻³⁴` in the polynomial's part, a small
+/// fraction of the result).
+#[inline]
+fn ln_1p_wide(x: f64) -> f64 {
+    const LG1: f64 = 0.666_666_626_930_236_816_41;
+    const LG2: f64 = 0.400_009_721_517_562_866_21;
+    const LG3: f64 = 0.284_987_866_878_509_521_48;
+    const LG4: f64 = 0.242_790_788_412_094_116_21;
+    let (f, k, _) = ln_1p_reduce(x);
+    let hfsq = 0.5 * f * f;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let r = z * (LG1 + w * LG3) + w * (LG2 + w * LG4);
+    let ln = s * (hfsq + r) - hfsq + f + k * core::f64::consts::LN_2;
+    if x > -1.0 { ln } else { f64::NEG_INFINITY }
+}
+
+/// `ln(1 + x)` for f32, `x` in `[−1, 0]`: [`ln_1p_wide`] rounded once. `x ≤ −1` gives `−∞`.
+#[inline]
+#[allow(
+    clippy::cast_possible_truncation,
+    reason = "rounding the f64 result to f32 once is the method"
+)]
+pub(crate) fn ln_1p_f32(x: f32) -> f32 {
+    ln_1p_wide(f64::from(x)) as f32
+}
+
+/// `(1 − h)^ν = e^(ν·ln(1 − h))` for f64, `h` in `[0, 1]`, `ν ≥ 0`: 1 for `ν = 0` (also at
+/// `h = 1`), 0 where the result would be subnormal, at most 1.
+#[inline]
+pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
+    let p = exp_f64(nu * ln_1p_f64(-h)).min(1.0);
+    if nu == 0.0 { 1.0 } else { p }
+}
+
+/// `(1 − h)^ν` for f32: the logarithm, the product and the exponential all in f64, rounded to
+/// f32 once. Same edge cases as [`one_minus_pow_f64`].
+#[inline]
+#[allow(
+    clippy::cast_possible_truncation,
+    reason = "rounding the f64 result to f32 once is the method"
+)]
+pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
+    let y = f64::from(nu) * ln_1p_wide(-f64::from(h));
+    let p = exp_wide(y) as f32;
+    let p = if y >= EXP_LOWEST_F32 { p.min(1.0) } else { 0.0 };
+    if nu == 0.0 { 1.0 } else { p }
+}
+
+/// `x` limited to `[lo, hi]` by two selects (NaN gives `lo`).
+#[inline]
+fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x > lo { x } else { lo };
+    if x < hi { x } else { hi }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edges() {
+        assert_eq!(exp_f64(0.0), 1.0);
+        assert_eq!(exp_f32(0.0), 1.0);
+        assert_eq!(exp_f64(-800.0), 0.0);
+        assert_eq!(exp_f32(-100.0), 0.0);
+        assert_eq!(exp_f64(f64::NAN), 0.0);
+        assert_eq!(exp_f64(710.0), f64::INFINITY);
+        assert_eq!(exp_f32(89.0), f32::INFINITY);
+        assert_eq!(ln_1p_f64(0.0), 0.0);
+        assert_eq!(ln_1p_f32(0.0), 0.0);
+        assert_eq!(ln_1p_f64(-1.0), f64::NEG_INFINITY);
+        assert_eq!(ln_1p_f32(-1.0), f32::NEG_INFINITY);
+        assert_eq!(ln_1p_f64(-1e-300), -1e-300);
+        assert_eq!(ln_1p_f32(-1e-40), -1e-40);
+        assert_eq!(one_minus_pow_f64(1.0, 0.0), 1.0);
+        assert_eq!(one_minus_pow_f32(1.0, 0.0), 1.0);
+        assert_eq!(one_minus_pow_f64(1.0, 2.0), 0.0);
+        assert_eq!(one_minus_pow_f32(1.0, 2.0), 0.0);
+        assert_eq!(one_minus_pow_f32(0.5, 2.0), 0.25);
+        assert_eq!(one_minus_pow_f64(0.5, 2.0), 0.25);
+    }
+
+    /// Against the platform's libm-quality `std` functions, which are within 1 ulp: the
+    /// comparison tolerance is 2 ulps of f64 (ours ≤ 1, std's ≤ 1) and 1 ulp of f32 (ours
+    /// ≤ ½ + 10⁻³, std's f64 result rounded to f32 ≤ ½ + 2⁻²⁹).
+    #[test]
+    fn close_to_std() {
+        for i in 0..20_000 {
+            let x = -f64::from(i) * 0.035_37;
+            let want = x.exp();
+            let got = exp_f64(x);
+            assert!(
+                (got - want).abs() <= 2.0 * f64::EPSILON * want,
+                "exp({x}) = {got}, want {want}"
+            );
+            let h = f64::from(i) / 20_000.0;
+            let want = (-h).ln_1p();
+            let got = ln_1p_f64(-h);
+            assert!(
+                (got - want).abs() <= 2.0 * f64::EPSILON * want.abs(),
+                "ln_1p(-{h}) = {got}, want {want}"
+            );
+            #[allow(clippy::cast_possible_truncation, reason = "the f32 input")]
+            let xf = (x / 8.0) as f32;
+            let want = f64::from(xf).exp();
+            let got = f64::from(exp_f32(xf));
+            if want < f64::from(f32::MIN_POSITIVE) {
+                assert!(
+                    got == 0.0 || got >= f64::from(f32::MIN_POSITIVE),
+                    "expf({xf}) = {got} is subnormal"
+                );
+                continue;
+            }
+            assert!(
+                (got - want).abs() <= f64::from(f32::EPSILON) * want,
+                "expf({xf}) = {got}, want {want}"
+            );
+        }
+    }
+}
