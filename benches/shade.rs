@@ -1,34 +1,42 @@
-//! ns per shaded point (f32, 1024 fixed-seed points per iteration), in one run so every figure
-//! is also a ratio:
+//! ns per shaded point, in one run so every figure is also a ratio (`BENCHMARKS.md`).
 //!
-//! - `effects`: each effect set (ambient only, diffuse only, diffuse + specular, every term
-//!   with attenuation) with 1, 4 and 16 point lights, for phong's run-time kernel selection
-//!   (`Shader`), its compile-time selection (`shade_with`), and a hand-written glam
-//!   implementation of the same formula (the code a user would write instead);
-//! - `strategies`: the full model with one point light for every power strategy and knob;
-//! - `power_step`: `t^40` alone for every strategy, beside std's and libm's `powf`.
+//! Workloads (f32 RGB, one attenuated point light unless said otherwise):
+//! - `sphere`: 4096 points on the upper half of a unit sphere, the normal is the point;
+//! - `box`: 4096 random points in a box with random, unnormalised normals tilted towards +z,
+//!   so that a good share faces away from the light (branches cannot predict it);
+//! - `box_sharp`: the same with ν = 1000.
+//!
+//! Peers: SPEC's formula written with glam as a user would — `normalize()`, an early
+//! `continue` when unlit, std's `powf` — called two ways: **per call** (inputs opaque to the
+//! optimiser per call, as a rasteriser's fragment shader calls it) and as a **plain loop** over
+//! the AoS slices (the compiler may vectorise it).
+//!
+//! Groups: `per_call` and `loop` on each workload; `lights` (1, 4, 16 lights); `strategies`
+//! (every power strategy and normaliser through `shade_batch` and per call); `f64`;
+//! `effects` (compile-time sets against their own peers); `power_step` (`t^40` alone).
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use phong::{
-    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt,
-    FastInvSqrt, FastPow, Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Rgb,
-    Scene, Schlick, Spectrum, Table, Vec3,
+    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, FastInvSqrt, FastPow,
+    Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Rgb, Scene, Schlick,
+    Spectrum, Table, Vec3,
 };
 use std::hint::black_box;
 
-const POINTS: usize = 1024;
+const POINTS: usize = 4096;
 const EYE: [f32; 3] = [0.3, 0.2, 5.0];
 const C: [f32; 3] = [1.0, 0.1, 0.02];
-const NU: f32 = 40.0;
 const IA: [f32; 3] = [0.1; 3];
 const RA: [f32; 3] = [0.2, 0.1, 0.1];
 const RD: [f32; 3] = [0.7, 0.2, 0.2];
 const RW: [f32; 3] = [0.5; 3];
+const INTENSITY: f32 = 0.8;
 
 /// A fixed-seed linear congruential generator: the same inputs in every run.
 struct Lcg(u64);
 
 impl Lcg {
+    /// Uniform in [−1, 1).
     fn next(&mut self) -> f32 {
         self.0 = self
             .0
@@ -41,17 +49,47 @@ impl Lcg {
     }
 }
 
-/// Points on the upper half of a unit sphere; the normal is the point (unnormalised input).
-fn points() -> Vec<[f32; 3]> {
+/// A workload: points, normals, ν.
+struct Workload {
+    name: &'static str,
+    points: Vec<[f32; 3]>,
+    normals: Vec<[f32; 3]>,
+    nu: f32,
+}
+
+fn sphere() -> Workload {
     let mut rng = Lcg(0x5eed);
-    (0..POINTS)
+    let points: Vec<[f32; 3]> = (0..POINTS)
         .map(|_| {
             let mut n = rng.vec();
             n[2] = n[2].abs() + 0.1;
             let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             n.map(|c| c / l)
         })
-        .collect()
+        .collect();
+    Workload {
+        name: "sphere",
+        normals: points.clone(),
+        points,
+        nu: 40.0,
+    }
+}
+
+fn random_box(name: &'static str, nu: f32) -> Workload {
+    let mut rng = Lcg(0xb0c5);
+    let points = (0..POINTS).map(|_| rng.vec().map(|c| c * 2.0)).collect();
+    let normals = (0..POINTS)
+        .map(|_| {
+            let [x, y, z] = rng.vec();
+            [x, y, z + 0.4]
+        })
+        .collect();
+    Workload {
+        name,
+        points,
+        normals,
+        nu,
+    }
 }
 
 fn light_positions(count: usize) -> Vec<[f32; 3]> {
@@ -62,10 +100,17 @@ fn light_positions(count: usize) -> Vec<[f32; 3]> {
         .collect()
 }
 
-/// The glam peer: SPEC's formula written directly for the terms `A`, `D`, `S`, `F`, with std's
-/// `powf` and the seed's clamped attenuation.
+fn v3(a: &[[f32; 3]]) -> Vec<Vec3<f32>> {
+    a.iter().map(|&p| Vec3::from(p)).collect()
+}
+
+fn g3(a: &[[f32; 3]]) -> Vec<glam::Vec3> {
+    a.iter().map(|&p| glam::Vec3::from(p)).collect()
+}
+
+/// The glam peer: SPEC's formula for the terms `A`, `D`, `S`, `F`, written as a user would.
 mod peer {
-    use glam::Vec3;
+    use glam::{DVec3, Vec3};
 
     pub struct Material {
         pub ambient: Vec3,
@@ -120,267 +165,427 @@ mod peer {
         }
         out
     }
+
+    /// The full model in f64 (glam's `DVec3`).
+    #[inline]
+    #[allow(clippy::too_many_arguments, reason = "as above")]
+    pub fn shade64(
+        ia: DVec3,
+        lights: &[(DVec3, DVec3)],
+        (ra, rd, rw, nu): (DVec3, DVec3, DVec3, f64),
+        c: [f64; 3],
+        p: DVec3,
+        n: DVec3,
+        eye: DVec3,
+    ) -> DVec3 {
+        let mut out = ia * ra;
+        let n = n.normalize();
+        let v = (eye - p).normalize();
+        for &(position, intensity) in lights {
+            let to = position - p;
+            let d = to.length();
+            let r = to / d;
+            let ndr = n.dot(r);
+            if ndr <= 0.0 {
+                continue;
+            }
+            let s = 2.0 * ndr * n - r;
+            let reflected = rd * ndr.min(1.0) + rw * v.dot(s).clamp(0.0, 1.0).powf(nu);
+            let f = (1.0 / (c[0] + c[1] * d + c[2] * d * d)).min(1.0);
+            out += f * intensity * reflected;
+        }
+        out
+    }
 }
 
-fn bench_effects(c: &mut Criterion) {
-    let pts = points();
-    let eye = Vec3::from(EYE);
-    let mut group = c.benchmark_group("effects");
-    group.throughput(Throughput::Elements(POINTS as u64));
-    for count in [1usize, 4, 16] {
-        let positions = light_positions(count);
-        let attenuated: Vec<Light<f32, 3>> = positions
+/// One scene as phong and the peer see it: `count` attenuated point lights.
+struct Setup {
+    lights: Vec<Light<f32, 3>>,
+    peer_lights: Vec<(glam::Vec3, glam::Vec3)>,
+    material: Material<f32, 3>,
+    peer_material: peer::Material,
+}
+
+fn setup(count: usize, nu: f32) -> Setup {
+    let positions = light_positions(count);
+    Setup {
+        lights: positions
             .iter()
             .map(|&p| {
                 Light::point(
                     Vec3::from(p),
-                    Spectrum::splat(0.8),
+                    Spectrum::splat(INTENSITY),
                     Attenuation::clamped(C[0], C[1], C[2]).unwrap(),
                 )
                 .unwrap()
             })
-            .collect();
-        let plain: Vec<Light<f32, 3>> = positions
+            .collect(),
+        peer_lights: positions
             .iter()
-            .map(|&p| Light::point(Vec3::from(p), Spectrum::splat(0.8), Attenuation::NONE).unwrap())
-            .collect();
-        let peer_lights: Vec<(glam::Vec3, glam::Vec3)> = positions
-            .iter()
-            .map(|&p| (glam::Vec3::from(p), glam::Vec3::splat(0.8)))
-            .collect();
-        let none: [Light<f32, 3>; 0] = [];
-        let with_ambient = Scene::new(Spectrum::from(IA), &none).unwrap();
-        let unattenuated = Scene::new(Spectrum::ZERO, &plain).unwrap();
-        let everything = Scene::new(Spectrum::from(IA), &attenuated).unwrap();
-        let (ra, rd, rw): (Rgb<f32>, Rgb<f32>, Rgb<f32>) =
-            (Spectrum::from(RA), Spectrum::from(RD), Spectrum::from(RW));
-        let full = Material::new(ra, rd, rw, NU).unwrap();
-        let diffuse = Material::new(Spectrum::ZERO, rd, Spectrum::ZERO, NU).unwrap();
-        let diffuse_specular = Material::new(Spectrum::ZERO, rd, rw, NU).unwrap();
-        let pm = peer::Material {
+            .map(|&p| (glam::Vec3::from(p), glam::Vec3::splat(INTENSITY)))
+            .collect(),
+        material: Material::new(
+            Spectrum::from(RA),
+            Spectrum::from(RD),
+            Spectrum::from(RW),
+            nu,
+        )
+        .unwrap(),
+        peer_material: peer::Material {
             ambient: glam::Vec3::from(RA),
             diffuse: glam::Vec3::from(RD),
             specular: glam::Vec3::from(RW),
-            shininess: NU,
-        };
-        let ia = glam::Vec3::from(IA);
+            shininess: nu,
+        },
+    }
+}
 
-        macro_rules! set {
-            ($name:literal, $scene:expr, $m:expr, $set:ty, $a:literal, $d:literal, $s:literal, $f:literal) => {{
-                let (scene, m) = (&$scene, &$m);
-                let shader = scene.shader(m);
-                assert_eq!(
-                    shader.terms(),
-                    <$set as EffectSet>::EFFECTS,
-                    "the data selects the set"
-                );
-                group.bench_with_input(
-                    BenchmarkId::new(concat!($name, "/phong"), count),
-                    &pts,
-                    |b, pts| {
-                        b.iter(|| {
-                            for &p in pts {
-                                let p = Vec3::from(black_box(p));
-                                black_box(shader.shade(p, p, eye));
-                            }
-                        })
-                    },
-                );
-                group.bench_with_input(
-                    BenchmarkId::new(concat!($name, "/phong_fixed"), count),
-                    &pts,
-                    |b, pts| {
-                        b.iter(|| {
-                            for &p in pts {
-                                let p = Vec3::from(black_box(p));
-                                black_box(scene.shader(&m).effects::<$set>().shade(p, p, eye));
-                            }
-                        })
-                    },
-                );
-                let lights = if $a && !$d && !$s {
-                    &[][..]
-                } else {
-                    &peer_lights[..]
-                };
-                group.bench_with_input(
-                    BenchmarkId::new(concat!($name, "/glam"), count),
-                    &pts,
-                    |b, pts| {
-                        b.iter(|| {
-                            for &p in pts {
-                                let p = glam::Vec3::from(black_box(p));
-                                black_box(peer::shade::<$a, $d, $s, $f>(
-                                    ia,
-                                    lights,
-                                    &pm,
-                                    C,
-                                    p,
-                                    p,
-                                    glam::Vec3::from(EYE),
-                                ));
-                            }
-                        })
-                    },
-                );
-            }};
-        }
-        if count == 1 {
-            set!(
-                "ambient_only",
-                with_ambient,
-                full,
-                AmbientOnly,
-                true,
-                false,
-                false,
-                false
-            );
-        }
-        set!(
-            "diffuse_only",
-            unattenuated,
-            diffuse,
-            DiffuseOnly,
-            false,
-            true,
-            false,
-            false
+type Group<'a> = criterion::BenchmarkGroup<'a, criterion::measurement::WallTime>;
+
+/// The peer per call and in a plain loop, for the full model.
+fn peer_benches(group: &mut Group<'_>, id: &str, s: &Setup, w: &Workload) {
+    let (pts, nrm) = (g3(&w.points), g3(&w.normals));
+    let (ia, eye) = (glam::Vec3::from(IA), glam::Vec3::from(EYE));
+    let shade = |p, n| {
+        peer::shade::<true, true, true, true>(ia, &s.peer_lights, &s.peer_material, C, p, n, eye)
+    };
+    group.bench_function(format!("{id}/glam per call"), |b| {
+        b.iter(|| {
+            for (&p, &n) in pts.iter().zip(&nrm) {
+                black_box(shade(black_box(p), black_box(n)));
+            }
+        })
+    });
+    let mut out = vec![glam::Vec3::ZERO; POINTS];
+    group.bench_function(format!("{id}/glam loop"), |b| {
+        b.iter(|| {
+            for ((o, &p), &n) in out.iter_mut().zip(black_box(&pts)).zip(black_box(&nrm)) {
+                *o = shade(p, n);
+            }
+            black_box(&mut out);
+        })
+    });
+}
+
+/// phong per call, in a plain loop, and batched, for the shader `shader`.
+fn phong_benches<P: Power<f32>, R: Normalizer<f32>>(
+    group: &mut Group<'_>,
+    id: &str,
+    shader: &phong::Shader<'_, f32, 3, P, R>,
+    w: &Workload,
+    forms: &[&str],
+) {
+    let (pts, nrm) = (v3(&w.points), v3(&w.normals));
+    let eye = Vec3::from(EYE);
+    let mut out = vec![Spectrum::ZERO; POINTS];
+    for &form in forms {
+        group.bench_function(format!("{id}/{form}"), |b| match form {
+            "shade per call" => b.iter(|| {
+                for (&p, &n) in pts.iter().zip(&nrm) {
+                    black_box(shader.shade(black_box(p), black_box(n), eye));
+                }
+            }),
+            "shade loop" => b.iter(|| {
+                for ((o, &p), &n) in out.iter_mut().zip(black_box(&pts)).zip(black_box(&nrm)) {
+                    *o = shader.shade(p, n, eye);
+                }
+                black_box(&mut out);
+            }),
+            "shade_batch" => b.iter(|| {
+                shader
+                    .shade_batch(black_box(&pts), black_box(&nrm), eye, &mut out)
+                    .unwrap();
+                black_box(&mut out);
+            }),
+            _ => unreachable!("{form}"),
+        });
+    }
+}
+
+fn bench_workloads(c: &mut Criterion) {
+    for w in [
+        sphere(),
+        random_box("box", 40.0),
+        random_box("box_sharp", 1000.0),
+    ] {
+        let mut group = c.benchmark_group(w.name);
+        group.throughput(Throughput::Elements(POINTS as u64));
+        let s = setup(1, w.nu);
+        let scene = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
+        peer_benches(&mut group, "1 light", &s, &w);
+        let shader = scene.shader(&s.material);
+        phong_benches(
+            &mut group,
+            "1 light",
+            &shader,
+            &w,
+            &["shade per call", "shade loop", "shade_batch"],
         );
-        set!(
-            "diffuse_specular",
-            unattenuated,
-            diffuse_specular,
-            DiffuseSpecular,
-            false,
-            true,
-            true,
-            false
+        let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
+        group.bench_function("1 light/scene.shade per call", |b| {
+            b.iter(|| {
+                for (&p, &n) in pts.iter().zip(&nrm) {
+                    black_box(scene.shade(&s.material, black_box(p), black_box(n), eye));
+                }
+            })
+        });
+        group.finish();
+    }
+}
+
+fn bench_lights(c: &mut Criterion) {
+    let w = random_box("box", 40.0);
+    let mut group = c.benchmark_group("lights");
+    group.throughput(Throughput::Elements(POINTS as u64));
+    for count in [4usize, 16] {
+        let s = setup(count, w.nu);
+        let scene = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
+        let id = format!("{count} lights");
+        peer_benches(&mut group, &id, &s, &w);
+        phong_benches(
+            &mut group,
+            &id,
+            &scene.shader(&s.material),
+            &w,
+            &["shade per call", "shade_batch"],
         );
-        set!("full", everything, full, Full, true, true, true, true);
     }
     group.finish();
 }
 
 fn bench_strategies(c: &mut Criterion) {
-    let pts = points();
-    let eye = Vec3::from(EYE);
-    let positions = light_positions(1);
-    let lights = [Light::point(
-        Vec3::from(positions[0]),
-        Spectrum::splat(0.8),
-        Attenuation::clamped(C[0], C[1], C[2]).unwrap(),
-    )
-    .unwrap()];
-    let scene = Scene::new(Spectrum::from(IA), &lights).unwrap();
-    let m = Material::new(
-        Spectrum::from(RA),
-        Spectrum::from(RD),
-        Spectrum::from(RW),
-        NU,
-    )
-    .unwrap();
+    let w = random_box("box", 40.0);
+    let s = setup(1, w.nu);
+    let scene = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
     let mut group = c.benchmark_group("strategies");
     group.throughput(Throughput::Elements(POINTS as u64));
-    fn run<P: Power<f32>, R: Normalizer<f32>>(
-        group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
-        name: &str,
-        scene: &Scene<'_, f32, 3>,
-        m: &Material<f32, 3>,
-        pts: &[[f32; 3]],
-        eye: Vec3<f32>,
-    ) {
-        let shader = scene.shader(m).power::<P>().normalizer::<R>();
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                for &p in pts {
-                    let p = Vec3::from(black_box(p));
-                    black_box(shader.shade(p, p, eye));
-                }
-            })
-        });
+    let base = scene.shader(&s.material);
+    let forms = ["shade per call", "shade_batch"];
+    macro_rules! strategy {
+        ($name:literal, $shader:expr) => {
+            phong_benches(&mut group, $name, &$shader, &w, &forms)
+        };
     }
-    run::<Exact, ExactSqrt>(&mut group, "Exact", &scene, &m, &pts, eye);
-    run::<Naive<Exact>, ExactSqrt>(&mut group, "Naive<Exact>", &scene, &m, &pts, eye);
-    run::<Powf, ExactSqrt>(&mut group, "Powf", &scene, &m, &pts, eye);
-    run::<IntegerPower, ExactSqrt>(&mut group, "IntegerPower", &scene, &m, &pts, eye);
-    run::<Table<256>, ExactSqrt>(&mut group, "Table<256>", &scene, &m, &pts, eye);
-    run::<Table<1024>, ExactSqrt>(&mut group, "Table<1024>", &scene, &m, &pts, eye);
-    run::<Schlick, ExactSqrt>(&mut group, "Schlick", &scene, &m, &pts, eye);
-    run::<FastPow, ExactSqrt>(&mut group, "FastPow", &scene, &m, &pts, eye);
-    run::<Exact, FastInvSqrt>(&mut group, "Exact+FastInvSqrt", &scene, &m, &pts, eye);
-    run::<FastPow, FastInvSqrt>(&mut group, "FastPow+FastInvSqrt", &scene, &m, &pts, eye);
-    // f64, same scene.
-    let lights64 = [Light::point(
-        Vec3::new(
-            positions[0][0].into(),
-            positions[0][1].into(),
-            positions[0][2].into(),
-        ),
-        Spectrum::splat(0.8),
-        Attenuation::clamped(1.0, 0.1, 0.02).unwrap(),
+    strategy!("Exact", base);
+    strategy!("Naive<Exact>", base.power::<Naive<Exact>>());
+    strategy!("FastPow", base.power::<FastPow>());
+    strategy!("Schlick", base.power::<Schlick>());
+    strategy!("IntegerPower", base.power::<IntegerPower>());
+    strategy!("Table<256>", base.power::<Table<256>>());
+    strategy!("Powf", base.power::<Powf>());
+    strategy!("Exact+FastInvSqrt", base.normalizer::<FastInvSqrt>());
+    strategy!(
+        "FastPow+FastInvSqrt",
+        base.power::<FastPow>().normalizer::<FastInvSqrt>()
+    );
+    group.finish();
+}
+
+fn bench_f64(c: &mut Criterion) {
+    let w = random_box("box", 40.0);
+    let positions = light_positions(1);
+    let d3 = |a: [f32; 3]| Vec3::new(a[0].into(), a[1].into(), a[2].into());
+    let lights = [Light::point(
+        d3(positions[0]),
+        Spectrum::splat(f64::from(INTENSITY)),
+        Attenuation::clamped(C[0].into(), C[1].into(), C[2].into()).unwrap(),
     )
     .unwrap()];
-    let scene64 = Scene::new(Spectrum::splat(0.1f64), &lights64).unwrap();
-    let m64 = Material::new(
+    let scene = Scene::new(Spectrum::from(IA.map(f64::from)), &lights).unwrap();
+    let m = Material::new(
         Spectrum::from(RA.map(f64::from)),
         Spectrum::from(RD.map(f64::from)),
         Spectrum::from(RW.map(f64::from)),
-        40.0,
+        f64::from(w.nu),
     )
     .unwrap();
-    let shader64 = scene64.shader(&m64);
-    let eye64 = Vec3::new(0.3, 0.2, 5.0);
-    group.bench_function("Exact f64", |b| {
+    let shader = scene.shader(&m);
+    let pts: Vec<Vec3<f64>> = w.points.iter().map(|&p| d3(p)).collect();
+    let nrm: Vec<Vec3<f64>> = w.normals.iter().map(|&p| d3(p)).collect();
+    let eye = d3(EYE);
+    let mut group = c.benchmark_group("f64");
+    group.throughput(Throughput::Elements(POINTS as u64));
+    let dv = |v: Vec3<f64>| glam::DVec3::new(v.x, v.y, v.z);
+    let (gp, gn): (Vec<_>, Vec<_>) = (
+        pts.iter().map(|&p| dv(p)).collect(),
+        nrm.iter().map(|&n| dv(n)).collect(),
+    );
+    let peer_lights = [(
+        dv(d3(positions[0])),
+        glam::DVec3::splat(f64::from(INTENSITY)),
+    )];
+    let pm = (dv(d3(RA)), dv(d3(RD)), dv(d3(RW)), f64::from(w.nu));
+    let cc = C.map(f64::from);
+    let (gia, geye) = (dv(d3(IA)), dv(eye));
+    let mut gout = vec![glam::DVec3::ZERO; POINTS];
+    group.bench_function("1 light/glam per call", |b| {
         b.iter(|| {
-            for &p in &pts {
-                let p = black_box(p).map(f64::from);
-                let p = Vec3::from(p);
-                black_box(shader64.shade(p, p, eye64));
+            for (&p, &n) in gp.iter().zip(&gn) {
+                black_box(peer::shade64(
+                    gia,
+                    &peer_lights,
+                    pm,
+                    cc,
+                    black_box(p),
+                    black_box(n),
+                    geye,
+                ));
             }
         })
     });
-    // The glam peer of the full model, in the same group for the ratio.
-    let peer_lights = [(glam::Vec3::from(positions[0]), glam::Vec3::splat(0.8))];
-    let pm = peer::Material {
-        ambient: glam::Vec3::from(RA),
-        diffuse: glam::Vec3::from(RD),
-        specular: glam::Vec3::from(RW),
-        shininess: NU,
-    };
-    group.bench_function("glam peer", |b| {
+    group.bench_function("1 light/glam loop", |b| {
         b.iter(|| {
-            for &p in &pts {
-                let p = glam::Vec3::from(black_box(p));
-                black_box(peer::shade::<true, true, true, true>(
-                    glam::Vec3::from(IA),
-                    &peer_lights,
-                    &pm,
-                    C,
-                    p,
-                    p,
-                    glam::Vec3::from(EYE),
-                ));
+            for ((o, &p), &n) in gout.iter_mut().zip(black_box(&gp)).zip(black_box(&gn)) {
+                *o = peer::shade64(gia, &peer_lights, pm, cc, p, n, geye);
             }
+            black_box(&mut gout);
+        })
+    });
+    group.bench_function("1 light/shade per call", |b| {
+        b.iter(|| {
+            for (&p, &n) in pts.iter().zip(&nrm) {
+                black_box(shader.shade(black_box(p), black_box(n), eye));
+            }
+        })
+    });
+    let mut out = vec![Spectrum::ZERO; POINTS];
+    group.bench_function("1 light/shade_batch", |b| {
+        b.iter(|| {
+            shader
+                .shade_batch(black_box(&pts), black_box(&nrm), eye, &mut out)
+                .unwrap();
+            black_box(&mut out);
         })
     });
     group.finish();
 }
 
+fn bench_effects(c: &mut Criterion) {
+    let w = sphere();
+    let (pts, eye) = (v3(&w.points), Vec3::from(EYE));
+    let mut group = c.benchmark_group("effects");
+    group.throughput(Throughput::Elements(POINTS as u64));
+    let s = setup(1, w.nu);
+    let plain: Vec<Light<f32, 3>> = s
+        .lights
+        .iter()
+        .map(|l| match *l.source() {
+            phong::Source::Point { position, .. } => {
+                Light::point(position, l.intensity(), Attenuation::NONE).unwrap()
+            }
+            phong::Source::Directional { .. } => *l,
+        })
+        .collect();
+    let none: [Light<f32, 3>; 0] = [];
+    let with_ambient = Scene::new(Spectrum::from(IA), &none).unwrap();
+    let unattenuated = Scene::new(Spectrum::ZERO, &plain).unwrap();
+    let everything = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
+    let (ra, rd, rw): (Rgb<f32>, Rgb<f32>, Rgb<f32>) =
+        (Spectrum::from(RA), Spectrum::from(RD), Spectrum::from(RW));
+    let full = Material::new(ra, rd, rw, w.nu).unwrap();
+    let diffuse = Material::new(Spectrum::ZERO, rd, Spectrum::ZERO, w.nu).unwrap();
+    let diffuse_specular = Material::new(Spectrum::ZERO, rd, rw, w.nu).unwrap();
+    let (ia, geye) = (glam::Vec3::from(IA), glam::Vec3::from(EYE));
+    let gpts = g3(&w.points);
+    let mut out = vec![Spectrum::ZERO; POINTS];
+    macro_rules! set {
+        ($name:literal, $scene:expr, $m:expr, $set:ty, $a:literal, $d:literal, $s:literal, $f:literal) => {{
+            let shader = $scene.shader(&$m);
+            assert_eq!(
+                shader.terms(),
+                <$set as EffectSet>::EFFECTS,
+                "the data selects the set"
+            );
+            let fixed = shader.effects::<$set>();
+            group.bench_function(concat!($name, "/shade per call, from data"), |b| {
+                b.iter(|| {
+                    for &p in &pts {
+                        black_box(shader.shade(black_box(p), p, eye));
+                    }
+                })
+            });
+            group.bench_function(concat!($name, "/shade per call, fixed set"), |b| {
+                b.iter(|| {
+                    for &p in &pts {
+                        black_box(fixed.shade(black_box(p), p, eye));
+                    }
+                })
+            });
+            group.bench_function(concat!($name, "/shade_batch, fixed set"), |b| {
+                b.iter(|| {
+                    fixed
+                        .shade_batch(black_box(&pts), &pts, eye, &mut out)
+                        .unwrap();
+                    black_box(&mut out);
+                })
+            });
+            let lights = if $a && !$d && !$s {
+                &[][..]
+            } else {
+                &s.peer_lights[..]
+            };
+            group.bench_function(concat!($name, "/glam per call"), |b| {
+                b.iter(|| {
+                    for &p in &gpts {
+                        let p = black_box(p);
+                        black_box(peer::shade::<$a, $d, $s, $f>(
+                            ia,
+                            lights,
+                            &s.peer_material,
+                            C,
+                            p,
+                            p,
+                            geye,
+                        ));
+                    }
+                })
+            });
+        }};
+    }
+    set!(
+        "ambient only",
+        with_ambient,
+        full,
+        AmbientOnly,
+        true,
+        false,
+        false,
+        false
+    );
+    set!(
+        "diffuse only",
+        unattenuated,
+        diffuse,
+        DiffuseOnly,
+        false,
+        true,
+        false,
+        false
+    );
+    set!(
+        "diffuse specular",
+        unattenuated,
+        diffuse_specular,
+        DiffuseSpecular,
+        false,
+        true,
+        true,
+        false
+    );
+    set!("full", everything, full, Full, true, true, true, true);
+    group.finish();
+}
+
 fn bench_power_step(c: &mut Criterion) {
-    // 1024 highlight bases t = 1 − h, h in [0, 0.5): where t^40 is not negligible.
+    // 4096 highlight bases t = 1 − h, h in [0, 0.5): where t^40 is not negligible.
     let mut rng = Lcg(0x9a);
     let bases: Vec<phong::Base<f32>> = (0..POINTS)
         .map(|_| phong::Base::from_one_minus_cos((rng.next() + 1.0) * 0.25))
         .collect();
     let mut group = c.benchmark_group("power_step");
     group.throughput(Throughput::Elements(POINTS as u64));
-    fn run<P: Power<f32>>(
-        group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
-        name: &str,
-        bases: &[phong::Base<f32>],
-    ) {
-        let prepared = P::prepare(NU);
+    fn run<P: Power<f32>>(group: &mut Group<'_>, name: &str, bases: &[phong::Base<f32>]) {
+        let prepared = P::prepare(40.0);
         group.bench_function(name, |b| {
             b.iter(|| {
                 for &base in bases {
@@ -399,12 +604,20 @@ fn bench_power_step(c: &mut Criterion) {
     group.bench_function("std powf", |b| {
         b.iter(|| {
             for &base in &bases {
-                black_box(black_box(base).cos.powf(NU));
+                black_box(black_box(base).cos.powf(40.0));
             }
         })
     });
     group.finish();
 }
 
-criterion_group!(benches, bench_effects, bench_strategies, bench_power_step);
+criterion_group!(
+    benches,
+    bench_workloads,
+    bench_lights,
+    bench_strategies,
+    bench_f64,
+    bench_effects,
+    bench_power_step
+);
 criterion_main!(benches);

@@ -211,18 +211,72 @@ pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
     if nu == 0.0 { 1.0 } else { p }
 }
 
-/// `(1 − h)^ν` for f32: the logarithm, the product and the exponential all in f64, rounded to
-/// f32 once. Same edge cases as [`one_minus_pow_f64`].
+/// `(1 − h)^ν` for f32, `h` in `[0, 1]`, `ν ≥ 0`: `2^(ν·log₂(1 − h))` with the logarithm, the
+/// product and the power of two all in f64, rounded to f32 once. Same edge cases as
+/// [`one_minus_pow_f64`]. About 50 operations, no division but one, three selects.
+///
+/// - `u = 1 − h` in f64 is exact for `h ≥ 2⁻²⁹` and within `2⁻⁵³` otherwise, which moves the
+///   result by at most `ν·2⁻⁵³` absolute: nothing for an f32 result. (f32's `1 − h` would not
+///   be exact, which is why the f64 routine keeps `h` itself near `t = 1`.)
+/// - `u = m·2^k`, `m` in `[√½, √2)`; `ln m = 2s + s·z·Q(z)`, `s = (m − 1)/(m + 1)`, `z = s²`,
+///   with `Q` the degree-2 minimax fit (relative error `8·10⁻¹⁰` in `ln m`).
+/// - Both polynomials by Estrin's scheme (shallow dependency chains).
+/// - `y = ν·k + ν·log₂e·ln m`; `2^y = 2^K·2^F`, `K = round(y)`, `2^F` by the degree-7 minimax
+///   fit on `|F| ≤ ½` (relative error `5·10⁻¹¹`).
+///
+/// An error `δ` relative in the logarithm moves the result by `|y|·e^y·δ ≤ δ/e` absolute, so
+/// the result is within half an ulp (the rounding to f32) plus `4·10⁻¹⁰` absolute.
 #[inline]
 #[allow(
     clippy::cast_possible_truncation,
     reason = "rounding the f64 result to f32 once is the method"
 )]
 pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
-    let y = f64::from(nu) * ln_1p_wide(-f64::from(h));
-    let p = exp_wide(y) as f32;
-    let p = if y >= EXP_LOWEST_F32 { p.min(1.0) } else { 0.0 };
-    if nu == 0.0 { 1.0 } else { p }
+    // Q(z) for (ln((1 + s)/(1 − s)) − 2s)/s³ on z = s² ≤ ((√2 − 1)/(√2 + 1))²; fitted by
+    // weighted least squares with Lawson's iteration, checked against 40-digit arithmetic.
+    const Q: [f64; 3] = [
+        0.666_667_763_821_915,
+        0.399_775_415_000_709_34,
+        0.298_717_299_230_052,
+    ];
+    // 2^F − 1 = F·P(F) on |F| ≤ ½, the same way.
+    const P: [f64; 7] = [
+        0.693_147_180_704_533_1,
+        0.240_226_510_665_637_83,
+        0.055_504_103_659_888_68,
+        0.009_618_038_131_626_911,
+        0.001_333_393_505_639_808,
+        0.000_154_667_564_663_839_03,
+        1.519_615_665_982_524_4e-5,
+    ];
+    let (nu, nu_log2e) = (f64::from(nu), f64::from(nu) * core::f64::consts::LOG2_E);
+    let u = 1.0 - f64::from(h);
+    let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
+    let m = f64::from_bits((b & 0x000f_ffff_ffff_ffff).wrapping_add(0x3fe6_a09e_u64 << 32));
+    let k = f64::from_bits(TWO_52.to_bits() | (b >> 52)) - (TWO_52 + 1023.0);
+    let f = m - 1.0;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    // Estrin's scheme here and below: the same operations as Horner's but a shallower chain,
+    // which is what one point at a time waits for.
+    let ln_m = (s + s) + s * z * ((Q[0] + z * Q[1]) + (z * z) * Q[2]);
+    // log₂(u^ν) ≤ 0, limited below to the exponent of f32's smallest normal (a select below
+    // turns anything lower into 0).
+    let y = nu * k + nu_log2e * ln_m;
+    let yc = if y > -126.0 { y } else { -126.0 };
+    let t = yc + ROUND_F64;
+    let frac = yc - (t - ROUND_F64);
+    let (f2, x) = (frac * frac, frac);
+    let f4 = f2 * f2;
+    let p = ((1.0 + P[0] * x) + f2 * (P[1] + P[2] * x))
+        + f4 * ((P[3] + P[4] * x) + f2 * (P[5] + P[6] * x));
+    let r = (p * pow2_from_rounded(t)) as f32;
+    // u = 0 (h = 1) splits into the finite garbage k = −1023, m = 1: 0 for ν > 0, 1 for ν = 0.
+    if (h < 1.0 || nu == 0.0) && y >= -126.0 {
+        r
+    } else {
+        0.0
+    }
 }
 
 /// `x` limited to `[lo, hi]` by two selects (NaN gives `lo`).

@@ -184,7 +184,7 @@ impl Selection for FromData {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output {
         use Specular::{BlinnPhong, Phong};
         type Lit<const S: bool, const F: bool> = Terms<true, true, S, F>;
@@ -231,7 +231,7 @@ impl<E: EffectSet> Selection for E {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output {
         let blinn = matches!(
             plan,
@@ -483,7 +483,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
 
 /// How many points the batch kernel shades at once: enough for a 256-bit register of f32
 /// (and two of f64); the compiler splits or fuses as the target needs.
-const LANES: usize = 8;
+const LANES: usize = 64;
 
 /// One point: the lane kernel for `L = 1`, redone by its robust form where needed.
 struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
@@ -497,13 +497,13 @@ struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
 impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_, T, N, P, R> {
     type Output = Spectrum<T, N>;
 
-    #[inline]
+    #[inline(always)]
     fn call<E: EffectSet, L: Lobe>(self) -> Spectrum<T, N> {
         shade_one::<T, N, E, L, P, R>(self.bound, self.point, self.normal, self.eye)
     }
 }
 
-#[inline]
+#[inline(always)]
 fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
     b: &Bound<'_, T, N, P>,
     point: Vec3<T>,
@@ -511,11 +511,30 @@ fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Nor
     eye: Vec3<T>,
 ) -> Spectrum<T, N> {
     let mut out = [Spectrum::ZERO; 1];
-    let slow = lanes::<T, N, 1, false, E, L, P, R>(b, &[point], &[normal], eye, &mut out);
+    let slow =
+        lanes::<T, N, 1, false, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
     if slow[0] {
-        shade_robust::<T, N, E, L, P, R>(b, point, normal, eye)
+        shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(point, normal, eye))
     } else {
         out[0]
+    }
+}
+
+/// The inputs of one point as nine scalars, for the out-of-line robust form: a `Vec3` passed
+/// by value is copied through the stack as an 8- and a 4-byte integer, and the fast path then
+/// read its components back from that copy at other offsets, with a store-forwarding stall
+/// on every call. Stored and loaded as scalars, nothing is re-split.
+struct Inputs<T>([T; 9]);
+
+impl<T: Real> Inputs<T> {
+    #[inline(always)]
+    fn new(p: Vec3<T>, n: Vec3<T>, e: Vec3<T>) -> Self {
+        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z])
+    }
+
+    #[inline(always)]
+    fn get(&self, k: usize) -> Vec3<T> {
+        Vec3::new(self.0[3 * k], self.0[3 * k + 1], self.0[3 * k + 2])
     }
 }
 
@@ -524,12 +543,11 @@ fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Nor
 #[inline(never)]
 fn shade_robust<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
     b: &Bound<'_, T, N, P>,
-    point: Vec3<T>,
-    normal: Vec3<T>,
-    eye: Vec3<T>,
+    inputs: &Inputs<T>,
 ) -> Spectrum<T, N> {
     let mut out = [Spectrum::ZERO; 1];
-    lanes::<T, N, 1, true, E, L, P, R>(b, &[point], &[normal], eye, &mut out);
+    let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
+    lanes::<T, N, 1, true, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
     out[0]
 }
 
@@ -561,10 +579,10 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
             ) else {
                 continue; // never: chunks_exact yields exactly LANES
             };
-            let slow = lanes::<T, N, LANES, false, E, L, P, R>(b, p, n, self.eye, o);
+            let slow = lanes::<T, N, LANES, false, E, L, P, R>(b, |i| p[i], |i| n[i], self.eye, o);
             if slow.iter().any(|&s| s) {
                 for (i, _) in slow.iter().enumerate().filter(|(_, s)| **s) {
-                    o[i] = shade_robust::<T, N, E, L, P, R>(b, p[i], n[i], self.eye);
+                    o[i] = shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p[i], n[i], self.eye));
                 }
             }
         }
@@ -605,8 +623,8 @@ fn lanes<
     R: Normalizer<T>,
 >(
     b: &Bound<'_, T, N, P>,
-    points: &[Vec3<T>; L],
-    normals: &[Vec3<T>; L],
+    points: impl Fn(usize) -> Vec3<T>,
+    normals: impl Fn(usize) -> Vec3<T>,
     eye: Vec3<T>,
     out: &mut [Spectrum<T, N>; L],
 ) -> [bool; L] {
@@ -621,18 +639,24 @@ fn lanes<
         *out = [ambient; L];
         return slow;
     }
-    // The unit normal and, with a specular term, the unit vector towards the eye, per lane.
-    let mut n = [Vec3::ZERO; L];
+    // The point, the unit normal and, with a specular term, the unit vector towards the eye,
+    // per lane, as three arrays each (contiguous per component: packed loads, no shuffles).
+    let mut p = Soa::<T, L>::ZERO;
+    let mut n = Soa::<T, L>::ZERO;
     let mut n_ok = [false; L];
     let mut n_slow = [false; L];
-    let mut v = [Vec3::ZERO; L];
+    let mut v = Soa::<T, L>::ZERO;
     let mut v_ok = [false; L];
     for i in 0..L {
-        let u = normals[i].unit_lane::<R, ROBUST>();
-        (n[i], n_ok[i], n_slow[i]) = (u.dir, u.found, u.slow);
+        let point = points(i);
+        p.set(i, point);
+        let u = normals(i).unit_lane::<R, ROBUST>();
+        n.set(i, u.dir);
+        (n_ok[i], n_slow[i]) = (u.found, u.slow);
         if fx.specular {
-            let e = points[i].toward_lane::<R, ROBUST>(eye);
-            (v[i], v_ok[i], slow[i]) = (e.dir, e.found, e.slow);
+            let e = point.toward_lane::<R, ROBUST>(eye);
+            v.set(i, e.dir);
+            (v_ok[i], slow[i]) = (e.found, e.slow);
         }
     }
     let mut total = [[T::ZERO; L]; N];
@@ -655,7 +679,15 @@ fn lanes<
                         found: true,
                     };
                     slow[i] |= add::<T, N, L, ROBUST, E, Lb, P, R>(
-                        b, &mut total, i, n[i], v[i], v_ok[i], to, &id, &is,
+                        b,
+                        &mut total,
+                        i,
+                        n.get(i),
+                        v.get(i),
+                        v_ok[i],
+                        to,
+                        &id,
+                        &is,
                     );
                 }
             }
@@ -664,7 +696,7 @@ fn lanes<
                 attenuation,
             } => {
                 for i in 0..L {
-                    let d = points[i].toward_lane::<R, ROBUST>(position);
+                    let d = p.get(i).toward_lane::<R, ROBUST>(position);
                     let (f, f_slow) = if fx.attenuation {
                         attenuation.factor_lane::<ROBUST>(d.len)
                     } else {
@@ -678,7 +710,15 @@ fn lanes<
                     slow[i] |= d.slow
                         | (f_slow & d.found)
                         | add::<T, N, L, ROBUST, E, Lb, P, R>(
-                            b, &mut total, i, n[i], v[i], v_ok[i], to, &id, &is,
+                            b,
+                            &mut total,
+                            i,
+                            n.get(i),
+                            v.get(i),
+                            v_ok[i],
+                            to,
+                            &id,
+                            &is,
                         );
                 }
             }
@@ -697,6 +737,31 @@ fn lanes<
         slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
     }
     slow
+}
+
+/// `L` vectors as three arrays, one per component.
+struct Soa<T, const L: usize> {
+    x: [T; L],
+    y: [T; L],
+    z: [T; L],
+}
+
+impl<T: Real, const L: usize> Soa<T, L> {
+    const ZERO: Self = Self {
+        x: [T::ZERO; L],
+        y: [T::ZERO; L],
+        z: [T::ZERO; L],
+    };
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> Vec3<T> {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    #[inline(always)]
+    fn set(&mut self, i: usize, v: Vec3<T>) {
+        (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
+    }
 }
 
 /// The light `l` as lane `i` sees it: the unit vector towards it, its attenuation factor, and

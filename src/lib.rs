@@ -130,7 +130,7 @@
 //! feature: `rgb` adds conversions into the `rgb` crate's pixel types (what smart-leds drivers
 //! take). MSRV: Rust 1.85 (edition 2024).
 
-#![no_std]
+#![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs, rust_2018_idioms, unused_qualifications)]
 #![deny(unconditional_recursion)]

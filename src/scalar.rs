@@ -145,7 +145,7 @@ pub trait Real:
 /// The forwarding table: one line per function, each to the libm routine for the type (or,
 /// for `exp`, `ln_1p` and `one_minus_pow`, to the crate's own branch-free [`elementary`](crate::elementary) code).
 macro_rules! forward_to_libm {
-    ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, abs: $abs:path, powf: $pow:path,
+    ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, powf: $pow:path,
      exp: $exp:path, ln_1p: $ln1p:path, one_minus_pow: $omp:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
@@ -172,11 +172,23 @@ macro_rules! forward_to_libm {
             }
             #[inline]
             fn sqrt(self) -> Self {
-                $sqrt(self)
+                // Both are IEEE 754's correctly rounded square root, so the bits are the same:
+                // with `std`, the compiler's own (a packed `sqrtps` in a vectorised loop);
+                // without, libm's (an instruction behind inline assembly on x86, which no
+                // loop around it can vectorise).
+                #[cfg(feature = "std")]
+                {
+                    <$t>::sqrt(self)
+                }
+                #[cfg(not(feature = "std"))]
+                {
+                    $sqrt(self)
+                }
             }
             #[inline]
             fn abs(self) -> Self {
-                $abs(self)
+                // The sign bit cleared: exact, and straight-line in a vectorised loop.
+                <$t>::from_bits(self.to_bits() & !(1 << (<$bits>::BITS - 1)))
             }
             #[inline]
             fn powf(self, exponent: Self) -> Self {
@@ -231,10 +243,10 @@ macro_rules! forward_to_libm {
     };
 }
 
-forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, abs: libm::fabsf, powf: libm::powf,
+forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, powf: libm::powf,
     exp: crate::elementary::exp_f32, ln_1p: crate::elementary::ln_1p_f32,
     one_minus_pow: crate::elementary::one_minus_pow_f32);
-forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, abs: libm::fabs, powf: libm::pow,
+forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, powf: libm::pow,
     exp: crate::elementary::exp_f64, ln_1p: crate::elementary::ln_1p_f64,
     one_minus_pow: crate::elementary::one_minus_pow_f64);
 
