@@ -256,6 +256,13 @@ fn peer_benches(group: &mut Group<'_>, id: &str, s: &Setup, w: &Workload) {
             }
         })
     });
+    group.bench_function(format!("{id}/glam per call, by ref"), |b| {
+        b.iter(|| {
+            for (p, n) in pts.iter().zip(&nrm) {
+                black_box(shade(*black_box(p), *black_box(n)));
+            }
+        })
+    });
     let mut out = vec![glam::Vec3::ZERO; POINTS];
     group.bench_function(format!("{id}/glam loop"), |b| {
         b.iter(|| {
@@ -283,6 +290,11 @@ fn phong_benches<P: Power<f32>, R: Normalizer<f32>>(
             "shade per call" => b.iter(|| {
                 for (&p, &n) in pts.iter().zip(&nrm) {
                     black_box(shader.shade(black_box(p), black_box(n), eye));
+                }
+            }),
+            "shade per call, by ref" => b.iter(|| {
+                for (p, n) in pts.iter().zip(&nrm) {
+                    black_box(shader.shade(*black_box(p), *black_box(n), eye));
                 }
             }),
             "shade loop" => b.iter(|| {
@@ -319,7 +331,12 @@ fn bench_workloads(c: &mut Criterion) {
             "1 light",
             &shader,
             &w,
-            &["shade per call", "shade loop", "shade_batch"],
+            &[
+                "shade per call",
+                "shade per call, by ref",
+                "shade loop",
+                "shade_batch",
+            ],
         );
         let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
         group.bench_function("1 light/scene.shade per call", |b| {

@@ -82,36 +82,36 @@ pub(crate) fn exp_f64(x: f64) -> f64 {
     }
 }
 
-/// `e^x` to about `2·10⁻¹⁰` relative, in f64, for the f32 functions: the reduction of
-/// [`exp_f64`] with one-part `ln 2` (the error of `k·ln 2` is below `10⁻¹⁴` for the f32
-/// range) and the Taylor polynomial of degree 8 on `|r| ≤ ½·ln 2` (truncation
-/// `(ln 2/2)⁹/9! < 2·10⁻¹⁰`). Arguments are clamped to the f32 range; the caller selects.
+/// `2^y` in f64 for the f32 functions, `y ≤ 0` (limited below to −126, f32's smallest normal
+/// exponent; the caller selects 0 there): `2^y = 2^K·2^F`, `K = round(y)`, `2^F` by the
+/// degree-7 minimax fit on `|F| ≤ ½` (relative error `5·10⁻¹¹`), evaluated by Estrin's scheme
+/// (the same operations as Horner's, a shallower chain, which is what one point at a time
+/// waits for).
 #[inline]
-fn exp_wide(x: f64) -> f64 {
-    // 1/k! for k = 8 down to 2.
-    const TAYLOR: [f64; 7] = [
-        1.0 / 40_320.0,
-        1.0 / 5_040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
+fn exp2_wide(y: f64) -> f64 {
+    // 2^F − 1 = F·P(F) on |F| ≤ ½: fitted by weighted least squares with Lawson's iteration,
+    // checked against 40-digit arithmetic.
+    const P: [f64; 7] = [
+        0.693_147_180_704_533_1,
+        0.240_226_510_665_637_83,
+        0.055_504_103_659_888_68,
+        0.009_618_038_131_626_911,
+        0.001_333_393_505_639_808,
+        0.000_154_667_564_663_839_03,
+        1.519_615_665_982_524_4e-5,
     ];
-    let xc = clamp(x, EXP_LOWEST_F32, EXP_HIGHEST_F32 + 1.0);
-    let t = xc * core::f64::consts::LOG2_E + ROUND_F64;
-    let k = t - ROUND_F64;
-    let r = xc - k * core::f64::consts::LN_2;
-    let mut p = TAYLOR[0];
-    for c in &TAYLOR[1..] {
-        p = p * r + c;
-    }
-    let y = (p * r + 1.0) * r + 1.0;
-    y * pow2_from_rounded(t)
+    let yc = if y > -126.0 { y } else { -126.0 };
+    let yc = if yc < 128.0 { yc } else { 128.0 };
+    let t = yc + ROUND_F64;
+    let x = yc - (t - ROUND_F64);
+    let (x2, x4) = (x * x, (x * x) * (x * x));
+    let p = ((1.0 + P[0] * x) + x2 * (P[1] + P[2] * x))
+        + x4 * ((P[3] + P[4] * x) + x2 * (P[5] + P[6] * x));
+    p * pow2_from_rounded(t)
 }
 
-/// `e^x` for f32: [`exp_wide`] rounded once. Below `−126·ln 2` and NaN: 0; above `ln(MAX)`:
-/// `+∞`.
+/// `e^x` for f32: [`exp2_wide`]`(x·log₂e)` (the product in f64, off by `2⁻⁵³` relative)
+/// rounded once. Below `−126·ln 2` and NaN: 0; above `ln(MAX)`: `+∞`.
 #[inline]
 #[allow(
     clippy::cast_possible_truncation,
@@ -119,7 +119,7 @@ fn exp_wide(x: f64) -> f64 {
 )]
 pub(crate) fn exp_f32(x: f32) -> f32 {
     let xw = f64::from(x);
-    let e = exp_wide(xw) as f32;
+    let e = exp2_wide(xw * core::f64::consts::LOG2_E) as f32;
     if xw > EXP_HIGHEST_F32 {
         f32::INFINITY
     } else if xw >= EXP_LOWEST_F32 {
@@ -220,9 +220,7 @@ pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
 ///   be exact, which is why the f64 routine keeps `h` itself near `t = 1`.)
 /// - `u = m·2^k`, `m` in `[√½, √2)`; `ln m = 2s + s·z·Q(z)`, `s = (m − 1)/(m + 1)`, `z = s²`,
 ///   with `Q` the degree-2 minimax fit (relative error `8·10⁻¹⁰` in `ln m`).
-/// - Both polynomials by Estrin's scheme (shallow dependency chains).
-/// - `y = ν·k + ν·log₂e·ln m`; `2^y = 2^K·2^F`, `K = round(y)`, `2^F` by the degree-7 minimax
-///   fit on `|F| ≤ ½` (relative error `5·10⁻¹¹`).
+/// - `y = ν·k + ν·log₂e·ln m`, and `2^y` by [`exp2_wide`].
 ///
 /// An error `δ` relative in the logarithm moves the result by `|y|·e^y·δ ≤ δ/e` absolute, so
 /// the result is within half an ulp (the rounding to f32) plus `4·10⁻¹⁰` absolute.
@@ -239,16 +237,6 @@ pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
         0.399_775_415_000_709_34,
         0.298_717_299_230_052,
     ];
-    // 2^F − 1 = F·P(F) on |F| ≤ ½, the same way.
-    const P: [f64; 7] = [
-        0.693_147_180_704_533_1,
-        0.240_226_510_665_637_83,
-        0.055_504_103_659_888_68,
-        0.009_618_038_131_626_911,
-        0.001_333_393_505_639_808,
-        0.000_154_667_564_663_839_03,
-        1.519_615_665_982_524_4e-5,
-    ];
     let (nu, nu_log2e) = (f64::from(nu), f64::from(nu) * core::f64::consts::LOG2_E);
     let u = 1.0 - f64::from(h);
     let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
@@ -257,20 +245,11 @@ pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
     let f = m - 1.0;
     let s = f / (2.0 + f);
     let z = s * s;
-    // Estrin's scheme here and below: the same operations as Horner's but a shallower chain,
-    // which is what one point at a time waits for.
+    // Estrin's scheme, as in exp2_wide.
     let ln_m = (s + s) + s * z * ((Q[0] + z * Q[1]) + (z * z) * Q[2]);
-    // log₂(u^ν) ≤ 0, limited below to the exponent of f32's smallest normal (a select below
-    // turns anything lower into 0).
+    // log₂(u^ν) ≤ 0; below −126 (f32's smallest normal) the select below gives 0.
     let y = nu * k + nu_log2e * ln_m;
-    let yc = if y > -126.0 { y } else { -126.0 };
-    let t = yc + ROUND_F64;
-    let frac = yc - (t - ROUND_F64);
-    let (f2, x) = (frac * frac, frac);
-    let f4 = f2 * f2;
-    let p = ((1.0 + P[0] * x) + f2 * (P[1] + P[2] * x))
-        + f4 * ((P[3] + P[4] * x) + f2 * (P[5] + P[6] * x));
-    let r = (p * pow2_from_rounded(t)) as f32;
+    let r = exp2_wide(y) as f32;
     // u = 0 (h = 1) splits into the finite garbage k = −1023, m = 1: 0 for ν > 0, 1 for ν = 0.
     if (h < 1.0 || nu == 0.0) && y >= -126.0 {
         r

@@ -249,7 +249,7 @@ impl<E: EffectSet> Selection for E {
 }
 
 /// What a kernel reads: the scene and material data it needs, settled once per binding.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     lights: &'a [Light<T, N>],
     /// `I_a·R_a` (0 where the data has no ambient term).
@@ -262,6 +262,14 @@ struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     data: Effects,
     nu: P::Prepared,
 }
+
+impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Real, const N: usize, P: Power<T>> Copy for Bound<'_, T, N, P> {}
 
 impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
     /// The same binding with the power strategy `Q` (prepared anew).
@@ -312,7 +320,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 /// let tuned = shader.effects::<DiffuseOnly>().power::<FastPow>().normalizer::<FastInvSqrt>();
 /// assert!((tuned.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0] - 0.8).abs() < 1e-9);
 /// ```
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct Shader<
     'a,
     T: Real,
@@ -324,6 +332,20 @@ pub struct Shader<
     bound: Bound<'a, T, N, P>,
     plan: Plan,
     knobs: PhantomData<(R, E)>,
+}
+
+// `Copy` whatever the knobs: they are types only (`PhantomData`).
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Clone
+    for Shader<'_, T, N, P, R, E>
+{
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
+    for Shader<'_, T, N, P, R, E>
+{
 }
 
 impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
@@ -565,34 +587,34 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
     type Output = ();
 
     fn call<E: EffectSet, L: Lobe>(self) {
-        let b = self.bound;
-        let chunks = self
-            .points
-            .chunks_exact(LANES)
-            .zip(self.normals.chunks_exact(LANES))
-            .zip(self.out.chunks_exact_mut(LANES));
-        for ((p, n), o) in chunks {
-            let (Ok(p), Ok(n), Ok(o)) = (
-                <&[Vec3<T>; LANES]>::try_from(p),
-                <&[Vec3<T>; LANES]>::try_from(n),
-                <&mut [Spectrum<T, N>; LANES]>::try_from(o),
-            ) else {
-                continue; // never: chunks_exact yields exactly LANES
+        let (b, eye) = (self.bound, self.eye);
+        let (points, normals, out) = (self.points, self.normals, self.out);
+        let mut start = 0;
+        while start < points.len() {
+            // A full block, or the tail padded with copies of its last point (each lane is
+            // independent of the others, so padding changes no bit of the real ones).
+            let count = (points.len() - start).min(LANES);
+            let last = start + count - 1;
+            let at = |i: usize| (start + i).min(last);
+            let (Some(p), Some(n)) = (points.get(start..=last), normals.get(start..=last)) else {
+                return; // never: the lengths were checked equal
             };
-            let slow = lanes::<T, N, LANES, false, E, L, P, R>(b, |i| p[i], |i| n[i], self.eye, o);
-            if slow.iter().any(|&s| s) {
-                for (i, _) in slow.iter().enumerate().filter(|(_, s)| **s) {
-                    o[i] = shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p[i], n[i], self.eye));
-                }
+            let mut block = [Spectrum::ZERO; LANES];
+            let slow = lanes::<T, N, LANES, false, E, L, P, R>(
+                b,
+                |i| points[at(i)],
+                |i| normals[at(i)],
+                eye,
+                &mut block,
+            );
+            for (i, (o, &r)) in out[start..=last].iter_mut().zip(&block).enumerate() {
+                *o = if slow[i] {
+                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p[i], n[i], eye))
+                } else {
+                    r
+                };
             }
-        }
-        let done = self.points.len() / LANES * LANES;
-        let tail = self.points[done..]
-            .iter()
-            .zip(&self.normals[done..])
-            .zip(&mut self.out[done..]);
-        for ((&p, &n), o) in tail {
-            *o = shade_one::<T, N, E, L, P, R>(b, p, n, self.eye);
+            start += count;
         }
     }
 }

@@ -103,7 +103,8 @@ pub trait Real:
     /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
     /// error ≤ 3.5 %): the exponent halved and negated by one integer subtraction
     /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
-    /// [`FastInvSqrt`](crate::FastInvSqrt).
+    /// [`FastInvSqrt`](crate::FastInvSqrt). Total: any other input (the lane code evaluates it
+    /// on values it then discards) gives some value, never a panic.
     fn inv_sqrt_seed(self) -> Self;
     /// `(m, e)` with `self = m·2^e` and `m` in `[√½, √2)`, for positive normal `self` (a bit
     /// split, exact). Used by [`FastPow`](crate::FastPow)'s logarithm.
@@ -208,7 +209,7 @@ macro_rules! forward_to_libm {
             }
             #[inline]
             fn inv_sqrt_seed(self) -> Self {
-                <$t>::from_bits($magic - (self.to_bits() >> 1))
+                <$t>::from_bits(($magic as $bits).wrapping_sub(self.to_bits() >> 1))
             }
             #[inline]
             #[allow(

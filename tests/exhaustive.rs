@@ -5,12 +5,16 @@
 //! - attenuation, clamped and OpenGL, over every non-negative finite f32 distance for a set of
 //!   coefficient triples: never NaN, in range, non-increasing, and within the documented error;
 //! - the specular power over every f32 base in [0, 1] for ν ∈ {0, 1, 5, 40, 128, 1000}: never
-//!   NaN, in [0, 1], non-decreasing in the base, and within the documented error.
+//!   NaN, in [0, 1], non-decreasing in the base, and within the documented error;
+//! - the crate's own `Real::exp` over every f32 in `[−126·ln 2, 0]` and `Real::ln_1p` over every
+//!   f32 in `[−1, 0]`: within the ulps their docs state, monotone; and the f64 versions on 10⁶
+//!   seeded samples against the double-double reference.
 
 mod support;
 
-use phong::{Attenuation, Base, Exact, Power};
+use phong::{Attenuation, Base, Exact, Power, Real};
 use std::time::Instant;
+use support::dd::Dd;
 
 /// Every non-negative finite f32, as bits, is in `0..=MAX_BITS`.
 const MAX_BITS: u32 = 0x7f7f_ffff;
@@ -173,4 +177,128 @@ fn power_over_every_base() {
             start.elapsed().as_secs_f64()
         );
     }
+}
+
+/// `Real::exp` and `Real::ln_1p` for f32: within this many ulps of the exact result over every
+/// input of their domain (their docs state it). Rounding to f32 alone is ½ ulp; the f64
+/// polynomials underneath add less than `10⁻⁹` relative, ≈ 0.02 ulp at most.
+const ELEMENTARY_F32_ULPS: f64 = 0.501;
+/// The same for f64, on samples (msun's methods: under 1 ulp).
+const ELEMENTARY_F64_ULPS: f64 = 1.0;
+
+/// The error of `got` in ulps of `exact` (of the type with `digits` significand bits).
+fn ulps(got: f64, exact: f64, digits: i32) -> f64 {
+    if got == exact {
+        return 0.0;
+    }
+    let ulp = 2f64.powi(exact.abs().log2().floor() as i32 + 1 - digits);
+    (got - exact).abs() / ulp
+}
+
+/// Sweeps `f` over the f32 bit patterns `lo..=hi` (negative numbers: −0 upwards in magnitude)
+/// against `exact`, on two threads: the worst ulps and where, and whether `f` is monotone
+/// (non-increasing for `exp` as the magnitude grows, likewise for `ln_1p`).
+fn elementary_half(
+    f: fn(f32) -> f32,
+    exact: fn(f64) -> f64,
+    lo: u32,
+    hi: u32,
+    step: u32,
+) -> (f64, f32) {
+    let (mut worst, mut at, mut prev) = (0.0f64, 0.0f32, f32::INFINITY);
+    for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
+        let x = f32::from_bits(bits);
+        let got = f(x);
+        let want = exact(f64::from(x));
+        assert!(got <= prev, "not monotone at {x:e}: {prev} then {got}");
+        prev = got;
+        let e = ulps(f64::from(got), want, 24);
+        if e > worst {
+            (worst, at) = (e, x);
+        }
+    }
+    (worst, at)
+}
+
+fn elementary_sweep(name: &str, f: fn(f32) -> f32, exact: fn(f64) -> f64, last: f32) {
+    let (lo, hi, step) = (0x8000_0000u32, last.to_bits(), stride());
+    let mid = lo + (hi - lo) / 2 / step * step;
+    let start = Instant::now();
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| elementary_half(f, exact, lo, mid, step));
+        let b = s.spawn(|| elementary_half(f, exact, mid + step, hi, step));
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    let (worst, at) = if a.0 >= b.0 { a } else { b };
+    println!(
+        "{name} f32: {} inputs, worst {worst:.4} ulp at {at:e}, {:.1} s",
+        (hi - lo) / step + 1,
+        start.elapsed().as_secs_f64()
+    );
+    assert!(
+        worst <= ELEMENTARY_F32_ULPS,
+        "{name}: {worst} ulp at {at:e} exceeds {ELEMENTARY_F32_ULPS}"
+    );
+}
+
+#[test]
+fn exp_over_every_f32() {
+    // Down to −126·ln 2, where the result reaches the smallest normal (below: 0 by contract).
+    let last = -87.336_54_f32;
+    elementary_sweep("exp", <f32 as Real>::exp, f64::exp, last);
+    assert_eq!(Real::exp(-87.4_f32), 0.0);
+}
+
+#[test]
+fn ln_1p_over_every_f32() {
+    // −1 gives −∞ exactly; the sweep stops one below.
+    elementary_sweep(
+        "ln_1p",
+        <f32 as Real>::ln_1p,
+        f64::ln_1p,
+        f32::from_bits((-1.0f32).to_bits() - 1),
+    );
+    assert_eq!(Real::ln_1p(-1.0_f32), f32::NEG_INFINITY);
+}
+
+#[test]
+fn elementary_f64_sampled() {
+    let mut rng = support::Rng(0x656c_656d);
+    let (mut worst_exp, mut worst_ln) = (0.0f64, 0.0f64);
+    for i in 0..1_000_000 {
+        // Half the samples near 0 (where the arguments of a sharp highlight are), half spread.
+        // (Down to −600: the double-double exp underflows in its reduction below about −680.)
+        let x = if i % 2 == 0 {
+            -rng.unit() * 600.0
+        } else {
+            -(-rng.unit() * 40.0).exp()
+        };
+        let e = ulps(Real::exp(x), Dd::from(x).exp().to_f64(), 53);
+        assert!(e <= ELEMENTARY_F64_ULPS, "exp({x:e}): {e} ulp");
+        worst_exp = worst_exp.max(e);
+        let h = if i % 2 == 0 {
+            rng.unit()
+        } else {
+            (-rng.unit() * 700.0).exp()
+        };
+        // ln(1 − h) = −h − h²/2 − h³/3 − …: for tiny h the series, exactly enough in f64
+        // (the double-double 1 − h would round h away).
+        let want = if h < 1e-9 {
+            -h - h * h / 2.0
+        } else {
+            (Dd::ONE - Dd::from(h)).ln().to_f64()
+        };
+        let l = ulps(Real::ln_1p(-h), want, 53);
+        assert!(
+            l <= ELEMENTARY_F64_ULPS,
+            "ln_1p(−{h:e}) = {} vs {want}: {l} ulp",
+            Real::ln_1p(-h)
+        );
+        worst_ln = worst_ln.max(l);
+    }
+    println!(
+        "exp f64: worst {worst_exp:.4} ulp; ln_1p f64: worst {worst_ln:.4} ulp (10⁶ samples each)"
+    );
+    assert!(worst_exp <= ELEMENTARY_F64_ULPS, "exp f64: {worst_exp} ulp");
+    assert!(worst_ln <= ELEMENTARY_F64_ULPS, "ln_1p f64: {worst_ln} ulp");
 }

@@ -148,7 +148,10 @@ mod check {
         let shaded = ticks(&p.SYST, || {
             for &(pt, n) in &leds {
                 let (pt, n) = black_box((pt, n));
-                sink += cost_scene.shader(&m).effects::<DiffuseSpecular>().shade(pt, n, scene::EYE)[0];
+                sink += cost_scene
+                    .shader(&m)
+                    .effects::<DiffuseSpecular>()
+                    .shade(pt, n, scene::EYE)[0];
             }
         });
         black_box(sink);
@@ -197,8 +200,18 @@ mod check {
         strategy!("Schlick", cost_scene.shader(&m).power::<phong::Schlick>());
         strategy!("Powf", cost_scene.shader(&m).power::<phong::Powf>());
         strategy!(
+            "DiffuseSpecular + FastPow (fixed set)",
+            cost_scene
+                .shader(&m)
+                .effects::<DiffuseSpecular>()
+                .power::<phong::FastPow>()
+        );
+        strategy!(
             "FastPow + FastInvSqrt",
-            cost_scene.shader(&m).power::<phong::FastPow>().normalizer::<phong::FastInvSqrt>()
+            cost_scene
+                .shader(&m)
+                .power::<phong::FastPow>()
+                .normalizer::<phong::FastInvSqrt>()
         );
         black_box(sink);
 
@@ -222,8 +235,11 @@ mod check {
         let shaded64 = ticks(&p.SYST, || {
             for &(pt, n) in &leds64 {
                 let (pt, n) = black_box((pt, n));
-                sink64 +=
-                    scene64.shader(&m64).effects::<DiffuseSpecular>().shade(pt, n, scene::EYE.into_f64())[0];
+                sink64 += scene64.shader(&m64).effects::<DiffuseSpecular>().shade(
+                    pt,
+                    n,
+                    scene::EYE.into_f64(),
+                )[0];
             }
         });
         black_box(sink64);
