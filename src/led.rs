@@ -12,23 +12,27 @@
 //! calibrated on a loop of known length; one point light, diffuse + specular, per LED):
 //!
 //! - **Use f32, also without an FPU.** On a Cortex-M0 (soft float) a shaded LED costs about
-//!   8 300 instructions in f32 and 23 900 in f64 (2.9×); on a Cortex-M4F about 440 in f32 and
-//!   6 700 in f64 (15×: its FPU is single precision, f64 is software). f32's error after 8-bit
-//!   quantisation is invisible (see below); f64 buys nothing an LED can show.
-//! - **The power strategy barely matters on a chip.** Normalising three directions in soft
-//!   float dominates: on the M0 every strategy costs 7 500–8 300 instructions per LED. On the
-//!   M4F, [`FastInvSqrt`](crate::FastInvSqrt) cuts the cost from about 440 to 250 instructions
-//!   (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`); on the M0 it costs
-//!   more (9 400), as soft-float multiplications are dearer than libm's integer square root.
+//!   11 000 instructions in f32 with the default power and 29 800 in f64 (2.7×); on a
+//!   Cortex-M4F about 1 600 in f32 and 9 300 in f64. f32's error after 8-bit quantisation is
+//!   invisible (see below); f64 buys nothing an LED can show.
+//! - **On a chip, pick the power.** The default [`Exact`](crate::Exact) forms its f32 power in
+//!   f64 (half an ulp, and straight-line code that vectorises on a PC), which is software
+//!   arithmetic on these chips: on the M4F it costs 1 520 instructions per LED where
+//!   [`FastPow`](crate::FastPow) costs 790, [`IntegerPower`](crate::IntegerPower),
+//!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) about 590; on the M0 the
+//!   strategies cost 8 200–10 600. [`FastInvSqrt`](crate::FastInvSqrt) saves another 190 on
+//!   the M4F (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`).
 //! - **8-bit exact strategies.** On the accuracy example's fixed scene set, no 8-bit output of
 //!   [`Exact`](crate::Exact), [`FastPow`](crate::FastPow), [`IntegerPower`](crate::IntegerPower)
 //!   (integral ν) or [`Table<1024>`](crate::Table) differs from the exact f64 evaluation;
 //!   `Table<256>` differs in about 0.05 % of outputs, [`Schlick`](crate::Schlick) in about a
-//!   quarter (it is a different curve). `FastPow` is the general-purpose choice: exact to
-//!   `1.1·10⁻⁷` for every ν and no libm call.
-//! - **Fix the effect set at compile time** with [`Scene::shade_with`](crate::Scene::shade_with)
-//!   so unused terms never reach flash: the shading path is about 3.9 KB (ambient only),
-//!   4.8 KB (diffuse only) and 6.9 KB (every term) on the M0.
+//!   quarter (it is a different curve). `FastPow` is the general-purpose choice on a chip:
+//!   exact to `1.1·10⁻⁷` for every ν, f32 arithmetic only, no libm call.
+//! - **Fix the effect set at compile time** with
+//!   [`Shader::effects`](crate::Shader::effects), together with any power strategy
+//!   (`scene.shader(&m).effects::<DiffuseSpecular>().power::<FastPow>()`), so unused terms never
+//!   reach flash: the shading path is about 3.8 KB (ambient only), 6.1 KB (diffuse only) and
+//!   9.6 KB (every term) on the M0.
 //!
 //! A strip, shaded and handed to a smart-leds driver (`SmartLedsWrite` is smart-leds' trait,
 //! mirrored here so the example runs without it; with the `rgb` feature,

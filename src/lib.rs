@@ -45,6 +45,27 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 //!
+//! ## Renderers: shade a buffer
+//!
+//! [`Scene::shader`] binds a material once; [`Shader::shade_batch`] shades a renderer's
+//! buffers (a G-buffer's positions and normals) through a kernel that the compiler vectorises,
+//! with exactly the bits of [`Shader::shade`] per point — for every knob, band count and
+//! scalar:
+//!
+//! ```
+//! use phong::{Light, Material, Rgb, Scene, Spectrum, Vec3};
+//! let lights = [Light::directional(Vec3::new(1.0_f32, 2.0, 2.0), Rgb::splat(1.0))?];
+//! let scene = Scene::new(Rgb::splat(0.05), &lights)?;
+//! let m = Material::new(Rgb::splat(0.3), Rgb::from([0.2, 0.6, 0.2]), Rgb::splat(0.4), 30.0)?;
+//! let shader = scene.shader(&m);
+//! let points = vec![Vec3::new(0.0, 0.0, 0.0); 300];
+//! let normals: Vec<Vec3<f32>> = (0..300).map(|i| Vec3::new(i as f32 / 300.0, 0.0, 1.0)).collect();
+//! let mut out = vec![Spectrum::ZERO; 300];
+//! shader.shade_batch(&points, &normals, Vec3::new(0.0, 0.0, 5.0), &mut out)?;
+//! assert_eq!(out[299], shader.shade(points[299], normals[299], Vec3::new(0.0, 0.0, 5.0)));
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
 //! ## Decisions where the lecture is silent
 //!
 //! These follow `SPEC.md` of the project; each is also stated where it applies.
@@ -79,9 +100,9 @@
 //!
 //! [`Scene::effects`] settles from the data which terms can be non-zero (no specular
 //! coefficient: no eye vector, no mirror direction, no power; no emitting positional light
-//! with a non-trivial [`Attenuation`]: no distance polynomial; no ambient light or
-//! coefficient: no ambient product). [`Scene::shade`] and [`Shader`] run a kernel compiled for
-//! exactly that set; [`Scene::shade_with`] takes the set as a type ([`AmbientOnly`],
+//! with a non-trivial [`Attenuation`]: no distance polynomial; no light term at all: ambient
+//! only). [`Scene::shade`] and [`Shader`] run a kernel compiled for exactly that set
+//! ([`FromData`]); [`Shader::effects`] takes the set as a type instead ([`AmbientOnly`],
 //! [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`], or any [`Terms`]) so that unused terms never
 //! reach a firmware binary. Results are bit-identical to evaluating every term.
 //!
@@ -104,8 +125,11 @@
 //!   (repeated squaring), [`Table`] (lookup with linear interpolation), [`Schlick`]
 //!   (rational approximation), [`Powf`] (libm `powf`);
 //! - the highlight formula ([`Highlight`]): stable by default, [`Naive`] on request;
-//! - the inverse square root in normalisation ([`Normalizer`]): [`ExactSqrt`] or [`FastInvSqrt`];
-//! - the scalar: `f32` or `f64`; and the effect set ([`Scene::shade_with`]).
+//! - the normalisation ([`Normalizer`]): [`ExactSqrt`] or [`FastInvSqrt`];
+//! - the scalar: `f32` or `f64`; the effect set ([`Shader::effects`]); and one point at a
+//!   time ([`Shader::shade`]) or a buffer ([`Shader::shade_batch`], vectorised).
+//!
+//! Each is a builder method of [`Shader`] that changes one type parameter, in any order.
 //!
 //! ```
 //! use phong::{FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Vec3};
@@ -113,7 +137,7 @@
 //! let scene = Scene::new(Rgb::splat(0.0), &lamp)?;
 //! let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 32.0)?;
 //! let exact = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
-//! let fast = scene.shader(&m).power::<FastPow>().normalizer::<FastInvSqrt>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! let fast = scene.shader(&m).normalizer::<FastInvSqrt>().power::<FastPow>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
 //! assert!((exact[0] - fast[0]).abs() < 1e-5);
 //! # Ok::<(), phong::Error>(())
 //! ```
@@ -126,9 +150,12 @@
 //!
 //! ## Features and platform
 //!
-//! `#![no_std]`, no allocation, no `unsafe`; the only dependency is `libm`. One optional
-//! feature: `rgb` adds conversions into the `rgb` crate's pixel types (what smart-leds drivers
-//! take). MSRV: Rust 1.85 (edition 2024).
+//! `no_std`, no allocation, no `unsafe`; the only dependency is `libm`. Features: `std` (on by
+//! default) takes the square root from the compiler instead of libm — the same, correctly
+//! rounded bits, but a loop around it can be vectorised, which is what makes
+//! [`Shader::shade_batch`] fast; without it (`default-features = false`, what firmware uses)
+//! the crate is `no_std`. `rgb` adds conversions into the `rgb` crate's pixel types (what
+//! smart-leds drivers take). MSRV: Rust 1.85 (edition 2024).
 
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
