@@ -588,33 +588,33 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
 
     fn call<E: EffectSet, L: Lobe>(self) {
         let (b, eye) = (self.bound, self.eye);
-        let (points, normals, out) = (self.points, self.normals, self.out);
-        let mut start = 0;
-        while start < points.len() {
+        let blocks = self
+            .points
+            .chunks(LANES)
+            .zip(self.normals.chunks(LANES))
+            .zip(self.out.chunks_mut(LANES));
+        for ((p, n), o) in blocks {
             // A full block, or the tail padded with copies of its last point (each lane is
-            // independent of the others, so padding changes no bit of the real ones).
-            let count = (points.len() - start).min(LANES);
-            let last = start + count - 1;
-            let at = |i: usize| (start + i).min(last);
-            let (Some(p), Some(n)) = (points.get(start..=last), normals.get(start..=last)) else {
-                return; // never: the lengths were checked equal
-            };
+            // independent of the others, so padding changes no bit of the real ones). No
+            // index can fail: `get` with a fallback the non-empty chunks never need.
+            let last = p.len().saturating_sub(1);
+            let at = |s: &[Vec3<T>], i: usize| s.get(i.min(last)).copied().unwrap_or(Vec3::ZERO);
             let mut block = [Spectrum::ZERO; LANES];
             let slow = lanes::<T, N, LANES, false, E, L, P, R>(
                 b,
-                |i| points[at(i)],
-                |i| normals[at(i)],
+                |i| at(p, i),
+                |i| at(n, i),
                 eye,
                 &mut block,
             );
-            for (i, (o, &r)) in out[start..=last].iter_mut().zip(&block).enumerate() {
-                *o = if slow[i] {
-                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p[i], n[i], eye))
+            let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
+            for (((o, r), slow), (&p, &n)) in lanes {
+                *o = if slow {
+                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p, n, eye))
                 } else {
                     r
                 };
             }
-            start += count;
         }
     }
 }

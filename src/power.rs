@@ -311,7 +311,9 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
         }
         let i = x.to_f64() as usize;
         let frac = x - T::from_f64(i as f64);
-        let (a, b) = (t.values[i], t.values[i + 1]);
+        // x < SIZE − 1 makes i + 1 a valid index; `get` says so without a reachable panic.
+        let at = |k: usize| t.values.get(k).copied().unwrap_or(T::ZERO);
+        let (a, b) = (at(i), at(i + 1));
         a + (b - a) * frac
     }
 }

@@ -67,7 +67,11 @@ pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
 }
 
 pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
-    let model = if b.byte() % 2 == 0 { Specular::Phong } else { Specular::BlinnPhong };
+    let model = if b.byte() % 2 == 0 {
+        Specular::Phong
+    } else {
+        Specular::BlinnPhong
+    };
     let m = Material::new(b.spectrum(), b.spectrum(), b.spectrum(), b.real()).ok()?;
     Some(m.with_specular_model(model))
 }
@@ -78,13 +82,20 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
 ///
 /// `attenuated: false` checks a result that left attenuation out (`f_l = 1` for every light),
 /// as a compile-time effect set without it does by definition.
-pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material<T, 3>, attenuated: bool) {
+pub fn check<T: Real>(
+    out: Spectrum<T, 3>,
+    scene: &Scene<'_, T, 3>,
+    m: &Material<T, 3>,
+    attenuated: bool,
+) {
     let (ia, ra, rd, rw) = (scene.ambient(), m.ambient(), m.diffuse(), m.specular());
     for band in 0..3 {
         let mut bound = ia[band].to_f64() * ra[band].to_f64();
         for l in scene.lights() {
             let f = match l.source() {
-                phong::Source::Point { attenuation, .. } if attenuated => attenuation.max_factor().to_f64(),
+                phong::Source::Point { attenuation, .. } if attenuated => {
+                    attenuation.max_factor().to_f64()
+                }
                 _ => 1.0,
             };
             // I·R first, as the kernel does: f·I can underflow where I·R·f does not (a finding).
@@ -96,34 +107,159 @@ pub fn check<T: Real>(out: Spectrum<T, 3>, scene: &Scene<'_, T, 3>, m: &Material
         // (Since the third finding the kernel forms I·R before any factor ≤ 1, so a subnormal
         // intermediate can only be amplified afterwards by an OpenGL factor f > 1: η·f_max.)
         let ops = 64.0 * (1 + scene.lights().len()) as f64;
-        let f_max = scene.lights().iter().map(|l| match l.source() {
-            phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
-            phong::Source::Directional { .. } => 1.0,
-        }).fold(1.0, f64::max);
+        let f_max = scene
+            .lights()
+            .iter()
+            .map(|l| match l.source() {
+                phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
+                phong::Source::Directional { .. } => 1.0,
+            })
+            .fold(1.0, f64::max);
         let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
         let o = out[band].to_f64();
         assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
-        assert!(o <= bound + ops * (T::EPSILON.to_f64() * bound + eta), "band {band} = {o} above the bound {bound}");
+        assert!(
+            o <= bound + ops * (T::EPSILON.to_f64() * bound + eta),
+            "band {band} = {o} above the bound {bound}"
+        );
     }
 }
 
 /// Shades with every entry point and power strategy, checking each result.
 pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let lights = lights::<T>(b);
-    let Ok(scene) = Scene::new(b.spectrum(), &lights) else { return };
+    let Ok(scene) = Scene::new(b.spectrum(), &lights) else {
+        return;
+    };
     let Some(m) = material::<T>(b) else { return };
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
     check(full, &scene, &m, true);
-    assert_eq!(full, scene.shader(&m).effects::<phong::Full>().shade(p, n, e), "reduced and full evaluation differ");
+    assert_eq!(
+        full,
+        scene.shader(&m).effects::<phong::Full>().shade(p, n, e),
+        "reduced and full evaluation differ"
+    );
     // A compile-time set without attenuation takes f_l = 1 (its documented meaning): equal to
     // the full result where the set covers the scene's effects, else within the f = 1 bound.
-    let reduced = scene.shader(&m).effects::<phong::DiffuseSpecular>().shade(p, n, e);
+    let reduced = scene
+        .shader(&m)
+        .effects::<phong::DiffuseSpecular>()
+        .shade(p, n, e);
     if <phong::DiffuseSpecular as phong::EffectSet>::EFFECTS.contains(scene.effects(&m)) {
-        assert_eq!(reduced, full, "a covering effect set differs from the full evaluation");
+        assert_eq!(
+            reduced, full,
+            "a covering effect set differs from the full evaluation"
+        );
     }
     check(reduced, &scene, &m, false);
-    check(scene.shader(&m).power::<phong::Powf>().shade(p, n, e), &scene, &m, true);
-    check(scene.shader(&m).power::<phong::Naive<phong::Exact>>().shade(p, n, e), &scene, &m, true);
+    check(
+        scene.shader(&m).power::<phong::Powf>().shade(p, n, e),
+        &scene,
+        &m,
+        true,
+    );
+    check(
+        scene
+            .shader(&m)
+            .power::<phong::Naive<phong::Exact>>()
+            .shade(p, n, e),
+        &scene,
+        &m,
+        true,
+    );
     let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
+}
+
+/// A point or normal for a batch: a raw bit pattern (NaN, ∞, subnormal, huge) one time in
+/// four, else a coordinate in [−4, 4] from two bytes (what real buffers hold, so that most
+/// lanes take the vectorised path and the rare ones sit among them).
+pub fn batch_vec<T: FromBits>(b: &mut Bytes<'_>) -> Vec3<T> {
+    if b.byte() % 4 == 0 {
+        return b.vec();
+    }
+    let mut c = || {
+        let raw = u16::from_le_bytes([b.byte(), b.byte()]);
+        T::from_f64(f64::from(raw) / 8192.0 - 4.0)
+    };
+    Vec3::new(c(), c(), c())
+}
+
+/// `shade_batch` against per-point `shade`, bit for bit, for one shader.
+fn batch_matches<T: Real, P: Power<T>, R: phong::Normalizer<T>, E: phong::Selection>(
+    what: &str,
+    s: &phong::Shader<'_, T, 3, P, R, E>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: Vec3<T>,
+) -> Vec<Spectrum<T, 3>> {
+    let mut out = vec![Spectrum::ZERO; points.len()];
+    s.shade_batch(points, normals, eye, &mut out)
+        .expect("equal lengths");
+    for (i, ((&p, &n), o)) in points.iter().zip(normals).zip(&out).enumerate() {
+        let one = s.shade(p, n, eye);
+        let same = (0..3).all(|k| one[k].to_f64().to_bits() == o[k].to_f64().to_bits());
+        assert!(
+            same,
+            "{what}: point {i}: shade {one:?}, shade_batch {o:?} (p {p:?}, n {n:?})"
+        );
+    }
+    out
+}
+
+/// A decoded scene and up to 255 points, shaded as a batch with several knob combinations;
+/// every result must equal per-point shading bit for bit, and pass the oracle.
+pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
+    let lights = lights::<T>(b);
+    let Ok(scene) = Scene::new(b.spectrum(), &lights) else {
+        return;
+    };
+    let Some(m) = material::<T>(b) else { return };
+    let eye = b.vec::<T>();
+    let count = usize::from(b.byte());
+    let (points, normals): (Vec<_>, Vec<_>) = (0..count)
+        .map(|_| (batch_vec::<T>(b), batch_vec::<T>(b)))
+        .unzip();
+    let s = scene.shader(&m);
+    for o in batch_matches("default", &s, &points, &normals, eye) {
+        check(o, &scene, &m, true);
+    }
+    batch_matches(
+        "FastPow + FastInvSqrt",
+        &s.power::<phong::FastPow>()
+            .normalizer::<phong::FastInvSqrt>(),
+        &points,
+        &normals,
+        eye,
+    );
+    batch_matches(
+        "Table<64>",
+        &s.power::<phong::Table<64>>(),
+        &points,
+        &normals,
+        eye,
+    );
+    batch_matches(
+        "Schlick, Full",
+        &s.power::<phong::Schlick>().effects::<phong::Full>(),
+        &points,
+        &normals,
+        eye,
+    );
+    batch_matches(
+        "IntegerPower, DiffuseSpecular",
+        &s.power::<phong::IntegerPower>()
+            .effects::<phong::DiffuseSpecular>(),
+        &points,
+        &normals,
+        eye,
+    );
+    batch_matches(
+        "Naive<Exact>, DiffuseOnly",
+        &s.power::<phong::Naive<phong::Exact>>()
+            .effects::<phong::DiffuseOnly>(),
+        &points,
+        &normals,
+        eye,
+    );
 }
