@@ -108,94 +108,71 @@ fn g3(a: &[[f32; 3]]) -> Vec<glam::Vec3> {
     a.iter().map(|&p| glam::Vec3::from(p)).collect()
 }
 
-/// The glam peer: SPEC's formula for the terms `A`, `D`, `S`, `F`, written as a user would.
+/// The glam peer: SPEC's formula for the terms `A`, `D`, `S`, `F`, written as a user would,
+/// once for f32 (`Vec3`) and once for f64 (`DVec3`).
 mod peer {
     use glam::{DVec3, Vec3};
 
-    pub struct Material {
-        pub ambient: Vec3,
-        pub diffuse: Vec3,
-        pub specular: Vec3,
-        pub shininess: f32,
+    pub struct Material<V, S> {
+        pub ambient: V,
+        pub diffuse: V,
+        pub specular: V,
+        pub shininess: S,
     }
 
-    #[inline]
-    #[allow(
-        clippy::too_many_arguments,
-        reason = "the formula's inputs, as a user would pass them"
-    )]
-    pub fn shade<const A: bool, const D: bool, const S: bool, const F: bool>(
-        ia: Vec3,
-        lights: &[(Vec3, Vec3)],
-        m: &Material,
-        c: [f32; 3],
-        p: Vec3,
-        n: Vec3,
-        eye: Vec3,
-    ) -> Vec3 {
-        let mut out = if A { ia * m.ambient } else { Vec3::ZERO };
-        if !(D || S) {
-            return out;
-        }
-        let n = n.normalize();
-        let v = if S { (eye - p).normalize() } else { Vec3::ZERO };
-        for &(position, intensity) in lights {
-            let to = position - p;
-            let d = to.length();
-            let r = to / d;
-            let ndr = n.dot(r);
-            if ndr <= 0.0 {
-                continue;
+    macro_rules! peer {
+        ($name:ident, $v:ty, $s:ty) => {
+            #[inline]
+            #[allow(
+                clippy::too_many_arguments,
+                reason = "the formula's inputs, as a user would pass them"
+            )]
+            pub fn $name<const A: bool, const D: bool, const S: bool, const F: bool>(
+                ia: $v,
+                lights: &[($v, $v)],
+                m: &Material<$v, $s>,
+                c: [$s; 3],
+                p: $v,
+                n: $v,
+                eye: $v,
+            ) -> $v {
+                let mut out = if A { ia * m.ambient } else { <$v>::ZERO };
+                if !(D || S) {
+                    return out;
+                }
+                let n = n.normalize();
+                let v = if S { (eye - p).normalize() } else { <$v>::ZERO };
+                for &(position, intensity) in lights {
+                    let to = position - p;
+                    let d = to.length();
+                    let r = to / d;
+                    let ndr = n.dot(r);
+                    if ndr <= 0.0 {
+                        continue;
+                    }
+                    let mut reflected = if D {
+                        m.diffuse * ndr.min(1.0)
+                    } else {
+                        <$v>::ZERO
+                    };
+                    if S {
+                        let s = 2.0 * ndr * n - r;
+                        reflected += m.specular * v.dot(s).clamp(0.0, 1.0).powf(m.shininess);
+                    }
+                    let f = if F {
+                        (1.0 / (c[0] + c[1] * d + c[2] * d * d)).min(1.0)
+                    } else {
+                        1.0
+                    };
+                    out += f * intensity * reflected;
+                }
+                out
             }
-            let mut reflected = if D {
-                m.diffuse * ndr.min(1.0)
-            } else {
-                Vec3::ZERO
-            };
-            if S {
-                let s = 2.0 * ndr * n - r;
-                reflected += m.specular * v.dot(s).clamp(0.0, 1.0).powf(m.shininess);
-            }
-            let f = if F {
-                (1.0 / (c[0] + c[1] * d + c[2] * d * d)).min(1.0)
-            } else {
-                1.0
-            };
-            out += f * intensity * reflected;
-        }
-        out
+        };
     }
 
-    /// The full model in f64 (glam's `DVec3`).
-    #[inline]
-    #[allow(clippy::too_many_arguments, reason = "as above")]
-    pub fn shade64(
-        ia: DVec3,
-        lights: &[(DVec3, DVec3)],
-        (ra, rd, rw, nu): (DVec3, DVec3, DVec3, f64),
-        c: [f64; 3],
-        p: DVec3,
-        n: DVec3,
-        eye: DVec3,
-    ) -> DVec3 {
-        let mut out = ia * ra;
-        let n = n.normalize();
-        let v = (eye - p).normalize();
-        for &(position, intensity) in lights {
-            let to = position - p;
-            let d = to.length();
-            let r = to / d;
-            let ndr = n.dot(r);
-            if ndr <= 0.0 {
-                continue;
-            }
-            let s = 2.0 * ndr * n - r;
-            let reflected = rd * ndr.min(1.0) + rw * v.dot(s).clamp(0.0, 1.0).powf(nu);
-            let f = (1.0 / (c[0] + c[1] * d + c[2] * d * d)).min(1.0);
-            out += f * intensity * reflected;
-        }
-        out
-    }
+    peer!(shade, Vec3, f32);
+    peer!(shade64, DVec3, f64);
 }
 
 /// One scene as phong and the peer see it: `count` attenuated point lights.
@@ -203,7 +180,7 @@ struct Setup {
     lights: Vec<Light<f32, 3>>,
     peer_lights: Vec<(glam::Vec3, glam::Vec3)>,
     material: Material<f32, 3>,
-    peer_material: peer::Material,
+    peer_material: peer::Material<glam::Vec3, f32>,
 }
 
 fn setup(count: usize, nu: f32) -> Setup {
@@ -431,17 +408,22 @@ fn bench_f64(c: &mut Criterion) {
         dv(d3(positions[0])),
         glam::DVec3::splat(f64::from(INTENSITY)),
     )];
-    let pm = (dv(d3(RA)), dv(d3(RD)), dv(d3(RW)), f64::from(w.nu));
+    let pm = peer::Material {
+        ambient: dv(d3(RA)),
+        diffuse: dv(d3(RD)),
+        specular: dv(d3(RW)),
+        shininess: f64::from(w.nu),
+    };
     let cc = C.map(f64::from);
     let (gia, geye) = (dv(d3(IA)), dv(eye));
     let mut gout = vec![glam::DVec3::ZERO; POINTS];
     group.bench_function("1 light/glam per call", |b| {
         b.iter(|| {
             for (&p, &n) in gp.iter().zip(&gn) {
-                black_box(peer::shade64(
+                black_box(peer::shade64::<true, true, true, true>(
                     gia,
                     &peer_lights,
-                    pm,
+                    &pm,
                     cc,
                     black_box(p),
                     black_box(n),
@@ -453,7 +435,8 @@ fn bench_f64(c: &mut Criterion) {
     group.bench_function("1 light/glam loop", |b| {
         b.iter(|| {
             for ((o, &p), &n) in gout.iter_mut().zip(black_box(&gp)).zip(black_box(&gn)) {
-                *o = peer::shade64(gia, &peer_lights, pm, cc, p, n, geye);
+                *o =
+                    peer::shade64::<true, true, true, true>(gia, &peer_lights, &pm, cc, p, n, geye);
             }
             black_box(&mut gout);
         })

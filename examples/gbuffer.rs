@@ -11,6 +11,9 @@
 //! and, for comparison, the same pass with `Shader::shade` per pixel on one thread. Every
 //! pass's pixels are checked to be bit-identical.
 
+#[path = "support/mod.rs"]
+mod support;
+
 use phong::{Attenuation, Light, Material, Rgb, Scene, Shader, Spectrum, Vec3};
 use rayon::prelude::*;
 use std::time::Instant;
@@ -139,16 +142,6 @@ fn time(
     (WIDTH * HEIGHT) as f64 / best / 1e6
 }
 
-fn encode_srgb(c: f32) -> u8 {
-    let c = c.clamp(0.0, 1.0);
-    let s = if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5) as u8
-}
-
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut out_path = concat!(env!("CARGO_MANIFEST_DIR"), "/target/gbuffer.png").to_owned();
     let mut runs = 7;
@@ -244,7 +237,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut rgb = Vec::with_capacity(WIDTH * HEIGHT * 3);
     for px in &image {
-        rgb.extend(px.bands().map(encode_srgb));
+        rgb.extend(px.bands().map(support::encode_srgb));
     }
     let file = std::io::BufWriter::new(std::fs::File::create(&out_path)?);
     let mut encoder = png::Encoder::new(file, WIDTH as u32, HEIGHT as u32);

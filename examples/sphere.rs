@@ -9,6 +9,9 @@
 //! `cargo run --release --example sphere [OUT.png]` writes the picture (by default
 //! `target/sphere.png`) and prints its path.
 
+#[path = "support/mod.rs"]
+mod support;
+
 use phong::{Attenuation, Light, Material, Rgb, Scene, Shader, Spectrum, Vec3};
 
 const PANEL: usize = 320;
@@ -96,7 +99,7 @@ fn pixel(shader: &Shader<'_, f32, 3>, x: usize, y: usize) -> [u8; 3] {
             }
         }
     }
-    sum.map(|s| encode_srgb(s / (SAMPLES * SAMPLES) as f32))
+    sum.map(|s| support::encode_srgb(s / (SAMPLES * SAMPLES) as f32))
 }
 
 /// The light seen along the ray through `(u, v) ∈ [0, 1]²` of the image plane.
@@ -119,15 +122,4 @@ fn hit_unit_sphere(o: Vec3<f32>, d: Vec3<f32>) -> Option<Vec3<f32>> {
     let c = o.dot(o) - 1.0;
     let disc = b * b - c;
     (disc >= 0.0).then(|| o + d * (-b - disc.sqrt()))
-}
-
-/// Clamps a linear intensity to `[0, 1]` and encodes it with the sRGB transfer curve.
-fn encode_srgb(linear: f32) -> u8 {
-    let l = linear.clamp(0.0, 1.0);
-    let s = if l <= 0.003_130_8 {
-        12.92 * l
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5) as u8
 }

@@ -186,34 +186,25 @@ impl Selection for FromData {
 
     #[inline(always)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output {
-        use Specular::{BlinnPhong, Phong};
-        type Lit<const S: bool, const F: bool> = Terms<true, true, S, F>;
+        /// The lit kernel with specular term `S`, lobe `L` and attenuation as the plan says.
+        #[inline(always)]
+        fn lit<C: Call, const S: bool, L: Lobe>(attenuation: bool, call: C) -> C::Output {
+            if attenuation {
+                call.call::<Terms<true, true, S, true>, L>()
+            } else {
+                call.call::<Terms<true, true, S, false>, L>()
+            }
+        }
         match plan {
             Plan::Unlit => call.call::<AmbientOnly, PhongLobe>(),
             Plan::Lit {
-                specular: None,
-                attenuation: false,
-            } => call.call::<Lit<false, false>, PhongLobe>(),
-            Plan::Lit {
-                specular: None,
-                attenuation: true,
-            } => call.call::<Lit<false, true>, PhongLobe>(),
-            Plan::Lit {
-                specular: Some(Phong),
-                attenuation: false,
-            } => call.call::<Lit<true, false>, PhongLobe>(),
-            Plan::Lit {
-                specular: Some(Phong),
-                attenuation: true,
-            } => call.call::<Lit<true, true>, PhongLobe>(),
-            Plan::Lit {
-                specular: Some(BlinnPhong),
-                attenuation: false,
-            } => call.call::<Lit<true, false>, BlinnPhongLobe>(),
-            Plan::Lit {
-                specular: Some(BlinnPhong),
-                attenuation: true,
-            } => call.call::<Lit<true, true>, BlinnPhongLobe>(),
+                specular,
+                attenuation,
+            } => match specular {
+                None => lit::<C, false, PhongLobe>(attenuation, call),
+                Some(Specular::Phong) => lit::<C, true, PhongLobe>(attenuation, call),
+                Some(Specular::BlinnPhong) => lit::<C, true, BlinnPhongLobe>(attenuation, call),
+            },
         }
     }
 }
@@ -588,33 +579,40 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
 
     fn call<E: EffectSet, L: Lobe>(self) {
         let (b, eye) = (self.bound, self.eye);
-        let blocks = self
-            .points
-            .chunks(LANES)
-            .zip(self.normals.chunks(LANES))
-            .zip(self.out.chunks_mut(LANES));
-        for ((p, n), o) in blocks {
+        let (points, normals, out) = (self.points, self.normals, self.out);
+        let mut start = 0;
+        while start < points.len() {
             // A full block, or the tail padded with copies of its last point (each lane is
-            // independent of the others, so padding changes no bit of the real ones). No
-            // index can fail: `get` with a fallback the non-empty chunks never need.
-            let last = p.len().saturating_sub(1);
-            let at = |s: &[Vec3<T>], i: usize| s.get(i.min(last)).copied().unwrap_or(Vec3::ZERO);
+            // independent of the others, so padding changes no bit of the real ones).
+            let count = (points.len() - start).min(LANES);
+            let last = start + count - 1;
+            let at = |i: usize| (start + i).min(last);
+            let (Some(p), Some(n), Some(o)) = (
+                points.get(start..=last),
+                normals.get(start..=last),
+                out.get_mut(start..=last),
+            ) else {
+                return; // never: the lengths were checked equal
+            };
             let mut block = [Spectrum::ZERO; LANES];
             let slow = lanes::<T, N, LANES, false, E, L, P, R>(
                 b,
-                |i| at(p, i),
-                |i| at(n, i),
+                |i| points[at(i)],
+                |i| normals[at(i)],
                 eye,
                 &mut block,
             );
-            let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
-            for (((o, r), slow), (&p, &n)) in lanes {
-                *o = if slow {
-                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p, n, eye))
+            for (i, (o, &r)) in o.iter_mut().zip(&block).enumerate() {
+                let (Some(&pi), Some(&ni), Some(&si)) = (p.get(i), n.get(i), slow.get(i)) else {
+                    continue; // never: all have `count` elements, and count ≤ LANES
+                };
+                *o = if si {
+                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(pi, ni, eye))
                 } else {
                     r
                 };
             }
+            start += count;
         }
     }
 }
