@@ -129,6 +129,20 @@ pub(crate) fn exp_f32(x: f32) -> f32 {
     }
 }
 
+/// `(m, k)` with `u = m·2^k`, `m` in `[√½, √2)`, `k` an integer as an f64, for a positive
+/// normal `u` (0 gives the finite `m = 1`, `k = −1023`: callers select that case away). Bit
+/// operations only: adding `1 − √½` to the high word moves `[√½, √2)·2^k` to `[1, 2)·2^k`, so
+/// the exponent field is then `k + 1023`, and the mantissa with `√½`'s high word added back is
+/// `m`; `k` becomes an f64 by the `2⁵²` trick (no integer-to-float conversion, which SSE2 lacks
+/// for 64-bit lanes).
+#[inline]
+fn split_sqrt2(u: f64) -> (f64, f64) {
+    let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
+    let m = f64::from_bits((b & 0x000f_ffff_ffff_ffff).wrapping_add(0x3fe6_a09e_u64 << 32));
+    let k = f64::from_bits(TWO_52.to_bits() | (b >> 52)) - (TWO_52 + 1023.0);
+    (m, k)
+}
+
 /// The reduction of `ln(1 + x)` for `x` in `[−1, 0]`: `(f, k, c)` with
 /// `ln(1 + x) = ln(1 + f) + k·ln 2 + c`, `f` in `[√½ − 1, √2 − 1)`, `k` an integer.
 ///
@@ -138,11 +152,7 @@ pub(crate) fn exp_f32(x: f32) -> f32 {
 #[inline]
 fn ln_1p_reduce(x: f64) -> (f64, f64, f64) {
     let u = 1.0 + x;
-    // Adding 1 − √½ to the high word moves [√½, √2)·2^k to [1, 2)·2^k: the exponent field is
-    // then k + 1023, and the mantissa with √½'s high word added back is m.
-    let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
-    let m = f64::from_bits((b & 0x000f_ffff_ffff_ffff).wrapping_add(0x3fe6_a09e_u64 << 32));
-    let k = f64::from_bits(TWO_52.to_bits() | (b >> 52)) - (TWO_52 + 1023.0);
+    let (m, k) = split_sqrt2(u);
     let c = (x - (u - 1.0)) / u;
     if x >= SQRT_HALF_MINUS_1 {
         (x, 0.0, 0.0)
@@ -238,10 +248,7 @@ pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
         0.298_717_299_230_052,
     ];
     let (nu, nu_log2e) = (f64::from(nu), f64::from(nu) * core::f64::consts::LOG2_E);
-    let u = 1.0 - f64::from(h);
-    let b = u.to_bits().wrapping_add(0x0009_5f62_u64 << 32);
-    let m = f64::from_bits((b & 0x000f_ffff_ffff_ffff).wrapping_add(0x3fe6_a09e_u64 << 32));
-    let k = f64::from_bits(TWO_52.to_bits() | (b >> 52)) - (TWO_52 + 1023.0);
+    let (m, k) = split_sqrt2(1.0 - f64::from(h));
     let f = m - 1.0;
     let s = f / (2.0 + f);
     let z = s * s;

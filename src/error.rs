@@ -101,31 +101,33 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Problem::LengthMismatch {
-            points,
-            normals,
-            out,
-        } = self.problem
-        {
-            return write!(
+        // Every problem but a length mismatch is about one value: "field[i] = value: what".
+        let value = |f: &mut fmt::Formatter<'_>, what: fmt::Arguments<'_>| -> fmt::Result {
+            f.write_str(self.field)?;
+            if let Some(i) = self.index {
+                write!(f, "[{i}]")?;
+            }
+            write!(f, " = {}: {what}", self.value)
+        };
+        match self.problem {
+            Problem::NotFinite => value(f, format_args!("must be finite")),
+            Problem::Negative => value(f, format_args!("must be >= 0")),
+            Problem::AllZero => value(
+                f,
+                format_args!("the attenuation coefficients must not all be 0"),
+            ),
+            Problem::TooLarge { limit } => value(f, format_args!("must be <= {limit:e}")),
+            Problem::TooSmall { min } => value(f, format_args!("must be >= {min:e}")),
+            Problem::ZeroLength => value(f, format_args!("a direction needs a non-zero length")),
+            Problem::LengthMismatch {
+                points,
+                normals,
+                out,
+            } => write!(
                 f,
                 "{}: {points} points, {normals} normals and {out} outputs; the three slices must have the same length",
                 self.field
-            );
-        }
-        f.write_str(self.field)?;
-        if let Some(i) = self.index {
-            write!(f, "[{i}]")?;
-        }
-        write!(f, " = {}: ", self.value)?;
-        match self.problem {
-            Problem::NotFinite => f.write_str("must be finite"),
-            Problem::Negative => f.write_str("must be >= 0"),
-            Problem::AllZero => f.write_str("the attenuation coefficients must not all be 0"),
-            Problem::TooLarge { limit } => write!(f, "must be <= {limit:e}"),
-            Problem::TooSmall { min } => write!(f, "must be >= {min:e}"),
-            Problem::ZeroLength => f.write_str("a direction needs a non-zero length"),
-            Problem::LengthMismatch { .. } => Ok(()), // written above
+            ),
         }
     }
 }

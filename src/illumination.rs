@@ -7,8 +7,9 @@
 //! is not there.
 //!
 //! One kernel serves one point and many: it is written over `L` lanes (arrays of `L` points)
-//! as straight-line code, every case split a select, so that for `L = 8` the compiler turns
-//! each step into packed instructions, and for `L = 1` it is the per-point shader. The
+//! as straight-line code, every case split a select, so that for a block of 64 points
+//! the compiler turns each step into packed instructions, and for `L = 1` it is the per-point
+//! shader. The
 //! arithmetic of a lane does not depend on `L`, so [`Shader::shade_batch`] gives the bits of
 //! [`Shader::shade`]. Rare inputs that need the overflow- and underflow-safe slow paths
 //! (huge or tiny lengths, non-finite geometry) are detected per lane and redone by the same
@@ -494,8 +495,9 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     }
 }
 
-/// How many points the batch kernel shades at once: enough for a 256-bit register of f32
-/// (and two of f64); the compiler splits or fuses as the target needs.
+/// How many points the batch kernel shades at once. At 8, LLVM fully unrolls each lane loop
+/// before its loop vectoriser runs, and then vectorises nothing (measured); at 64 the loops
+/// stay loops and vectorise at the target's width (4 f32 lanes with SSE2, 8 with AVX2).
 const LANES: usize = 64;
 
 /// One point: the lane kernel for `L = 1`, redone by its robust form where needed.
@@ -602,12 +604,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
                 eye,
                 &mut block,
             );
-            for (i, (o, &r)) in o.iter_mut().zip(&block).enumerate() {
-                let (Some(&pi), Some(&ni), Some(&si)) = (p.get(i), n.get(i), slow.get(i)) else {
-                    continue; // never: all have `count` elements, and count ≤ LANES
-                };
-                *o = if si {
-                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(pi, ni, eye))
+            // The block's real lanes; those that need it are redone by the robust form.
+            let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
+            for (((o, r), slow), (&p, &n)) in lanes {
+                *o = if slow {
+                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p, n, eye))
                 } else {
                     r
                 };

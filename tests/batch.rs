@@ -111,7 +111,7 @@ fn every_knob<T: Real, const N: usize>(
     normals: &[Vec3<T>],
     eye: Vec3<T>,
 ) -> Result<(), TestCaseError> {
-    every_strategy(shader, points, normals, eye)?;
+    every_strategy(shader, points, normals, eye)?; // FromData, the default
     every_strategy(shader.effects::<Full>(), points, normals, eye)?;
     every_strategy(shader.effects::<AmbientOnly>(), points, normals, eye)?;
     every_strategy(shader.effects::<DiffuseOnly>(), points, normals, eye)?;
@@ -121,8 +121,7 @@ fn every_knob<T: Real, const N: usize>(
         points,
         normals,
         eye,
-    )?;
-    every_strategy(shader.effects::<FromData>(), points, normals, eye)
+    )
 }
 
 /// The case's scene with `N` bands (band `k` takes the case's band `k mod 3`), shaded in a
