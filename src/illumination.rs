@@ -242,14 +242,14 @@ impl<E: EffectSet> Selection for E {
 
 /// What a kernel reads: the scene and material data it needs, settled once per binding.
 #[derive(Debug)]
-struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
-    lights: &'a [Light<T, N>],
+pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
+    pub(crate) lights: &'a [Light<T, N>],
     /// `I_a·R_a` (0 where the data has no ambient term).
-    ambient: Spectrum<T, N>,
-    diffuse: Spectrum<T, N>,
-    specular: Spectrum<T, N>,
-    shininess: T,
-    model: Specular,
+    pub(crate) ambient: Spectrum<T, N>,
+    pub(crate) diffuse: Spectrum<T, N>,
+    pub(crate) specular: Spectrum<T, N>,
+    pub(crate) shininess: T,
+    pub(crate) model: Specular,
     /// The terms the data can make non-zero.
     data: Effects,
     nu: P::Prepared,
@@ -321,7 +321,7 @@ pub struct Shader<
     R: Normalizer<T> = ExactSqrt,
     E: Selection = FromData,
 > {
-    bound: Bound<'a, T, N, P>,
+    pub(crate) bound: Bound<'a, T, N, P>,
     plan: Plan,
     knobs: PhantomData<(R, E)>,
 }

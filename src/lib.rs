@@ -168,8 +168,12 @@
 
 mod ambient;
 mod attenuation;
+#[cfg(any(feature = "proptest", feature = "arbitrary"))]
+pub mod case;
 mod elementary;
 mod error;
+#[cfg(feature = "arbitrary")]
+mod fuzzing;
 mod illumination;
 mod lambert;
 pub mod led;
@@ -183,6 +187,9 @@ mod scalar;
 mod scene;
 mod spectrum;
 mod specular;
+#[cfg(feature = "proptest")]
+pub mod strategy;
+mod tolerance;
 mod vec3;
 
 pub use ambient::ambient;
@@ -204,6 +211,7 @@ pub use scalar::Real;
 pub use scene::Scene;
 pub use spectrum::{Mono, Rgb, Rgbw, Spectrum};
 pub use specular::{Specular, blinn_phong, phong};
+pub use tolerance::Mismatch;
 pub use vec3::{Vec3, Vec3d, Vec3f};
 
 /// How far from 1 the length of a vector may be where a term function takes a unit vector

@@ -4,6 +4,8 @@
 //! Only the common, direct path of normalisation uses it (squared lengths in the normal range);
 //! the overflow- and underflow-safe scaled path is always exact.
 
+use crate::power::column;
+use crate::precision::figures;
 use crate::{Real, Vec3};
 
 /// A way to turn a vector `v` with `x = v·v` in `[MIN_POSITIVE/ε, MAX]` into its direction and
@@ -13,6 +15,21 @@ use crate::{Real, Vec3};
 pub trait Normalizer<T: Real> {
     /// `(v/√x, √x)`.
     fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T);
+
+    /// An upper bound on each component's absolute error in the unit vector: the precision
+    /// page's row for this strategy and `T` (the figure the repository's reference test
+    /// enforces). Used by [`Shader::tolerance`](crate::Shader::tolerance). The default, for a
+    /// strategy the crate has not measured, is 1.
+    ///
+    /// ```
+    /// use phong::{ExactSqrt, FastInvSqrt, Normalizer};
+    /// assert!(<ExactSqrt as Normalizer<f32>>::error() < 2.0 * f64::from(f32::EPSILON));
+    /// assert!(<FastInvSqrt as Normalizer<f32>>::error() < 5e-6);
+    /// ```
+    #[must_use]
+    fn error() -> f64 {
+        1.0
+    }
 }
 
 /// `s = √x` correctly rounded, then every component divided by `s`: one square root and three
@@ -35,6 +52,10 @@ impl<T: Real> Normalizer<T> for ExactSqrt {
     fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
         let s = x.sqrt();
         (Vec3::new(v.x / s, v.y / s, v.z / s), s)
+    }
+
+    fn error() -> f64 {
+        figures::NORMALIZE[column::<T>()] * T::EPSILON.to_f64()
     }
 }
 
@@ -64,5 +85,9 @@ impl<T: Real> Normalizer<T> for FastInvSqrt {
             y = y * (three_halves - half * y * y);
         }
         (v * y, x * y)
+    }
+
+    fn error() -> f64 {
+        figures::FAST_INV_SQRT[column::<T>()] * T::EPSILON.to_f64()
     }
 }

@@ -5,6 +5,17 @@
 //! `t` is within a few ε of 1, and only `h` still carries the angle's information.
 
 use crate::Real;
+use crate::precision::{figures, strategy_error};
+
+/// The column of the precision page's `[f32, f64]` pairs for `T`.
+pub(crate) fn column<T: Real>() -> usize {
+    usize::from(T::MANTISSA_DIGITS > 24)
+}
+
+/// How a strategy's error grows beyond the strategies table's last column (ν = 1000).
+fn flat(_: f64) -> f64 {
+    1.0
+}
 
 /// The base of the highlight power: the lobe's cosine `t` and `h = 1 − t`, both in `[0, 1]`.
 ///
@@ -87,6 +98,28 @@ pub trait Power<T: Real> {
     fn prepare(exponent: T) -> Self::Prepared;
     /// `t^ν`.
     fn pow(prepared: &Self::Prepared, base: Base<T>) -> T;
+
+    /// An upper bound on `|pow − exact|` (absolute) at exponent `ν`, where `exact` is the power
+    /// of the input this strategy uses (`1 − h` with the stable highlight, `t` with the naive
+    /// one): the strategies table of [`precision`](crate::precision) for this strategy and `T`,
+    /// read from that page (the figures the repository's reference test enforces). Used by
+    /// [`Shader::tolerance`](crate::Shader::tolerance).
+    ///
+    /// Between the table's exponents the worst column up to the next one counts; beyond its
+    /// last (ν = 1000) each strategy says how its error grows. The default, for a strategy the
+    /// crate has not measured, is 1: every result is in `[0, 1]`, so that always holds.
+    ///
+    /// ```
+    /// use phong::{Exact, IntegerPower, Power};
+    /// assert!(<Exact as Power<f32>>::error(40.0) < 1e-7);
+    /// assert!(<IntegerPower as Power<f32>>::error(40.0) < 1e-6);  // integral ν
+    /// assert!(<IntegerPower as Power<f32>>::error(40.5) > 1e-3);  // ν rounds to 41
+    /// ```
+    #[must_use]
+    fn error(exponent: T) -> f64 {
+        let _ = exponent;
+        1.0
+    }
 }
 
 /// `t^ν = exp(ν·ln(1 − h))` from the stable `h`, through the crate's own branch-free
@@ -128,6 +161,10 @@ impl<T: Real> Power<T> for Exact {
     fn pow(nu: &T, base: Base<T>) -> T {
         base.one_minus_cos.one_minus_pow(*nu)
     }
+
+    fn error(exponent: T) -> f64 {
+        strategy_error(&figures::EXACT[column::<T>()], exponent.to_f64(), flat)
+    }
 }
 
 /// `t^ν` by libm's `powf`/`pow` on the cosine `t` itself.
@@ -157,6 +194,10 @@ impl<T: Real> Power<T> for Powf {
     fn pow(nu: &T, base: Base<T>) -> T {
         base.cos.powf(*nu).min(T::ONE)
     }
+
+    fn error(exponent: T) -> f64 {
+        strategy_error(&figures::POWF[column::<T>()], exponent.to_f64(), flat)
+    }
 }
 
 /// Any strategy `P`, but with the [`Naive`](Highlight::Naive) highlight formula
@@ -182,6 +223,10 @@ impl<T: Real, P: Power<T>> Power<T> for Naive<P> {
     #[inline]
     fn pow(prepared: &Self::Prepared, base: Base<T>) -> T {
         P::pow(prepared, base)
+    }
+
+    fn error(exponent: T) -> f64 {
+        P::error(exponent)
     }
 }
 
@@ -231,6 +276,21 @@ impl<T: Real> Power<T> for IntegerPower {
             e >>= 1;
         }
         result
+    }
+
+    /// The table's figure for integral ν, growing like ν beyond 1000 (`n` roundings), plus the
+    /// exponent's own rounding: `|t^ν − t^n| ≤ |ν − n|·max_t |t^x ln t| = |ν − n|/(e·min(ν, n))`.
+    fn error(exponent: T) -> f64 {
+        let nu = exponent.to_f64();
+        let n = f64::from(Self::prepare(exponent));
+        let rounding = if nu == n {
+            0.0
+        } else if n.min(nu) > 0.0 {
+            ((nu - n).abs() / (core::f64::consts::E * n.min(nu))).min(1.0)
+        } else {
+            1.0 // t⁰ = 1 against t^ν for ν < ½: anything in [0, 1]
+        };
+        strategy_error(&figures::INTEGER[column::<T>()], nu, |x| x) + rounding
     }
 }
 
@@ -316,6 +376,27 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
         let (a, b) = (at(i), at(i + 1));
         a + (b - a) * frac
     }
+
+    /// The table's `Table<256>` (f32) or `Table<1024>` row, scaled for other sizes by
+    /// `(1023/(SIZE − 1))²` (the interpolation's `Δu²/8`), plus twice [`Exact`]'s error (the
+    /// stored values and the interpolation's rounding). Flat in ν: `Δu` stops growing at ν = 20.
+    fn error(exponent: T) -> f64 {
+        let nu = exponent.to_f64();
+        let interpolation = if SIZE == 256 && column::<T>() == 0 {
+            strategy_error(&figures::TABLE_256_F32, nu, flat)
+        } else {
+            let scale = 1023.0 / (SIZE as f64 - 1.0);
+            strategy_error(&figures::TABLE_1024[column::<T>()], nu, flat) * scale * scale
+        };
+        // For 0 < ν < 1, t^ν is not Lipschitz at t = 0: on the last interval, t in
+        // [0, Δh], the interpolation between 0 and Δh^ν is off by at most Δh^ν.
+        let steep = if nu > 0.0 && nu < 1.0 {
+            libm::pow(1.0 / (SIZE as f64 - 1.0), nu)
+        } else {
+            0.0
+        };
+        (interpolation + steep + 2.0 * <Exact as Power<T>>::error(exponent)).min(1.0)
+    }
 }
 
 /// Schlick's rational approximation `t/(ν − ν·t + t) = t/(ν·h + t)` (1994): one division.
@@ -347,6 +428,17 @@ impl<T: Real> Power<T> for Schlick {
         let s = (base.cos / (*nu * base.one_minus_cos + base.cos)).min(T::ONE);
         // SPEC decision 3, also at t = 0 (where the formula is 0/0); a select, not a branch.
         if *nu == T::ZERO { T::ONE } else { s }
+    }
+
+    /// The approximation's own error, the same in f32 and f64 (the table's f32 row). For
+    /// `0 < ν < 1` it is unbounded below 1: at `t → 0` the formula goes to 0 like `t/ν`,
+    /// while `t^ν` stays large.
+    fn error(exponent: T) -> f64 {
+        let nu = exponent.to_f64();
+        if nu > 0.0 && nu < 1.0 {
+            return 1.0;
+        }
+        strategy_error(&figures::SCHLICK, nu, flat)
     }
 }
 
@@ -447,5 +539,9 @@ impl<T: Real> Power<T> for FastPow {
             T::ZERO // t = 0 (ln t = −∞), or a result below MIN_POSITIVE
         };
         if *nu_log2e == T::ZERO { T::ONE } else { p }
+    }
+
+    fn error(exponent: T) -> f64 {
+        strategy_error(&figures::FAST_POW[column::<T>()], exponent.to_f64(), flat)
     }
 }

@@ -9,8 +9,8 @@
 mod support;
 
 use phong::{
-    Attenuation, Exact, Light, Material, Naive, Power, Powf, Real, Rgb, Scene, Spectrum, Vec3,
-    ambient, blinn_phong, lambert, phong, reflect,
+    Attenuation, Exact, FastInvSqrt, Light, Material, Naive, Power, Powf, Real, Rgb, Scene,
+    Spectrum, Vec3, ambient, blinn_phong, lambert, phong, reflect,
 };
 use support::dd::{self, Dd};
 use support::{Case, LightSpec, Rng, SourceSpec, reference, v, v64};
@@ -173,8 +173,8 @@ fn unit_t<T: Real>(rng: &mut Rng) -> Vec3<T> {
     v::<T>(rng.unit_vec()).normalize()
 }
 
-fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst) {
-    let (mut len, mut unit) = (Worst::default(), Worst::default());
+fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst, Worst) {
+    let (mut len, mut unit, mut fast) = (Worst::default(), Worst::default(), Worst::default());
     let lo = (T::MIN_POSITIVE * T::EPSILON).to_f64().log10();
     let hi = T::MAX.to_f64().log10() - 0.5;
     for _ in 0..SAMPLES {
@@ -190,11 +190,15 @@ fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst) {
         let scale = l_ref.to_f64().max(T::MIN_POSITIVE.to_f64());
         len.see(err_eps::<T>(l, l_ref, scale), || format!("{x:?}"));
         let u = v64(x.normalize());
+        let f = x
+            .normalize_and_length_with::<FastInvSqrt>()
+            .map_or([f64::NAN; 3], |(f, _)| v64(f));
         for i in 0..3 {
             unit.see(err_eps::<T>(u[i], u_ref[i], 1.0), || format!("{x:?}"));
+            fast.see(err_eps::<T>(f[i], u_ref[i], 1.0), || format!("{x:?}"));
         }
     }
-    (len, unit)
+    (len, unit, fast)
 }
 
 fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
@@ -391,9 +395,10 @@ fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
 /// Every row of the first table for `T` (column 0 is f32, 1 is f64).
 fn table<T: Real>(column: usize, name: &str) {
     let mut rng = Rng(0x7072_6563_6973_696f);
-    let (len, unit) = measure_length::<T>(&mut rng);
+    let (len, unit, fast) = measure_length::<T>(&mut rng);
     enforce("`Vec3::length`", column, name, &len);
     enforce("`Vec3::normalize`", column, name, &unit);
+    enforce("`FastInvSqrt` normalisation", column, name, &fast);
     let [refl, lam, ph, bp] = measure_terms::<T>(&mut rng);
     enforce("`reflect`", column, name, &refl);
     enforce("`lambert`", column, name, &lam);

@@ -17,9 +17,11 @@ fn exact_v<T: Real>(a: [f64; 3]) -> V {
 /// The attenuation factor in dd for coefficients `c` at distance `d`.
 pub fn attenuation(c: [Dd; 3], opengl: bool, d: Dd) -> Dd {
     if d.hi > 1e100 {
-        // d² would leave f64's range: f = (1/d)·1/(c0/d + c1 + c2·d), and here f < 1.
+        // d² would leave f64's range: f = (1/d)·1/(c0/d + c1 + c2·d). Usually f < 1 here, but
+        // not with c1 = c2 = 0 and c0 < 1 (f = 1/c0): the clamp still applies.
         let inv = Dd::ONE / d;
-        return inv * (Dd::ONE / (c[0] * inv + c[1] + c[2] * d));
+        let f = inv * (Dd::ONE / (c[0] * inv + c[1] + c[2] * d));
+        return if opengl { f } else { f.min(Dd::ONE) };
     }
     let den = c[0] + c[1] * d + c[2] * d * d;
     if opengl {

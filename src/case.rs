@@ -1,0 +1,438 @@
+//! Valid shading cases drawn from a stream of random words: the one generator behind the
+//! `proptest` strategies ([`strategy`](crate::strategy)) and the `arbitrary` impls, so that both
+//! reach the same regions with the same weights.
+//!
+//! Every value is drawn inside the constructors' limits, so a draw is valid by construction
+//! (no filtering, nothing rejected). A word of 0 always draws the simplest choice — the first
+//! region, the first variant, the low end of a range — so that a shrinking fuzzer or property
+//! test, which drives words towards 0, ends at a small case.
+//!
+//! ## What a [`Case`] covers, and how often
+//!
+//! | region | weight | what it does on purpose |
+//! | --- | --- | --- |
+//! | [`General`](Region::General) | 30 % | 1–4 lights around the point, eye anywhere |
+//! | [`BackFacing`](Region::BackFacing) | 10 % | the first light behind the surface |
+//! | [`Grazing`](Region::Grazing) | 10 % | the first light in the tangent plane, offset by 0 or 10⁻⁸…10⁻² |
+//! | [`Highlight`](Region::Highlight) | 20 % | ν in 50…10⁵, the eye within a few widths `1/√ν` of the mirror direction (the flank) |
+//! | [`NearFar`](Region::NearFar) | 10 % | light distances 10⁻⁴…10⁶ |
+//! | [`Scale`](Region::Scale) | 10 % | the whole geometry scaled by `10^k`, `|k|` up to 3 decades inside the type's range |
+//! | [`ManyLights`](Region::ManyLights) | 10 % | 16–64 lights |
+//!
+//! In every region: lights are positional (70 %) or directional, with clamped (40 %), OpenGL
+//! (30 %) or no attenuation; coefficients in `[0, 1]` and intensities in `[0, 2]`, each
+//! spectrum all zero with 10 % probability; ν is drawn in `[1, 200]` (60 %), `{1, …, 64}`
+//! (10 %), `[200, 10⁴]` (15 %), `(0, 1)` (5 %) or 0 (10 %) outside the highlight region;
+//! Blinn–Phong 30 %; normals of length `10⁻²…10²`.
+
+use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+
+
+/// A stream of random 32-bit words.
+pub(crate) trait Source {
+    /// The next word (0 once the stream is exhausted).
+    fn word(&mut self) -> u32;
+
+    /// Uniform in `[0, 1)`; 0 for a word of 0.
+    fn unit(&mut self) -> f64 {
+        f64::from(self.word()) / 4_294_967_296.0
+    }
+
+    /// Uniform in `[lo, hi)`.
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    /// Log-uniform in `[lo, hi)` (both > 0).
+    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
+        libm::exp(self.range(libm::log(lo), libm::log(hi)))
+    }
+
+    /// Uniform in `[−1, 1)`; 0 for a word of 0.
+    fn signed(&mut self) -> f64 {
+        f64::from(self.word() as i32) / 2_147_483_648.0
+    }
+
+    /// An index drawn with the given weights; smaller words pick earlier entries.
+    fn pick(&mut self, weights: &[u32]) -> usize {
+        let total: u64 = weights.iter().map(|&w| u64::from(w)).sum();
+        let x = (u64::from(self.word()) * total) >> 32;
+        let mut sum = 0;
+        for (i, &w) in weights.iter().enumerate() {
+            sum += u64::from(w);
+            if x < sum {
+                return i;
+            }
+        }
+        weights.len() - 1
+    }
+
+    /// `true` with probability `percent`/100; `false` for a word of 0.
+    fn chance(&mut self, percent: u32) -> bool {
+        self.pick(&[100 - percent, percent]) == 1
+    }
+}
+
+/// Words from a slice, then zeros.
+pub(crate) struct Words<'a> {
+    words: &'a [u32],
+}
+
+impl<'a> Words<'a> {
+    pub(crate) fn new(words: &'a [u32]) -> Self {
+        Self { words }
+    }
+}
+
+impl Source for Words<'_> {
+    fn word(&mut self) -> u32 {
+        match self.words.split_first() {
+            Some((&w, rest)) => {
+                self.words = rest;
+                w
+            }
+            None => 0,
+        }
+    }
+}
+
+/// How many words a [`Case`] may consume (64 lights of at most 14 words, and the rest).
+pub(crate) const CASE_WORDS: usize = 1024;
+
+/// The region of the input space a [`Case`] was drawn to reach (the module's table has the
+/// weights).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Region {
+    /// 1–4 lights around the point, the eye anywhere.
+    General,
+    /// The first light behind the surface (`n·r < 0`).
+    BackFacing,
+    /// The first light in the tangent plane, or within 10⁻² of it.
+    Grazing,
+    /// A large ν and the eye on the highlight's flank.
+    Highlight,
+    /// Lights very near and very far.
+    NearFar,
+    /// Tiny or huge coordinates.
+    Scale,
+    /// 16–64 lights.
+    ManyLights,
+}
+
+const REGIONS: [(Region, u32); 7] = [
+    (Region::General, 30),
+    (Region::BackFacing, 10),
+    (Region::Grazing, 10),
+    (Region::Highlight, 20),
+    (Region::NearFar, 10),
+    (Region::Scale, 10),
+    (Region::ManyLights, 10),
+];
+
+/// One whole shading case: a scene's data and the point, normal and eye to shade, valid by
+/// construction (every value passed the crate's constructors) and immutable.
+///
+/// Draw one with the `proptest` strategy [`strategy::case`](crate::strategy::case) or, for
+/// cargo-fuzz, `Case::arbitrary` (feature `arbitrary`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case<T, const N: usize> {
+    ambient: Spectrum<T, N>,
+    lights: Vec<Light<T, N>>,
+    material: Material<T, N>,
+    point: Vec3<T>,
+    normal: Vec3<T>,
+    eye: Vec3<T>,
+    region: Region,
+}
+
+impl<T: Real, const N: usize> Case<T, N> {
+    /// The scene's ambient light `I_a`.
+    #[must_use]
+    pub const fn ambient(&self) -> Spectrum<T, N> {
+        self.ambient
+    }
+    /// The scene's lights.
+    #[must_use]
+    pub fn lights(&self) -> &[Light<T, N>] {
+        &self.lights
+    }
+    /// The material.
+    #[must_use]
+    pub const fn material(&self) -> &Material<T, N> {
+        &self.material
+    }
+    /// The surface point `P`.
+    #[must_use]
+    pub const fn point(&self) -> Vec3<T> {
+        self.point
+    }
+    /// The surface normal (not unit length in general).
+    #[must_use]
+    pub const fn normal(&self) -> Vec3<T> {
+        self.normal
+    }
+    /// The eye's position.
+    #[must_use]
+    pub const fn eye(&self) -> Vec3<T> {
+        self.eye
+    }
+    /// The region this case was drawn to reach.
+    #[must_use]
+    pub const fn region(&self) -> Region {
+        self.region
+    }
+
+    /// The case's scene (borrowing its lights).
+    #[must_use]
+    pub fn scene(&self) -> Scene<'_, T, N> {
+        // Valid by construction: `draw` checked this very scene, and a Case is immutable.
+        Scene::new(self.ambient, &self.lights).unwrap_or_else(|_| unreachable!())
+    }
+
+    /// `scene().shade(material, point, normal, eye)`.
+    #[must_use]
+    pub fn shade(&self) -> Spectrum<T, N> {
+        self.scene()
+            .shade(&self.material, self.point, self.normal, self.eye)
+    }
+
+    /// Draws a case; every value is within the constructors' limits.
+    pub(crate) fn draw(s: &mut impl Source) -> Self {
+        loop {
+            // One redraw at most in practice: Scene::new accepts every drawn set (per-band
+            // sums stay below 64·2·20, far under the limit); the loop makes that total.
+            let case = draw_case(s);
+            if Scene::new(case.ambient, &case.lights).is_ok() {
+                return case;
+            }
+        }
+    }
+}
+
+fn to_t<T: Real>(a: [f64; 3]) -> Vec3<T> {
+    Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]))
+}
+
+fn scaled(a: [f64; 3], k: f64) -> [f64; 3] {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+
+fn plus(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// A vector with components uniform in `[−scale, scale)`.
+pub(crate) fn vector(s: &mut impl Source, scale: f64) -> [f64; 3] {
+    [s.signed() * scale, s.signed() * scale, s.signed() * scale]
+}
+
+/// A unit vector (f64); `+z` when the draw is too short to normalise well.
+pub(crate) fn direction(s: &mut impl Source) -> [f64; 3] {
+    let v = vector(s, 1.0);
+    let l = libm::sqrt(dot(v, v));
+    if l > 1e-3 {
+        scaled(v, 1.0 / l)
+    } else {
+        [0.0, 0.0, 1.0]
+    }
+}
+
+/// A unit vector orthogonal to the unit vector `n`.
+fn tangent(s: &mut impl Source, n: [f64; 3]) -> [f64; 3] {
+    let d = direction(s);
+    let t = plus(d, scaled(n, -dot(d, n)));
+    let l = libm::sqrt(dot(t, t));
+    if l > 1e-3 {
+        scaled(t, 1.0 / l)
+    } else {
+        // d was (anti)parallel to n: any axis not parallel to it.
+        let a = if n[0].abs() < 0.9 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let t = plus(a, scaled(n, -dot(a, n)));
+        scaled(t, 1.0 / libm::sqrt(dot(t, t)))
+    }
+}
+
+/// A vector of any scale: `10^k` times a direction, `k` uniform in `[−30, 30]` for f32 and
+/// `[−300, 300]` for f64 (20 %), or in `[−1, 1]` (80 %).
+pub(crate) fn any_vector<T: Real>(s: &mut impl Source) -> Vec3<T> {
+    let decades = if s.chance(20) { max_decade::<T>() } else { 1.0 };
+    let k = s.signed() * decades;
+    to_t(scaled(direction(s), libm::pow(10.0, k)))
+}
+
+/// The largest power of ten well inside `T`'s range for coordinates: 3 decades of headroom.
+fn max_decade<T: Real>() -> f64 {
+    libm::floor(libm::log10(T::MAX.to_f64())) - 3.0
+}
+
+/// Bands uniform in `[0, max)`, all zero with 10 % probability.
+pub(crate) fn spectrum<T: Real, const N: usize>(s: &mut impl Source, max: f64) -> Spectrum<T, N> {
+    if s.chance(10) {
+        return Spectrum::ZERO;
+    }
+    Spectrum(core::array::from_fn(|_| T::from_f64(s.range(0.0, max))))
+}
+
+/// No attenuation (30 %), clamped (40 %) or OpenGL (30 %, `c0 ≥ 0.05`).
+pub(crate) fn attenuation<T: Real>(s: &mut impl Source) -> Attenuation<T> {
+    let kind = s.pick(&[40, 30, 30]);
+    let mut c = [s.range(0.0, 2.0), s.range(0.0, 1.0), s.range(0.0, 1.0)].map(T::from_f64);
+    for x in &mut c {
+        if s.chance(25) {
+            *x = T::ZERO;
+        }
+    }
+    let valid = match kind {
+        0 => {
+            if c.iter().all(|&x| x == T::ZERO) {
+                c[0] = T::ONE; // all three 0 is no attenuation at all
+            }
+            Attenuation::clamped(c[0], c[1], c[2])
+        }
+        1 => Attenuation::opengl(c[0].max(T::from_f64(0.05)), c[1], c[2]),
+        _ => Ok(Attenuation::NONE),
+    };
+    valid.unwrap_or(Attenuation::NONE)
+}
+
+/// A material: coefficients in `[0, 1)`, ν as the module says, Phong (70 %) or Blinn–Phong.
+pub(crate) fn material<T: Real, const N: usize>(s: &mut impl Source) -> Material<T, N> {
+    let nu = shininess(s);
+    material_with(s, nu)
+}
+
+fn shininess(s: &mut impl Source) -> f64 {
+    match s.pick(&[60, 10, 15, 5, 10]) {
+        0 => s.range(1.0, 200.0),
+        1 => libm::floor(s.range(1.0, 65.0)),
+        2 => s.log_range(200.0, 1e4),
+        3 => s.range(0.0, 1.0).max(1e-3),
+        _ => 0.0,
+    }
+}
+
+fn material_with<T: Real, const N: usize>(s: &mut impl Source, nu: f64) -> Material<T, N> {
+    let model = if s.chance(30) {
+        Specular::BlinnPhong
+    } else {
+        Specular::Phong
+    };
+    let (a, d, w) = (spectrum(s, 1.0), spectrum(s, 1.0), spectrum(s, 1.0));
+    // Valid: coefficients in [0, 1), ν finite in [0, 10⁵].
+    Material::new(a, d, w, T::from_f64(nu))
+        .unwrap_or_else(|_| unreachable!())
+        .with_specular_model(model)
+}
+
+/// A light: positional (70 %) at `position`, or directional towards `direction` (its
+/// direction from the point when positional), with intensities in `[0, 2)`.
+fn light_at<T: Real, const N: usize>(
+    s: &mut impl Source,
+    position: [f64; 3],
+    direction: [f64; 3],
+) -> Light<T, N> {
+    let intensity = spectrum(s, 2.0);
+    let directional = s.chance(30);
+    let a = attenuation(s);
+    let made = if directional {
+        Light::directional(to_t(direction), intensity)
+    } else {
+        Light::point(to_t(position), intensity, a)
+    };
+    // Valid: a finite position, a unit direction, intensities in [0, 2).
+    made.unwrap_or_else(|_| unreachable!())
+}
+
+/// A light anywhere near the origin.
+pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Source) -> Light<T, N> {
+    let d = direction(s);
+    let position = scaled(d, s.range(0.5, 20.0));
+    light_at(s, position, d)
+}
+
+fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
+    let weights = REGIONS.map(|(_, w)| w);
+    let region = REGIONS[s.pick(&weights)].0;
+    let scale = if region == Region::Scale {
+        libm::pow(10.0, s.signed() * max_decade::<T>())
+    } else {
+        1.0
+    };
+    let point = vector(s, 10.0);
+    let n = direction(s);
+    let normal = scaled(n, s.log_range(1e-2, 1e2));
+    let ambient = spectrum(s, 1.0);
+    let nu = if region == Region::Highlight {
+        s.log_range(50.0, 1e5)
+    } else {
+        shininess(s)
+    };
+    let material = material_with(s, nu);
+    let count = if region == Region::ManyLights {
+        16 + (s.word() % 49) as usize
+    } else {
+        1 + (s.word() % 4) as usize
+    };
+    let mut lights = Vec::with_capacity(count);
+    let mut first = [0.0, 0.0, 1.0];
+    for i in 0..count {
+        let mut r = direction(s);
+        if i == 0 {
+            r = match region {
+                Region::BackFacing if dot(r, n) > 0.0 => scaled(r, -1.0),
+                Region::Grazing => {
+                    let offset = if s.chance(20) {
+                        0.0
+                    } else {
+                        s.log_range(1e-8, 1e-2) * if s.chance(50) { 1.0 } else { -1.0 }
+                    };
+                    let t = tangent(s, n);
+                    let g = plus(t, scaled(n, offset));
+                    scaled(g, 1.0 / libm::sqrt(dot(g, g)))
+                }
+                Region::Highlight if dot(r, n) < 0.1 => {
+                    // In front, so that there is a highlight to sit on.
+                    let f = plus(r, scaled(n, 0.1 - dot(r, n) + s.range(0.0, 0.9)));
+                    scaled(f, 1.0 / libm::sqrt(dot(f, f)))
+                }
+                _ => r,
+            };
+            first = r;
+        }
+        let distance = if region == Region::NearFar {
+            s.log_range(1e-4, 1e6)
+        } else {
+            s.range(0.5, 20.0)
+        };
+        let position = plus(point, scaled(r, distance));
+        lights.push(light_at(s, scaled(position, scale), r));
+    }
+    let to_eye = if region == Region::Highlight {
+        // Mirror direction of the first light, tilted by θ ≈ √(x/ν), x in [0, 4): the flank.
+        let m = plus(scaled(n, 2.0 * dot(n, first)), scaled(first, -1.0));
+        let theta = libm::sqrt(s.range(0.0, 4.0) / nu);
+        let e = plus(m, scaled(tangent(s, m), theta));
+        scaled(e, 1.0 / libm::sqrt(dot(e, e)))
+    } else {
+        direction(s)
+    };
+    let eye = plus(point, scaled(to_eye, s.range(0.5, 50.0)));
+    Case {
+        ambient,
+        lights,
+        material,
+        point: to_t(scaled(point, scale)),
+        normal: to_t(scaled(normal, scale)),
+        eye: to_t(scaled(eye, scale)),
+        region,
+    }
+}

@@ -1,0 +1,335 @@
+//! How close another implementation must come to phong: the bound `B` of decision 9, phong's
+//! own error bound at a point, and a comparison that explains a failure.
+//!
+//! A test suite that checks its lighting against phong asserts "my value is within my
+//! tolerance plus phong's of phong's value". Both tolerances are in units of `ε·B` per band,
+//! the unit of the crate's [`precision`](crate::precision) page, where
+//! `B = I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` is the largest value the band can take at that point.
+
+use crate::illumination::Selection;
+use crate::power::column;
+use crate::precision::figures;
+use crate::{Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3};
+use core::fmt;
+
+/// Where Blinn–Phong's half vector `normalize(r̂ + v̂)` is ill-conditioned: `‖r̂ + v̂‖` below
+/// this amplifies the directions' rounding more than tenfold (the precision page's limit), and
+/// the tolerance then allows the whole specular term.
+const HALF_VECTOR: f64 = 0.1;
+
+/// A band where another implementation and phong differ by more than both tolerances
+/// together: what [`Shader::check`] reports, with the case, so that a shrunk property-test
+/// failure reads as a sentence.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mismatch<T, const N: usize> {
+    /// The band.
+    pub band: usize,
+    /// Phong's value.
+    pub phong: T,
+    /// The other implementation's value.
+    pub theirs: T,
+    /// Decision 9's bound `B` for this band at this point.
+    pub bound: T,
+    /// `|theirs − phong|` in units of `ε·B`.
+    pub difference: f64,
+    /// The other implementation's allowance, in `ε·B` (as passed to [`Shader::check`]).
+    pub their_error: f64,
+    /// Phong's own error bound here, in `ε·B` ([`Shader::tolerance`]).
+    pub phong_error: f64,
+    /// The point, normal and eye of the case.
+    pub point: Vec3<T>,
+    /// The normal.
+    pub normal: Vec3<T>,
+    /// The eye.
+    pub eye: Vec3<T>,
+}
+
+impl<T: Real, const N: usize> fmt::Display for Mismatch<T, N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "band {} differs: phong {:e}, theirs {:e}, by {:.3e} ε·B where {:.3e} are allowed \
+             ({} theirs + {:.3e} phong's; B = {:e}) at point {:?}, normal {:?}, eye {:?}",
+            self.band,
+            self.phong.to_f64(),
+            self.theirs.to_f64(),
+            self.difference,
+            self.their_error + self.phong_error,
+            self.their_error,
+            self.phong_error,
+            self.bound.to_f64(),
+            self.point,
+            self.normal,
+            self.eye
+        )
+    }
+}
+
+impl<T: Real, const N: usize> core::error::Error for Mismatch<T, N> {}
+
+/// Per band: `B`, the specular part `Σ f·I·R_w` and the specular part of the lights whose
+/// highlight the rounding may switch (the ill-conditioned ones), all in f64.
+struct Budget<const N: usize> {
+    bound: [f64; N],
+    specular: [f64; N],
+    switchable: [f64; N],
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
+    Shader<'_, T, N, P, R, E>
+{
+    /// Decision 9's bound `B = I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band, over
+    /// the terms this shader evaluates (`f_l = 1` where attenuation is left out; a light exactly
+    /// at `point` adds nothing). The unit of every error figure of the crate.
+    ///
+    /// ```
+    /// use phong::{Attenuation, Light, Material, Mono, Scene, Spectrum, Vec3};
+    /// let lamp = [Light::point(Vec3::new(0.0_f64, 0.0, 2.0), Mono::splat(1.0),
+    ///                          Attenuation::opengl(1.0, 0.0, 0.25)?)?];
+    /// let scene = Scene::new(Mono::splat(0.5), &lamp)?;
+    /// let m = Material::new(Mono::splat(0.2), Mono::splat(0.6), Mono::splat(0.4), 10.0)?;
+    /// // 0.5·0.2 + f(2)·1·(0.6 + 0.4) with f(2) = 1/(1 + 0.25·4) = 1/2.
+    /// assert_eq!(scene.shader(&m).bound(Vec3::ZERO)[0], 0.6);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn bound(&self, point: Vec3<T>) -> Spectrum<T, N> {
+        Spectrum(self.budget(point, None).bound.map(T::from_f64))
+    }
+
+    /// Phong's own error bound for [`shade`](Self::shade)`(point, normal, eye)`, per band,
+    /// absolute: the exact model on these very inputs is within it of phong's value.
+    ///
+    /// It is `ε·B·k·(S + H(ν)) + e_P(ν)·Σ f·I·R_w + C`, every figure read from the
+    /// [`precision`](crate::precision) page (the figures the repository's reference test
+    /// enforces against a double-double evaluation):
+    ///
+    /// - `S`: the evaluator's figure for `T` (the larger of its random-scene and hard-case rows);
+    /// - `H(ν)`: the highlight table's figure for this strategy's [`Highlight`](crate::Highlight)
+    ///   at the next tabulated ν (beyond 10⁵ it grows like `√ν`, or `ν` for the naive form),
+    ///   read in units of `T`'s ε also for f64;
+    /// - `k`: the normaliser's error relative to the exact one's ([`Normalizer::error`]);
+    /// - `e_P(ν)`: the power strategy's own error ([`Power::error`]);
+    /// - `C`, the model's conditioning: where a light grazes the surface (`|n̂·r̂| ≤ 2k·ε`
+    ///   times the `lambert` figure) the highlight may switch either way, and so may
+    ///   Blinn–Phong's where `‖r̂ + v̂‖ < 0.1`: their whole specular term `f·I·R_w` is allowed;
+    ///   for `0 < ν < 1` (`x^ν` is not Lipschitz at 0) `f·I·R_w·(ε·k·S)^ν`; plus the spacing of
+    ///   subnormals per operation.
+    ///
+    /// For validated data and finite geometry; with non-finite geometry the bands are 0 or the
+    /// ambient part exactly, and the tolerance is the subnormal spacing only. Checked over 10⁵
+    /// cases of the crate's proptest strategies per scalar and strategy (the repository's
+    /// `tests/tolerance.rs`), which also reports how tight it is.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Vec3};
+    /// let sun = [Light::directional(Vec3::new(0.0_f32, 1.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.1), &sun)?;
+    /// let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.5), 40.0)?;
+    /// let shader = scene.shader(&m);
+    /// let (p, n, e) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, -1.0, 1.0));
+    /// let tol = shader.tolerance(p, n, e);
+    /// let b = shader.bound(p);
+    /// // A few dozen ε of B: f32's ε·B is 1.2e-7 here.
+    /// assert!(tol[0] > 0.0 && tol[0] < 100.0 * f32::EPSILON * b[0]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn tolerance(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
+        Spectrum(self.tolerance_f64(point, normal, eye).map(T::from_f64))
+    }
+
+    /// Compares another implementation's result for `(point, normal, eye)` with
+    /// [`shade`](Self::shade): every band must be within `their_error·ε·B` plus
+    /// [`tolerance`](Self::tolerance) of phong's value (a NaN never is).
+    ///
+    /// `their_error` is the other implementation's own error bound in units of `ε·B` (as
+    /// phong states its own: f32 code that normalises and takes `powf` is typically within a
+    /// few hundred at large ν).
+    ///
+    /// # Errors
+    /// The first band outside, as a [`Mismatch`] whose `Display` names the band, both
+    /// values, the difference in `ε·B` and the case.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Mono, Scene, Spectrum, Vec3};
+    /// let sun = [Light::directional(Vec3::new(0.0_f64, 0.0, 1.0), Mono::splat(1.0))?];
+    /// let scene = Scene::new(Mono::splat(0.0), &sun)?;
+    /// let m = Material::new(Mono::splat(0.0), Mono::splat(0.8), Mono::splat(0.0), 1.0)?;
+    /// let shader = scene.shader(&m);
+    /// let (p, n, e) = (Vec3::ZERO, Vec3::new(0.0, 0.6, 0.8), Vec3::Z);
+    /// assert!(shader.check(p, n, e, Spectrum::splat(0.8 * 0.8), 4.0).is_ok());
+    /// let wrong = shader.check(p, n, e, Spectrum::splat(0.8), 4.0).unwrap_err();
+    /// assert_eq!(wrong.band, 0);
+    /// assert!(wrong.to_string().starts_with("band 0 differs: phong 6.4"));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn check(
+        &self,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+        theirs: Spectrum<T, N>,
+        their_error: f64,
+    ) -> Result<(), Mismatch<T, N>> {
+        let ours = self.shade(point, normal, eye);
+        let tolerance = self.tolerance_f64(point, normal, eye);
+        let bound = self.budget(point, None).bound;
+        let unit = |b: f64| T::EPSILON.to_f64() * b;
+        for band in 0..N {
+            let (p, t) = (ours.0[band].to_f64(), theirs.0[band].to_f64());
+            let allowed = their_error * unit(bound[band]) + tolerance[band];
+            let difference = (t - p).abs();
+            if !(difference <= allowed) {
+                return Err(Mismatch {
+                    band,
+                    phong: ours.0[band],
+                    theirs: theirs.0[band],
+                    bound: T::from_f64(bound[band]),
+                    difference: difference / unit(bound[band]),
+                    their_error,
+                    phong_error: tolerance[band] / unit(bound[band]),
+                    point,
+                    normal,
+                    eye,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn tolerance_f64(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> [f64; N] {
+        let eps = T::EPSILON.to_f64();
+        // The spacing of subnormals, once per operation of a band's sum.
+        let lights = self.bound.lights.len() as f64;
+        let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * lights);
+        if !(point.is_finite() && normal.is_finite() && eye.is_finite()) {
+            return [tiny; N];
+        }
+        let col = column::<T>();
+        let k = (R::error() / figures::NORMALIZE[col] / eps).max(1.0);
+        let nu = self.bound.shininess;
+        let s = figures::SHADE_RANDOM[col].max(figures::SHADE_HARD[col]);
+        let geometry = eps * k * (s + highlight(P::HIGHLIGHT, nu.to_f64()));
+        let power = P::error(nu);
+        let budget = self.budget(point, Some((normal, eye, k)));
+        core::array::from_fn(|i| {
+            geometry * budget.bound[i] + power * budget.specular[i] + budget.switchable[i] + tiny
+        })
+    }
+
+    /// `B` per band and, given the normal, the eye and the normaliser's factor `k`, the
+    /// specular parts for the tolerance.
+    fn budget(&self, point: Vec3<T>, geometry: Option<(Vec3<T>, Vec3<T>, f64)>) -> Budget<N> {
+        let b = &self.bound;
+        let on = self.terms();
+        let eps = T::EPSILON.to_f64();
+        let mut budget = Budget {
+            bound: core::array::from_fn(|i| {
+                if on.ambient {
+                    b.ambient.0[i].to_f64()
+                } else {
+                    0.0
+                }
+            }),
+            specular: [0.0; N],
+            switchable: [0.0; N],
+        };
+        let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u);
+        let (n, v) = geometry.map_or((None, None), |(n, e, _)| {
+            (unit(n), point.direction_to(e).map(|(v, _)| v))
+        });
+        let k = geometry.map_or(1.0, |(_, _, k)| k);
+        let nu = b.shininess.to_f64();
+        for light in b.lights {
+            let (r, f) = match *light.source() {
+                Source::Directional { towards_light } => (towards_light, 1.0),
+                Source::Point {
+                    position,
+                    attenuation,
+                } => match point.direction_to(position) {
+                    Some((r, d)) if on.attenuation => (r, attenuation.factor(d).to_f64()),
+                    Some((r, _)) => (r, 1.0),
+                    None => continue, // a light at P adds nothing
+                },
+            };
+            // How much of this light's highlight the rounding may switch, as a fraction.
+            let switch = match n {
+                Some(n) if on.specular => {
+                    let cos = dot(n, r);
+                    let grazing = cos.abs() <= 2.0 * k * eps * figures::LAMBERT[column::<T>()];
+                    let half = v.is_some_and(|v| {
+                        b.model == Specular::BlinnPhong && length(add(r, v)) < HALF_VECTOR
+                    });
+                    if grazing || half {
+                        1.0
+                    } else if nu > 0.0 && nu < 1.0 && cos > 0.0 {
+                        let s = figures::SHADE_RANDOM[column::<T>()];
+                        libm::pow(eps * k * s, nu)
+                    } else {
+                        0.0
+                    }
+                }
+                _ => 0.0,
+            };
+            let il = light.intensity();
+            for i in 0..N {
+                let (rd, rw) = (
+                    if on.diffuse {
+                        b.diffuse.0[i].to_f64()
+                    } else {
+                        0.0
+                    },
+                    if on.specular {
+                        b.specular.0[i].to_f64()
+                    } else {
+                        0.0
+                    },
+                );
+                let il = il.0[i].to_f64();
+                // I·R first: f·I may underflow where the product does not.
+                budget.bound[i] += il * (rd + rw) * f;
+                budget.specular[i] += il * rw * f;
+                budget.switchable[i] += il * rw * f * switch;
+            }
+        }
+        budget
+    }
+}
+
+/// The highlight table's figure (in ε) at the next tabulated ν; beyond the last row it grows
+/// like `√ν` (stable) or `ν` (naive), as the page derives.
+fn highlight(form: crate::Highlight, nu: f64) -> f64 {
+    let column = |row: &[f64; 3]| match form {
+        crate::Highlight::Stable => row[0],
+        crate::Highlight::Naive => row[1].max(row[2]),
+    };
+    let rows = &figures::HIGHLIGHT;
+    for (&at, row) in figures::HIGHLIGHT_NU.iter().zip(rows) {
+        if nu <= at {
+            return column(row);
+        }
+    }
+    let last = figures::HIGHLIGHT_NU[rows.len() - 1];
+    let growth = match form {
+        crate::Highlight::Stable => libm::sqrt(nu / last),
+        crate::Highlight::Naive => nu / last,
+    };
+    column(&rows[rows.len() - 1]) * growth
+}
+
+fn dot<T: Real>(a: Vec3<T>, b: Vec3<T>) -> f64 {
+    a.x.to_f64() * b.x.to_f64() + a.y.to_f64() * b.y.to_f64() + a.z.to_f64() * b.z.to_f64()
+}
+
+fn add<T: Real>(a: Vec3<T>, b: Vec3<T>) -> [f64; 3] {
+    [
+        a.x.to_f64() + b.x.to_f64(),
+        a.y.to_f64() + b.y.to_f64(),
+        a.z.to_f64() + b.z.to_f64(),
+    ]
+}
+
+fn length(a: [f64; 3]) -> f64 {
+    libm::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+}
