@@ -27,7 +27,6 @@
 
 use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 
-
 /// A stream of random 32-bit words.
 pub(crate) trait Source {
     /// The next word (0 once the stream is exhausted).
@@ -74,16 +73,19 @@ pub(crate) trait Source {
 }
 
 /// Words from a slice, then zeros.
+#[cfg(any(feature = "proptest", test))]
 pub(crate) struct Words<'a> {
     words: &'a [u32],
 }
 
+#[cfg(any(feature = "proptest", test))]
 impl<'a> Words<'a> {
     pub(crate) fn new(words: &'a [u32]) -> Self {
         Self { words }
     }
 }
 
+#[cfg(any(feature = "proptest", test))]
 impl Source for Words<'_> {
     fn word(&mut self) -> u32 {
         match self.words.split_first() {
@@ -97,6 +99,7 @@ impl Source for Words<'_> {
 }
 
 /// How many words a [`Case`] may consume (64 lights of at most 14 words, and the rest).
+#[cfg(feature = "proptest")]
 pub(crate) const CASE_WORDS: usize = 1024;
 
 /// The region of the input space a [`Case`] was drawn to reach (the module's table has the

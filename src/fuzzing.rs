@@ -1,6 +1,6 @@
 //! `arbitrary::Arbitrary` for the input types, valid by construction (feature `arbitrary`),
 //! for cargo-fuzz targets: the same generator, regions and weights as the proptest
-//! strategies ([`case`](crate::case) has the table). The fuzzer's bytes are read as 32-bit
+//! strategies ([`phong::case`](mod@crate::case) has the table). The fuzzer's bytes are read as 32-bit
 //! words; missing bytes read as 0, which draws the simplest choices.
 
 use crate::case::{self, Case, Source};

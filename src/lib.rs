@@ -142,6 +142,34 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 //!
+//! ## Test suites: phong as the reference
+//!
+//! [`Shader::bound`] gives the per-band bound `B` that every error figure refers to,
+//! [`Shader::tolerance`] phong's own error bound at a point (the [`precision`] table's figures
+//! for the scalar, strategy and normaliser in use, times `B`, plus the model's conditioning),
+//! and [`Shader::check`] compares another implementation's result with phong's: within the
+//! other's stated error plus phong's, or a [`Mismatch`] naming the band, both values, the
+//! difference in `ε·B` and the case. The optional features `proptest` (module `strategy`) and
+//! `arbitrary` draw valid cases (module `case`) that reach the hard regions on purpose:
+//!
+//! ```
+//! # #[cfg(feature = "proptest")] {
+//! use phong::strategy;
+//! use proptest::prelude::*;
+//! // A port of the model under test (here: phong with libm's powf, the textbook form).
+//! let theirs = |case: &phong::case::Case<f32, 3>| {
+//!     case.scene().shader(case.material()).power::<phong::Powf>()
+//!         .shade(case.point(), case.normal(), case.eye())
+//! };
+//! proptest!(|(case in strategy::case::<f32, 3>())| {
+//!     let their_error = 64.0 + 4.5 * f64::from(case.material().shininess()); // in ε·B
+//!     let shader = case.scene().shader(case.material());
+//!     let verdict = shader.check(case.point(), case.normal(), case.eye(), theirs(&case), their_error);
+//!     prop_assert!(verdict.is_ok(), "{}", verdict.unwrap_err());
+//! });
+//! # }
+//! ```
+//!
 //! ## LEDs
 //!
 //! The output step is explicit and separate ([`led`]): clamp, brightness, gamma, quantisation,
@@ -155,7 +183,9 @@
 //! rounded bits, but a loop around it can be vectorised, which is what makes
 //! [`Shader::shade_batch`] fast; without it (`default-features = false`, what firmware uses)
 //! the crate is `no_std`. `rgb` adds conversions into the `rgb` crate's pixel types (what
-//! smart-leds drivers take). MSRV: Rust 1.85 (edition 2024).
+//! smart-leds drivers take); `proptest` adds the module `strategy` and `arbitrary` the
+//! `Arbitrary` impls, both with the module `case` (they need `std`). MSRV: Rust 1.85
+//! (edition 2024).
 
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]

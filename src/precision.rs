@@ -189,7 +189,10 @@ mod tests {
     const PARSE_TOLERANCE: f64 = 40.0 * f64::EPSILON / 2.0;
 
     fn close(got: f64, want: f64) {
-        assert!((got - want).abs() <= PARSE_TOLERANCE * want, "{got} vs {want}");
+        assert!(
+            (got - want).abs() <= PARSE_TOLERANCE * want,
+            "{got} vs {want}"
+        );
     }
 
     /// The parser reads the page's cells as written (these are the page's own numbers).

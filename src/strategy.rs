@@ -5,7 +5,7 @@
 //! [`Case`] — scene data, point, normal and eye — and compare with
 //! [`Shader::check`](crate::Shader::check). Every value drawn passes the crate's
 //! constructors (nothing is filtered or rejected), and the cases reach the hard regions on
-//! purpose with documented weights ([`case`](crate::case) has the table): back-facing and
+//! purpose with documented weights ([`phong::case`](mod@crate::case) has the table): back-facing and
 //! grazing lights, the eye on the flank of a sharp highlight, near and far lights, tiny and
 //! huge coordinates, ν = 0, zero coefficients, many lights.
 //!
@@ -30,7 +30,6 @@ use crate::{Attenuation, Light, Material, Real, Spectrum, Vec3};
 use proptest::collection::vec;
 use proptest::prelude::{Strategy, any};
 
-
 /// `n` random words, mapped by `draw`.
 fn from_words<V: core::fmt::Debug>(
     n: usize,
@@ -40,7 +39,7 @@ fn from_words<V: core::fmt::Debug>(
 }
 
 /// Whole shading cases: a scene's data, the point, the normal and the eye, over the regions
-/// and weights of [`case`](crate::case).
+/// and weights of [`phong::case`](mod@crate::case).
 pub fn case<T: Real, const N: usize>() -> impl Strategy<Value = Case<T, N>> {
     from_words(CASE_WORDS, |s| Case::draw(s))
 }

@@ -49,7 +49,7 @@ impl<T: Real, const N: usize> fmt::Display for Mismatch<T, N> {
         write!(
             f,
             "band {} differs: phong {:e}, theirs {:e}, by {:.3e} ε·B where {:.3e} are allowed \
-             ({} theirs + {:.3e} phong's; B = {:e}) at point {:?}, normal {:?}, eye {:?}",
+             ({:.3e} theirs + {:.3e} phong's; B = {:e}) at point {:?}, normal {:?}, eye {:?}",
             self.band,
             self.phong.to_f64(),
             self.theirs.to_f64(),

@@ -13,11 +13,17 @@ fn accepted<T: FromBits>(b: &mut Bytes<'_>) {
     let lights = common::lights::<T>(b);
     for l in &lights {
         for &i in l.intensity().bands() {
-            assert!(i.is_finite() && i >= T::ZERO && i <= value_limit(), "accepted intensity {i}");
+            assert!(
+                i.is_finite() && i >= T::ZERO && i <= value_limit(),
+                "accepted intensity {i}"
+            );
         }
         if let phong::Source::Point { attenuation, .. } = l.source() {
             let f = attenuation.max_factor();
-            assert!(f.is_finite() && f > T::ZERO && f <= value_limit(), "accepted attenuation {attenuation:?}");
+            assert!(
+                f.is_finite() && f > T::ZERO && f <= value_limit(),
+                "accepted attenuation {attenuation:?}"
+            );
         }
     }
     if let Ok(scene) = phong::Scene::new(b.spectrum(), &lights) {

@@ -1,0 +1,174 @@
+//! phong as a downstream test suite uses it: a hand-written glam implementation of the model
+//! (the formula of the benches' peer, extended to every light, attenuation and lobe the
+//! strategies draw) is property-tested against phong with `phong::strategy::case` and
+//! `Shader::check` — and the check is shown to fail, on a small shrunk case, for each of three
+//! deliberately wrong implementations.
+
+mod support;
+
+use glam::Vec3 as G;
+use phong::case::{Case, Region};
+use phong::{Falloff, Source, Spectrum, Specular, Vec3, strategy};
+use proptest::prelude::*;
+use proptest::test_runner::{TestCaseError, TestError, TestRunner};
+
+/// What the implementation under test gets wrong, if anything.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Flaw {
+    /// Nothing: the model as specified.
+    None,
+    /// Blinn's half vector `n·normalize(r + v)` in place of the mirror direction for Phong.
+    HalfVector,
+    /// The clamped attenuation without its `min(…, 1)` (OpenGL's formula for every light).
+    NoMin,
+    /// Specular light also from lights behind the surface (no `n·r > 0` test for it).
+    BackFaceSpecular,
+}
+
+fn g(v: Vec3<f32>) -> G {
+    G::new(v.x, v.y, v.z)
+}
+
+fn gs(s: Spectrum<f32, 3>) -> G {
+    G::from(s.0)
+}
+
+/// The model in glam, as a user writes it: `normalize_or_zero`, an early `continue` when
+/// unlit, std's `powf`.
+fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
+    let m = case.material();
+    let p = g(case.point());
+    let n = g(case.normal()).normalize_or_zero();
+    let v = (g(case.eye()) - p).normalize_or_zero();
+    let mut out = gs(case.ambient()) * gs(m.ambient());
+    for light in case.lights() {
+        let (r, f) = match *light.source() {
+            Source::Directional { towards_light } => (g(towards_light), 1.0),
+            Source::Point {
+                position,
+                attenuation: a,
+            } => {
+                let to = g(position) - p;
+                let d = to.length();
+                if d == 0.0 {
+                    continue;
+                }
+                let f = 1.0 / (a.constant() + a.linear() * d + a.quadratic() * d * d);
+                let clamp = a.falloff() == Falloff::Clamped && flaw != Flaw::NoMin;
+                (to / d, if clamp { f.min(1.0) } else { f })
+            }
+        };
+        let ndr = n.dot(r);
+        if ndr <= 0.0 && flaw != Flaw::BackFaceSpecular {
+            continue;
+        }
+        let mut reflected = gs(m.diffuse()) * ndr.clamp(0.0, 1.0);
+        if v != G::ZERO && n != G::ZERO {
+            let blinn = m.specular_model() == Specular::BlinnPhong || flaw == Flaw::HalfVector;
+            let cos = if blinn {
+                n.dot((r + v).normalize_or_zero())
+            } else {
+                v.dot(2.0 * ndr * n - r)
+            };
+            reflected += gs(m.specular()) * cos.clamp(0.0, 1.0).powf(m.shininess());
+        }
+        out += f * gs(light.intensity()) * reflected;
+    }
+    Spectrum(out.to_array())
+}
+
+/// The peer's own error bound, in units of `ε·B`, as its author would state it: 64 for the
+/// sums, products and glam's `normalize` (two roundings per component), plus the naive
+/// highlight's `≈ 4.5·ν` (phong's highlight table measures that growth for the same formula);
+/// for `0 < ν < 1` the non-Lipschitz `x^ν` turns a cosine error of 64 ε into `(64 ε)^ν`; and
+/// where a light is within 10⁻⁵ of grazing (its highlight switches on rounding) anything up
+/// to `B`.
+fn peer_error(case: &Case<f32, 3>) -> f64 {
+    let eps = f64::from(f32::EPSILON);
+    let nu = f64::from(case.material().shininess());
+    let mut e = 64.0 + 4.5 * nu;
+    if nu > 0.0 && nu < 1.0 {
+        e += (64.0 * eps).powf(nu) / eps;
+    }
+    let n = g(case.normal()).normalize_or_zero();
+    let grazing = case.lights().iter().any(|l| {
+        let r = match *l.source() {
+            Source::Directional { towards_light } => g(towards_light),
+            Source::Point { position, .. } => (g(position) - g(case.point())).normalize_or_zero(),
+        };
+        n.dot(r).abs() < 1e-5
+    });
+    if grazing { 1.0 / eps } else { e }
+}
+
+/// One property-test case: the peer against phong.
+fn compare(case: &Case<f32, 3>, flaw: Flaw) -> Result<(), TestCaseError> {
+    // glam's `normalize_or_zero` squares the vector: at 10⁻²⁰ or 10²⁰ that underflows or
+    // overflows f32, which phong's scaled normalisation avoids. Such a peer states its range.
+    prop_assume!(case.region() != Region::Scale);
+    let scene = case.scene();
+    let shader = scene.shader(case.material());
+    let theirs = peer(case, flaw);
+    shader
+        .check(
+            case.point(),
+            case.normal(),
+            case.eye(),
+            theirs,
+            peer_error(case),
+        )
+        .map_err(|m| TestCaseError::fail(m.to_string()))
+}
+
+proptest! {
+    #![proptest_config(support::config(2048))]
+
+    /// The correct peer agrees with phong, within both tolerances, everywhere it is drawn.
+    #[test]
+    fn the_glam_peer_agrees_with_phong(case in strategy::case::<f32, 3>()) {
+        compare(&case, Flaw::None)?;
+    }
+}
+
+/// A wrong peer must fail within proptest's default 256 cases, and shrink to a small case:
+/// one emitting light.
+fn caught(flaw: Flaw) {
+    let mut config = support::config(256);
+    config.failure_persistence = None;
+    // A case is 1024 words and each shrink step one run of a few µs: let it shrink fully.
+    config.max_shrink_iters = 1 << 20;
+    let mut runner = TestRunner::new(config);
+    match runner.run(&strategy::case::<f32, 3>(), |case| compare(&case, flaw)) {
+        Err(TestError::Fail(why, minimal)) => {
+            println!("{flaw:?}: caught; shrunk to {minimal:?}\n  {why}");
+            // Shrinking cannot move a light to an earlier slot, so others may remain, dark.
+            let emitting = minimal
+                .lights()
+                .iter()
+                .filter(|l| !l.intensity().is_zero())
+                .count();
+            assert!(
+                emitting == 1,
+                "{flaw:?}: the shrunk case still has {emitting} emitting lights"
+            );
+            assert!(why.message().contains("differs"), "{why}");
+        }
+        Err(other) => panic!("{flaw:?}: the run ended otherwise: {other}"),
+        Ok(()) => panic!("{flaw:?}: the wrong peer passed 256 cases"),
+    }
+}
+
+#[test]
+fn a_half_vector_in_place_of_the_mirror_direction_is_caught() {
+    caught(Flaw::HalfVector);
+}
+
+#[test]
+fn attenuation_without_its_min_is_caught() {
+    caught(Flaw::NoMin);
+}
+
+#[test]
+fn specular_light_from_behind_is_caught() {
+    caught(Flaw::BackFaceSpecular);
+}
