@@ -1,7 +1,7 @@
 //! 7.2.4 distance attenuation, in the seed's clamped variant and OpenGL's.
 
 use crate::Real;
-use crate::error::{Error, Problem, check_coefficient, value_limit};
+use crate::error::{Error, Field, Problem, check_coefficient, value_limit};
 
 /// Which form of the attenuation factor a light uses (7.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,7 +76,7 @@ impl<T: Real> Attenuation<T> {
         let min = T::ONE / value_limit::<T>();
         if !(constant >= min) {
             return Err(Error::new(
-                "Attenuation::constant",
+                Field::AttenuationConstant,
                 None,
                 constant.to_f64(),
                 Problem::TooSmall { min: min.to_f64() },
@@ -86,12 +86,12 @@ impl<T: Real> Attenuation<T> {
     }
 
     fn checked(constant: T, linear: T, quadratic: T, cap: T) -> Result<Self, Error> {
-        let constant = check_coefficient("Attenuation::constant", None, constant)?;
-        let linear = check_coefficient("Attenuation::linear", None, linear)?;
-        let quadratic = check_coefficient("Attenuation::quadratic", None, quadratic)?;
+        let constant = check_coefficient(Field::AttenuationConstant, None, constant)?;
+        let linear = check_coefficient(Field::AttenuationLinear, None, linear)?;
+        let quadratic = check_coefficient(Field::AttenuationQuadratic, None, quadratic)?;
         if constant == T::ZERO && linear == T::ZERO && quadratic == T::ZERO {
             return Err(Error::new(
-                "Attenuation::constant",
+                Field::AttenuationConstant,
                 None,
                 0.0,
                 Problem::AllZero,

@@ -1,4 +1,4 @@
-//! The construction error (SPEC decision 7) and the checks behind it.
+//! The construction error (decision 7) and the checks behind it.
 
 use crate::{Real, Spectrum, Vec3};
 use core::fmt;
@@ -38,29 +38,131 @@ pub enum Problem {
     },
 }
 
-/// A rejected constructor argument: which field, which band or light, which value, and why.
+/// The value a constructor rejected: which parameter of which type.
+///
+/// [`name`](Self::name) is the parameter's path as code spells it (`"Material::diffuse"`);
+/// `Display` says what it is in words.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Field {
+    /// [`Material::new`](crate::Material::new)'s `ambient`, `R_a`.
+    MaterialAmbient,
+    /// [`Material::new`](crate::Material::new)'s `diffuse`, `R_d`.
+    MaterialDiffuse,
+    /// [`Material::new`](crate::Material::new)'s `specular`, `R_w`.
+    MaterialSpecular,
+    /// [`Material::new`](crate::Material::new)'s `shininess`, ν.
+    MaterialShininess,
+    /// `R_d + R_w` of one band: their sum bounds the reflected light, so it is limited too.
+    MaterialReflectance,
+    /// An [`Attenuation`](crate::Attenuation)'s constant coefficient `c0`.
+    AttenuationConstant,
+    /// An [`Attenuation`](crate::Attenuation)'s linear coefficient `c1`.
+    AttenuationLinear,
+    /// An [`Attenuation`](crate::Attenuation)'s quadratic coefficient `c2`.
+    AttenuationQuadratic,
+    /// [`Light::point`](crate::Light::point)'s `position`.
+    LightPosition,
+    /// [`Light::directional`](crate::Light::directional)'s `towards_light`.
+    LightDirection,
+    /// A light's intensity `I_l` ([`Light::point`](crate::Light::point),
+    /// [`Light::directional`](crate::Light::directional), [`Light::scaled`](crate::Light::scaled)).
+    LightIntensity,
+    /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
+    SceneAmbient,
+    /// The most light that can arrive in one band of a [`Scene`](crate::Scene),
+    /// `I_a + Σ_l max(f_l)·I_l`; [`Error::light`] is the light that took it over the limit.
+    SceneLights,
+    /// The slices given to [`Shader::shade_batch`](crate::Shader::shade_batch).
+    ShadeBatch,
+    /// [`LedOutput::with_brightness`](crate::led::LedOutput::with_brightness)'s `brightness`.
+    LedBrightness,
+}
+
+impl Field {
+    /// The parameter's path as code spells it, e.g. `"Material::diffuse"`.
+    ///
+    /// ```
+    /// assert_eq!(phong::Field::MaterialDiffuse.name(), "Material::diffuse");
+    /// ```
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::MaterialAmbient => "Material::ambient",
+            Self::MaterialDiffuse => "Material::diffuse",
+            Self::MaterialSpecular => "Material::specular",
+            Self::MaterialShininess => "Material::shininess",
+            Self::MaterialReflectance => "Material::diffuse + Material::specular",
+            Self::AttenuationConstant => "Attenuation::constant",
+            Self::AttenuationLinear => "Attenuation::linear",
+            Self::AttenuationQuadratic => "Attenuation::quadratic",
+            Self::LightPosition => "Light::position",
+            Self::LightDirection => "Light::towards_light",
+            Self::LightIntensity => "Light::intensity",
+            Self::SceneAmbient => "Scene::ambient",
+            Self::SceneLights => "Scene::lights",
+            Self::ShadeBatch => "Shader::shade_batch",
+            Self::LedBrightness => "LedOutput::brightness",
+        }
+    }
+
+    /// What the parameter is, in words (the start of an [`Error`]'s message).
+    const fn words(self) -> &'static str {
+        match self {
+            Self::MaterialAmbient => "the material's ambient coefficient R_a",
+            Self::MaterialDiffuse => "the material's diffuse coefficient R_d",
+            Self::MaterialSpecular => "the material's specular coefficient R_w",
+            Self::MaterialShininess => "the material's shininess ν",
+            Self::MaterialReflectance => "the material's R_d + R_w",
+            Self::AttenuationConstant => "the attenuation's constant coefficient c0",
+            Self::AttenuationLinear => "the attenuation's linear coefficient c1",
+            Self::AttenuationQuadratic => "the attenuation's quadratic coefficient c2",
+            Self::LightPosition => "the light's position",
+            Self::LightDirection => "the light's direction",
+            Self::LightIntensity => "the light's intensity",
+            Self::SceneAmbient => "the scene's ambient light I_a",
+            Self::SceneLights => "the most light that can arrive, I_a + Σ max(f_l)·I_l,",
+            Self::ShadeBatch => "shade_batch",
+            Self::LedBrightness => "the LED brightness",
+        }
+    }
+}
+
+impl fmt::Display for Field {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.words())
+    }
+}
+
+/// A rejected constructor argument: which field, which band or component, which light of a
+/// scene, which value, and why. Programs match on [`field`](Self::field) and
+/// [`problem`](Self::problem); `Display` is a sentence for people.
 ///
 /// ```
-/// use phong::{Material, Problem, Spectrum};
+/// use phong::{Field, Material, Problem, Spectrum};
 /// let err = Material::new(Spectrum::splat(0.1_f32), Spectrum::from([0.5, -0.25, 0.5]),
 ///                         Spectrum::ZERO, 10.0).unwrap_err();
-/// assert_eq!(err.field(), "Material::diffuse");
+/// assert_eq!(err.field(), Field::MaterialDiffuse);
 /// assert_eq!(err.index(), Some(1));
 /// assert_eq!(err.value(), -0.25);
 /// assert_eq!(err.problem(), Problem::Negative);
-/// assert_eq!(err.to_string(), "Material::diffuse[1] = -0.25: must be >= 0");
+/// assert_eq!(
+///     err.to_string(),
+///     "the material's diffuse coefficient R_d in band 1 is -0.25, but it must not be negative"
+/// );
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Error {
-    field: &'static str,
+    field: Field,
     index: Option<usize>,
+    light: Option<usize>,
     value: f64,
     problem: Problem,
 }
 
 impl Error {
     pub(crate) const fn new(
-        field: &'static str,
+        field: Field,
         index: Option<usize>,
         value: f64,
         problem: Problem,
@@ -68,22 +170,38 @@ impl Error {
         Self {
             field,
             index,
+            light: None,
             value,
             problem,
         }
     }
 
-    /// The rejected field, as `Type::field` (for example `"Attenuation::constant"`).
+    /// The same error, about light `light` of a scene's slice.
+    pub(crate) const fn of_light(self, light: usize) -> Self {
+        Self {
+            light: Some(light),
+            ..self
+        }
+    }
+
+    /// The rejected field.
     #[must_use]
-    pub const fn field(&self) -> &'static str {
+    pub const fn field(&self) -> Field {
         self.field
     }
 
-    /// The band of a [`Spectrum`], the component of a [`Vec3`] (0 = x), or the light in a
-    /// scene's slice, where the field has several values.
+    /// The band of a [`Spectrum`] or the component of a [`Vec3`] (0 = x), where the field has
+    /// several values.
     #[must_use]
     pub const fn index(&self) -> Option<usize> {
         self.index
+    }
+
+    /// The light at fault, as its index in the scene's slice ([`Field::SceneLights`]: the
+    /// light whose addition took the band's sum over the limit).
+    #[must_use]
+    pub const fn light(&self) -> Option<usize> {
+        self.light
     }
 
     /// The rejected value, converted exactly to `f64` (NaN stays NaN).
@@ -101,33 +219,48 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        // Every problem but a length mismatch is about one value: "field[i] = value: what".
-        let value = |f: &mut fmt::Formatter<'_>, what: fmt::Arguments<'_>| -> fmt::Result {
-            f.write_str(self.field)?;
-            if let Some(i) = self.index {
-                write!(f, "[{i}]")?;
+        if let Problem::LengthMismatch {
+            points,
+            normals,
+            out,
+        } = self.problem
+        {
+            return write!(
+                f,
+                "shade_batch got {points} points, {normals} normals and {out} outputs, \
+                 but the three slices must have the same length"
+            );
+        }
+        f.write_str(self.field.words())?;
+        match (self.field, self.index) {
+            (Field::LightPosition | Field::LightDirection, Some(i)) => {
+                write!(
+                    f,
+                    " has {} = ",
+                    ["x", "y", "z"].get(i).copied().unwrap_or("?")
+                )?;
             }
-            write!(f, " = {}: {what}", self.value)
-        };
+            (_, Some(i)) => write!(f, " in band {i} is ")?,
+            (_, None) => f.write_str(" is ")?,
+        }
+        let v = self.value.abs();
+        if v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0)) {
+            write!(f, "{:e}", self.value)?;
+        } else {
+            write!(f, "{}", self.value)?;
+        }
+        if let Some(l) = self.light {
+            write!(f, " with light {l}")?;
+        }
+        f.write_str(", but ")?;
         match self.problem {
-            Problem::NotFinite => value(f, format_args!("must be finite")),
-            Problem::Negative => value(f, format_args!("must be >= 0")),
-            Problem::AllZero => value(
-                f,
-                format_args!("the attenuation coefficients must not all be 0"),
-            ),
-            Problem::TooLarge { limit } => value(f, format_args!("must be <= {limit:e}")),
-            Problem::TooSmall { min } => value(f, format_args!("must be >= {min:e}")),
-            Problem::ZeroLength => value(f, format_args!("a direction needs a non-zero length")),
-            Problem::LengthMismatch {
-                points,
-                normals,
-                out,
-            } => write!(
-                f,
-                "{}: {points} points, {normals} normals and {out} outputs; the three slices must have the same length",
-                self.field
-            ),
+            Problem::NotFinite => f.write_str("it must be finite"),
+            Problem::Negative => f.write_str("it must not be negative"),
+            Problem::AllZero => f.write_str("the three coefficients must not all be 0"),
+            Problem::TooLarge { limit } => write!(f, "it must be at most {limit:e}"),
+            Problem::TooSmall { min } => write!(f, "it must be at least {min:e}"),
+            Problem::ZeroLength => f.write_str("a direction needs a non-zero length"),
+            Problem::LengthMismatch { .. } => Ok(()), // written above
         }
     }
 }
@@ -153,7 +286,7 @@ pub fn value_limit<T: Real>() -> T {
 
 /// `value` finite and in `[0, value_limit]`.
 pub(crate) fn check_coefficient<T: Real>(
-    field: &'static str,
+    field: Field,
     index: Option<usize>,
     value: T,
 ) -> Result<T, Error> {
@@ -173,7 +306,7 @@ pub(crate) fn check_coefficient<T: Real>(
 
 /// Every band finite and in `[0, value_limit]`.
 pub(crate) fn check_spectrum<T: Real, const N: usize>(
-    field: &'static str,
+    field: Field,
     mut s: Spectrum<T, N>,
 ) -> Result<Spectrum<T, N>, Error> {
     for band in 0..N {
@@ -183,7 +316,7 @@ pub(crate) fn check_spectrum<T: Real, const N: usize>(
 }
 
 /// Every component finite.
-pub(crate) fn check_point<T: Real>(field: &'static str, p: Vec3<T>) -> Result<Vec3<T>, Error> {
+pub(crate) fn check_point<T: Real>(field: Field, p: Vec3<T>) -> Result<Vec3<T>, Error> {
     for (axis, v) in <[T; 3]>::from(p).into_iter().enumerate() {
         if !v.is_finite() {
             return Err(Error::new(
@@ -195,4 +328,67 @@ pub(crate) fn check_point<T: Real>(field: &'static str, p: Vec3<T>) -> Result<Ve
         }
     }
     Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Attenuation, Light};
+
+    /// Every kind of message reads as a sentence naming the parameter, the band or component,
+    /// the value and the rule.
+    #[test]
+    fn messages_are_sentences() {
+        let e = Light::point(
+            Vec3::new(0.0, f32::NAN, 0.0),
+            Spectrum::<f32, 1>::ONE,
+            Attenuation::NONE,
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the light's position has y = NaN, but it must be finite"
+        );
+        let e = Attenuation::clamped(0.0_f32, 0.0, 0.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the attenuation's constant coefficient c0 is 0, but the three coefficients must not all be 0"
+        );
+        let e = Attenuation::opengl(0.0_f32, 1.0, 0.0).unwrap_err();
+        assert!(
+            e.to_string().starts_with(
+                "the attenuation's constant coefficient c0 is 0, but it must be at least 2.1"
+            ),
+            "{e}"
+        );
+        let e = Light::directional(Vec3::<f64>::ZERO, Spectrum::<f64, 1>::ONE).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the light's direction is 0, but a direction needs a non-zero length"
+        );
+        let e = Error::new(
+            Field::ShadeBatch,
+            None,
+            0.0,
+            Problem::LengthMismatch {
+                points: 3,
+                normals: 2,
+                out: 3,
+            },
+        );
+        assert_eq!(
+            e.to_string(),
+            "shade_batch got 3 points, 2 normals and 3 outputs, but the three slices must have the same length"
+        );
+        let e = Error::new(
+            Field::MaterialShininess,
+            None,
+            1e30,
+            Problem::TooLarge { limit: 4.6e18 },
+        );
+        assert_eq!(
+            e.to_string(),
+            "the material's shininess ν is 1e30, but it must be at most 4.6e18"
+        );
+    }
 }

@@ -15,7 +15,7 @@
 //! (huge or tiny lengths, non-finite geometry) are detected per lane and redone by the same
 //! kernel in its robust form, for one point.
 
-use crate::error::{Error, Problem};
+use crate::error::{Error, Field, Problem};
 use crate::lambert::cosine_factor;
 use crate::light::Source;
 use crate::normalizer::{ExactSqrt, Normalizer};
@@ -470,7 +470,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ) -> Result<(), Error> {
         if points.len() != normals.len() || points.len() != out.len() {
             return Err(Error::new(
-                "Shader::shade_batch",
+                Field::ShadeBatch,
                 None,
                 f64::NAN,
                 Problem::LengthMismatch {

@@ -75,7 +75,7 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 
-use crate::error::{Error, Problem, check_coefficient};
+use crate::error::{Error, Field, Problem, check_coefficient};
 use crate::{Real, Rgb, Rgbw, Spectrum};
 
 /// smart-leds' (and Adafruit's `gamma8`) gamma-2.8 table: `round((i/255)^2.8 · 255)`,
@@ -152,10 +152,10 @@ impl<T: Real> LedOutput<T> {
     /// # Errors
     /// A brightness that is NaN, ±∞, negative or above 1.
     pub fn with_brightness(self, brightness: T) -> Result<Self, Error> {
-        let b = check_coefficient("LedOutput::brightness", None, brightness)?;
+        let b = check_coefficient(Field::LedBrightness, None, brightness)?;
         if b > T::ONE {
             return Err(Error::new(
-                "LedOutput::brightness",
+                Field::LedBrightness,
                 None,
                 b.to_f64(),
                 Problem::TooLarge { limit: 1.0 },

@@ -209,6 +209,7 @@ mod lambert;
 pub mod led;
 mod light;
 mod material;
+pub mod mtl;
 mod normalizer;
 mod power;
 pub mod precision;
@@ -224,7 +225,7 @@ mod vec3;
 
 pub use ambient::ambient;
 pub use attenuation::{Attenuation, Falloff, attenuation};
-pub use error::{Error, Problem, value_limit};
+pub use error::{Error, Field, Problem, value_limit};
 pub use illumination::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, FromData, Full, Selection,
     Shader, Terms,

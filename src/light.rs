@@ -1,6 +1,6 @@
 //! Light sources `L_l`: positional (with distance attenuation) and directional.
 
-use crate::error::{Error, Problem, check_point, check_spectrum};
+use crate::error::{Error, Field, Problem, check_point, check_spectrum};
 use crate::{Attenuation, Real, Spectrum, Vec3};
 
 /// Where the light of a [`Light`] comes from.
@@ -51,10 +51,10 @@ impl<T: Real, const N: usize> Light<T, N> {
     ) -> Result<Self, Error> {
         Ok(Self {
             source: Source::Point {
-                position: check_point("Light::position", position)?,
+                position: check_point(Field::LightPosition, position)?,
                 attenuation,
             },
-            intensity: check_spectrum("Light::intensity", intensity)?,
+            intensity: check_spectrum(Field::LightIntensity, intensity)?,
         })
     }
 
@@ -64,17 +64,17 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// # Errors
     /// A non-finite or zero `towards_light`; an intensity band as for [`point`](Self::point).
     pub fn directional(towards_light: Vec3<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
-        let dir = check_point("Light::towards_light", towards_light)?
+        let dir = check_point(Field::LightDirection, towards_light)?
             .try_normalize()
             .ok_or(Error::new(
-                "Light::towards_light",
+                Field::LightDirection,
                 None,
                 0.0,
                 Problem::ZeroLength,
             ))?;
         Ok(Self {
             source: Source::Directional { towards_light: dir },
-            intensity: check_spectrum("Light::intensity", intensity)?,
+            intensity: check_spectrum(Field::LightIntensity, intensity)?,
         })
     }
 
@@ -97,7 +97,7 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// As for the constructors, for the scaled intensity.
     pub fn scaled(&self, k: T) -> Result<Self, Error> {
         Ok(Self {
-            intensity: check_spectrum("Light::intensity", self.intensity * k)?,
+            intensity: check_spectrum(Field::LightIntensity, self.intensity * k)?,
             ..*self
         })
     }

@@ -1,6 +1,6 @@
 //! The reflection properties of an object `O_k`.
 
-use crate::error::{Error, check_coefficient, check_spectrum};
+use crate::error::{Error, Field, check_coefficient, check_spectrum};
 use crate::{Real, Spectrum, Specular};
 
 /// The reflection coefficients `R_{k,a}`, `R_{k,d}`, `R_{k,w}` per band and the specular
@@ -57,11 +57,11 @@ impl<T: Real, const N: usize> Material<T, N> {
         specular: Spectrum<T, N>,
         shininess: T,
     ) -> Result<Self, Error> {
-        let ambient = check_spectrum("Material::ambient", ambient)?;
-        let diffuse = check_spectrum("Material::diffuse", diffuse)?;
-        let specular = check_spectrum("Material::specular", specular)?;
-        let shininess = check_coefficient("Material::shininess", None, shininess)?;
-        check_spectrum("Material::diffuse + Material::specular", diffuse + specular)?;
+        let ambient = check_spectrum(Field::MaterialAmbient, ambient)?;
+        let diffuse = check_spectrum(Field::MaterialDiffuse, diffuse)?;
+        let specular = check_spectrum(Field::MaterialSpecular, specular)?;
+        let shininess = check_coefficient(Field::MaterialShininess, None, shininess)?;
+        check_spectrum(Field::MaterialReflectance, diffuse + specular)?;
         let reflects = Reflects {
             ambient: !ambient.is_zero(),
             diffuse: !diffuse.is_zero(),

@@ -1,6 +1,6 @@
 //! A scene: its ambient light `I_a` and its light sources.
 
-use crate::error::{Error, Problem, check_spectrum, value_limit};
+use crate::error::{Error, Field, Problem, check_spectrum, value_limit};
 use crate::illumination::{Effects, Shader};
 use crate::{Light, Material, Real, Spectrum, Vec3};
 
@@ -39,21 +39,34 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// # Errors
     /// An ambient band that is NaN, ±∞, negative or above [`value_limit`]; a band where
     /// `I_a + Σ_l max(f_l)·I_l` (the most light that can arrive) exceeds [`value_limit`]:
-    /// `field() == "Scene::lights"`, `index()` the band.
+    /// [`Field::SceneLights`](crate::Field::SceneLights), `index()` the band and `light()` the
+    /// index of the light whose addition took the sum over the limit.
+    ///
+    /// ```
+    /// use phong::{Field, Light, Mono, Scene, Vec3, value_limit};
+    /// let big = Mono::splat(0.75 * value_limit::<f32>());
+    /// let lights = [Light::directional(Vec3::Z, big)?, Light::directional(Vec3::X, big)?];
+    /// let e = Scene::new(Mono::splat(0.0), &lights).unwrap_err();
+    /// assert_eq!((e.field(), e.index(), e.light()), (Field::SceneLights, Some(0), Some(1)));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
     pub fn new(ambient: Spectrum<T, N>, lights: &'a [Light<T, N>]) -> Result<Self, Error> {
-        let ambient = check_spectrum("Scene::ambient", ambient)?;
+        let ambient = check_spectrum(Field::SceneAmbient, ambient)?;
         for band in 0..N {
-            let total = lights.iter().fold(ambient[band], |sum, l| {
-                sum + l.max_factor() * l.intensity()[band]
-            });
-            if !(total <= value_limit()) {
-                let limit = value_limit::<T>().to_f64();
-                return Err(Error::new(
-                    "Scene::lights",
-                    Some(band),
-                    total.to_f64(),
-                    Problem::TooLarge { limit },
-                ));
+            // The running sum, so that the error can name the light that took it over.
+            let mut total = ambient[band];
+            for (l, light) in lights.iter().enumerate() {
+                total += light.max_factor() * light.intensity()[band];
+                if !(total <= value_limit()) {
+                    let limit = value_limit::<T>().to_f64();
+                    return Err(Error::new(
+                        Field::SceneLights,
+                        Some(band),
+                        total.to_f64(),
+                        Problem::TooLarge { limit },
+                    )
+                    .of_light(l));
+                }
             }
         }
         let emitting = || lights.iter().filter(|l| !l.intensity().is_zero());

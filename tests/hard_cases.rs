@@ -268,7 +268,7 @@ fn vanishing_constant_term<T: Real>() {
         assert_eq!(
             (e.field(), e.problem()),
             (
-                "Attenuation::constant",
+                phong::Field::AttenuationConstant,
                 Problem::TooSmall {
                     min: 1.0 / phong::value_limit::<T>().to_f64()
                 }
@@ -395,7 +395,7 @@ fn huge_distance_inverse_square<T: Real>() {
 fn expect_err<T>(
     what: &str,
     r: Result<T, Error>,
-    field: &str,
+    field: phong::Field,
     index: Option<usize>,
     problem: Problem,
 ) -> Error {
@@ -424,7 +424,7 @@ fn construction_errors<T: Real>() {
         let e = expect_err(
             "ambient",
             Material::new(s, ok, ok, T::ONE),
-            "Material::ambient",
+            phong::Field::MaterialAmbient,
             Some(2),
             problem,
         );
@@ -435,63 +435,63 @@ fn construction_errors<T: Real>() {
         expect_err(
             "diffuse",
             Material::new(ok, s, ok, T::ONE),
-            "Material::diffuse",
+            phong::Field::MaterialDiffuse,
             Some(2),
             problem,
         );
         expect_err(
             "specular",
             Material::new(ok, ok, s, T::ONE),
-            "Material::specular",
+            phong::Field::MaterialSpecular,
             Some(2),
             problem,
         );
         expect_err(
             "shininess",
             Material::new(ok, ok, ok, f(x)),
-            "Material::shininess",
+            phong::Field::MaterialShininess,
             None,
             problem,
         );
         expect_err(
             "scene ambient",
             Scene::new(s, &[]),
-            "Scene::ambient",
+            phong::Field::SceneAmbient,
             Some(2),
             problem,
         );
         expect_err(
             "intensity",
             Light::directional(Vec3::Z, s),
-            "Light::intensity",
+            phong::Field::LightIntensity,
             Some(2),
             problem,
         );
         expect_err(
             "intensity",
             Light::point(Vec3::Z, s, Attenuation::NONE),
-            "Light::intensity",
+            phong::Field::LightIntensity,
             Some(2),
             problem,
         );
         expect_err(
             "c0",
             Attenuation::clamped(f(x), T::ONE, T::ONE),
-            "Attenuation::constant",
+            phong::Field::AttenuationConstant,
             None,
             problem,
         );
         expect_err(
             "c1",
             Attenuation::opengl(T::ONE, f(x), T::ONE),
-            "Attenuation::linear",
+            phong::Field::AttenuationLinear,
             None,
             problem,
         );
         expect_err(
             "c2",
             Attenuation::clamped(T::ONE, T::ONE, f(x)),
-            "Attenuation::quadratic",
+            phong::Field::AttenuationQuadratic,
             None,
             problem,
         );
@@ -500,14 +500,14 @@ fn construction_errors<T: Real>() {
             expect_err(
                 "position",
                 Light::point(p, ok, Attenuation::NONE),
-                "Light::position",
+                phong::Field::LightPosition,
                 Some(1),
                 problem,
             );
             expect_err(
                 "direction",
                 Light::directional(p, ok),
-                "Light::towards_light",
+                phong::Field::LightDirection,
                 Some(1),
                 problem,
             );
@@ -516,7 +516,7 @@ fn construction_errors<T: Real>() {
     expect_err(
         "all zero",
         Attenuation::<T>::clamped(T::ZERO, T::ZERO, T::ZERO),
-        "Attenuation::constant",
+        phong::Field::AttenuationConstant,
         None,
         Problem::AllZero,
     );
@@ -524,14 +524,14 @@ fn construction_errors<T: Real>() {
     expect_err(
         "OpenGL c0 = 0",
         Attenuation::<T>::opengl(T::ZERO, T::ONE, T::ONE),
-        "Attenuation::constant",
+        phong::Field::AttenuationConstant,
         None,
         Problem::TooSmall { min },
     );
     expect_err(
         "zero direction",
         Light::directional(Vec3::ZERO, ok),
-        "Light::towards_light",
+        phong::Field::LightDirection,
         None,
         Problem::ZeroLength,
     );
@@ -542,7 +542,7 @@ fn construction_errors<T: Real>() {
     expect_err(
         "huge coefficient",
         Material::new(too_big, ok, ok, T::ONE),
-        "Material::ambient",
+        phong::Field::MaterialAmbient,
         Some(0),
         Problem::TooLarge { limit: lim },
     );
@@ -550,7 +550,7 @@ fn construction_errors<T: Real>() {
     expect_err(
         "R_d + R_w",
         Material::new(ok, half, half, T::ONE),
-        "Material::diffuse + Material::specular",
+        phong::Field::MaterialReflectance,
         Some(0),
         Problem::TooLarge { limit: lim },
     );
@@ -558,12 +558,31 @@ fn construction_errors<T: Real>() {
         Light::directional(Vec3::Z, half).unwrap(),
         Light::directional(Vec3::X, half).unwrap(),
     ];
-    expect_err(
+    let e = expect_err(
         "Σ I_l",
         Scene::new(Spectrum::ZERO, &strong),
-        "Scene::lights",
+        phong::Field::SceneLights,
         Some(0),
         Problem::TooLarge { limit: lim },
+    );
+    assert_eq!(
+        e.light(),
+        Some(1),
+        "the second light takes the sum over the limit"
+    );
+    // The light at fault is named by its index, whatever comes before it; the band by its own.
+    let dim = Light::directional(Vec3::Y, Spectrum::<T, 3>::splat(limit * f(0.25))).unwrap();
+    let mut third = Spectrum::splat(f(0.0));
+    third[2] = limit * f(0.75); // with the two before it, 1.25·limit in band 2 only
+    let late = [dim, dim, Light::directional(Vec3::Z, third).unwrap()];
+    let e = Scene::new(Spectrum::ZERO, &late).unwrap_err();
+    assert_eq!(
+        (e.field(), e.index(), e.light()),
+        (phong::Field::SceneLights, Some(2), Some(2))
+    );
+    assert!(
+        e.to_string().contains("in band 2") && e.to_string().contains("with light 2"),
+        "{e}"
     );
     // The largest accepted values still shade to finite light.
     let max_light = [Light::directional(Vec3::Z, Spectrum::splat(limit)).unwrap()];

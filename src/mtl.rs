@@ -1,0 +1,427 @@
+//! Wavefront `.mtl` material files, read without allocation: each `newmtl` block becomes a
+//! name and a [`Material`].
+//!
+//! The format's illumination models 0–2 *are* this crate's model: `Ka` is `R_a`, `Kd` is
+//! `R_d`, `Ks` is `R_w`, `Ns` is ν, and `illum` says which terms are on. The mapping, and what
+//! is decided where the format or real files are loose:
+//!
+//! | statement | here |
+//! | --- | --- |
+//! | `Ka r g b`, `Kd …`, `Ks …` | the coefficients; one value `Ka r` means `r r r` (as the format says); values above 1 are kept (a file's "light" material may say `Ka 20 20 20`); a missing one is 0 |
+//! | `Ka spectral …`, `Ka xyz …` | an error ([`MtlProblem::Unsupported`]): no conversion to RGB is guessed |
+//! | `Ns ν` | ν; **missing `Ns` means ν = 1** (as tinyobjloader does); **`Ns 0` means ν = 0**: `x⁰ = 1`, a flat specular term `R_w·I_l` wherever the light is in front (Blender writes `Ns 0` with a non-zero `Ks`; that is what it asks for) |
+//! | `illum 0` | "colour on, ambient off": the colour is `Kd`, unlit — here `R_a = Kd`, `R_d = R_w = 0`, so the point shades as `I_a·Kd` (the colour itself under `I_a = 1`) |
+//! | `illum 1` | ambient and diffuse: `Ks` is set to 0 |
+//! | `illum 2` | ambient, diffuse and specular |
+//! | `illum 3`–`10` | as 2; their ray-traced reflection, transparency and glass terms are not this model: ignored and reported ([`Ignored::illum_extras`]) |
+//! | no `illum` | as 2: every coefficient the file gives is used (most files without `illum` give `Ks 0` anyway) |
+//! | `map_*`, `bump`, `disp`, `decal`, `refl`, `norm` | textures: skipped (file names may contain spaces), reported ([`Ignored::textures`]) |
+//! | any other statement (`Ni`, `d`, `Tr`, `Tf`, `Ke`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
+//! | `#` | a comment, also after a statement; blank lines, leading and trailing whitespace are nothing |
+//!
+//! A statement that is not understood is an [`MtlError`] with its line number and text: a
+//! number that does not parse, a wrong count of numbers, a statement before the first
+//! `newmtl`, a `newmtl` without a name, or values that [`Material::new`] rejects (negative,
+//! NaN written as `nan`, above [`value_limit`](crate::value_limit)).
+//!
+//! ```
+//! use phong::mtl::Materials;
+//! let text = "# exported\nnewmtl red\n  Ka 0.1 0 0\n  Kd 0.8 0.1 0.1 # matte\n  Ks 0.5\n  Ns 40\n  illum 2\n\nnewmtl glow\nKd 1 1 1\nillum 0\n";
+//! let mut read = Materials::<f32>::new(text);
+//! let red = read.next().unwrap()?;
+//! assert_eq!(red.name, "red");
+//! assert_eq!(<[f32; 3]>::from(red.material.diffuse()), [0.8, 0.1, 0.1]);
+//! assert_eq!(<[f32; 3]>::from(red.material.specular()), [0.5; 3]);
+//! assert_eq!(red.material.shininess(), 40.0);
+//! let glow = read.next().unwrap()?;
+//! assert_eq!(<[f32; 3]>::from(glow.material.ambient()), [1.0; 3]); // illum 0: the colour, unlit
+//! assert!(glow.material.diffuse().is_zero());
+//! assert!(read.next().is_none());
+//! # Ok::<(), phong::mtl::MtlError<'static>>(())
+//! ```
+
+use crate::{Error, Material, Real, Spectrum};
+use core::fmt;
+
+/// What was not understood in a statement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum MtlProblem {
+    /// A value that is not a decimal number.
+    BadNumber,
+    /// `Ka`/`Kd`/`Ks` need 1 or 3 numbers, `Ns` and `illum` one.
+    WrongCount {
+        /// How many numbers were found.
+        found: usize,
+    },
+    /// `illum` must be an integer from 0 to 10.
+    BadIllum,
+    /// `Ka spectral …` or `Ka xyz …`: a colour form this reader does not convert.
+    Unsupported,
+    /// A material statement before the first `newmtl`.
+    OutsideMaterial,
+    /// `newmtl` without a name.
+    MissingName,
+    /// The block's values, rejected by [`Material::new`]; `line` is the `newmtl` line.
+    Invalid(Error),
+}
+
+/// A statement of an `.mtl` text that could not be read: its line number (from 1), the line
+/// as written, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MtlError<'a> {
+    /// The line number, counting from 1.
+    pub line: usize,
+    /// The line, without its comment and surrounding whitespace.
+    pub statement: &'a str,
+    /// What was wrong.
+    pub problem: MtlProblem,
+}
+
+impl fmt::Display for MtlError<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {} (`{}`): ", self.line, self.statement)?;
+        match self.problem {
+            MtlProblem::BadNumber => f.write_str("a value is not a number"),
+            MtlProblem::WrongCount { found } => {
+                write!(
+                    f,
+                    "{found} numbers, where the statement takes 1 (or 3 for a colour)"
+                )
+            }
+            MtlProblem::BadIllum => f.write_str("illum must be an integer from 0 to 10"),
+            MtlProblem::Unsupported => {
+                f.write_str("spectral and CIE XYZ colours are not converted; give r g b")
+            }
+            MtlProblem::OutsideMaterial => f.write_str("a statement before the first newmtl"),
+            MtlProblem::MissingName => f.write_str("newmtl needs a name"),
+            MtlProblem::Invalid(e) => write!(f, "the material is invalid: {e}"),
+        }
+    }
+}
+
+impl core::error::Error for MtlError<'_> {}
+
+/// What a block said that this model does not use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ignored {
+    /// Texture statements (`map_*`, `bump`, `disp`, `decal`, `refl`, `norm`).
+    pub textures: usize,
+    /// `illum` 3–10: their extra terms (ray-traced reflection, transparency, glass).
+    pub illum_extras: bool,
+    /// Other statements (`Ni`, `d`, `Tr`, `Tf`, `Ke`, PBR extensions, unknown ones).
+    pub statements: usize,
+}
+
+/// One `newmtl` block.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Entry<'a, T> {
+    /// The name after `newmtl` (may contain spaces).
+    pub name: &'a str,
+    /// The line of its `newmtl`, from 1.
+    pub line: usize,
+    /// The material, with the `illum` mapping of the module's table.
+    pub material: Material<T, 3>,
+    /// The `illum` given, if any.
+    pub illum: Option<u8>,
+    /// `Ns` was missing (ν = 1 was used).
+    pub default_shininess: bool,
+    /// What the block said that is not used.
+    pub ignored: Ignored,
+}
+
+/// An iterator over the `newmtl` blocks of an `.mtl` text, in order: each item a block's
+/// [`Entry`] or the first error in it (the iterator then goes on with the next block).
+#[derive(Clone, Debug)]
+pub struct Materials<'a, T> {
+    rest: &'a str,
+    line: usize,
+    /// A `newmtl` already read (its name, line and statement) whose block comes next.
+    next_name: Option<(&'a str, usize, &'a str)>,
+    started: bool,
+    scalar: core::marker::PhantomData<T>,
+}
+
+impl<'a, T: Real> Materials<'a, T> {
+    /// Reads `text` lazily: nothing is parsed before the first `next()`.
+    #[must_use]
+    pub const fn new(text: &'a str) -> Self {
+        Self {
+            rest: text,
+            line: 0,
+            next_name: None,
+            started: false,
+            scalar: core::marker::PhantomData,
+        }
+    }
+
+    /// The next line without comment and surrounding whitespace, with its number; blank
+    /// lines are skipped.
+    fn statement(&mut self) -> Option<(usize, &'a str)> {
+        while !self.rest.is_empty() {
+            let (line, rest) = self.rest.split_once('\n').unwrap_or((self.rest, ""));
+            self.rest = rest;
+            self.line += 1;
+            let code = line.split_once('#').map_or(line, |(code, _)| code).trim();
+            if !code.is_empty() {
+                return Some((self.line, code));
+            }
+        }
+        None
+    }
+}
+
+/// The keyword and the rest of a statement.
+fn split(statement: &str) -> (&str, &str) {
+    statement
+        .split_once(|c: char| c.is_ascii_whitespace())
+        .map_or((statement, ""), |(k, rest)| (k, rest.trim()))
+}
+
+/// The numbers of a statement's arguments (at most 4 are kept; `found` counts all).
+fn numbers(args: &str) -> Result<([f64; 4], usize), MtlProblem> {
+    let mut out = [0.0; 4];
+    let mut found = 0;
+    for word in args.split_ascii_whitespace() {
+        let x: f64 = word.parse().map_err(|_| MtlProblem::BadNumber)?;
+        if let Some(slot) = out.get_mut(found) {
+            *slot = x;
+        }
+        found += 1;
+    }
+    Ok((out, found))
+}
+
+/// `r g b`, or `r` for grey.
+fn colour(args: &str) -> Result<[f64; 3], MtlProblem> {
+    if matches!(split(args).0, "spectral" | "xyz") {
+        return Err(MtlProblem::Unsupported);
+    }
+    match numbers(args)? {
+        ([r, _, _, _], 1) => Ok([r; 3]),
+        ([r, g, b, _], 3) => Ok([r, g, b]),
+        (_, found) => Err(MtlProblem::WrongCount { found }),
+    }
+}
+
+fn one(args: &str) -> Result<f64, MtlProblem> {
+    match numbers(args)? {
+        ([x, ..], 1) => Ok(x),
+        (_, found) => Err(MtlProblem::WrongCount { found }),
+    }
+}
+
+fn is_texture(keyword: &str) -> bool {
+    keyword.starts_with("map_") || matches!(keyword, "bump" | "disp" | "decal" | "refl" | "norm")
+}
+
+/// A block's values while it is read.
+#[derive(Default)]
+struct Block {
+    ka: [f64; 3],
+    kd: [f64; 3],
+    ks: [f64; 3],
+    ns: Option<f64>,
+    illum: Option<u8>,
+    ignored: Ignored,
+}
+
+impl Block {
+    /// Takes one statement of the block.
+    fn take(&mut self, keyword: &str, args: &str) -> Result<(), MtlProblem> {
+        match keyword {
+            "Ka" => self.ka = colour(args)?,
+            "Kd" => self.kd = colour(args)?,
+            "Ks" => self.ks = colour(args)?,
+            "Ns" => self.ns = Some(one(args)?),
+            "illum" => {
+                let x = one(args)?;
+                if !(0.0..=10.0).contains(&x) || x != libm::floor(x) {
+                    return Err(MtlProblem::BadIllum);
+                }
+                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                let n = x as u8; // an integer in [0, 10]
+                self.illum = Some(n);
+                self.ignored.illum_extras = n > 2;
+            }
+            k if is_texture(k) => self.ignored.textures += 1,
+            _ => self.ignored.statements += 1,
+        }
+        Ok(())
+    }
+
+    fn finish<'a, T: Real>(
+        self,
+        name: &'a str,
+        line: usize,
+        statement: &'a str,
+    ) -> Result<Entry<'a, T>, MtlError<'a>> {
+        let s = |a: [f64; 3]| Spectrum(a.map(T::from_f64));
+        let zero = [0.0; 3];
+        let (ka, kd, ks) = match self.illum {
+            Some(0) => (self.kd, zero, zero),
+            Some(1) => (self.ka, self.kd, zero),
+            _ => (self.ka, self.kd, self.ks),
+        };
+        let material = Material::new(s(ka), s(kd), s(ks), T::from_f64(self.ns.unwrap_or(1.0)))
+            .map_err(|e| MtlError {
+                line,
+                statement,
+                problem: MtlProblem::Invalid(e),
+            })?;
+        Ok(Entry {
+            name,
+            line,
+            material,
+            illum: self.illum,
+            default_shininess: self.ns.is_none(),
+            ignored: self.ignored,
+        })
+    }
+}
+
+impl<'a, T: Real> Iterator for Materials<'a, T> {
+    type Item = Result<Entry<'a, T>, MtlError<'a>>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        // Find the block's newmtl (statements before the first one are errors).
+        let (name, line, header) = loop {
+            if let Some(next) = self.next_name.take() {
+                break next;
+            }
+            let (line, statement) = self.statement()?;
+            let (keyword, args) = split(statement);
+            if keyword == "newmtl" {
+                self.started = true;
+                if args.is_empty() {
+                    return Some(Err(MtlError {
+                        line,
+                        statement,
+                        problem: MtlProblem::MissingName,
+                    }));
+                }
+                break (args, line, statement);
+            }
+            if !self.started {
+                return Some(Err(MtlError {
+                    line,
+                    statement,
+                    problem: MtlProblem::OutsideMaterial,
+                }));
+            }
+            // After a nameless newmtl: its block is skipped up to the next newmtl.
+        };
+        let mut block = Block::default();
+        let mut failed = None;
+        while let Some((l, statement)) = self.statement() {
+            let (keyword, args) = split(statement);
+            if keyword == "newmtl" {
+                if args.is_empty() {
+                    failed = failed.or(Some((l, statement, MtlProblem::MissingName)));
+                    continue;
+                }
+                self.next_name = Some((args, l, statement));
+                break;
+            }
+            if let Err(problem) = block.take(keyword, args) {
+                failed = failed.or(Some((l, statement, problem)));
+            }
+        }
+        Some(match failed {
+            Some((line, statement, problem)) => Err(MtlError {
+                line,
+                statement,
+                problem,
+            }),
+            None => block.finish(name, line, header),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn errors(text: &str) -> MtlError<'_> {
+        Materials::<f32>::new(text)
+            .find_map(Result::err)
+            .expect("an error")
+    }
+
+    #[test]
+    fn every_problem_names_its_line_and_statement() {
+        let e = errors("newmtl a\nKd 0.5 x 0.5\n");
+        assert_eq!(
+            (e.line, e.statement, e.problem),
+            (2, "Kd 0.5 x 0.5", MtlProblem::BadNumber)
+        );
+        let e = errors("newmtl a\n\n  Ks 1 2  # two\n");
+        assert_eq!(
+            (e.line, e.problem),
+            (3, MtlProblem::WrongCount { found: 2 })
+        );
+        assert_eq!(e.statement, "Ks 1 2");
+        assert_eq!(errors("Kd 1 1 1\n").problem, MtlProblem::OutsideMaterial);
+        assert_eq!(errors("newmtl\n").problem, MtlProblem::MissingName);
+        assert_eq!(
+            errors("newmtl a\nillum 2.5\n").problem,
+            MtlProblem::BadIllum
+        );
+        assert_eq!(errors("newmtl a\nillum 11\n").problem, MtlProblem::BadIllum);
+        assert_eq!(
+            errors("newmtl a\nKa spectral x.rfl\n").problem,
+            MtlProblem::Unsupported
+        );
+        let e = errors("newmtl a\nKd -1 0 0\n");
+        assert_eq!(e.line, 1, "a rejected material points at its newmtl");
+        let MtlProblem::Invalid(inner) = e.problem else {
+            panic!("{e}")
+        };
+        assert_eq!(
+            (inner.field(), inner.index()),
+            (crate::Field::MaterialDiffuse, Some(0))
+        );
+        assert_eq!(
+            e.to_string(),
+            "line 1 (`newmtl a`): the material is invalid: the material's diffuse coefficient \
+             R_d in band 0 is -1, but it must not be negative"
+        );
+        let e = errors("newmtl a\nNs nan\n");
+        assert!(
+            matches!(e.problem, MtlProblem::Invalid(i) if i.field() == crate::Field::MaterialShininess)
+        );
+    }
+
+    #[test]
+    fn a_failed_block_does_not_stop_the_next() {
+        let mut m = Materials::<f64>::new("newmtl a\nKd x\nnewmtl b\nKd 0.25\n");
+        assert!(m.next().unwrap().is_err());
+        let b = m.next().unwrap().unwrap();
+        assert_eq!((b.name, b.line), ("b", 3));
+        assert_eq!(<[f64; 3]>::from(b.material.diffuse()), [0.25; 3]);
+        assert!(m.next().is_none());
+    }
+
+    #[test]
+    fn illum_decides_the_terms() {
+        let read = |t: &'static str| Materials::<f32>::new(t).next().unwrap().unwrap();
+        let base = "newmtl m\nKa 0.1 0.1 0.1\nKd 0.5 0.5 0.5\nKs 0.25 0.25 0.25\nNs 8\n";
+        let zero = read("newmtl m\nKa 0.1 0.1 0.1\nKd 0.5 0.5 0.5\nKs 0.25 0.25 0.25\nillum 0\n");
+        assert_eq!(<[f32; 3]>::from(zero.material.ambient()), [0.5; 3]);
+        assert!(zero.material.diffuse().is_zero() && zero.material.specular().is_zero());
+        let one = read("newmtl m\nKa 0.1 0.1 0.1\nKd 0.5 0.5 0.5\nKs 0.25 0.25 0.25\nillum 1\n");
+        assert_eq!(<[f32; 3]>::from(one.material.ambient()), [0.1; 3]);
+        assert!(one.material.specular().is_zero());
+        let two = read("newmtl m\nKs 0.25 0.25 0.25\nillum 2\nNs 0\n");
+        assert_eq!(
+            (two.material.shininess(), two.default_shininess),
+            (0.0, false)
+        );
+        let four = read("newmtl m\nKs 0.25 0.25 0.25\nillum 4\n");
+        assert!(four.ignored.illum_extras && four.default_shininess);
+        assert_eq!(four.material.shininess(), 1.0);
+        let none = read(base);
+        assert_eq!((none.illum, none.material.shininess()), (None, 8.0));
+        assert_eq!(<[f32; 3]>::from(none.material.specular()), [0.25; 3]);
+    }
+}
