@@ -243,11 +243,17 @@ impl fmt::Display for Error {
             (_, Some(i)) => write!(f, " in band {i} is ")?,
             (_, None) => f.write_str(" is ")?,
         }
+        // A value that is exactly an f32 (every f32 input is) prints in f32's shortest form,
+        // so an f32 user reads back what they wrote; large and tiny values in exponent form.
+        #[allow(clippy::cast_possible_truncation, reason = "compared back exactly")]
+        let single = self.value as f32;
         let v = self.value.abs();
-        if v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0)) {
-            write!(f, "{:e}", self.value)?;
-        } else {
-            write!(f, "{}", self.value)?;
+        let exponent = v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0));
+        match (f64::from(single) == self.value, exponent) {
+            (true, true) => write!(f, "{single:e}")?,
+            (true, false) => write!(f, "{single}")?,
+            (false, true) => write!(f, "{:e}", self.value)?,
+            (false, false) => write!(f, "{}", self.value)?,
         }
         if let Some(l) = self.light {
             write!(f, " with light {l}")?;

@@ -205,6 +205,8 @@ mod error;
 #[cfg(feature = "arbitrary")]
 mod fuzzing;
 mod illumination;
+#[cfg(any(feature = "mint", feature = "approx"))]
+mod interop;
 mod lambert;
 pub mod led;
 mod light;
@@ -216,6 +218,8 @@ pub mod precision;
 mod reflect;
 mod scalar;
 mod scene;
+#[cfg(feature = "serde")]
+mod serialization;
 mod spectrum;
 mod specular;
 #[cfg(feature = "proptest")]

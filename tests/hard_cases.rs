@@ -313,11 +313,13 @@ fn extreme_lengths<T: Real>() {
             scale,
             4.0 * eps::<T>() * scale + 4.0 * eta::<T>(),
         );
-        for (c, want) in v64(u).into_iter().zip([1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0]) {
-            // A subnormal input carries fewer bits: its own rounding to T dominates there.
-            let input_rounding = 2.0 * eta::<T>() / (scale / 3.0);
-            assert_close("unit component", c, want, 4.0 * eps::<T>() + input_rounding);
-        }
+        // A subnormal input carries fewer bits: its own rounding to T dominates there.
+        let input_rounding = 2.0 * eta::<T>() / (scale / 3.0);
+        approx::assert_abs_diff_eq!(
+            Vec3::from(v64(u)),
+            Vec3::new(1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0),
+            epsilon = 4.0 * eps::<T>() + input_rounding
+        );
     }
     // In the evaluator: a normal of each length, a light and an eye at each distance.
     let m = shiny::<T>(20.0);

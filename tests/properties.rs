@@ -48,10 +48,14 @@ fn reflect_invariants<T: Real>(n: [f64; 3], r: [f64; 3]) -> Result<(), TestCaseE
             tol,
         )?;
     }
-    let back = reflect(nt, s);
-    for (i, (bi, ri)) in v64(back).into_iter().zip(v64(rt)).enumerate() {
-        prop_close(&format!("reflect twice [{i}]"), bi, ri, 2.0 * tol)?;
-    }
+    // Reflecting twice gives r back, componentwise (phong's `approx` impls).
+    let (back, want) = (Vec3::from(v64(reflect(nt, s))), Vec3::from(v64(rt)));
+    prop_assert!(
+        approx::abs_diff_eq!(back, want, epsilon = 2.0 * tol),
+        "reflect twice: {:?} vs {:?}",
+        back,
+        want
+    );
     Ok(())
 }
 
