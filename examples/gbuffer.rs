@@ -237,13 +237,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut rgb = Vec::with_capacity(WIDTH * HEIGHT * 3);
     for px in &image {
-        rgb.extend(px.bands().map(support::encode_srgb));
+        rgb.extend(px.bands().map(phong::srgb::encode_u8));
     }
-    let file = std::io::BufWriter::new(std::fs::File::create(&out_path)?);
-    let mut encoder = png::Encoder::new(file, WIDTH as u32, HEIGHT as u32);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.write_header()?.write_image_data(&rgb)?;
+    support::write_png(&out_path, WIDTH, HEIGHT, &rgb)?;
     println!("wrote {out_path}");
     Ok(())
 }

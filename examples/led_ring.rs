@@ -87,11 +87,5 @@ fn cell(i: usize) -> (usize, usize) {
 
 /// An LED's linear PWM duty as an sRGB terminal colour.
 fn duty_to_srgb(duty: u8) -> u8 {
-    let l = f32::from(duty) / 255.0;
-    let s = if l <= 0.003_130_8 {
-        12.92 * l
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5) as u8
+    phong::srgb::encode_u8(f32::from(duty) / 255.0)
 }

@@ -77,11 +77,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("panel {}: {name}; effects {:?}", k + 1, shader.terms());
     }
     // The gaps stay black (zero-initialised).
-    let file = std::io::BufWriter::new(std::fs::File::create(&out)?);
-    let mut encoder = png::Encoder::new(file, width as u32, PANEL as u32);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.write_header()?.write_image_data(&rgb)?;
+    support::write_png(&out, width, PANEL, &rgb)?;
     println!("wrote {out}");
     Ok(())
 }
@@ -99,7 +95,7 @@ fn pixel(shader: &Shader<'_, f32, 3>, x: usize, y: usize) -> [u8; 3] {
             }
         }
     }
-    sum.map(|s| support::encode_srgb(s / (SAMPLES * SAMPLES) as f32))
+    sum.map(|s| phong::srgb::encode_u8(s / (SAMPLES * SAMPLES) as f32))
 }
 
 /// The light seen along the ray through `(u, v) ∈ [0, 1]²` of the image plane.

@@ -222,6 +222,7 @@ mod scene;
 mod serialization;
 mod spectrum;
 mod specular;
+pub mod srgb;
 #[cfg(feature = "proptest")]
 pub mod strategy;
 mod tolerance;

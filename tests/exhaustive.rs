@@ -302,3 +302,37 @@ fn elementary_f64_sampled() {
     assert!(worst_exp <= ELEMENTARY_F64_ULPS, "exp f64: {worst_exp} ulp");
     assert!(worst_ln <= ELEMENTARY_F64_ULPS, "ln_1p f64: {worst_ln} ulp");
 }
+
+/// Where an f32 input's code may legitimately go either way: its encoded value, times 255,
+/// within this of a half-integer. f32's `powf` and the two roundings put the encoded value
+/// within 3 ε (3.6·10⁻⁷) of the formula, i.e. 9·10⁻⁵ codes at the top: 10⁻⁴ covers that.
+const SRGB_AMBIGUOUS: f64 = 1e-4;
+
+/// `srgb::encode_u8` over every f32 in [0, 1]: the code the standard's formula gives in f64,
+/// except within [`SRGB_AMBIGUOUS`] of a boundary; and never decreasing.
+#[test]
+fn srgb_codes_over_every_f32_in_unit_interval() {
+    let step = stride();
+    let (mut checked, mut ambiguous, mut prev) = (0u64, 0u64, 0u8);
+    let mut bits = 0;
+    while bits <= ONE_BITS {
+        let l = f32::from_bits(bits);
+        let code = phong::srgb::encode_u8(l);
+        let x = f64::from(l);
+        let s = if x <= 0.003_130_8 {
+            12.92 * x
+        } else {
+            1.055 * x.powf(1.0 / 2.4) - 0.055
+        } * 255.0;
+        if (s - s.floor() - 0.5).abs() < SRGB_AMBIGUOUS {
+            ambiguous += 1;
+        } else {
+            assert_eq!(code, (s + 0.5).floor() as u8, "L = {l:e}");
+        }
+        assert!(code >= prev, "not monotone at L = {l:e}");
+        prev = code;
+        checked += 1;
+        bits += step;
+    }
+    println!("srgb: {checked} inputs, {ambiguous} within {SRGB_AMBIGUOUS} code of a boundary");
+}

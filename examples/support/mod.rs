@@ -1,12 +1,16 @@
 //! What the examples share.
 
-/// Linear intensity → 8-bit sRGB (IEC 61966-2-1's piecewise curve), clamped to `[0, 1]` first.
-pub fn encode_srgb(linear: f32) -> u8 {
-    let l = linear.clamp(0.0, 1.0);
-    let s = if l <= 0.003_130_8 {
-        12.92 * l
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    };
-    (s * 255.0 + 0.5) as u8
+/// Writes 8-bit RGB pixels (row-major, `width × height × 3` bytes) as a PNG file.
+pub fn write_png(
+    path: &str,
+    width: usize,
+    height: usize,
+    rgb: &[u8],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut encoder = png::Encoder::new(file, u32::try_from(width)?, u32::try_from(height)?);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.write_header()?.write_image_data(rgb)?;
+    Ok(())
 }
