@@ -1,4 +1,4 @@
-//! 7.2.4 distance attenuation, in the seed's clamped variant and OpenGL's.
+//! 7.2.4 distance attenuation, in the lecture's clamped variant and OpenGL's.
 
 use crate::Real;
 use crate::error::{Error, Field, Problem, check_coefficient, value_limit};
@@ -6,7 +6,7 @@ use crate::error::{Error, Field, Problem, check_coefficient, value_limit};
 /// Which form of the attenuation factor a light uses (7.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Falloff {
-    /// The seed's heuristic `min(1/(c0 + c1·d + c2·d²), 1)`: never amplifies.
+    /// The lecture's heuristic `min(1/(c0 + c1·d + c2·d²), 1)`: never amplifies.
     Clamped,
     /// OpenGL's `1/(c0 + c1·d + c2·d²)` without the min; amplifies near the light when `c0 < 1`.
     OpenGl,
@@ -34,7 +34,7 @@ pub struct Attenuation<T> {
     constant: T,
     linear: T,
     quadratic: T,
-    /// 1 for [`Falloff::Clamped`], `MAX` for [`Falloff::OpenGl`]: the min of the seed,
+    /// 1 for [`Falloff::Clamped`], `MAX` for [`Falloff::OpenGl`]: the lecture's min,
     /// applied branch-free (for OpenGL the factor never exceeds `1/c0 ≤ value_limit < MAX`).
     cap: T,
 }
@@ -48,7 +48,7 @@ impl<T: Real> Attenuation<T> {
         cap: T::ONE,
     };
 
-    /// The inverse-square law (7.1) with the seed's clamp: `c = (0, 0, 1)`, `min(1/d², 1)`.
+    /// The inverse-square law (7.1) with the lecture's clamp: `c = (0, 0, 1)`, `min(1/d², 1)`.
     pub const INVERSE_SQUARE: Self = Self {
         constant: T::ZERO,
         linear: T::ZERO,
@@ -56,7 +56,7 @@ impl<T: Real> Attenuation<T> {
         cap: T::ONE,
     };
 
-    /// The seed's clamped factor `min(1/(c0 + c1·d + c2·d²), 1)`.
+    /// The lecture's clamped factor `min(1/(c0 + c1·d + c2·d²), 1)`.
     ///
     /// # Errors
     /// A coefficient that is NaN, ±∞, negative or above [`value_limit`]; all three 0.
@@ -66,7 +66,7 @@ impl<T: Real> Attenuation<T> {
 
     /// OpenGL's factor `1/(c0 + c1·d + c2·d²)` without the clamp (OpenGL's
     /// `GL_CONSTANT_ATTENUATION`, `GL_LINEAR_ATTENUATION`, `GL_QUADRATIC_ATTENUATION`).
-    /// Choose `c0 ≥ 1` to prevent amplification, as the seed remarks.
+    /// Choose `c0 ≥ 1` to prevent amplification, as the lecture remarks.
     ///
     /// # Errors
     /// As [`clamped`](Self::clamped), and `c0` must be at least `1/value_limit` so that the

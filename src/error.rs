@@ -279,7 +279,7 @@ impl core::error::Error for Error {}
 ///
 /// With every intensity sum and every coefficient sum at most this value, every product and
 /// sum the evaluator forms stays below about `MAX/16`, so validated data can never produce ∞ or NaN
-/// (SPEC decision 7).
+/// (decision 7).
 ///
 /// ```
 /// assert_eq!(phong::value_limit::<f32>(), 2.0_f32.powi(62));

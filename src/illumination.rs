@@ -618,7 +618,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
     }
 }
 
-/// SPEC's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
+/// the model's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
 /// returns which lanes need the robust form (always none when `ROBUST`).
 ///
 /// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
@@ -747,7 +747,7 @@ fn lanes<
     }
     for i in 0..L {
         for band in 0..N {
-            // SPEC decision 5: no normal, no diffuse, no specular.
+            // decision 5: no normal, no diffuse, no specular.
             out[i][band] = if n_ok[i] {
                 total[band][i]
             } else {
@@ -786,7 +786,7 @@ impl<T: Real, const L: usize> Soa<T, L> {
 }
 
 /// The light `l` as lane `i` sees it: the unit vector towards it, its attenuation factor, and
-/// whether the direction exists (SPEC decision 5: a light at the point contributes nothing).
+/// whether the direction exists (decision 5: a light at the point contributes nothing).
 #[derive(Clone, Copy)]
 struct Reach<T> {
     r: Vec3<T>,
@@ -823,7 +823,7 @@ fn add<
 ) -> bool {
     let fx = E::EFFECTS;
     let n_dot_r = n.dot(to.r);
-    // SPEC decision 1: a light behind or grazing gives neither diffuse nor specular light.
+    // decision 1: a light behind or grazing gives neither diffuse nor specular light.
     let front = to.found & (n_dot_r > T::ZERO);
     // One point at a time, a light that gives nothing is skipped (it would add +0); in a
     // batch the lanes run in step and select instead. Diffuse alone is not worth a branch

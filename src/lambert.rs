@@ -7,7 +7,7 @@ use crate::{Real, Vec3};
 ///
 /// The diffuse light of one source is `lambert(n, r) · I_l · R_d`; it does not depend on the
 /// eye. Lambert's law holds for φ ≤ 90°, so a light behind the surface gives 0 rather than
-/// negative light (SPEC decision 1), and rounding above 1 for unit inputs is cut back to 1.
+/// negative light (decision 1), and rounding above 1 for unit inputs is cut back to 1.
 ///
 /// Preconditions: `normal` and `to_light` have unit length (`debug_assert!` within
 /// [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)).

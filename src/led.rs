@@ -1,4 +1,4 @@
-//! The explicit output step for LEDs (SPEC decision 8): clamp to `[0, 1]`, global
+//! The explicit output step for LEDs (decision 8): clamp to `[0, 1]`, global
 //! brightness, gamma, quantisation to `[u8; N]`, an optional keep-lit rule, and RGB → RGBW.
 //!
 //! The evaluator returns *linear* light, possibly above 1. An LED's PWM duty is also linear in

@@ -13,10 +13,10 @@
 //! I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )
 //!
 //! S_l  = clamp(v·s_l, 0, 1)^ν  if n·r_l > 0, else 0         s_l = 2(n·r_l)n − r_l
-//! f_l  = min(1/(c0 + c1·d + c2·d²), 1)  (seed)  or  1/(c0 + c1·d + c2·d²)  (OpenGL)
+//! f_l  = min(1/(c0 + c1·d + c2·d²), 1)  (lecture) or  1/(c0 + c1·d + c2·d²)  (OpenGL)
 //! ```
 //!
-//! | seed | meaning | here |
+//! | lecture | meaning | here |
 //! | --- | --- | --- |
 //! | `P` | surface point | `point` |
 //! | `n_P` | unit surface normal | `normal` (any length; normalised by the evaluator) |
@@ -68,7 +68,7 @@
 //!
 //! ## Decisions where the lecture is silent
 //!
-//! These follow `SPEC.md` of the project; each is also stated where it applies.
+//! Numbered, so that the rest of these docs can cite them; each is also stated where it applies.
 //!
 //! 1. **Back faces**: both cosines are clamped at 0, and a light with `n·r_l ≤ 0` (behind or
 //!    exactly grazing) gives no specular light either (as OpenGL does).
@@ -83,7 +83,7 @@
 //!    [`Vec3::direction_to`]). The term functions ([`lambert`], [`phong`], …) take unit
 //!    vectors as a precondition, checked by `debug_assert!` within [`UNIT_TOLERANCE`].
 //! 7. **Validation** happens once, in the constructors, which return [`Error`] naming the
-//!    field, the band or component, the value and the [`Problem`]. Beyond SPEC: every value
+//!    field, the band or component, the value and the [`Problem`]. Beyond the lecture: every value
 //!    and every per-band sum of a scene's light is limited to [`value_limit`] (`√MAX/4`) so
 //!    that no product can overflow, and OpenGL attenuation needs `c0 ≥ 1/value_limit` (not
 //!    just `c0 > 0`) so that `1/c0` is finite and bounded.
@@ -111,7 +111,7 @@
 //! Every term function and the evaluator have a measured, enforced error bound in f32 and f64
 //! against a double-double reference: see [`precision`]. In short, for well-posed scenes the
 //! evaluator is within 32 ε (f32) and 16 ε (f64) of the exact model, per band, relative to
-//! SPEC's bound B. The highlight uses a cancellation-free form of `1 − cos` by default
+//! decision 9's bound B. The highlight uses a cancellation-free form of `1 − cos` by default
 //! ([`Highlight::Stable`]), so its error grows like `√ν·ε`, not `ν·ε`; the textbook form is
 //! available as [`Naive`] and [`Powf`].
 //!
@@ -183,9 +183,13 @@
 //! rounded bits, but a loop around it can be vectorised, which is what makes
 //! [`Shader::shade_batch`] fast; without it (`default-features = false`, what firmware uses)
 //! the crate is `no_std`. `rgb` adds conversions into the `rgb` crate's pixel types (what
-//! smart-leds drivers take); `proptest` adds the module `strategy` and `arbitrary` the
-//! `Arbitrary` impls, both with the module `case` (they need `std`). MSRV: Rust 1.85
-//! (edition 2024).
+//! smart-leds drivers take); `mint` converts [`Vec3`] and [`Rgb`] to and from `mint`'s types
+//! (and so glam's, nalgebra's, cgmath's, euclid's); `serde` serialises the owned data,
+//! deserialising through the validating constructors; `approx` implements its comparison
+//! traits for [`Vec3`] and [`Spectrum`]; `proptest` adds the module `strategy` and `arbitrary`
+//! the `Arbitrary` impls, both with the module `case` (they need `std`). Without features:
+//! [`mtl`] reads Wavefront material files, [`srgb`] encodes linear light for images. MSRV:
+//! Rust 1.85 (edition 2024).
 
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]

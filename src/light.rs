@@ -14,7 +14,7 @@ pub enum Source<T> {
         attenuation: Attenuation<T>,
     },
     /// A light at infinity (OpenGL's `w = 0`, direct sunlight): fixed `r_l`, `f_l = 1`
-    /// (SPEC decision 4).
+    /// (decision 4).
     Directional {
         /// The unit vector towards the light, `r_l`.
         towards_light: Vec3<T>,

@@ -42,7 +42,7 @@ pub(crate) struct Reflects {
 
 impl<T: Real, const N: usize> Material<T, N> {
     /// A material with ambient, diffuse and specular reflection coefficients and the specular
-    /// exponent ν (`shininess`): the seed's Phong specular term. Pick Blinn–Phong with
+    /// exponent ν (`shininess`): the lecture's Phong specular term. Pick Blinn–Phong with
     /// [`with_specular_model`](Self::with_specular_model).
     ///
     /// ν = 5 gives a broad, soft highlight, ν = 40 a small, sharp one (7.2.3); ν = 0 is legal

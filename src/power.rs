@@ -426,7 +426,7 @@ impl<T: Real> Power<T> for Schlick {
     fn pow(nu: &T, base: Base<T>) -> T {
         // For ν > 0 the denominator ν·h + t is positive: h and t are in [0, 1] with h + t ≈ 1.
         let s = (base.cos / (*nu * base.one_minus_cos + base.cos)).min(T::ONE);
-        // SPEC decision 3, also at t = 0 (where the formula is 0/0); a select, not a branch.
+        // decision 3, also at t = 0 (where the formula is 0/0); a select, not a branch.
         if *nu == T::ZERO { T::ONE } else { s }
     }
 

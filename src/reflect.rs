@@ -10,7 +10,7 @@ use crate::{Real, Vec3};
 ///
 /// - `r = n` gives `s = n`; `r ⊥ n` gives `s = −r` (grazing light).
 /// - A light behind the surface (`n·r < 0`) gives a mirror direction below the surface too;
-///   the evaluator never uses it (SPEC decision 1).
+///   the evaluator never uses it (decision 1).
 /// - Reflecting twice gives `r` back (within rounding).
 ///
 /// Accuracy: each component within `3ε·|r|` of the exact mirror image of the given `r` about

@@ -7,7 +7,7 @@ use crate::{Light, Material, Real, Spectrum, Vec3};
 /// The ambient light `I_a` of a scene and its lights, borrowed (no allocation), validated
 /// once at construction.
 ///
-/// Shading evaluates SPEC's total, per band:
+/// Shading evaluates the model's total, per band:
 ///
 /// `I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )`
 ///
@@ -105,7 +105,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         }
     }
 
-    /// The light leaving `point` towards `eye`, per band (SPEC's total).
+    /// The light leaving `point` towards `eye`, per band (the model's total).
     ///
     /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
     /// terms of [`effects`](Self::effects), with the default knobs; the result is identical to
@@ -114,7 +114,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// use [`Shader::shade_batch`].
     ///
     /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
-    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (SPEC decision 5): a
+    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (decision 5): a
     /// zero or non-finite normal leaves only the ambient part; a light at the point
     /// contributes nothing; an eye at the point removes the specular part.
     #[inline]

@@ -1,4 +1,4 @@
-//! [`Spectrum`]: one value per wavelength band (Remark 7.6 of the seed).
+//! [`Spectrum`]: one value per wavelength band (Remark 7.6 of the lecture).
 
 use crate::Real;
 use core::ops::{Add, AddAssign, Index, IndexMut, Mul};

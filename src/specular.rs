@@ -8,13 +8,13 @@ use crate::{Real, Vec3};
 
 /// Which specular lobe a [`Material`](crate::Material) uses.
 ///
-/// - [`Phong`](Self::Phong) (the seed, 7.2.3): `S = clamp(v·s, 0, 1)^ν`, `s = 2(n·r)n − r`.
-/// - [`BlinnPhong`](Self::BlinnPhong) (optional variant of SPEC): `S = clamp(n·h, 0, 1)^ν`,
+/// - [`Phong`](Self::Phong) (the lecture, 7.2.3): `S = clamp(v·s, 0, 1)^ν`, `s = 2(n·r)n − r`.
+/// - [`BlinnPhong`](Self::BlinnPhong) (an optional variant): `S = clamp(n·h, 0, 1)^ν`,
 ///   `h = normalize(r + v)` — what OpenGL's fixed-function pipeline uses. For the same ν its
 ///   highlight is broader than Phong's (roughly, Phong's ν matches Blinn–Phong's 4ν).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Specular {
-    /// The seed's model, around the mirror direction.
+    /// The lecture's model, around the mirror direction.
     #[default]
     Phong,
     /// Around the half vector between light and eye.
@@ -22,7 +22,7 @@ pub enum Specular {
 }
 
 /// Phong's specular factor `S = clamp(v·s, 0, 1)^ν` with `s = 2(n·r)n − r`, and `S = 0` when
-/// the light is not in front of the surface (`n·r ≤ 0`) (7.2.3, SPEC decisions 1–3).
+/// the light is not in front of the surface (`n·r ≤ 0`) (7.2.3, decisions 1–3).
 ///
 /// The specular light of one source is `S · I_l · R_w`.
 ///
@@ -56,7 +56,7 @@ pub fn phong<T: Real>(normal: Vec3<T>, to_light: Vec3<T>, to_eye: Vec3<T>, shini
 }
 
 /// Blinn–Phong's specular factor `S = clamp(n·h, 0, 1)^ν` with `h = normalize(r + v)`, and
-/// `S = 0` when `n·r ≤ 0` (SPEC optional variant).
+/// `S = 0` when `n·r ≤ 0` (the optional variant).
 ///
 /// Preconditions as for [`phong`].
 ///

@@ -51,7 +51,7 @@ impl<T: Real> Vec3<T> {
         Self::new(v, v, v)
     }
 
-    /// Dot product `a·b = aₓbₓ + a_yb_y + a_zb_z` (the seed's `aᵀ·b`).
+    /// Dot product `a·b = aₓbₓ + a_yb_y + a_zb_z` (the lecture's `aᵀ·b`).
     #[inline]
     #[must_use]
     pub fn dot(self, other: Self) -> T {
