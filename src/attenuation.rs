@@ -5,10 +5,13 @@ use crate::error::{Error, Field, Problem, check_coefficient, value_limit};
 
 /// Which form of the attenuation factor a light uses (7.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Falloff {
     /// The lecture's heuristic `min(1/(c0 + c1·d + c2·d²), 1)`: never amplifies.
     Clamped,
     /// OpenGL's `1/(c0 + c1·d + c2·d²)` without the min; amplifies near the light when `c0 < 1`.
+    #[cfg_attr(feature = "serde", serde(rename = "opengl"))]
     OpenGl,
 }
 

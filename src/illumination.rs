@@ -33,6 +33,7 @@ use core::marker::PhantomData;
 /// assert!(!DiffuseOnly::EFFECTS.contains(Effects::ALL));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Effects {
     /// 7.2.1: `I_a·R_a`.
     pub ambient: bool,

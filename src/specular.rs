@@ -13,6 +13,8 @@ use crate::{Real, Vec3};
 ///   `h = normalize(r + v)` — what OpenGL's fixed-function pipeline uses. For the same ν its
 ///   highlight is broader than Phong's (roughly, Phong's ν matches Blinn–Phong's 4ν).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Specular {
     /// The lecture's model, around the mirror direction.
     #[default]

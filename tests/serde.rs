@@ -37,6 +37,20 @@ fn every_type_round_trips() {
         .unwrap(),
     );
     round_trip(Light::directional(Vec3::new(0.0_f64, 3.0, 4.0), Spectrum::<f64, 1>::ONE).unwrap());
+    round_trip(Specular::BlinnPhong);
+    round_trip(phong::Falloff::OpenGl);
+    round_trip(phong::Effects {
+        diffuse: true,
+        ..phong::Effects::NONE
+    });
+    assert_eq!(
+        serde_json::to_string(&phong::Falloff::OpenGl).unwrap(),
+        "\"opengl\""
+    );
+    assert_eq!(
+        serde_json::to_string(&Specular::BlinnPhong).unwrap(),
+        "\"blinn_phong\""
+    );
 }
 
 #[test]
