@@ -177,14 +177,6 @@ impl<'de, T: Real, const N: usize> Deserialize<'de> for Spectrum<T, N> {
     }
 }
 
-#[derive(Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-enum Model {
-    #[default]
-    Phong,
-    BlinnPhong,
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, bound = "")]
 struct RawMaterial<T: Real, const N: usize> {
@@ -193,7 +185,7 @@ struct RawMaterial<T: Real, const N: usize> {
     specular: Bands<T, N>,
     shininess: Num<T>,
     #[serde(default)]
-    model: Model,
+    model: Specular,
 }
 
 #[derive(Serialize)]
@@ -203,7 +195,7 @@ struct MaterialOut<T: Real, const N: usize> {
     diffuse: Spectrum<T, N>,
     specular: Spectrum<T, N>,
     shininess: Num<T>,
-    model: Model,
+    model: Specular,
 }
 
 impl<T: Real, const N: usize> Serialize for Material<T, N> {
@@ -213,10 +205,7 @@ impl<T: Real, const N: usize> Serialize for Material<T, N> {
             diffuse: self.diffuse(),
             specular: self.specular(),
             shininess: Num(self.shininess()),
-            model: match self.specular_model() {
-                Specular::Phong => Model::Phong,
-                Specular::BlinnPhong => Model::BlinnPhong,
-            },
+            model: self.specular_model(),
         }
         .serialize(s)
     }
@@ -229,10 +218,7 @@ impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {
         let ambient = raw.ambient.exactly(Field::MaterialAmbient)?;
         let diffuse = raw.diffuse.exactly(Field::MaterialDiffuse)?;
         let specular = raw.specular.exactly(Field::MaterialSpecular)?;
-        let model = match raw.model {
-            Model::Phong => Specular::Phong,
-            Model::BlinnPhong => Specular::BlinnPhong,
-        };
+        let model = raw.model;
         Material::new(
             Spectrum(ambient),
             Spectrum(diffuse),
@@ -244,20 +230,11 @@ impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {
     }
 }
 
-#[derive(Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-enum FalloffForm {
-    #[default]
-    Clamped,
-    #[serde(rename = "opengl")]
-    OpenGl,
-}
-
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields, bound = "")]
 struct RawAttenuation<T: Real> {
-    #[serde(default)]
-    falloff: FalloffForm,
+    #[serde(default = "clamped")]
+    falloff: Falloff,
     constant: Num<T>,
     linear: Num<T>,
     quadratic: Num<T>,
@@ -266,10 +243,7 @@ struct RawAttenuation<T: Real> {
 impl<T: Real> Serialize for Attenuation<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         RawAttenuation {
-            falloff: match self.falloff() {
-                Falloff::Clamped => FalloffForm::Clamped,
-                Falloff::OpenGl => FalloffForm::OpenGl,
-            },
+            falloff: self.falloff(),
             constant: Num(self.constant()),
             linear: Num(self.linear()),
             quadratic: Num(self.quadratic()),
@@ -283,8 +257,8 @@ impl<'de, T: Real> Deserialize<'de> for Attenuation<T> {
         let raw = RawAttenuation::<T>::deserialize(d)?;
         let (c0, c1, c2) = (raw.constant.0, raw.linear.0, raw.quadratic.0);
         match raw.falloff {
-            FalloffForm::Clamped => Attenuation::clamped(c0, c1, c2),
-            FalloffForm::OpenGl => Attenuation::opengl(c0, c1, c2),
+            Falloff::Clamped => Attenuation::clamped(c0, c1, c2),
+            Falloff::OpenGl => Attenuation::opengl(c0, c1, c2),
         }
         .map_err(de::Error::custom)
     }
@@ -303,6 +277,10 @@ enum RawLight<T: Real, const N: usize> {
         towards_light: Bands<T, 3>,
         intensity: Bands<T, N>,
     },
+}
+
+const fn clamped() -> Falloff {
+    Falloff::Clamped
 }
 
 fn no_attenuation<T: Real>() -> Attenuation<T> {
