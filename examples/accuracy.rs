@@ -10,159 +10,43 @@
 
 #[path = "support/plot.rs"]
 mod plot;
+#[path = "support/scene_set.rs"]
+mod scene_set;
 
 use phong::led::quantise;
 use phong::{
-    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt,
-    FastInvSqrt, FastPow, Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf,
-    Real, Scene, Schlick, Spectrum, Table, Vec3,
+    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt, FastInvSqrt, FastPow,
+    Full, IntegerPower, Naive, Normalizer, Power, Powf, Real, Schlick, Table,
 };
+use scene_set::{Built, EYE, scenes, sphere_points, v};
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::Instant;
 
-/// One scene: lights, a material, and the points (with normals) of a unit sphere seen by it.
-struct SceneSpec {
-    lights: Vec<([f64; 3], [f64; 3], [f64; 3])>, // position, intensity, attenuation c
-    ambient: [f64; 3],
-    material: [[f64; 3]; 3],
-    shininess: f64,
-}
-
-const EYE: [f64; 3] = [0.0, 0.0, 5.0];
-
-/// SplitMix64, so the scene set is the same on every run and machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
-fn scenes(count: usize) -> Vec<SceneSpec> {
-    let mut rng = Rng(0x6163_6375_7261_6379);
-    const NUS: [f64; 6] = [5.0, 10.0, 20.0, 40.0, 80.0, 128.0];
-    (0..count)
+/// Runs `pass` once to warm up and `repeats` times timed: every output band as f64 and the
+/// median ns per evaluation.
+fn time<T: Real>(
+    b: &Built<T>,
+    repeats: usize,
+    mut pass: impl FnMut(&mut Vec<[T; 3]>),
+) -> (Vec<f64>, f64) {
+    let evaluations = b.materials.len() * b.points.len();
+    let mut out = Vec::with_capacity(evaluations);
+    pass(&mut out);
+    let mut times: Vec<f64> = (0..repeats)
         .map(|_| {
-            let lights = (0..1 + (rng.next() * 3.0) as usize)
-                .map(|_| {
-                    let pos = [
-                        rng.range(-4.0, 4.0),
-                        rng.range(-4.0, 4.0),
-                        rng.range(1.0, 6.0),
-                    ];
-                    let i = [0; 3].map(|_| rng.range(0.2, 1.0));
-                    (pos, i, [1.0, rng.range(0.0, 0.2), rng.range(0.0, 0.05)])
-                })
-                .collect();
-            SceneSpec {
-                lights,
-                ambient: [0; 3].map(|_| rng.range(0.0, 0.15)),
-                material: [
-                    [0; 3].map(|_| rng.range(0.0, 0.3)),
-                    [0; 3].map(|_| rng.range(0.2, 0.8)),
-                    [0; 3].map(|_| rng.range(0.1, 0.6)),
-                ],
-                shininess: NUS[(rng.next() * NUS.len() as f64) as usize],
-            }
+            out.clear();
+            let start = Instant::now();
+            pass(&mut out);
+            black_box(&out);
+            start.elapsed().as_secs_f64() * 1e9 / evaluations as f64
         })
-        .collect()
-}
-
-/// Points on the visible half of the unit sphere, on a fixed spiral.
-fn sphere_points(count: usize) -> Vec<[f64; 3]> {
-    (0..count)
-        .map(|i| {
-            let z = 1.0 - (i as f64 + 0.5) / count as f64; // visible hemisphere, z in (0, 1)
-            let r = (1.0 - z * z).sqrt();
-            let a = i as f64 * 2.399_963_229_728_653;
-            [r * a.cos(), r * a.sin(), z]
-        })
-        .collect()
-}
-
-fn v<T: Real>(a: [f64; 3]) -> Vec3<T> {
-    Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]))
-}
-
-fn sp<T: Real>(a: [f64; 3]) -> Spectrum<T, 3> {
-    Spectrum::from(a.map(T::from_f64))
-}
-
-/// The scenes of the set, built in `T`, and the sphere points.
-struct Built<T> {
-    lights: Vec<Vec<Light<T, 3>>>,
-    materials: Vec<Material<T, 3>>,
-    ambient: Vec<Spectrum<T, 3>>,
-    points: Vec<Vec3<T>>,
-}
-
-impl<T: Real> Built<T> {
-    fn new(specs: &[SceneSpec], pts: &[[f64; 3]]) -> Self {
-        let light = |&(p, i, c): &([f64; 3], [f64; 3], [f64; 3])| {
-            let a = Attenuation::clamped(T::from_f64(c[0]), T::from_f64(c[1]), T::from_f64(c[2]))
-                .unwrap();
-            Light::point(v(p), sp(i), a).unwrap()
-        };
-        Self {
-            lights: specs
-                .iter()
-                .map(|s| s.lights.iter().map(light).collect())
-                .collect(),
-            materials: specs
-                .iter()
-                .map(|s| {
-                    Material::new(
-                        sp(s.material[0]),
-                        sp(s.material[1]),
-                        sp(s.material[2]),
-                        T::from_f64(s.shininess),
-                    )
-                    .unwrap()
-                })
-                .collect(),
-            ambient: specs.iter().map(|s| sp(s.ambient)).collect(),
-            points: pts.iter().map(|&p| v(p)).collect(),
-        }
-    }
-
-    fn scenes(&self) -> Vec<Scene<'_, T, 3>> {
-        self.lights
-            .iter()
-            .zip(&self.ambient)
-            .map(|(l, a)| Scene::new(*a, l).unwrap())
-            .collect()
-    }
-
-    /// Runs `pass` once to warm up and `repeats` times timed: every output band as f64 and the
-    /// median ns per evaluation.
-    fn time(&self, repeats: usize, mut pass: impl FnMut(&mut Vec<[T; 3]>)) -> (Vec<f64>, f64) {
-        let evaluations = self.materials.len() * self.points.len();
-        let mut out = Vec::with_capacity(evaluations);
-        pass(&mut out);
-        let mut times: Vec<f64> = (0..repeats)
-            .map(|_| {
-                out.clear();
-                let start = Instant::now();
-                pass(&mut out);
-                black_box(&out);
-                start.elapsed().as_secs_f64() * 1e9 / evaluations as f64
-            })
-            .collect();
-        times.sort_by(f64::total_cmp);
-        (
-            out.into_iter().flatten().map(Real::to_f64).collect(),
-            times[times.len() / 2],
-        )
-    }
+        .collect();
+    times.sort_by(f64::total_cmp);
+    (
+        out.into_iter().flatten().map(Real::to_f64).collect(),
+        times[times.len() / 2],
+    )
 }
 
 /// Strategy `P` with inverse square root `R`; each scene is bound once, before timing, so a
@@ -178,7 +62,7 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
         .map(|(s, m)| s.shader(m).power::<P>().normalizer::<R>())
         .collect();
     let eye = v(EYE);
-    b.time(repeats, |out| {
+    time(b, repeats, |out| {
         for sh in &shaders {
             out.extend(
                 b.points
@@ -193,7 +77,7 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
 fn effect_set<T: Real, E: EffectSet>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
     let scenes = b.scenes();
     let eye = v(EYE);
-    b.time(repeats, |out| {
+    time(b, repeats, |out| {
         for (s, m) in scenes.iter().zip(&b.materials) {
             out.extend(
                 b.points.iter().map(|&p| {

@@ -77,6 +77,8 @@ pub enum Field {
     ShadeBatch,
     /// [`LedOutput::with_brightness`](crate::led::LedOutput::with_brightness)'s `brightness`.
     LedBrightness,
+    /// [`Gamma::power`](crate::led::Gamma::power)'s γ.
+    LedGamma,
 }
 
 impl Field {
@@ -103,6 +105,7 @@ impl Field {
             Self::SceneLights => "Scene::lights",
             Self::ShadeBatch => "Shader::shade_batch",
             Self::LedBrightness => "LedOutput::brightness",
+            Self::LedGamma => "Gamma::power",
         }
     }
 
@@ -124,6 +127,7 @@ impl Field {
             Self::SceneLights => "the most light that can arrive, I_a + Σ max(f_l)·I_l,",
             Self::ShadeBatch => "shade_batch",
             Self::LedBrightness => "the LED brightness",
+            Self::LedGamma => "the LED gamma exponent γ",
         }
     }
 }
@@ -243,18 +247,7 @@ impl fmt::Display for Error {
             (_, Some(i)) => write!(f, " in band {i} is ")?,
             (_, None) => f.write_str(" is ")?,
         }
-        // A value that is exactly an f32 (every f32 input is) prints in f32's shortest form,
-        // so an f32 user reads back what they wrote; large and tiny values in exponent form.
-        #[allow(clippy::cast_possible_truncation, reason = "compared back exactly")]
-        let single = self.value as f32;
-        let v = self.value.abs();
-        let exponent = v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0));
-        match (f64::from(single) == self.value, exponent) {
-            (true, true) => write!(f, "{single:e}")?,
-            (true, false) => write!(f, "{single}")?,
-            (false, true) => write!(f, "{:e}", self.value)?,
-            (false, false) => write!(f, "{}", self.value)?,
-        }
+        write!(f, "{}", Short(self.value))?;
         if let Some(l) = self.light {
             write!(f, " with light {l}")?;
         }
@@ -263,8 +256,8 @@ impl fmt::Display for Error {
             Problem::NotFinite => f.write_str("it must be finite"),
             Problem::Negative => f.write_str("it must not be negative"),
             Problem::AllZero => f.write_str("the three coefficients must not all be 0"),
-            Problem::TooLarge { limit } => write!(f, "it must be at most {limit:e}"),
-            Problem::TooSmall { min } => write!(f, "it must be at least {min:e}"),
+            Problem::TooLarge { limit } => write!(f, "it must be at most {}", Short(limit)),
+            Problem::TooSmall { min } => write!(f, "it must be at least {}", Short(min)),
             Problem::ZeroLength => f.write_str("a direction needs a non-zero length"),
             Problem::LengthMismatch { .. } => Ok(()), // written above
         }
@@ -272,6 +265,26 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// A number as a person reads it: a value that is exactly an f32 (every f32 input and limit
+/// is) in f32's shortest form, so an f32 user reads back what they wrote; large and tiny
+/// values in exponent form.
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        #[allow(clippy::cast_possible_truncation, reason = "compared back exactly")]
+        let single = self.0 as f32;
+        let v = self.0.abs();
+        let exponent = v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0));
+        match (f64::from(single) == self.0, exponent) {
+            (true, true) => write!(f, "{single:e}"),
+            (true, false) => write!(f, "{single}"),
+            (false, true) => write!(f, "{:e}", self.0),
+            (false, false) => write!(f, "{}", self.0),
+        }
+    }
+}
 
 /// The largest accepted reflection coefficient, intensity, or per-band sum of a scene's
 /// intensities: `2⁶²` ≈ 4.6·10¹⁸ for f32, `2⁵¹⁰` ≈ 3.4·10¹⁵³ for f64 (`½/√MIN_POSITIVE`, a power

@@ -22,12 +22,22 @@
 //!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) about 590; on the M0 the
 //!   strategies cost 8 200–10 600. [`FastInvSqrt`](crate::FastInvSqrt) saves another 190 on
 //!   the M4F (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`).
-//! - **8-bit exact strategies.** On the accuracy example's fixed scene set, no 8-bit output of
-//!   [`Exact`](crate::Exact), [`FastPow`](crate::FastPow), [`IntegerPower`](crate::IntegerPower)
-//!   (integral ν) or [`Table<1024>`](crate::Table) differs from the exact f64 evaluation;
-//!   `Table<256>` differs in about 0.05 % of outputs, [`Schlick`](crate::Schlick) in about a
-//!   quarter (it is a different curve). `FastPow` is the general-purpose choice on a chip:
-//!   exact to `1.1·10⁻⁷` for every ν, f32 arithmetic only, no libm call.
+//! - **8-bit outputs.** On the accuracy example's fixed scene set (512 scenes × 256 sphere
+//!   points × 3 bands = 393 216 outputs, seeded), the f32 outputs whose [`quantise`] differs
+//!   from that of the exact f64 evaluation (the repository's `tests/led_figures.rs` counts
+//!   them and fails when this table says otherwise):
+//!
+//!   | strategy | outputs differing |
+//!   | --- | --- |
+//!   | `Exact` | 1 (0.0003 %): a value within an f32 rounding of a half-step |
+//!   | `FastPow` | 1, the same output |
+//!   | `IntegerPower` | 1, the same output (integral ν) |
+//!   | `Table<1024>` | 1, the same output |
+//!   | `Table<256>` | 53 (0.0135 %) |
+//!   | `Schlick` | 81 328 (20.7 %): it is a different curve |
+//!
+//!   `FastPow` is the general-purpose choice on a chip: exact to `1.1·10⁻⁷` for every ν, f32
+//!   arithmetic only, no libm call.
 //! - **Fix the effect set at compile time** with
 //!   [`Shader::effects`](crate::Shader::effects), together with any power strategy
 //!   (`scene.shader(&m).effects::<DiffuseSpecular>().power::<FastPow>()`), so unused terms never
@@ -102,8 +112,56 @@ pub enum Gamma<T> {
     /// Quantise to 8 bits, then look up [`GAMMA_2_8`] (smart-leds' `gamma()`): one table read,
     /// no floating-point power; 8-bit resolution before the curve.
     Table28,
-    /// `x^γ` by [`Real::powf`] before quantising: full resolution, costs a libm power.
-    Power(T),
+    /// `x^γ` by [`Real::powf`] before quantising: full resolution, costs a libm power. Made by
+    /// [`Gamma::power`], which validates γ.
+    Power(Exponent<T>),
+}
+
+/// A validated gamma exponent: finite and above 0 (made by [`Gamma::power`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exponent<T>(T);
+
+impl<T: Real> Exponent<T> {
+    /// γ.
+    #[must_use]
+    pub const fn value(self) -> T {
+        self.0
+    }
+}
+
+impl<T: Real> Gamma<T> {
+    /// `x^γ` ([`Gamma::Power`]) for a finite γ in `(0, value_limit]` (γ = 0 would light every
+    /// LED fully, `0⁰ = 1`).
+    ///
+    /// # Errors
+    /// γ NaN or ±∞ ([`Problem::NotFinite`]), negative ([`Problem::Negative`]), 0
+    /// ([`Problem::TooSmall`]), above [`value_limit`](crate::value_limit): [`Field::LedGamma`]
+    /// with the value.
+    ///
+    /// ```
+    /// use phong::led::Gamma;
+    /// use phong::{Field, Problem};
+    /// assert!(Gamma::power(2.8_f32).is_ok());
+    /// let e = Gamma::power(f32::NAN).unwrap_err();
+    /// assert_eq!((e.field(), e.problem()), (Field::LedGamma, Problem::NotFinite));
+    /// assert_eq!(Gamma::power(-1.0_f32).unwrap_err().problem(), Problem::Negative);
+    /// assert_eq!(Gamma::power(0.0_f32).unwrap_err().to_string(),
+    ///            "the LED gamma exponent γ is 0, but it must be at least 1.1754944e-38");
+    /// ```
+    pub fn power(gamma: T) -> Result<Self, Error> {
+        let g = check_coefficient(Field::LedGamma, None, gamma)?;
+        if !(g >= T::MIN_POSITIVE) {
+            return Err(Error::new(
+                Field::LedGamma,
+                None,
+                g.to_f64(),
+                Problem::TooSmall {
+                    min: T::MIN_POSITIVE.to_f64(),
+                },
+            ));
+        }
+        Ok(Self::Power(Exponent(g)))
+    }
 }
 
 /// The output configuration: brightness, gamma and the keep-lit rule, validated once.
@@ -190,7 +248,7 @@ impl<T: Real> LedOutput<T> {
         let q = match self.gamma {
             Gamma::Linear => quantise(lit),
             Gamma::Table28 => GAMMA_2_8[usize::from(quantise(lit))],
-            Gamma::Power(g) => quantise(lit.powf(g)),
+            Gamma::Power(g) => quantise(lit.powf(g.value())),
         };
         if self.keep_lit && q == 0 && lit > T::ZERO {
             1
@@ -341,7 +399,7 @@ mod tests {
     #[test]
     fn power_gamma_matches_table_where_both_are_exact() {
         let table = LedOutput::<f64>::new().with_gamma(Gamma::Table28);
-        let power = LedOutput::<f64>::new().with_gamma(Gamma::Power(2.8));
+        let power = LedOutput::<f64>::new().with_gamma(Gamma::power(2.8).unwrap());
         for k in 0..=255u8 {
             let x = f64::from(k) / 255.0;
             assert_eq!(

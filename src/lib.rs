@@ -77,7 +77,11 @@
 //! 4. **Directional lights** ([`Light::directional`]) have a fixed `r_l` and `f_l = 1`.
 //! 5. **Degenerate geometry** contributes nothing to the terms that need it: a zero (or
 //!    non-finite) normal gives no diffuse and no specular light; a light exactly at `P`
-//!    nothing; an eye exactly at `P` no specular light. Never NaN.
+//!    nothing; an eye exactly at `P` no specular light. Non-finite geometry is degenerate in
+//!    the same way, term by term: a non-finite eye removes the specular light (the diffuse
+//!    light stays); a non-finite point removes every positional light (no direction to it)
+//!    and the specular light, while a directional light still lights it diffusely (its
+//!    direction needs no point). Never NaN.
 //! 6. **Unnormalised input**: the evaluator normalises normals and directions itself, without
 //!    overflow or underflow for every representable length ([`Vec3::normalize_and_length`],
 //!    [`Vec3::direction_to`]). The term functions ([`lambert`], [`phong`], …) take unit
@@ -93,8 +97,7 @@
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
-//! non-finite geometry is treated as degenerate (it yields the ambient part), so `shade` is
-//! total.
+//! non-finite geometry is treated as degenerate (decision 5), so `shade` is total.
 //!
 //! ## Only the effects a scene calls for
 //!

@@ -116,7 +116,9 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
     /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (decision 5): a
     /// zero or non-finite normal leaves only the ambient part; a light at the point
-    /// contributes nothing; an eye at the point removes the specular part.
+    /// contributes nothing; an eye at the point, or a non-finite one, removes the specular
+    /// part; a non-finite point keeps only the ambient part and directional lights' diffuse
+    /// light.
     #[inline]
     #[must_use]
     pub fn shade(

@@ -872,3 +872,46 @@ fn fuzzer_finding_underflowing_oracle() {
         );
     }
 }
+
+/// Decision 5 for non-finite geometry, sentence by sentence as the crate docs state it: each
+/// non-finite input removes exactly the terms that need it.
+#[test]
+fn non_finite_geometry_removes_the_terms_that_need_it() {
+    let nan = f32::NAN;
+    let m = Material::new(Rgb::splat(0.5_f32), Rgb::splat(0.5), Rgb::splat(0.5), 8.0).unwrap();
+    let point_light =
+        [Light::point(Vec3::new(0.0_f32, 0.0, 2.0), Rgb::ONE, Attenuation::NONE).unwrap()];
+    let sun = [Light::directional(Vec3::Z, Rgb::ONE).unwrap()];
+    let (p, n, e) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 3.0));
+    let bad = Vec3::new(nan, 0.0, 0.0);
+    let inf = Vec3::new(0.0, f32::INFINITY, 0.0);
+    for lights in [&point_light[..], &sun[..]] {
+        let scene = Scene::new(Rgb::splat(0.2), lights).unwrap();
+        let ambient = 0.2 * 0.5;
+        let diffuse_only =
+            Material::new(Rgb::splat(0.5_f32), Rgb::splat(0.5), Rgb::ZERO, 8.0).unwrap();
+        let with_diffuse = scene.shade(&diffuse_only, p, n, e)[0];
+        for g in [bad, inf] {
+            // A non-finite normal: no diffuse, no specular.
+            assert_eq!(scene.shade(&m, p, g, e).0, [ambient; 3], "normal {g:?}");
+            // A non-finite eye: no specular, the diffuse light stays.
+            assert_eq!(scene.shade(&m, p, n, g)[0], with_diffuse, "eye {g:?}");
+        }
+    }
+    // A non-finite point: no light from a positional light (no direction to it), and no
+    // specular (no direction to the eye); a directional light's diffuse term needs no point.
+    for g in [bad, inf] {
+        let lamp = Scene::new(Rgb::splat(0.2), &point_light).unwrap();
+        assert_eq!(
+            lamp.shade(&m, g, n, e).0,
+            [0.2 * 0.5; 3],
+            "point {g:?}, point light"
+        );
+        let scene = Scene::new(Rgb::splat(0.2), &sun).unwrap();
+        assert_eq!(
+            scene.shade(&m, g, n, e).0,
+            [0.2 * 0.5 + 0.5; 3],
+            "point {g:?}, directional"
+        );
+    }
+}

@@ -3,8 +3,8 @@
 //! `firmware/golden/ring.bin`. The firmware shades the same frames on the chip and must match
 //! every byte.
 //!
-//! The file is (re)written when it is missing or `PHONG_BLESS=1`; otherwise this test fails
-//! when the committed file no longer matches what the crate computes.
+//! The file is (re)written only with `PHONG_BLESS=1`; otherwise this test fails when the file
+//! is missing or no longer matches what the crate computes.
 
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the host test does not")]
@@ -30,13 +30,18 @@ fn golden_file_matches_the_crate() {
     let bytes = frames();
     assert_eq!(bytes.len(), GOLDEN_LEN);
     let bless = std::env::var_os("PHONG_BLESS").is_some_and(|v| v == "1");
-    match std::fs::read(GOLDEN) {
-        Ok(old) if !bless => assert!(
-            old == bytes,
-            "{GOLDEN} is stale: rerun with PHONG_BLESS=1 and commit it"
-        ),
-        _ => std::fs::write(GOLDEN, &bytes).unwrap(),
+    if bless {
+        std::fs::write(GOLDEN, &bytes).unwrap();
+        return;
     }
+    // A missing golden file fails: writing it here would bless whatever the crate computes.
+    let old = std::fs::read(GOLDEN).unwrap_or_else(|e| {
+        panic!("{GOLDEN} is missing ({e}): write it with PHONG_BLESS=1 and commit it")
+    });
+    assert!(
+        old == bytes,
+        "{GOLDEN} is stale: rerun with PHONG_BLESS=1 and commit it"
+    );
 }
 
 #[test]

@@ -66,7 +66,7 @@ fn lambert_invariants<T: Real>(
     dphi: f64,
 ) -> Result<(), TestCaseError> {
     let Some(t) = perpendicular(n, t) else {
-        return Ok(());
+        return Err(TestCaseError::reject("t parallel to n"));
     };
     let at =
         |phi: f64| lambert(v::<T>(n).normalize(), v::<T>(turned(n, t, phi)).normalize()).to_f64();
@@ -100,7 +100,7 @@ fn phong_invariants<T: Real>(
     let factor = |eye: [f64; 3], nu: T| phong(nt, rt, v::<T>(eye).normalize(), nu).to_f64();
     let s = v64(reflect(nt, rt));
     let Some(t) = perpendicular(s, t) else {
-        return Ok(());
+        return Err(TestCaseError::reject("t parallel to s"));
     };
     let at = |psi: f64| factor(turned(s, t, psi), nu_t);
     let sv = at(psi);
@@ -323,13 +323,15 @@ fn rigid_motion<T: Real>(
         // The model is discontinuous where a light grazes (the highlight switches off at
         // n·r = 0) and Blinn–Phong's half vector is undefined at r = −v: keep away from both.
         let half = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-        if dot64(n, r).abs() < 1e-2 || len64(half) < 1e-1 {
-            return Ok(());
-        }
+        prop_assume!(
+            dot64(n, r).abs() >= 1e-2 && len64(half) >= 1e-1,
+            "ill-conditioned: grazing light or short half vector"
+        );
     }
-    if d_min < 0.1 {
-        return Ok(());
-    }
+    prop_assume!(
+        d_min >= 0.1,
+        "a light or the eye too close to move the scene"
+    );
     // Rounding the moved coordinates to T shifts each direction by about ε·magnitude/d_min;
     // normalising adds UNIT_ULPS. Lambert and attenuation carry that through a few times
     // (≤ 8×), the highlight's base (v·s, three directions) 4× and the power max(ν, 1)× more.
@@ -472,4 +474,24 @@ fn directional_normalises_once() {
             towards_light: Vec3::Z
         }
     );
+}
+
+/// The rejection limit of `support::config` is real: a property that rejects 60 % of its
+/// inputs aborts, one that rejects 30 % runs.
+#[test]
+fn a_property_rejecting_most_inputs_fails() {
+    use proptest::test_runner::{TestError, TestRunner};
+    let run = |share: u32| {
+        let mut config = support::config(200);
+        config.failure_persistence = None;
+        TestRunner::new(config).run(&(0u32..100), |x| {
+            prop_assume!(x >= share);
+            Ok(())
+        })
+    };
+    assert!(
+        matches!(run(60), Err(TestError::Abort(_))),
+        "60 % rejected must fail"
+    );
+    assert!(run(30).is_ok(), "30 % rejected runs");
 }

@@ -375,9 +375,14 @@ pub fn case() -> impl Strategy<Value = Case> {
 
 /// The proptest configuration of every property: a fixed seed source (the file's regressions
 /// and a deterministic RNG), so CI runs are repeatable.
+///
+/// A property that rejects (`prop_assume!`, strategy filters) more than half as many inputs as
+/// it runs cases fails: a filter that hides most of the input space must not look green.
 pub fn config(cases: u32) -> ProptestConfig {
     ProptestConfig {
         cases,
+        max_global_rejects: cases / 2,
+        max_local_rejects: cases / 2,
         rng_algorithm: proptest::test_runner::RngAlgorithm::ChaCha,
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x7068_6f6e_6721),
         ..ProptestConfig::default()
