@@ -268,6 +268,22 @@ fn measure<T: Real, P: Power<T>, R: Normalizer<T>>(
     }
 }
 
+/// `Shader::bound` against the reference's `B`: the crate forms each light's distance in `T`
+/// (1.5 ε, the table's `Vec3::length`; a factor ∝ 1/d² doubles that to 3 ε), its attenuation
+/// factor in `T` (1.5 ε) and the rest in f64, and rounds `B` to `T` (½ ε): 5 ε, so 6 ε of `T`
+/// relative, plus the subnormal spacing for factors that underflow.
+fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
+    let b = case.scene().shader(case.material()).bound(case.point());
+    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * case.lights().len() as f64 * 4.0;
+    for i in 0..3 {
+        let (got, want) = (b[i].to_f64(), exact[i].to_f64());
+        assert!(
+            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * want + eta,
+            "band {i}: Shader::bound {got:e}, reference {want:e} in {case:?}"
+        );
+    }
+}
+
 /// Cases per scalar for the tolerance check (the 10⁵).
 const TOLERANCE_CASES: usize = 100_000;
 
@@ -281,7 +297,8 @@ macro_rules! knobs {
             for _ in 0..TOLERANCE_CASES {
                 let case = draw(&cases, &mut r);
                 let d = descriptor(&case);
-                let (exact, _) = reference::shade::<T>(&d);
+                let (exact, bound) = reference::shade::<T>(&d);
+                bound_matches(&case, &bound);
                 let well_posed = d.is_well_posed() && case.material().shininess() >= T::ONE;
                 let mut k = 0;
                 $(

@@ -76,51 +76,33 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
     Some(m.with_specular_model(model))
 }
 
-/// SPEC decision 9 with every `f_l` at its largest (an upper bound of the bound), in f64, with
-/// a relative slack for rounding of 64 ε per light: far looser than the measured figures, and
-/// still tight enough to catch any overflow, sign error or missing clamp.
-///
-/// `attenuated: false` checks a result that left attenuation out (`f_l = 1` for every light),
-/// as a compile-time effect set without it does by definition.
-pub fn check<T: Real>(
-    out: Spectrum<T, 3>,
-    scene: &Scene<'_, T, 3>,
-    m: &Material<T, 3>,
-    attenuated: bool,
-) {
-    let (ia, ra, rd, rw) = (scene.ambient(), m.ambient(), m.diffuse(), m.specular());
+/// SPEC decision 9 for one result: finite, ≥ 0 and at most `bound` (the crate's
+/// `Shader::bound` at the point for the shader that produced `out`; `tests/tolerance.rs`
+/// checks that bound against the double-double reference), with a relative slack for rounding
+/// of 64 ε per light: far looser than the measured figures, and still tight enough to catch
+/// any overflow, sign error or missing clamp.
+pub fn check<T: Real>(out: Spectrum<T, 3>, bound: Spectrum<T, 3>, scene: &Scene<'_, T, 3>) {
+    // Relative slack for normal results, plus one subnormal spacing η per operation for
+    // results below MIN_POSITIVE (this target's first finding: a correctly rounded subnormal
+    // ambient product lies up to η/2 above the exact one). (Since the third finding the
+    // kernel forms I·R before any factor ≤ 1, so a subnormal intermediate can only be
+    // amplified afterwards by an OpenGL factor f > 1: η·f_max.)
+    let ops = 64.0 * (1 + scene.lights().len()) as f64;
+    let f_max = scene
+        .lights()
+        .iter()
+        .map(|l| match l.source() {
+            phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
+            phong::Source::Directional { .. } => 1.0,
+        })
+        .fold(1.0, f64::max);
+    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
     for band in 0..3 {
-        let mut bound = ia[band].to_f64() * ra[band].to_f64();
-        for l in scene.lights() {
-            let f = match l.source() {
-                phong::Source::Point { attenuation, .. } if attenuated => {
-                    attenuation.max_factor().to_f64()
-                }
-                _ => 1.0,
-            };
-            // I·R first, as the kernel does: f·I can underflow where I·R·f does not (a finding).
-            bound += l.intensity()[band].to_f64() * (rd[band].to_f64() + rw[band].to_f64()) * f;
-        }
-        // Relative slack for normal results, plus one subnormal spacing η per operation for
-        // results below MIN_POSITIVE (this target's first finding: a correctly rounded
-        // subnormal ambient product lies up to η/2 above the exact one).
-        // (Since the third finding the kernel forms I·R before any factor ≤ 1, so a subnormal
-        // intermediate can only be amplified afterwards by an OpenGL factor f > 1: η·f_max.)
-        let ops = 64.0 * (1 + scene.lights().len()) as f64;
-        let f_max = scene
-            .lights()
-            .iter()
-            .map(|l| match l.source() {
-                phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
-                phong::Source::Directional { .. } => 1.0,
-            })
-            .fold(1.0, f64::max);
-        let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
-        let o = out[band].to_f64();
+        let (o, b) = (out[band].to_f64(), bound[band].to_f64());
         assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
         assert!(
-            o <= bound + ops * (T::EPSILON.to_f64() * bound + eta),
-            "band {band} = {o} above the bound {bound}"
+            o <= b + ops * (T::EPSILON.to_f64() * b + eta),
+            "band {band} = {o} above the bound {b}"
         );
     }
 }
@@ -134,7 +116,8 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let Some(m) = material::<T>(b) else { return };
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
-    check(full, &scene, &m, true);
+    let bound = scene.shader(&m).bound(p);
+    check(full, bound, &scene);
     assert_eq!(
         full,
         scene.shader(&m).effects::<phong::Full>().shade(p, n, e),
@@ -152,21 +135,23 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
             "a covering effect set differs from the full evaluation"
         );
     }
-    check(reduced, &scene, &m, false);
+    let unattenuated = scene
+        .shader(&m)
+        .effects::<phong::DiffuseSpecular>()
+        .bound(p);
+    check(reduced, unattenuated, &scene);
     check(
         scene.shader(&m).power::<phong::Powf>().shade(p, n, e),
+        bound,
         &scene,
-        &m,
-        true,
     );
     check(
         scene
             .shader(&m)
             .power::<phong::Naive<phong::Exact>>()
             .shade(p, n, e),
+        bound,
         &scene,
-        &m,
-        true,
     );
     let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
 }
@@ -221,8 +206,11 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .map(|_| (batch_vec::<T>(b), batch_vec::<T>(b)))
         .unzip();
     let s = scene.shader(&m);
-    for o in batch_matches("default", &s, &points, &normals, eye) {
-        check(o, &scene, &m, true);
+    for (o, &p) in batch_matches("default", &s, &points, &normals, eye)
+        .iter()
+        .zip(&points)
+    {
+        check(*o, s.bound(p), &scene);
     }
     batch_matches(
         "FastPow + FastInvSqrt",

@@ -213,43 +213,22 @@ impl Case {
     }
 }
 
-/// SPEC decision 9's upper bound `I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` per band, evaluated in
-/// f64 on the tested type's values (which convert to f64 exactly), with f_l at P.
+/// SPEC decision 9's upper bound `I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` per band: the
+/// crate's own `Shader::bound` (one formula, in f64 on the tested type's values), itself
+/// checked against the double-double reference's bound in `tests/tolerance.rs`.
 pub fn upper_bound<T: Real, const N: usize>(
     scene: &Scene<'_, T, N>,
     material: &Material<T, N>,
     point: Vec3<T>,
 ) -> [f64; N] {
-    let ia = sp64(scene.ambient());
-    let (ra, rd, rw) = (
-        sp64(material.ambient()),
-        sp64(material.diffuse()),
-        sp64(material.specular()),
-    );
-    let mut b: [f64; N] = core::array::from_fn(|i| ia[i] * ra[i]);
-    for light in scene.lights() {
-        let f = match *light.source() {
-            phong::Source::Directional { .. } => 1.0,
-            phong::Source::Point {
-                position,
-                attenuation,
-            } => factor64(&attenuation, len64(sub64(v64(position), v64(point)))),
-        };
-        let il = sp64(light.intensity());
-        for i in 0..N {
-            b[i] += il[i] * (rd[i] + rw[i]) * f; // I·R first: f·I may underflow where the product does not
-        }
-    }
-    b
+    sp64(scene.shader(material).bound(point))
 }
 
-/// The attenuation factor in f64 for the tested type's coefficients.
+/// The attenuation factor for the tested type's coefficients at distance `d`: the
+/// double-double reference's formula (the one copy the tests keep), rounded to f64.
 pub fn factor64<T: Real>(a: &Attenuation<T>, d: f64) -> f64 {
-    let den = a.constant().to_f64() + a.linear().to_f64() * d + a.quadratic().to_f64() * d * d;
-    match a.falloff() {
-        Falloff::Clamped => (1.0 / den).min(1.0),
-        Falloff::OpenGl => 1.0 / den,
-    }
+    let c = [a.constant(), a.linear(), a.quadratic()].map(|x| dd::Dd::from(x.to_f64()));
+    reference::attenuation(c, a.falloff() == Falloff::OpenGl, dd::Dd::from(d)).to_f64()
 }
 
 /// Checks SPEC decision 9 for one result: finite, ≥ 0, ≤ B (with the named rounding slack).
@@ -304,17 +283,23 @@ pub fn bands_or_zero(max: f64) -> impl Strategy<Value = [f64; 3]> {
     prop_oneof![1 => Just([0.0; 3]), 3 => bands(max)]
 }
 
+/// Attenuation coefficients from a draw, the one rule both generators use: OpenGL needs
+/// `c0 > 0`, kept away from 0 (`0.1 + c0`) so factors stay moderate (≤ 10); clamped
+/// attenuation may not be all zero (then it is none: `(1, 0, 0)`).
+fn coefficients(c: [f64; 3], c0: f64, opengl: bool) -> [f64; 3] {
+    if opengl {
+        [0.1 + c0, c[1], c[2]]
+    } else if c == [0.0; 3] {
+        [1.0, 0.0, 0.0]
+    } else {
+        c
+    }
+}
+
 pub fn light() -> impl Strategy<Value = LightSpec> {
     let point = (vec_in(10.0), bands(1.0), 0.0..=2.0f64, any::<bool>()).prop_map(
         |(position, c, c0, opengl)| {
-            // OpenGL needs c0 > 0; keep it away from 0 so factors stay moderate (≤ 10).
-            let c = if opengl {
-                [0.1 + c0, c[1], c[2]]
-            } else if c == [0.0; 3] {
-                [1.0, 0.0, 0.0]
-            } else {
-                c
-            };
+            let c = coefficients(c, c0, opengl);
             SourceSpec::Point {
                 position,
                 c,
@@ -391,7 +376,9 @@ pub fn config(cases: u32) -> ProptestConfig {
 
 // ---------------------------------------------------------------------------------------
 // A seeded generator for large samples (proptest's machinery is too slow for 10⁶ cases):
-// the same distributions as the strategies above.
+// the distributions of the strategies above, with one difference on purpose: ν is drawn in
+// [1, 200], not [0, 200], because these samples measure precision, and below 1 `x^ν` is not
+// Lipschitz (the strategies test invariants, which hold for every ν).
 // ---------------------------------------------------------------------------------------
 
 /// SplitMix64: small, fast, and the same sequence on every machine.
@@ -445,7 +432,7 @@ impl Rng {
                     self.range(0.0, 2.0),
                     self.coin(0.5),
                 );
-                let c = if opengl { [0.1 + c0, c[1], c[2]] } else { c };
+                let c = coefficients(c, c0, opengl);
                 SourceSpec::Point {
                     position,
                     c,
