@@ -15,11 +15,14 @@
 //! (every power strategy and normaliser through `shade_batch` and per call); `f64`;
 //! `effects` (compile-time sets against their own peers); `power_step` (`t^40` alone).
 
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use phong::{
-    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, FastInvSqrt, FastPow,
-    Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Rgb, Scene, Schlick,
-    Spectrum, Table, Vec3,
+    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Full, Light, Material,
+    Normalizer, Power, Rgb, Scene, Spectrum, Vec3,
 };
 use std::hint::black_box;
 
@@ -355,23 +358,24 @@ fn bench_strategies(c: &mut Criterion) {
     group.throughput(Throughput::Elements(POINTS as u64));
     let base = scene.shader(&s.material);
     let forms = ["shade per call", "shade_batch"];
-    macro_rules! strategy {
-        ($name:literal, $shader:expr) => {
-            phong_benches(&mut group, $name, &$shader, &w, &forms)
+    // Every power strategy with every normaliser: the one list (`checks/strategies.rs`).
+    macro_rules! with_normalizer {
+        ($r:ty, $rname:expr, ($p:ty, $pname:expr)) => {
+            let name = if $rname == "ExactSqrt" {
+                $pname.to_owned()
+            } else {
+                format!("{}+{}", $pname, $rname)
+            };
+            let shader = base.power::<$p>().normalizer::<$r>();
+            phong_benches(&mut group, &name, &shader, &w, &forms);
         };
     }
-    strategy!("Exact", base);
-    strategy!("Naive<Exact>", base.power::<Naive<Exact>>());
-    strategy!("FastPow", base.power::<FastPow>());
-    strategy!("Schlick", base.power::<Schlick>());
-    strategy!("IntegerPower", base.power::<IntegerPower>());
-    strategy!("Table<256>", base.power::<Table<256>>());
-    strategy!("Powf", base.power::<Powf>());
-    strategy!("Exact+FastInvSqrt", base.normalizer::<FastInvSqrt>());
-    strategy!(
-        "FastPow+FastInvSqrt",
-        base.power::<FastPow>().normalizer::<FastInvSqrt>()
-    );
+    macro_rules! with_power {
+        ($p:ty, $name:expr) => {
+            for_each_normalizer!(with_normalizer, ($p, $name));
+        };
+    }
+    for_each_power!(with_power);
     group.finish();
 }
 
@@ -594,13 +598,12 @@ fn bench_power_step(c: &mut Criterion) {
             })
         });
     }
-    run::<Exact>(&mut group, "Exact", &bases);
-    run::<Powf>(&mut group, "Powf (libm powf)", &bases);
-    run::<IntegerPower>(&mut group, "IntegerPower", &bases);
-    run::<Table<256>>(&mut group, "Table<256>", &bases);
-    run::<Table<1024>>(&mut group, "Table<1024>", &bases);
-    run::<Schlick>(&mut group, "Schlick", &bases);
-    run::<FastPow>(&mut group, "FastPow", &bases);
+    macro_rules! step {
+        ($p:ty, $name:expr) => {
+            run::<$p>(&mut group, $name, &bases);
+        };
+    }
+    for_each_power!(step);
     group.bench_function("std powf", |b| {
         b.iter(|| {
             for &base in &bases {

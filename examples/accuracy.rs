@@ -12,12 +12,12 @@
 mod plot;
 #[path = "support/scene_set.rs"]
 mod scene_set;
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
 
 use phong::led::quantise;
-use phong::{
-    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, ExactSqrt, FastInvSqrt, FastPow,
-    Full, IntegerPower, Naive, Normalizer, Power, Powf, Real, Schlick, Table,
-};
+use phong::{Exact, ExactSqrt, Full, Normalizer, Power, Real, Selection};
 use scene_set::{Built, EYE, scenes, sphere_points, v};
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -74,7 +74,7 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
 }
 
 /// The compile-time effect set `E` with the exact power.
-fn effect_set<T: Real, E: EffectSet>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
+fn effect_set<T: Real, E: Selection>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
     let scenes = b.scenes();
     let eye = v(EYE);
     time(b, repeats, |out| {
@@ -226,111 +226,59 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let reference = strategy::<f64, Exact, ExactSqrt>(&b64, repeats);
     let r = &reference.0;
     let mut rows = vec![row("Exact (reference)", "f64", reference.clone(), r)];
-    rows.push(row(
-        "Exact",
-        "f32",
-        strategy::<f32, Exact, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Naive<Exact>",
-        "f32",
-        strategy::<f32, Naive<Exact>, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Powf",
-        "f32",
-        strategy::<f32, Powf, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "IntegerPower",
-        "f32",
-        strategy::<f32, IntegerPower, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Table<256>",
-        "f32",
-        strategy::<f32, Table<256>, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Table<1024>",
-        "f32",
-        strategy::<f32, Table<1024>, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Schlick",
-        "f32",
-        strategy::<f32, Schlick, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "FastPow",
-        "f32",
-        strategy::<f32, FastPow, ExactSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "Exact+FastInvSqrt",
-        "f32",
-        strategy::<f32, Exact, FastInvSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "FastPow+FastInvSqrt",
-        "f32",
-        strategy::<f32, FastPow, FastInvSqrt>(&b32, repeats),
-        r,
-    ));
-    rows.push(row(
-        "IntegerPower",
+    // Every power strategy with every normaliser in f32, and every power in f64: the one list
+    // (`checks/strategies.rs`), so a new strategy cannot be left out of these tables.
+    macro_rules! with_normalizer {
+        ($r:ty, $rname:expr, ($p:ty, $pname:expr)) => {
+            let name = if $rname == "ExactSqrt" {
+                $pname.to_owned()
+            } else {
+                format!("{}+{}", $pname, $rname)
+            };
+            rows.push(row(&name, "f32", strategy::<f32, $p, $r>(&b32, repeats), r));
+        };
+    }
+    macro_rules! with_power {
+        ($p:ty, $name:expr) => {
+            for_each_normalizer!(with_normalizer, ($p, $name));
+        };
+    }
+    for_each_power!(with_power);
+    macro_rules! in_f64 {
+        ($p:ty, $name:expr) => {
+            if $name != "Exact" {
+                rows.push(row(
+                    $name,
+                    "f64",
+                    strategy::<f64, $p, ExactSqrt>(&b64, repeats),
+                    r,
+                ));
+            }
+        };
+    }
+    for_each_power!(in_f64);
+
+    let mut effects = Vec::new();
+    macro_rules! with_effects {
+        ($e:ty, $name:expr) => {
+            effects.push(row($name, "f32", effect_set::<f32, $e>(&b32, repeats), r));
+        };
+    }
+    for_each_effect_set!(with_effects);
+    effects.push(row(
+        "Full",
         "f64",
-        strategy::<f64, IntegerPower, ExactSqrt>(&b64, repeats),
-        r,
-    ));
-    rows.push(row(
-        "FastPow",
-        "f64",
-        strategy::<f64, FastPow, ExactSqrt>(&b64, repeats),
+        effect_set::<f64, Full>(&b64, repeats),
         r,
     ));
 
-    let effects = vec![
-        row("Full", "f32", effect_set::<f32, Full>(&b32, repeats), r),
-        row(
-            "DiffuseSpecular",
-            "f32",
-            effect_set::<f32, DiffuseSpecular>(&b32, repeats),
-            r,
-        ),
-        row(
-            "DiffuseOnly",
-            "f32",
-            effect_set::<f32, DiffuseOnly>(&b32, repeats),
-            r,
-        ),
-        row(
-            "AmbientOnly",
-            "f32",
-            effect_set::<f32, AmbientOnly>(&b32, repeats),
-            r,
-        ),
-        row("Full", "f64", effect_set::<f64, Full>(&b64, repeats), r),
-    ];
-
-    let steps = vec![
-        power_step::<Exact>("Exact", repeats, quick),
-        power_step::<Powf>("Powf", repeats, quick),
-        power_step::<IntegerPower>("IntegerPower", repeats, quick),
-        power_step::<Table<256>>("Table<256>", repeats, quick),
-        power_step::<Table<1024>>("Table<1024>", repeats, quick),
-        power_step::<Schlick>("Schlick", repeats, quick),
-        power_step::<FastPow>("FastPow", repeats, quick),
-    ];
+    let mut steps = Vec::new();
+    macro_rules! step {
+        ($p:ty, $name:expr) => {
+            steps.push(power_step::<$p>($name, repeats, quick));
+        };
+    }
+    for_each_power!(step);
 
     let evaluations = n_scenes * n_points;
     println!(

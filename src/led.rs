@@ -297,7 +297,9 @@ pub fn quantise<T: Real>(x: T) -> u8 {
 
 /// RGB → RGBW by moving the common part `min(R, G, B)` into the white channel:
 /// `(R − w, G − w, B − w, w)`. Linear and lossless: the light emitted stays the same for a
-/// white LED whose colour equals R + G + B at full duty.
+/// white LED whose colour equals R + G + B at full duty. For bands `≥ 0` (every shaded value)
+/// every output band is `≥ 0`; a negative band gives `w = 0` and passes through unchanged
+/// (the output step then clamps it to 0).
 ///
 /// ```
 /// use phong::led::rgb_to_rgbw;

@@ -93,7 +93,8 @@
 //!    just `c0 > 0`) so that `1/c0` is finite and bounded.
 //! 8. **Output** is not clamped: values above 1 are legal (high dynamic range).
 //! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
-//!    and at most `I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)`.
+//!    and at most `I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
+//!    [`FastInvSqrt`] up to its error, as its docs say).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

@@ -455,7 +455,9 @@ impl<T: Real> Power<T> for Schlick {
 ///
 /// Accuracy (measured, the strategies table in [`precision`](crate::precision)): below
 /// `1.1·10⁻⁷` absolute in f32 for every ν — as accurate as [`Exact`] — and `5.5·10⁻⁹` in f64,
-/// where the polynomials' truncation, chosen for f32, dominates.
+/// where the polynomials' truncation, chosen for f32, dominates. Monotone in `t` only up to
+/// that error: between neighbouring f32 bases the result may fall by an ulp (the exhaustive
+/// sweep finds it at ν = 1; every other strategy is exactly monotone there).
 ///
 /// ```
 /// use phong::{Base, FastPow, Power};

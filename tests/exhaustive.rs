@@ -12,7 +12,11 @@
 
 mod support;
 
-use phong::{Attenuation, Base, Exact, Power, Real};
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
+
+use phong::{Attenuation, Base, Power, Real};
 use std::time::Instant;
 use support::dd::Dd;
 
@@ -136,20 +140,39 @@ fn attenuation_over_every_distance() {
     }
 }
 
-fn power_half(nu: f32, lo: u32, hi: u32, step: u32) -> Summary {
-    let prepared = <Exact as Power<f32>>::prepare(nu);
+/// How far a strategy's `t^ν` may fall between neighbouring bases: 0 (monotone) for all but
+/// `FastPow`, whose polynomials wobble by an ulp (found by this sweep: at ν = 1 it falls from
+/// `1.685876e-7` to `1.6858739e-7`); it is monotone up to its documented error.
+fn allowed_fall<P: Power<f32>>(name: &str, nu: f32) -> f32 {
+    if name == "FastPow" {
+        P::error(nu) as f32
+    } else {
+        0.0
+    }
+}
+
+fn power_half<P: Power<f32>>(name: &str, nu: f32, lo: u32, hi: u32, step: u32) -> Summary {
+    let prepared = P::prepare(nu);
+    let fall = allowed_fall::<P>(name, nu);
+    // The strategy's own figure (the precision page's strategies table, read by the crate)
+    // plus the input's rounding: `h = 1 − t` is exact for t ≥ ½ and rounds below, where the
+    // power's slope is at most 1 for these ν (POWER_EPS covers it and Exact's own ½ ulp).
+    let bound = POWER_EPS + P::error(nu) / f64::from(f32::EPSILON);
     let (mut prev, mut first, mut worst) = (0.0f32, None, 0.0f64);
     for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
         let t = f32::from_bits(bits);
-        let p = Exact::pow(&prepared, Base::from_cos(t));
+        let p = P::pow(&prepared, Base::from_cos(t));
         assert!((0.0..=1.0).contains(&p), "ν = {nu}, t = {t:e}: {p}");
-        assert!(p >= prev, "ν = {nu}: falls at t = {t:e}: {prev} then {p}");
+        assert!(
+            p >= prev - fall,
+            "{name} ν = {nu}: falls at t = {t:e}: {prev} then {p}"
+        );
         let exact = f64::from(t).powf(f64::from(nu));
         let exact = if nu == 0.0 { 1.0 } else { exact };
         let err = (f64::from(p) - exact).abs() / f64::from(f32::EPSILON);
         assert!(
-            err <= POWER_EPS,
-            "ν = {nu}, t = {t:e}: {p} vs {exact} ({err} ε)"
+            err <= bound,
+            "ν = {nu}, t = {t:e}: {p} vs {exact} ({err} ε > {bound} ε)"
         );
         worst = worst.max(err);
         first.get_or_insert(p);
@@ -162,21 +185,74 @@ fn power_half(nu: f32, lo: u32, hi: u32, step: u32) -> Summary {
     }
 }
 
+/// Every power strategy of the one list (`checks/strategies.rs`) over every f32 base in
+/// [0, 1] for the strategies table's ν: in [0, 1], non-decreasing in the base, `1^ν = 1`, and
+/// within the strategy's documented error.
 #[test]
-fn power_over_every_base() {
+fn every_power_strategy_over_every_base() {
     let step = stride();
-    for nu in [0.0f32, 1.0, 5.0, 40.0, 128.0, 1000.0] {
-        let start = Instant::now();
-        let (x, y) = sweep(0, ONE_BITS, step, |lo, hi| power_half(nu, lo, hi, step));
-        assert!(y.first >= x.last, "ν = {nu}: falls across the seam");
-        assert_eq!(y.last, 1.0, "1^ν = 1");
-        println!(
-            "power ν = {nu}: {} bases, worst {:.3} ε, {:.1} s",
-            (ONE_BITS / step) + 1,
-            x.worst_eps.max(y.worst_eps),
-            start.elapsed().as_secs_f64()
-        );
+    macro_rules! sweep_power {
+        ($p:ty, $name:expr) => {
+            for nu in [0.0f32, 1.0, 5.0, 40.0, 128.0, 1000.0] {
+                let start = Instant::now();
+                let (x, y) = sweep(0, ONE_BITS, step, |lo, hi| {
+                    power_half::<$p>($name, nu, lo, hi, step)
+                });
+                assert!(
+                    y.first >= x.last - allowed_fall::<$p>($name, nu),
+                    "{}: ν = {nu}: falls across the seam",
+                    $name
+                );
+                assert_eq!(y.last, 1.0, "{}: 1^ν = 1", $name);
+                println!(
+                    "power {} ν = {nu}: {} bases, worst {:.3} ε, {:.1} s",
+                    $name,
+                    (ONE_BITS / step) + 1,
+                    x.worst_eps.max(y.worst_eps),
+                    start.elapsed().as_secs_f64()
+                );
+            }
+        };
     }
+    for_each_power!(sweep_power);
+}
+
+/// `FastInvSqrt` over every positive finite f32 `x`: inside its domain (`x` in
+/// `[MIN_POSITIVE/ε, MAX]`, where the evaluator uses it) `1/√x` within its documented error
+/// (`Normalizer::error`, the precision page's row) relative; outside it, finite and no panic.
+#[test]
+fn fast_inv_sqrt_over_every_positive_f32() {
+    use phong::{FastInvSqrt, Normalizer, Vec3};
+    let step = stride();
+    let bound = <FastInvSqrt as Normalizer<f32>>::error();
+    let lo_domain = f32::MIN_POSITIVE / f32::EPSILON;
+    let half = |lo: u32, hi: u32| {
+        let mut worst = 0.0f64;
+        for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
+            let x = f32::from_bits(bits);
+            let (u, _) =
+                <FastInvSqrt as Normalizer<f32>>::unit_and_length(Vec3::new(1.0, 0.0, 0.0), x);
+            if x >= lo_domain {
+                let err = (f64::from(u.x) * f64::from(x).sqrt() - 1.0).abs();
+                assert!(err <= bound, "x = {x:e}: 1/√x off by {err:e} > {bound:e}");
+                worst = worst.max(err);
+            } else {
+                assert!(!u.x.is_nan(), "x = {x:e}: NaN");
+            }
+        }
+        Summary {
+            first: 0.0,
+            last: 0.0,
+            worst_eps: worst / f64::from(f32::EPSILON),
+        }
+    };
+    let (a, b) = sweep(1, MAX_BITS, step, half);
+    println!(
+        "FastInvSqrt: {} inputs, worst {:.3} ε (documented {:.1} ε)",
+        MAX_BITS / step + 1,
+        a.worst_eps.max(b.worst_eps),
+        bound / f64::from(f32::EPSILON)
+    );
 }
 
 /// `Real::exp` and `Real::ln_1p` for f32: within this many ulps of the exact result over every

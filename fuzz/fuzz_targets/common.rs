@@ -2,6 +2,10 @@
 
 use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
 
+#[macro_use]
+#[path = "../../checks/strategies.rs"]
+mod strategies;
+
 /// Reads scalars from raw bytes as bit patterns: NaN payloads, subnormals and infinities all
 /// occur. Missing bytes read as 0.
 pub struct Bytes<'a>(pub &'a [u8]);
@@ -80,8 +84,16 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
 /// `Shader::bound` at the point for the shader that produced `out`; `tests/tolerance.rs`
 /// checks that bound against the double-double reference), with a relative slack for rounding
 /// of 64 ε per light: far looser than the measured figures, and still tight enough to catch
-/// any overflow, sign error or missing clamp.
-pub fn check<T: Real>(out: Spectrum<T, 3>, bound: Spectrum<T, 3>, scene: &Scene<'_, T, 3>) {
+/// any overflow, sign error or missing clamp. `relative` is an extra relative slack: an approximate normaliser's lengths are off by its
+/// error `e`, and a factor `1/(c2·d²)` by `2e` (the fuzzer found it: FastInvSqrt in f64, an
+/// OpenGL light, 3·10⁻¹⁰ above B); `8e` covers distance and directions.
+pub fn check_within<T: Real>(
+    what: &str,
+    out: Spectrum<T, 3>,
+    bound: Spectrum<T, 3>,
+    scene: &Scene<'_, T, 3>,
+    relative: f64,
+) {
     // Relative slack for normal results, plus one subnormal spacing η per operation for
     // results below MIN_POSITIVE (this target's first finding: a correctly rounded subnormal
     // ambient product lies up to η/2 above the exact one). (Since the third finding the
@@ -101,8 +113,8 @@ pub fn check<T: Real>(out: Spectrum<T, 3>, bound: Spectrum<T, 3>, scene: &Scene<
         let (o, b) = (out[band].to_f64(), bound[band].to_f64());
         assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
         assert!(
-            o <= b + ops * (T::EPSILON.to_f64() * b + eta),
-            "band {band} = {o} above the bound {b}"
+            o <= b * (1.0 + relative) + ops * (T::EPSILON.to_f64() * b + eta),
+            "{what}: band {band} = {o:e} above the bound {b:e}"
         );
     }
 }
@@ -117,7 +129,7 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
     let bound = scene.shader(&m).bound(p);
-    check(full, bound, &scene);
+    check_within("default", full, bound, &scene, 0.0);
     assert_eq!(
         full,
         scene.shader(&m).effects::<phong::Full>().shade(p, n, e),
@@ -139,21 +151,111 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
         .shader(&m)
         .effects::<phong::DiffuseSpecular>()
         .bound(p);
-    check(reduced, unattenuated, &scene);
-    check(
-        scene.shader(&m).power::<phong::Powf>().shade(p, n, e),
-        bound,
-        &scene,
-    );
-    check(
-        scene
-            .shader(&m)
-            .power::<phong::Naive<phong::Exact>>()
-            .shade(p, n, e),
-        bound,
-        &scene,
-    );
+    check_within("DiffuseSpecular", reduced, unattenuated, &scene, 0.0);
+    // Every power strategy with every normaliser (the one list), and every effect set.
+    macro_rules! with_normalizer {
+        ($r:ty, $name:expr, ($p:ty)) => {
+            let out = scene
+                .shader(&m)
+                .power::<$p>()
+                .normalizer::<$r>()
+                .shade(p, n, e);
+            let what = concat!($name, " with ", stringify!($r));
+            check_within(
+                what,
+                out,
+                bound,
+                &scene,
+                8.0 * <$r as phong::Normalizer<T>>::error(),
+            );
+        };
+    }
+    macro_rules! with_power {
+        ($p:ty, $name:expr) => {
+            for_each_normalizer!(with_normalizer, ($p));
+        };
+    }
+    for_each_power!(with_power);
+    macro_rules! with_effects {
+        ($e:ty, $name:expr) => {
+            let s = scene.shader(&m).effects::<$e>();
+            check_within($name, s.shade(p, n, e), s.bound(p), &scene, 0.0);
+        };
+    }
+    for_each_effect_set!(with_effects);
     let _ = <phong::Exact as Power<T>>::prepare(m.shininess());
+}
+
+/// The `led` output step on raw values: brightness, every gamma, keep-lit and RGBW, against
+/// its documented contract (`q = quantise(gamma(clamp(x)·b))`, a lit band ≥ 1 with keep-lit,
+/// monotone in `x`, NaN as 0, RGBW moving `min(R, G, B)` into white).
+pub fn led_all<T: FromBits>(b: &mut Bytes<'_>) {
+    use phong::led::{Gamma, LedOutput, clamp01, quantise, rgb_to_rgbw, rgb8_to_rgbw8};
+    let brightness = T::from_f64(f64::from(b.byte()) / 255.0);
+    let gamma = match b.byte() % 3 {
+        0 => Gamma::Linear,
+        1 => Gamma::Table28,
+        _ => Gamma::power(T::from_f64(0.1 + f64::from(b.byte()) / 32.0)).unwrap(),
+    };
+    let keep = b.byte() % 2 == 1;
+    let out = LedOutput::new()
+        .with_brightness(brightness)
+        .unwrap()
+        .with_gamma(gamma)
+        .keep_lit(keep);
+    let (x, y): (T, T) = (b.real(), b.real());
+    let (qx, qy) = (out.encode_band(x), out.encode_band(y));
+    let lit = clamp01(x) * brightness;
+    if keep && lit > T::ZERO {
+        assert!(qx >= 1, "keep-lit: {x} at brightness {brightness} gave 0");
+    }
+    if lit == T::ZERO || x != x {
+        assert_eq!(qx, 0, "no light, yet {qx} (x = {x})");
+    }
+    let expected = |g: f64| (g * 255.0 + 0.5).floor().min(255.0);
+    match gamma {
+        Gamma::Linear => {
+            let want = expected(lit.to_f64());
+            assert!(
+                (f64::from(qx) - want).abs() <= 1.0,
+                "linear: {x} → {qx}, want {want}"
+            );
+            if !(keep && qx == 1) {
+                assert_eq!(qx, quantise(lit), "linear: {x}");
+            }
+        }
+        Gamma::Table28 => {
+            let want = phong::led::GAMMA_2_8[usize::from(quantise(lit))];
+            assert!(
+                qx == want || (keep && qx == 1 && want == 0),
+                "table: {x} → {qx}, want {want}"
+            );
+        }
+        Gamma::Power(g) => {
+            let want = expected(lit.to_f64().powf(g.value().to_f64()));
+            assert!(
+                (f64::from(qx) - want).abs() <= 1.0,
+                "power: {x} → {qx}, want {want}"
+            );
+        }
+    }
+    if x == x && y == y {
+        let (lo, hi) = if x <= y { (qx, qy) } else { (qy, qx) };
+        assert!(lo <= hi, "not monotone: {x} → {qx}, {y} → {qy}");
+    }
+    let rgb = b.spectrum::<T>();
+    let w = rgb_to_rgbw(rgb);
+    let q = out.encode_rgbw(rgb);
+    if rgb.bands().iter().all(|&c| c.is_finite() && c >= T::ZERO) {
+        // Shaded light is never negative; for it the split is too (the docs' promise).
+        assert!(w.bands().iter().all(|&c| c >= T::ZERO), "{rgb:?} → {w:?}");
+        // The smallest colour channel went into white entirely: it is 0, and stays 0.
+        assert_eq!(q[0].min(q[1]).min(q[2]), 0, "{rgb:?} → {q:?}");
+    }
+    let [r8, g8, b8] = [b.byte(), b.byte(), b.byte()];
+    let s8 = rgb8_to_rgbw8([r8, g8, b8]);
+    assert_eq!(s8[3], r8.min(g8).min(b8));
+    assert_eq!([s8[0] + s8[3], s8[1] + s8[3], s8[2] + s8[3]], [r8, g8, b8]);
 }
 
 /// A point or normal for a batch: a raw bit pattern (NaN, ∞, subnormal, huge) one time in
@@ -210,44 +312,35 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .iter()
         .zip(&points)
     {
-        check(*o, s.bound(p), &scene);
+        check_within("batch", *o, s.bound(p), &scene, 0.0);
     }
-    batch_matches(
-        "FastPow + FastInvSqrt",
-        &s.power::<phong::FastPow>()
-            .normalizer::<phong::FastInvSqrt>(),
-        &points,
-        &normals,
-        eye,
-    );
-    batch_matches(
-        "Table<64>",
-        &s.power::<phong::Table<64>>(),
-        &points,
-        &normals,
-        eye,
-    );
-    batch_matches(
-        "Schlick, Full",
-        &s.power::<phong::Schlick>().effects::<phong::Full>(),
-        &points,
-        &normals,
-        eye,
-    );
-    batch_matches(
-        "IntegerPower, DiffuseSpecular",
-        &s.power::<phong::IntegerPower>()
-            .effects::<phong::DiffuseSpecular>(),
-        &points,
-        &normals,
-        eye,
-    );
-    batch_matches(
-        "Naive<Exact>, DiffuseOnly",
-        &s.power::<phong::Naive<phong::Exact>>()
-            .effects::<phong::DiffuseOnly>(),
-        &points,
-        &normals,
-        eye,
-    );
+    macro_rules! with_normalizer {
+        ($r:ty, $name:expr, ($p:ty)) => {
+            batch_matches(
+                $name,
+                &s.power::<$p>().normalizer::<$r>(),
+                &points,
+                &normals,
+                eye,
+            );
+        };
+    }
+    macro_rules! with_power {
+        ($p:ty, $name:expr) => {
+            for_each_normalizer!(with_normalizer, ($p));
+        };
+    }
+    for_each_power!(with_power);
+    macro_rules! with_effects {
+        ($e:ty, $name:expr) => {
+            batch_matches(
+                $name,
+                &s.effects::<$e>().power::<phong::Schlick>(),
+                &points,
+                &normals,
+                eye,
+            );
+        };
+    }
+    for_each_effect_set!(with_effects);
 }

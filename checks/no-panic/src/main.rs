@@ -11,12 +11,16 @@
 #![no_std]
 #![no_main]
 
+#[macro_use]
+#[path = "../../strategies.rs"]
+mod strategies;
+
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use phong::{
-    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, Exact, FastInvSqrt, FastPow, Full,
-    IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Real, Scene, Schlick, Selection,
-    Shader, Spectrum, Specular, Table, Vec3, attenuation, blinn_phong, lambert, phong, reflect,
+    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full, Light, Material,
+    Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader, Spectrum, Specular, Vec3,
+    attenuation, blinn_phong, lambert, phong, reflect,
 };
 
 unsafe extern "C" {
@@ -82,18 +86,61 @@ fn exercise<T: Real, const N: usize>() -> T {
     for o in outs {
         acc += black_box(o).max_band();
     }
-    // The batch path: a full block, a tail, and mismatched lengths (an error, not a panic).
+    // The batch path: a full block, a tail, and mismatched lengths (an error, not a panic),
+    // for every power strategy with every normaliser (the one list), both lobes, and every
+    // effect set.
     let s0 = scene.shader(&m);
-    acc += batch(&s0);
-    acc += batch(&scene.shader(&blinn).effects::<Full>().power::<FastPow>());
-    acc += batch(&s0.power::<Table<256>>().normalizer::<FastInvSqrt>());
-    acc += batch(&s0.power::<IntegerPower>().effects::<DiffuseSpecular>());
-    acc += batch(&s0.power::<Schlick>());
+    let s1 = scene.shader(&blinn);
+    macro_rules! with_normalizer {
+        ($r:ty, $name:expr, ($p:ty)) => {
+            acc += batch(&s0.power::<$p>().normalizer::<$r>());
+            acc += batch(&s1.power::<$p>().normalizer::<$r>());
+            acc += s0.power::<$p>().normalizer::<$r>().shade(p, n, e).max_band();
+        };
+    }
+    macro_rules! with_power {
+        ($p:ty, $name:expr) => {
+            for_each_normalizer!(with_normalizer, ($p));
+        };
+    }
+    for_each_power!(with_power);
+    macro_rules! with_effects {
+        ($e:ty, $name:expr) => {
+            acc += batch(&s0.effects::<$e>());
+            acc += batch(&s1.effects::<$e>().power::<FastPow>());
+        };
+    }
+    for_each_effect_set!(with_effects);
+    acc += led::<T, N>(outs[0]);
     acc += reflect(n, e).x
         + lambert(n, e)
         + phong(n, e, p, black_box(T::TWO))
         + blinn_phong(n, e, p, T::ONE);
     acc + attenuation(&att, black_box(T::TWO)) + p.normalize().x + p.length()
+}
+
+/// Every function of the `led` output step, with every gamma, keep-lit on and off, RGBW.
+fn led<T: Real, const N: usize>(x: Spectrum<T, N>) -> T {
+    use phong::led::{Gamma, LedOutput, clamp01, quantise, rgb_to_rgbw, rgb8_to_rgbw8};
+    let power = Gamma::power(black_box(T::TWO)).unwrap_or(Gamma::Linear);
+    let mut acc = 0u32;
+    for gamma in [Gamma::Linear, Gamma::Table28, power] {
+        for keep in [false, true] {
+            let out = LedOutput::new()
+                .with_brightness(black_box(T::HALF))
+                .unwrap_or(LedOutput::new())
+                .with_gamma(gamma)
+                .keep_lit(keep);
+            acc += out.encode(black_box(x)).iter().map(|&q| u32::from(q)).sum::<u32>();
+            acc += u32::from(out.encode_band(black_box(x.max_band())));
+            let rgb = black_box(Spectrum::splat(x.max_band()));
+            acc += out.encode_rgbw(rgb).iter().map(|&q| u32::from(q)).sum::<u32>();
+        }
+    }
+    let w = rgb_to_rgbw(black_box(Spectrum::splat(x.max_band())));
+    let q = rgb8_to_rgbw8(black_box([quantise(x.max_band()), 3, 200]));
+    acc += u32::from(q[3]) + u32::from(phong::srgb::encode_u8(black_box(x.max_band())));
+    clamp01(w.max_band()) + T::from_f64(f64::from(acc)) + phong::srgb::encode(x.max_band())
 }
 
 /// `shade_batch` on 70 points (one block of 64 and a tail of 6), and on slices that disagree.

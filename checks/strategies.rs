@@ -1,0 +1,41 @@
+//! The one list of the crate's strategies and knobs. The fuzz targets, the no-panic check, the
+//! exhaustive sweeps, the benches and the accuracy example all iterate these macros, and
+//! `tests/strategies.rs` fails when a `Power` or `Normalizer` impl of `src/` is missing here,
+//! so a new strategy cannot be left out of any of them.
+//!
+//! Each macro calls `$m!(Type, "name" $(, extra)*)` once per entry; include this file with
+//! `#[macro_use] #[path = ".../checks/strategies.rs"] mod strategies;`.
+#![allow(unused_macros, reason = "each consumer uses the lists it needs")]
+
+/// Every power strategy (the `Table` sizes the docs measure, and `Naive` over the default).
+macro_rules! for_each_power {
+    ($m:ident $(, $extra:tt)*) => {
+        $m!(phong::Exact, "Exact" $(, $extra)*);
+        $m!(phong::FastPow, "FastPow" $(, $extra)*);
+        $m!(phong::IntegerPower, "IntegerPower" $(, $extra)*);
+        $m!(phong::Table<256>, "Table<256>" $(, $extra)*);
+        $m!(phong::Table<1024>, "Table<1024>" $(, $extra)*);
+        $m!(phong::Schlick, "Schlick" $(, $extra)*);
+        $m!(phong::Powf, "Powf" $(, $extra)*);
+        $m!(phong::Naive<phong::Exact>, "Naive<Exact>" $(, $extra)*);
+    };
+}
+
+/// Every normaliser.
+macro_rules! for_each_normalizer {
+    ($m:ident $(, $extra:tt)*) => {
+        $m!(phong::ExactSqrt, "ExactSqrt" $(, $extra)*);
+        $m!(phong::FastInvSqrt, "FastInvSqrt" $(, $extra)*);
+    };
+}
+
+/// Every effect selection: the run-time one and the named compile-time sets.
+macro_rules! for_each_effect_set {
+    ($m:ident $(, $extra:tt)*) => {
+        $m!(phong::FromData, "FromData" $(, $extra)*);
+        $m!(phong::AmbientOnly, "AmbientOnly" $(, $extra)*);
+        $m!(phong::DiffuseOnly, "DiffuseOnly" $(, $extra)*);
+        $m!(phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);
+        $m!(phong::Full, "Full" $(, $extra)*);
+    };
+}
