@@ -359,23 +359,14 @@ fn bench_strategies(c: &mut Criterion) {
     let base = scene.shader(&s.material);
     let forms = ["shade per call", "shade_batch"];
     // Every power strategy with every normaliser: the one list (`checks/strategies.rs`).
-    macro_rules! with_normalizer {
-        ($r:ty, $rname:expr, ($p:ty, $pname:expr)) => {
-            let name = if $rname == "ExactSqrt" {
-                $pname.to_owned()
-            } else {
-                format!("{}+{}", $pname, $rname)
-            };
+    macro_rules! with_both {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+            let name = strategies::knob_name($pname, $rname);
             let shader = base.power::<$p>().normalizer::<$r>();
             phong_benches(&mut group, &name, &shader, &w, &forms);
         };
     }
-    macro_rules! with_power {
-        ($p:ty, $name:expr) => {
-            for_each_normalizer!(with_normalizer, ($p, $name));
-        };
-    }
-    for_each_power!(with_power);
+    for_each_power_and_normalizer!(with_both);
     group.finish();
 }
 

@@ -39,3 +39,32 @@ macro_rules! for_each_effect_set {
         $m!(phong::Full, "Full" $(, $extra)*);
     };
 }
+
+/// Every power strategy with every normaliser: `$m!(P, "P", R, "R" $(, extra)*)`.
+macro_rules! for_each_power_and_normalizer {
+    ($r:ty, $rname:expr, [normalizer], ($p:ty, $pname:expr), $m:ident $(, $extra:tt)*) => {
+        $m!($p, $pname, $r, $rname $(, $extra)*);
+    };
+    ($p:ty, $pname:expr, [power], $m:ident $(, $extra:tt)*) => {
+        for_each_normalizer!(
+            for_each_power_and_normalizer, [normalizer], ($p, $pname), $m $(, $extra)*
+        );
+    };
+    ($m:ident $(, $extra:tt)*) => {
+        for_each_power!(for_each_power_and_normalizer, [power], $m $(, $extra)*);
+    };
+}
+
+/// A knob pair's display name: the power alone with the default normaliser, else `P+R`.
+#[cfg(not(target_os = "none"))]
+#[allow(
+    dead_code,
+    reason = "used by the benches and the accuracy example only"
+)]
+pub fn knob_name(power: &str, normalizer: &str) -> String {
+    if normalizer == "ExactSqrt" {
+        power.to_owned()
+    } else {
+        format!("{power}+{normalizer}")
+    }
+}

@@ -228,22 +228,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut rows = vec![row("Exact (reference)", "f64", reference.clone(), r)];
     // Every power strategy with every normaliser in f32, and every power in f64: the one list
     // (`checks/strategies.rs`), so a new strategy cannot be left out of these tables.
-    macro_rules! with_normalizer {
-        ($r:ty, $rname:expr, ($p:ty, $pname:expr)) => {
-            let name = if $rname == "ExactSqrt" {
-                $pname.to_owned()
-            } else {
-                format!("{}+{}", $pname, $rname)
-            };
+    macro_rules! with_both {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+            let name = strategies::knob_name($pname, $rname);
             rows.push(row(&name, "f32", strategy::<f32, $p, $r>(&b32, repeats), r));
         };
     }
-    macro_rules! with_power {
-        ($p:ty, $name:expr) => {
-            for_each_normalizer!(with_normalizer, ($p, $name));
-        };
-    }
-    for_each_power!(with_power);
+    for_each_power_and_normalizer!(with_both);
     macro_rules! in_f64 {
         ($p:ty, $name:expr) => {
             if $name != "Exact" {

@@ -153,29 +153,19 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
         .bound(p);
     check_within("DiffuseSpecular", reduced, unattenuated, &scene, 0.0);
     // Every power strategy with every normaliser (the one list), and every effect set.
-    macro_rules! with_normalizer {
-        ($r:ty, $name:expr, ($p:ty)) => {
+    macro_rules! with_both {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
             let out = scene
                 .shader(&m)
                 .power::<$p>()
                 .normalizer::<$r>()
                 .shade(p, n, e);
-            let what = concat!($name, " with ", stringify!($r));
-            check_within(
-                what,
-                out,
-                bound,
-                &scene,
-                8.0 * <$r as phong::Normalizer<T>>::error(),
-            );
+            let what = concat!($pname, " with ", $rname);
+            let slack = 8.0 * <$r as phong::Normalizer<T>>::error();
+            check_within(what, out, bound, &scene, slack);
         };
     }
-    macro_rules! with_power {
-        ($p:ty, $name:expr) => {
-            for_each_normalizer!(with_normalizer, ($p));
-        };
-    }
-    for_each_power!(with_power);
+    for_each_power_and_normalizer!(with_both);
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
             let s = scene.shader(&m).effects::<$e>();
@@ -314,23 +304,19 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
     {
         check_within("batch", *o, s.bound(p), &scene, 0.0);
     }
-    macro_rules! with_normalizer {
-        ($r:ty, $name:expr, ($p:ty)) => {
+    macro_rules! with_both {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+            let shader = s.power::<$p>().normalizer::<$r>();
             batch_matches(
-                $name,
-                &s.power::<$p>().normalizer::<$r>(),
+                concat!($pname, " with ", $rname),
+                &shader,
                 &points,
                 &normals,
                 eye,
             );
         };
     }
-    macro_rules! with_power {
-        ($p:ty, $name:expr) => {
-            for_each_normalizer!(with_normalizer, ($p));
-        };
-    }
-    for_each_power!(with_power);
+    for_each_power_and_normalizer!(with_both);
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
             batch_matches(

@@ -91,19 +91,14 @@ fn exercise<T: Real, const N: usize>() -> T {
     // effect set.
     let s0 = scene.shader(&m);
     let s1 = scene.shader(&blinn);
-    macro_rules! with_normalizer {
-        ($r:ty, $name:expr, ($p:ty)) => {
+    macro_rules! with_both {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
             acc += batch(&s0.power::<$p>().normalizer::<$r>());
             acc += batch(&s1.power::<$p>().normalizer::<$r>());
             acc += s0.power::<$p>().normalizer::<$r>().shade(p, n, e).max_band();
         };
     }
-    macro_rules! with_power {
-        ($p:ty, $name:expr) => {
-            for_each_normalizer!(with_normalizer, ($p));
-        };
-    }
-    for_each_power!(with_power);
+    for_each_power_and_normalizer!(with_both);
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
             acc += batch(&s0.effects::<$e>());
