@@ -402,7 +402,8 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
 /// Schlick's rational approximation `t/(ν − ν·t + t) = t/(ν·h + t)` (1994): one division.
 ///
 /// Not a close approximation of `t^ν` — it falls off more slowly (a broader tail) — but
-/// monotone, exact at `t = 0` and `t = 1`, and in `[0, 1]`. Its maximum absolute error against
+/// monotone (up to the division's rounding: between neighbouring f32 bases it may fall by an
+/// ulp, as the exhaustive sweep finds), exact at `t = 0` and `t = 1`, and in `[0, 1]`. Its maximum absolute error against
 /// `t^ν` is about 0.2 for ν ≥ 5 (the strategies table has the figures).
 ///
 /// ```

@@ -140,20 +140,26 @@ fn attenuation_over_every_distance() {
     }
 }
 
-/// How far a strategy's `t^ν` may fall between neighbouring bases: 0 (monotone) for all but
-/// `FastPow`, whose polynomials wobble by an ulp (found by this sweep: at ν = 1 it falls from
-/// `1.685876e-7` to `1.6858739e-7`); it is monotone up to its documented error.
-fn allowed_fall<P: Power<f32>>(name: &str, nu: f32) -> f32 {
-    if name == "FastPow" {
-        P::error(nu) as f32
-    } else {
-        0.0
+/// How far a strategy's `t^ν` may fall between neighbouring bases, relative to the value:
+/// 0 (exactly monotone) for all but two, found by this sweep. `FastPow`'s polynomials wobble
+/// within its error (at ν = 1 it falls from `1.685876e-7` to `1.6858739e-7`); `Schlick`'s
+/// division rounds non-monotonically by an ulp (ν = 5: `1.4305124e-7` then `1.4305122e-7`
+/// at t = 7.1525574e-7). Both are documented.
+fn allowed_fall<P: Power<f32>>(name: &str, nu: f32, value: f32) -> f32 {
+    match name {
+        "FastPow" => P::error(nu) as f32,
+        "Schlick" => 2.0 * f32::EPSILON * value, // two ulps of the value
+        _ => 0.0,
     }
+}
+
+/// `PHONG_SWEEP_ONLY=Name` restricts the power sweep to one strategy (to finish a long run).
+fn selected(name: &str) -> bool {
+    std::env::var("PHONG_SWEEP_ONLY").map_or(true, |only| only == name)
 }
 
 fn power_half<P: Power<f32>>(name: &str, nu: f32, lo: u32, hi: u32, step: u32) -> Summary {
     let prepared = P::prepare(nu);
-    let fall = allowed_fall::<P>(name, nu);
     // The strategy's own figure (the precision page's strategies table, read by the crate)
     // plus the input's rounding: `h = 1 − t` is exact for t ≥ ½ and rounds below, where the
     // power's slope is at most 1 for these ν (POWER_EPS covers it and Exact's own ½ ulp).
@@ -163,6 +169,7 @@ fn power_half<P: Power<f32>>(name: &str, nu: f32, lo: u32, hi: u32, step: u32) -
         let t = f32::from_bits(bits);
         let p = P::pow(&prepared, Base::from_cos(t));
         assert!((0.0..=1.0).contains(&p), "ν = {nu}, t = {t:e}: {p}");
+        let fall = allowed_fall::<P>(name, nu, prev);
         assert!(
             p >= prev - fall,
             "{name} ν = {nu}: falls at t = {t:e}: {prev} then {p}"
@@ -194,12 +201,15 @@ fn every_power_strategy_over_every_base() {
     macro_rules! sweep_power {
         ($p:ty, $name:expr) => {
             for nu in [0.0f32, 1.0, 5.0, 40.0, 128.0, 1000.0] {
+                if !selected($name) {
+                    continue;
+                }
                 let start = Instant::now();
                 let (x, y) = sweep(0, ONE_BITS, step, |lo, hi| {
                     power_half::<$p>($name, nu, lo, hi, step)
                 });
                 assert!(
-                    y.first >= x.last - allowed_fall::<$p>($name, nu),
+                    y.first >= x.last - allowed_fall::<$p>($name, nu, x.last),
                     "{}: ν = {nu}: falls across the seam",
                     $name
                 );
