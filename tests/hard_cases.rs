@@ -915,3 +915,84 @@ fn non_finite_geometry_removes_the_terms_that_need_it() {
         );
     }
 }
+
+/// `Scene::effects` settles attenuation from the lights: off for directional lights and for
+/// positional ones with `Attenuation::NONE`, on for any other positional light (a mutant that
+/// always turned it on survived the quick mutation profile before this test).
+#[test]
+fn effects_settle_attenuation_from_the_lights() {
+    let m = Material::new(Rgb::splat(0.1_f32), Rgb::splat(0.5), Rgb::splat(0.5), 8.0).unwrap();
+    let sun = Light::directional(Vec3::Z, Rgb::ONE).unwrap();
+    let plain = Light::point(Vec3::Z, Rgb::ONE, Attenuation::NONE).unwrap();
+    let falling = Light::point(
+        Vec3::Z,
+        Rgb::ONE,
+        Attenuation::clamped(1.0, 0.5, 0.0).unwrap(),
+    )
+    .unwrap();
+    let effects =
+        |lights: &[Light<f32, 3>]| Scene::new(Rgb::splat(0.1), lights).unwrap().effects(&m);
+    assert!(
+        !effects(&[sun]).attenuation,
+        "a directional light does not attenuate"
+    );
+    assert!(
+        !effects(&[sun, plain]).attenuation,
+        "Attenuation::NONE does not attenuate"
+    );
+    assert!(effects(&[sun, falling]).attenuation, "a falling light does");
+    let dark = Light::point(
+        Vec3::Z,
+        Rgb::ZERO,
+        Attenuation::clamped(1.0, 0.5, 0.0).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        !effects(&[dark]).attenuation,
+        "a dark light contributes nothing to attenuate"
+    );
+}
+
+/// `Scene::effects` is the conjunction of scene and material for every term (decision of
+/// "only the effects a scene calls for"): each term on exactly when both sides can make it
+/// non-zero; attenuation only when some lit term remains.
+#[test]
+fn effects_are_the_conjunction_of_scene_and_material() {
+    let lamp = |i: f32| {
+        Light::point(
+            Vec3::Z,
+            Rgb::splat(i),
+            Attenuation::clamped(1.0, 0.5, 0.0).unwrap(),
+        )
+        .unwrap()
+    };
+    let zero = Rgb::<f32>::ZERO;
+    for ambient in [0.0_f32, 0.2] {
+        for intensity in [0.0_f32, 1.0] {
+            for (ra, rd, rw) in [
+                (0.0, 0.0, 0.0),
+                (0.3, 0.0, 0.0),
+                (0.0, 0.5, 0.0),
+                (0.0, 0.0, 0.5),
+                (0.3, 0.5, 0.5),
+            ] {
+                let lights = [lamp(intensity)];
+                let scene = Scene::new(Rgb::splat(ambient), &lights).unwrap();
+                let s = |x: f32| if x == 0.0 { zero } else { Rgb::splat(x) };
+                let m = Material::new(s(ra), s(rd), s(rw), 4.0).unwrap();
+                let e = scene.effects(&m);
+                let emits = intensity > 0.0;
+                let want = phong::Effects {
+                    ambient: ambient > 0.0 && ra > 0.0,
+                    diffuse: emits && rd > 0.0,
+                    specular: emits && rw > 0.0,
+                    attenuation: emits && (rd > 0.0 || rw > 0.0),
+                };
+                assert_eq!(
+                    e, want,
+                    "I_a {ambient}, I {intensity}, R ({ra}, {rd}, {rw})"
+                );
+            }
+        }
+    }
+}
