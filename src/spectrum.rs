@@ -59,7 +59,13 @@ impl<T: Real, const N: usize> Spectrum<T, N> {
         out
     }
 
-    /// The largest band (0 for `N = 0`).
+    /// The largest band (0 for `N = 0`, and never below 0).
+    ///
+    /// ```
+    /// use phong::Spectrum;
+    /// assert_eq!(Spectrum::from([0.25_f32, 0.75, 0.5]).max_band(), 0.75);
+    /// assert_eq!(Spectrum::<f64, 0>::from([]).max_band(), 0.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn max_band(&self) -> T {
