@@ -619,7 +619,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
     }
 }
 
-/// the model's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
+/// The model's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
 /// returns which lanes need the robust form (always none when `ROBUST`).
 ///
 /// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes

@@ -4,8 +4,7 @@
 //! Only the common, direct path of normalisation uses it (squared lengths in the normal range);
 //! the overflow- and underflow-safe scaled path is always exact.
 
-use crate::power::column;
-use crate::precision::figures;
+use crate::precision::{column, figures};
 use crate::{Real, Vec3};
 
 /// A way to turn a vector `v` with `x = v·v` in `[MIN_POSITIVE/ε, MAX]` into its direction and

@@ -5,12 +5,7 @@
 //! `t` is within a few ε of 1, and only `h` still carries the angle's information.
 
 use crate::Real;
-use crate::precision::{figures, strategy_error};
-
-/// The column of the precision page's `[f32, f64]` pairs for `T`.
-pub(crate) fn column<T: Real>() -> usize {
-    usize::from(T::MANTISSA_DIGITS > 24)
-}
+use crate::precision::{column, figures, strategy_error};
 
 /// How a strategy's error grows beyond the strategies table's last column (ν = 1000).
 fn flat(_: f64) -> f64 {

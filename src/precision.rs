@@ -159,6 +159,11 @@ pub(crate) mod figures {
     pub(crate) const FAST_POW: [[f64; 6]; 2] = [row("`FastPow` f32"), row("`FastPow` f64")];
 }
 
+/// The column of the page's `[f32, f64]` pairs for `T`.
+pub(crate) fn column<T: crate::Real>() -> usize {
+    usize::from(T::MANTISSA_DIGITS > 24)
+}
+
 /// A strategy row's bound at exponent `nu`: the largest figure of the columns up to the first
 /// one at or above `nu` (ν = 1 is exact for every strategy and is used only at ν = 1 itself);
 /// beyond the last column, `growth(ν/1000)` times the last figure.

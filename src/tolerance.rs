@@ -7,8 +7,7 @@
 //! `B = I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` is the largest value the band can take at that point.
 
 use crate::illumination::Selection;
-use crate::power::column;
-use crate::precision::figures;
+use crate::precision::{column, figures};
 use crate::{Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3};
 use core::fmt;
 
@@ -136,7 +135,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// ```
     #[must_use]
     pub fn tolerance(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        Spectrum(self.tolerance_f64(point, normal, eye).map(T::from_f64))
+        Spectrum(self.errors(point, normal, eye).0.map(T::from_f64))
     }
 
     /// Compares another implementation's result for `(point, normal, eye)` with
@@ -173,8 +172,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         their_error: f64,
     ) -> Result<(), Mismatch<T, N>> {
         let ours = self.shade(point, normal, eye);
-        let tolerance = self.tolerance_f64(point, normal, eye);
-        let bound = self.budget(point, None).bound;
+        let (tolerance, bound) = self.errors(point, normal, eye);
         let unit = |b: f64| T::EPSILON.to_f64() * b;
         for band in 0..N {
             let (p, t) = (ours.0[band].to_f64(), theirs.0[band].to_f64());
@@ -198,49 +196,56 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Ok(())
     }
 
-    fn tolerance_f64(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> [f64; N] {
+    /// Phong's tolerance and `B` per band, both in f64, from one pass over the lights.
+    fn errors(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> ([f64; N], [f64; N]) {
         let eps = T::EPSILON.to_f64();
         // The spacing of subnormals, once per operation of a band's sum.
         let lights = self.bound.lights.len() as f64;
         let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * lights);
-        if !(point.is_finite() && normal.is_finite() && eye.is_finite()) {
-            return [tiny; N];
+        let finite = point.is_finite() && normal.is_finite() && eye.is_finite();
+        let budget = self.budget(point, finite.then_some((normal, eye)));
+        if !finite {
+            return ([tiny; N], budget.bound);
         }
         let col = column::<T>();
-        let k = (R::error() / figures::NORMALIZE[col] / eps).max(1.0);
         let nu = self.bound.shininess;
         let s = figures::SHADE_RANDOM[col].max(figures::SHADE_HARD[col]);
-        let geometry = eps * k * (s + highlight(P::HIGHLIGHT, nu.to_f64()));
+        let geometry =
+            eps * normaliser_factor::<T, R>() * (s + highlight(P::HIGHLIGHT, nu.to_f64()));
         let power = P::error(nu);
-        let budget = self.budget(point, Some((normal, eye, k)));
-        core::array::from_fn(|i| {
+        let tolerance = core::array::from_fn(|i| {
             geometry * budget.bound[i] + power * budget.specular[i] + budget.switchable[i] + tiny
-        })
+        });
+        (tolerance, budget.bound)
     }
 
-    /// `B` per band and, given the normal, the eye and the normaliser's factor `k`, the
-    /// specular parts for the tolerance.
-    fn budget(&self, point: Vec3<T>, geometry: Option<(Vec3<T>, Vec3<T>, f64)>) -> Budget<N> {
+    /// `B` per band and, given the normal and the eye, the specular parts for the tolerance.
+    fn budget(&self, point: Vec3<T>, geometry: Option<(Vec3<T>, Vec3<T>)>) -> Budget<N> {
         let b = &self.bound;
         let on = self.terms();
         let eps = T::EPSILON.to_f64();
+        let band = |s: Spectrum<T, N>, used: bool| s.0.map(|x| if used { x.to_f64() } else { 0.0 });
+        let (rd, rw) = (band(b.diffuse, on.diffuse), band(b.specular, on.specular));
         let mut budget = Budget {
-            bound: core::array::from_fn(|i| {
-                if on.ambient {
-                    b.ambient.0[i].to_f64()
-                } else {
-                    0.0
-                }
-            }),
+            bound: band(b.ambient, on.ambient),
             specular: [0.0; N],
             switchable: [0.0; N],
         };
-        let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u);
-        let (n, v) = geometry.map_or((None, None), |(n, e, _)| {
-            (unit(n), point.direction_to(e).map(|(v, _)| v))
+        let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
+        let (n, v) = geometry.map_or((None, None), |(n, e)| {
+            (unit(n), point.direction_to(e).map(|(v, _)| v.to_f64()))
         });
-        let k = geometry.map_or(1.0, |(_, _, k)| k);
+        let k = normaliser_factor::<T, R>();
+        let col = column::<T>();
+        // Where rounding may switch a light's highlight: within this of grazing.
+        let grazing = 2.0 * k * eps * figures::LAMBERT[col];
+        // For 0 < ν < 1, a cosine error of ε·k·S becomes (ε·k·S)^ν.
         let nu = b.shininess.to_f64();
+        let steep = if nu > 0.0 && nu < 1.0 {
+            libm::pow(eps * k * figures::SHADE_RANDOM[col], nu)
+        } else {
+            0.0
+        };
         for light in b.lights {
             let (r, f) = match *light.source() {
                 Source::Directional { towards_light } => (towards_light, 1.0),
@@ -253,19 +258,18 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                     None => continue, // a light at P adds nothing
                 },
             };
+            let r = r.to_f64();
             // How much of this light's highlight the rounding may switch, as a fraction.
             let switch = match n {
                 Some(n) if on.specular => {
-                    let cos = dot(n, r);
-                    let grazing = cos.abs() <= 2.0 * k * eps * figures::LAMBERT[column::<T>()];
+                    let cos = n.dot(r);
                     let half = v.is_some_and(|v| {
-                        b.model == Specular::BlinnPhong && length(add(r, v)) < HALF_VECTOR
+                        b.model == Specular::BlinnPhong && (r + v).length() < HALF_VECTOR
                     });
-                    if grazing || half {
+                    if cos.abs() <= grazing || half {
                         1.0
-                    } else if nu > 0.0 && nu < 1.0 && cos > 0.0 {
-                        let s = figures::SHADE_RANDOM[column::<T>()];
-                        libm::pow(eps * k * s, nu)
+                    } else if cos > 0.0 {
+                        steep
                     } else {
                         0.0
                     }
@@ -274,27 +278,21 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             };
             let il = light.intensity();
             for i in 0..N {
-                let (rd, rw) = (
-                    if on.diffuse {
-                        b.diffuse.0[i].to_f64()
-                    } else {
-                        0.0
-                    },
-                    if on.specular {
-                        b.specular.0[i].to_f64()
-                    } else {
-                        0.0
-                    },
-                );
                 let il = il.0[i].to_f64();
                 // I·R first: f·I may underflow where the product does not.
-                budget.bound[i] += il * (rd + rw) * f;
-                budget.specular[i] += il * rw * f;
-                budget.switchable[i] += il * rw * f * switch;
+                budget.bound[i] += il * (rd[i] + rw[i]) * f;
+                budget.specular[i] += il * rw[i] * f;
+                budget.switchable[i] += il * rw[i] * f * switch;
             }
         }
         budget
     }
+}
+
+/// `k`: how much larger the normaliser `R`'s direction error is than the exact one's (at
+/// least 1).
+fn normaliser_factor<T: Real, R: Normalizer<T>>() -> f64 {
+    (R::error() / figures::NORMALIZE[column::<T>()] / T::EPSILON.to_f64()).max(1.0)
 }
 
 /// The highlight table's figure (in ε) at the next tabulated ν; beyond the last row it grows
@@ -316,20 +314,4 @@ fn highlight(form: crate::Highlight, nu: f64) -> f64 {
         crate::Highlight::Naive => nu / last,
     };
     column(&rows[rows.len() - 1]) * growth
-}
-
-fn dot<T: Real>(a: Vec3<T>, b: Vec3<T>) -> f64 {
-    a.x.to_f64() * b.x.to_f64() + a.y.to_f64() * b.y.to_f64() + a.z.to_f64() * b.z.to_f64()
-}
-
-fn add<T: Real>(a: Vec3<T>, b: Vec3<T>) -> [f64; 3] {
-    [
-        a.x.to_f64() + b.x.to_f64(),
-        a.y.to_f64() + b.y.to_f64(),
-        a.z.to_f64() + b.z.to_f64(),
-    ]
-}
-
-fn length(a: [f64; 3]) -> f64 {
-    libm::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 }

@@ -58,6 +58,12 @@ impl<T: Real> Vec3<T> {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
 
+    /// Each component converted exactly to f64 (for error bounds computed in f64).
+    #[inline]
+    pub(crate) fn to_f64(self) -> Vec3<f64> {
+        Vec3::new(self.x.to_f64(), self.y.to_f64(), self.z.to_f64())
+    }
+
     /// `‖v‖²` computed directly; overflows or underflows for extreme components (use
     /// [`length`](Self::length) when that matters).
     #[inline]
