@@ -202,65 +202,47 @@ impl<T: Real, const N: usize> Case<T, N> {
 
     /// Draws a case; every value is within the constructors' limits.
     pub(crate) fn draw(s: &mut impl Source) -> Self {
-        loop {
-            // One redraw at most in practice: Scene::new accepts every drawn set (per-band
-            // sums stay below 64·2·20, far under the limit); the loop makes that total.
-            let case = draw_case(s);
-            if Scene::new(case.ambient, &case.lights).is_ok() {
-                return case;
-            }
-        }
+        // Scene::new accepts every drawn set: per-band sums stay below 64 lights · 2 · 20 (the
+        // largest OpenGL factor, c0 ≥ 0.05), far under the limit; `scene` relies on it, and
+        // tests/tolerance.rs draws 10⁵ cases and builds every scene.
+        draw_case(s)
     }
 }
 
-fn to_t<T: Real>(a: [f64; 3]) -> Vec3<T> {
-    Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]))
+fn to_t<T: Real>(v: Vec3<f64>) -> Vec3<T> {
+    Vec3::new(T::from_f64(v.x), T::from_f64(v.y), T::from_f64(v.z))
 }
 
-fn scaled(a: [f64; 3], k: f64) -> [f64; 3] {
-    [a[0] * k, a[1] * k, a[2] * k]
-}
-
-fn plus(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+/// `v` scaled to unit length (`v` not short).
+fn unit(v: Vec3<f64>) -> Vec3<f64> {
+    v * (1.0 / libm::sqrt(v.dot(v)))
 }
 
 /// A vector with components uniform in `[−scale, scale)`.
-pub(crate) fn vector(s: &mut impl Source, scale: f64) -> [f64; 3] {
-    [s.signed() * scale, s.signed() * scale, s.signed() * scale]
+pub(crate) fn vector(s: &mut impl Source, scale: f64) -> Vec3<f64> {
+    Vec3::new(s.signed() * scale, s.signed() * scale, s.signed() * scale)
 }
 
 /// A unit vector (f64); `+z` when the draw is too short to normalise well.
-pub(crate) fn direction(s: &mut impl Source) -> [f64; 3] {
+pub(crate) fn direction(s: &mut impl Source) -> Vec3<f64> {
     let v = vector(s, 1.0);
-    let l = libm::sqrt(dot(v, v));
-    if l > 1e-3 {
-        scaled(v, 1.0 / l)
+    if libm::sqrt(v.dot(v)) > 1e-3 {
+        unit(v)
     } else {
-        [0.0, 0.0, 1.0]
+        Vec3::Z
     }
 }
 
 /// A unit vector orthogonal to the unit vector `n`.
-fn tangent(s: &mut impl Source, n: [f64; 3]) -> [f64; 3] {
+fn tangent(s: &mut impl Source, n: Vec3<f64>) -> Vec3<f64> {
     let d = direction(s);
-    let t = plus(d, scaled(n, -dot(d, n)));
-    let l = libm::sqrt(dot(t, t));
-    if l > 1e-3 {
-        scaled(t, 1.0 / l)
+    let t = d + n * -d.dot(n);
+    if libm::sqrt(t.dot(t)) > 1e-3 {
+        unit(t)
     } else {
         // d was (anti)parallel to n: any axis not parallel to it.
-        let a = if n[0].abs() < 0.9 {
-            [1.0, 0.0, 0.0]
-        } else {
-            [0.0, 1.0, 0.0]
-        };
-        let t = plus(a, scaled(n, -dot(a, n)));
-        scaled(t, 1.0 / libm::sqrt(dot(t, t)))
+        let a = if n.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
+        unit(a + n * -a.dot(n))
     }
 }
 
@@ -269,7 +251,7 @@ fn tangent(s: &mut impl Source, n: [f64; 3]) -> [f64; 3] {
 pub(crate) fn any_vector<T: Real>(s: &mut impl Source) -> Vec3<T> {
     let decades = if s.chance(20) { max_decade::<T>() } else { 1.0 };
     let k = s.signed() * decades;
-    to_t(scaled(direction(s), libm::pow(10.0, k)))
+    to_t(direction(s) * libm::pow(10.0, k))
 }
 
 /// The largest power of ten well inside `T`'s range for coordinates: 3 decades of headroom.
@@ -340,8 +322,8 @@ fn material_with<T: Real, const N: usize>(s: &mut impl Source, nu: f64) -> Mater
 /// direction from the point when positional), with intensities in `[0, 2)`.
 fn light_at<T: Real, const N: usize>(
     s: &mut impl Source,
-    position: [f64; 3],
-    direction: [f64; 3],
+    position: Vec3<f64>,
+    direction: Vec3<f64>,
 ) -> Light<T, N> {
     let intensity = spectrum(s, 2.0);
     let directional = s.chance(30);
@@ -358,7 +340,7 @@ fn light_at<T: Real, const N: usize>(
 /// A light anywhere near the origin.
 pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Source) -> Light<T, N> {
     let d = direction(s);
-    let position = scaled(d, s.range(0.5, 20.0));
+    let position = d * s.range(0.5, 20.0);
     light_at(s, position, d)
 }
 
@@ -372,7 +354,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
     };
     let point = vector(s, 10.0);
     let n = direction(s);
-    let normal = scaled(n, s.log_range(1e-2, 1e2));
+    let normal = n * s.log_range(1e-2, 1e2);
     let ambient = spectrum(s, 1.0);
     let nu = if region == Region::Highlight {
         s.log_range(50.0, 1e5)
@@ -386,12 +368,12 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
         1 + (s.word() % 4) as usize
     };
     let mut lights = Vec::with_capacity(count);
-    let mut first = [0.0, 0.0, 1.0];
+    let mut first = Vec3::Z;
     for i in 0..count {
         let mut r = direction(s);
         if i == 0 {
             r = match region {
-                Region::BackFacing if dot(r, n) > 0.0 => scaled(r, -1.0),
+                Region::BackFacing if r.dot(n) > 0.0 => -r,
                 Region::Grazing => {
                     let offset = if s.chance(20) {
                         0.0
@@ -399,13 +381,11 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
                         s.log_range(1e-8, 1e-2) * if s.chance(50) { 1.0 } else { -1.0 }
                     };
                     let t = tangent(s, n);
-                    let g = plus(t, scaled(n, offset));
-                    scaled(g, 1.0 / libm::sqrt(dot(g, g)))
+                    unit(t + n * offset)
                 }
-                Region::Highlight if dot(r, n) < 0.1 => {
+                Region::Highlight if r.dot(n) < 0.1 => {
                     // In front, so that there is a highlight to sit on.
-                    let f = plus(r, scaled(n, 0.1 - dot(r, n) + s.range(0.0, 0.9)));
-                    scaled(f, 1.0 / libm::sqrt(dot(f, f)))
+                    unit(r + n * (0.1 - r.dot(n) + s.range(0.0, 0.9)))
                 }
                 _ => r,
             };
@@ -416,26 +396,25 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
         } else {
             s.range(0.5, 20.0)
         };
-        let position = plus(point, scaled(r, distance));
-        lights.push(light_at(s, scaled(position, scale), r));
+        let position = point + r * distance;
+        lights.push(light_at(s, position * scale, r));
     }
     let to_eye = if region == Region::Highlight {
         // Mirror direction of the first light, tilted by θ ≈ √(x/ν), x in [0, 4): the flank.
-        let m = plus(scaled(n, 2.0 * dot(n, first)), scaled(first, -1.0));
+        let m = crate::reflect::mirror(n, first, n.dot(first));
         let theta = libm::sqrt(s.range(0.0, 4.0) / nu);
-        let e = plus(m, scaled(tangent(s, m), theta));
-        scaled(e, 1.0 / libm::sqrt(dot(e, e)))
+        unit(m + tangent(s, m) * theta)
     } else {
         direction(s)
     };
-    let eye = plus(point, scaled(to_eye, s.range(0.5, 50.0)));
+    let eye = point + to_eye * s.range(0.5, 50.0);
     Case {
         ambient,
         lights,
         material,
-        point: to_t(scaled(point, scale)),
-        normal: to_t(scaled(normal, scale)),
-        eye: to_t(scaled(eye, scale)),
+        point: to_t(point * scale),
+        normal: to_t(normal * scale),
+        eye: to_t(eye * scale),
         region,
     }
 }

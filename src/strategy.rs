@@ -54,7 +54,7 @@ pub fn vector<T: Real>() -> impl Strategy<Value = Vec3<T>> {
 pub fn unit_vector<T: Real>() -> impl Strategy<Value = Vec3<T>> {
     from_words(3, |s| {
         let d = case::direction(s);
-        Vec3::new(T::from_f64(d[0]), T::from_f64(d[1]), T::from_f64(d[2]))
+        Vec3::new(T::from_f64(d.x), T::from_f64(d.y), T::from_f64(d.z))
     })
 }
 
