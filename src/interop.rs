@@ -2,85 +2,48 @@
 //! that glam, nalgebra, cgmath and euclid all convert to and from) and `approx` (the
 //! comparison traits their tests use). Each behind the feature named after its crate.
 
+/// `From`/`Into` between `Vec3<T>` and `mint::Vector3<T>`/`mint::Point3<T>`, and between
+/// `Spectrum<T, 3>` and `mint::Vector3<T>`: each through `[T; 3]`, which all of them convert
+/// to and from.
+///
+/// ```
+/// // A glam vector through mint, as any of glam, nalgebra, cgmath, euclid would go.
+/// let g = glam::Vec3::new(1.0, 2.0, 3.0);
+/// let v: phong::Vec3<f32> = mint::Vector3::from(g).into();
+/// assert_eq!(v, phong::Vec3::new(1.0, 2.0, 3.0));
+/// let back: glam::Vec3 = mint::Vector3::from(v).into();
+/// assert_eq!(back, g);
+/// let p: phong::Vec3<f64> = mint::Point3 { x: 1.0, y: 0.0, z: -1.0 }.into();
+/// assert_eq!(mint::Point3::from(p), mint::Point3 { x: 1.0, y: 0.0, z: -1.0 });
+/// // Three bands as (x, y, z): an RGB renderer's colour vector, e.g. glam's `Vec3`.
+/// let rgb: phong::Rgb<f32> = mint::Vector3 { x: 0.1, y: 0.2, z: 0.3 }.into();
+/// assert_eq!(rgb.0, [0.1, 0.2, 0.3]);
+/// assert_eq!(mint::Vector3::from(rgb), mint::Vector3 { x: 0.1, y: 0.2, z: 0.3 });
+/// ```
 #[cfg(feature = "mint")]
 mod with_mint {
     use crate::{Spectrum, Vec3};
 
-    /// ```
-    /// // A glam vector through mint, as any of glam, nalgebra, cgmath, euclid would go.
-    /// let g = glam::Vec3::new(1.0, 2.0, 3.0);
-    /// let v: phong::Vec3<f32> = mint::Vector3::from(g).into();
-    /// assert_eq!(v, phong::Vec3::new(1.0, 2.0, 3.0));
-    /// let back: glam::Vec3 = mint::Vector3::from(v).into();
-    /// assert_eq!(back, g);
-    /// ```
-    impl<T> From<mint::Vector3<T>> for Vec3<T> {
-        #[inline]
-        fn from(v: mint::Vector3<T>) -> Self {
-            Self {
-                x: v.x,
-                y: v.y,
-                z: v.z,
-            }
-        }
+    macro_rules! through_array {
+        ($($from:ty => $to:ty;)*) => {
+            $(
+                impl<T> From<$from> for $to {
+                    #[inline]
+                    fn from(v: $from) -> Self {
+                        <[T; 3]>::from(v).into()
+                    }
+                }
+            )*
+        };
     }
 
-    impl<T> From<Vec3<T>> for mint::Vector3<T> {
-        #[inline]
-        fn from(v: Vec3<T>) -> Self {
-            Self {
-                x: v.x,
-                y: v.y,
-                z: v.z,
-            }
-        }
-    }
-
-    /// ```
-    /// let p: phong::Vec3<f64> = mint::Point3 { x: 1.0, y: 0.0, z: -1.0 }.into();
-    /// assert_eq!(mint::Point3::from(p), mint::Point3 { x: 1.0, y: 0.0, z: -1.0 });
-    /// ```
-    impl<T> From<mint::Point3<T>> for Vec3<T> {
-        #[inline]
-        fn from(p: mint::Point3<T>) -> Self {
-            Self {
-                x: p.x,
-                y: p.y,
-                z: p.z,
-            }
-        }
-    }
-
-    impl<T> From<Vec3<T>> for mint::Point3<T> {
-        #[inline]
-        fn from(v: Vec3<T>) -> Self {
-            Self {
-                x: v.x,
-                y: v.y,
-                z: v.z,
-            }
-        }
-    }
-
-    /// Three bands as `(x, y, z)` (an RGB renderer's colour vector, e.g. glam's `Vec3`).
-    ///
-    /// ```
-    /// let rgb: phong::Rgb<f32> = mint::Vector3 { x: 0.1, y: 0.2, z: 0.3 }.into();
-    /// assert_eq!(rgb.0, [0.1, 0.2, 0.3]);
-    /// assert_eq!(mint::Vector3::from(rgb), mint::Vector3 { x: 0.1, y: 0.2, z: 0.3 });
-    /// ```
-    impl<T> From<mint::Vector3<T>> for Spectrum<T, 3> {
-        #[inline]
-        fn from(v: mint::Vector3<T>) -> Self {
-            Self([v.x, v.y, v.z])
-        }
-    }
-
-    impl<T> From<Spectrum<T, 3>> for mint::Vector3<T> {
-        #[inline]
-        fn from(Spectrum([x, y, z]): Spectrum<T, 3>) -> Self {
-            Self { x, y, z }
-        }
+    through_array! {
+        mint::Vector3<T> => Vec3<T>;
+        Vec3<T> => mint::Vector3<T>;
+        mint::Point3<T> => Vec3<T>;
+        Vec3<T> => mint::Point3<T>;
+        mint::Vector3<T> => Spectrum<T, 3>;
+        Spectrum<T, 3> => mint::Vector3<T>;
     }
 }
 
