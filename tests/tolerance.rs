@@ -1,14 +1,16 @@
 //! The test-reference kit: the proptest strategies draw only valid values and reach their
 //! documented regions with the documented weights, and `Shader::tolerance` holds against the
-//! double-double reference on 10⁵ drawn cases per scalar, for every strategy and normaliser.
+//! double-double reference on 10⁵ drawn cases per scalar, for every strategy and normaliser
+//! of the one list (`checks/strategies.rs`).
 
 mod support;
 
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
+
 use phong::case::{Case, Region};
-use phong::{
-    Exact, Falloff, FastInvSqrt, FastPow, IntegerPower, Light, Material, Naive, Normalizer, Power,
-    Powf, Real, Scene, Schlick, Source, Table, Vec3, strategy,
-};
+use phong::{Falloff, Light, Material, Normalizer, Power, Real, Scene, Source, Vec3, strategy};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
 use support::dd::Dd;
@@ -287,51 +289,49 @@ fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
 /// Cases per scalar for the tolerance check (the issue's 10⁵).
 const TOLERANCE_CASES: usize = 100_000;
 
-macro_rules! knobs {
-    ($($name:literal => $p:ty, $r:ty;)*) => {
-        fn tolerance_holds<T: Real>() {
-            let mut r = runner();
-            let cases = strategy::case::<T, 3>();
-            let names = [$($name),*];
-            let mut seen: Vec<Tightness> = names.iter().map(|_| Tightness::default()).collect();
-            for _ in 0..TOLERANCE_CASES {
-                let case = draw(&cases, &mut r);
-                let d = descriptor(&case);
-                let (exact, bound) = reference::shade::<T>(&d);
-                bound_matches(&case, &bound);
-                let well_posed = d.is_well_posed() && case.material().shininess() >= T::ONE;
-                let mut k = 0;
-                $(
-                    measure::<T, $p, $r>(&case, &exact, well_posed, &mut seen[k]);
-                    k += 1;
-                )*
-                let _ = k;
-            }
-            for (name, t) in names.iter().zip(&seen) {
-                println!(
-                    "{} {name}: worst |phong − exact| = {:.3} × tolerance over {} bands, \
-                     {:.4} × where well-posed",
-                    core::any::type_name::<T>(), t.worst, t.checked, t.well_posed
-                );
-            }
-            for (name, t) in names.iter().zip(&seen) {
-                assert!(t.worst <= 1.0, "{name}: tolerance exceeded ×{} at {}", t.worst, t.at);
-            }
+/// The tolerance for every power strategy with every normaliser of the one list
+/// (`checks/strategies.rs`), on the same drawn cases.
+fn tolerance_holds<T: Real>() {
+    let mut r = runner();
+    let cases = strategy::case::<T, 3>();
+    let mut seen: Vec<(&'static str, Tightness)> = Vec::new();
+    for _ in 0..TOLERANCE_CASES {
+        let case = draw(&cases, &mut r);
+        let d = descriptor(&case);
+        let (exact, bound) = reference::shade::<T>(&d);
+        bound_matches(&case, &bound);
+        let well_posed = d.is_well_posed() && case.material().shininess() >= T::ONE;
+        let mut k = 0;
+        macro_rules! with_both {
+            ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+                if seen.len() == k {
+                    seen.push((concat!($pname, " + ", $rname), Tightness::default()));
+                }
+                measure::<T, $p, $r>(&case, &exact, well_posed, &mut seen[k].1);
+                k += 1;
+            };
         }
-    };
-}
-
-knobs! {
-    "Exact" => Exact, phong::ExactSqrt;
-    "Exact + FastInvSqrt" => Exact, FastInvSqrt;
-    "FastPow" => FastPow, phong::ExactSqrt;
-    "FastPow + FastInvSqrt" => FastPow, FastInvSqrt;
-    "IntegerPower" => IntegerPower, phong::ExactSqrt;
-    "Table<256>" => Table<256>, phong::ExactSqrt;
-    "Table<1024>" => Table<1024>, phong::ExactSqrt;
-    "Schlick" => Schlick, phong::ExactSqrt;
-    "Powf" => Powf, phong::ExactSqrt;
-    "Naive<Exact>" => Naive<Exact>, phong::ExactSqrt;
+        for_each_power_and_normalizer!(with_both);
+        let _ = k; // the last increment is not read
+    }
+    for (name, t) in &seen {
+        println!(
+            "{} {name}: worst |phong − exact| = {:.3} × tolerance over {} bands, \
+             {:.4} × where well-posed",
+            core::any::type_name::<T>(),
+            t.worst,
+            t.checked,
+            t.well_posed
+        );
+    }
+    for (name, t) in &seen {
+        assert!(
+            t.worst <= 1.0,
+            "{name}: tolerance exceeded ×{} at {}",
+            t.worst,
+            t.at
+        );
+    }
 }
 
 #[test]
