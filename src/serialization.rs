@@ -113,6 +113,19 @@ impl<T: Real, const N: usize> Bands<T, N> {
     }
 }
 
+/// All `N` values (what the owned types write).
+impl<T, const N: usize> From<[T; N]> for Bands<T, N> {
+    fn from(values: [T; N]) -> Self {
+        Self { values, count: N }
+    }
+}
+
+impl<T: Real, const N: usize> Serialize for Bands<T, N> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        serialize_all(s, self.values.get(..self.count).unwrap_or(&self.values))
+    }
+}
+
 impl<'de, T: Real, const N: usize> Deserialize<'de> for Bands<T, N> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         struct V<T, const N: usize>(PhantomData<T>);
@@ -177,7 +190,8 @@ impl<'de, T: Real, const N: usize> Deserialize<'de> for Spectrum<T, N> {
     }
 }
 
-#[derive(Deserialize)]
+/// A material as a file holds it (read leniently, so that the owner names a wrong count).
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields, bound = "")]
 struct RawMaterial<T: Real, const N: usize> {
     ambient: Bands<T, N>,
@@ -188,22 +202,12 @@ struct RawMaterial<T: Real, const N: usize> {
     model: Specular,
 }
 
-#[derive(Serialize)]
-#[serde(bound = "")]
-struct MaterialOut<T: Real, const N: usize> {
-    ambient: Spectrum<T, N>,
-    diffuse: Spectrum<T, N>,
-    specular: Spectrum<T, N>,
-    shininess: Num<T>,
-    model: Specular,
-}
-
 impl<T: Real, const N: usize> Serialize for Material<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        MaterialOut {
-            ambient: self.ambient(),
-            diffuse: self.diffuse(),
-            specular: self.specular(),
+        RawMaterial {
+            ambient: self.ambient().0.into(),
+            diffuse: self.diffuse().0.into(),
+            specular: self.specular().0.into(),
             shininess: Num(self.shininess()),
             model: self.specular_model(),
         }
@@ -264,7 +268,8 @@ impl<'de, T: Real> Deserialize<'de> for Attenuation<T> {
     }
 }
 
-#[derive(Deserialize)]
+/// A light as a file holds it.
+#[derive(Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields, bound = "")]
 enum RawLight<T: Real, const N: usize> {
     Point {
@@ -287,34 +292,20 @@ fn no_attenuation<T: Real>() -> Attenuation<T> {
     Attenuation::NONE
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "snake_case", bound = "")]
-enum LightOut<T: Real, const N: usize> {
-    Point {
-        position: Vec3<T>,
-        intensity: Spectrum<T, N>,
-        attenuation: Attenuation<T>,
-    },
-    Directional {
-        towards_light: Vec3<T>,
-        intensity: Spectrum<T, N>,
-    },
-}
-
 impl<T: Real, const N: usize> Serialize for Light<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let intensity = self.intensity();
+        let intensity = self.intensity().0.into();
         match *self.source() {
             Source::Point {
                 position,
                 attenuation,
-            } => LightOut::Point {
-                position,
+            } => RawLight::Point {
+                position: <[T; 3]>::from(position).into(),
                 intensity,
                 attenuation,
             },
-            Source::Directional { towards_light } => LightOut::Directional {
-                towards_light,
+            Source::Directional { towards_light } => RawLight::Directional {
+                towards_light: <[T; 3]>::from(towards_light).into(),
                 intensity,
             },
         }
