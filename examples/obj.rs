@@ -236,13 +236,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scene = Scene::new(Rgb::splat(0.12), &lights)?;
     let eye = Vec3::from(EYE);
 
-    // Shade each material's pixels in one batch.
+    // Sort the covered pixels by material in one pass, then shade each material's pixels in
+    // one batch.
+    let mut pixels: Vec<Vec<usize>> = vec![Vec::new(); materials.len()];
+    for (i, &m) in g.material.iter().enumerate() {
+        if let Some(list) = pixels.get_mut(m as usize) {
+            list.push(i);
+        }
+    }
     let mut image = vec![Spectrum::<f32, 3>::ZERO; WIDTH * HEIGHT];
     let (mut shaded, mut shading) = (0, std::time::Duration::ZERO);
-    for (id, material) in materials.iter().enumerate() {
-        let pixels: Vec<usize> = (0..g.material.len())
-            .filter(|&i| g.material[i] == id as u32)
-            .collect();
+    for (material, pixels) in materials.iter().zip(&pixels) {
         let points: Vec<_> = pixels.iter().map(|&i| g.point[i]).collect();
         let normals: Vec<_> = pixels.iter().map(|&i| g.normal[i]).collect();
         let mut out = vec![Spectrum::ZERO; pixels.len()];
