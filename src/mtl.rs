@@ -284,42 +284,42 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
     type Item = Result<Entry<'a, T>, MtlError<'a>>;
 
     fn next(&mut self) -> Option<Self::Item> {
-        // Find the block's newmtl (statements before the first one are errors).
+        // Find the block's newmtl (statements before the first one are errors; the block of
+        // a nameless newmtl is skipped up to the next newmtl).
         let (name, line, header) = loop {
-            if let Some(next) = self.next_name.take() {
-                break next;
-            }
-            let (line, statement) = self.statement()?;
-            let (keyword, args) = split(statement);
-            if keyword == "newmtl" {
-                self.started = true;
-                if args.is_empty() {
-                    return Some(Err(MtlError {
-                        line,
-                        statement,
-                        problem: MtlProblem::MissingName,
-                    }));
+            let next = match self.next_name.take() {
+                Some(next) => next,
+                None => {
+                    let (line, statement) = self.statement()?;
+                    let (keyword, args) = split(statement);
+                    if keyword != "newmtl" {
+                        if self.started {
+                            continue;
+                        }
+                        return Some(Err(MtlError {
+                            line,
+                            statement,
+                            problem: MtlProblem::OutsideMaterial,
+                        }));
+                    }
+                    (args, line, statement)
                 }
-                break (args, line, statement);
-            }
-            if !self.started {
+            };
+            self.started = true;
+            if next.0.is_empty() {
                 return Some(Err(MtlError {
-                    line,
-                    statement,
-                    problem: MtlProblem::OutsideMaterial,
+                    line: next.1,
+                    statement: next.2,
+                    problem: MtlProblem::MissingName,
                 }));
             }
-            // After a nameless newmtl: its block is skipped up to the next newmtl.
+            break next;
         };
         let mut block = Block::default();
         let mut failed = None;
         while let Some((l, statement)) = self.statement() {
             let (keyword, args) = split(statement);
             if keyword == "newmtl" {
-                if args.is_empty() {
-                    failed = failed.or(Some((l, statement, MtlProblem::MissingName)));
-                    continue;
-                }
                 self.next_name = Some((args, l, statement));
                 break;
             }
@@ -390,6 +390,20 @@ mod tests {
         assert!(
             matches!(e.problem, MtlProblem::Invalid(i) if i.field() == crate::Field::MaterialShininess)
         );
+    }
+
+    /// A nameless `newmtl` is an error of its own, wherever it stands, and its statements
+    /// belong to no material (not to the one before it).
+    #[test]
+    fn a_nameless_newmtl_ends_the_block_before_it() {
+        let mut m = Materials::<f32>::new("newmtl a\nKd 1\nnewmtl\nKd 0.5\nnewmtl b\nKd 0.25\n");
+        let a = m.next().unwrap().unwrap();
+        assert_eq!((a.name, a.material.diffuse().0), ("a", [1.0; 3]));
+        let e = m.next().unwrap().unwrap_err();
+        assert_eq!((e.line, e.problem), (3, MtlProblem::MissingName));
+        let b = m.next().unwrap().unwrap();
+        assert_eq!((b.name, b.material.diffuse().0), ("b", [0.25; 3]));
+        assert!(m.next().is_none());
     }
 
     #[test]
