@@ -42,6 +42,25 @@ pub struct Attenuation<T> {
     cap: T,
 }
 
+/// Widening, exact, with the same [`Falloff`] (valid: f64's limits are wider).
+///
+/// ```
+/// use phong::{Attenuation, Falloff};
+/// let gl = Attenuation::<f64>::from(Attenuation::opengl(0.5_f32, 0.1, 0.0)?);
+/// assert_eq!((gl.falloff(), gl.constant(), gl.factor(0.0)), (Falloff::OpenGl, 0.5, 2.0));
+/// # Ok::<(), phong::Error>(())
+/// ```
+impl From<Attenuation<f32>> for Attenuation<f64> {
+    fn from(a: Attenuation<f32>) -> Self {
+        Self {
+            constant: f64::from(a.constant),
+            linear: f64::from(a.linear),
+            quadratic: f64::from(a.quadratic),
+            cap: if a.cap == 1.0 { 1.0 } else { f64::MAX },
+        }
+    }
+}
+
 impl<T: Real> Attenuation<T> {
     /// No attenuation: `c = (1, 0, 0)`, the factor is exactly 1 at every distance.
     pub const NONE: Self = Self {

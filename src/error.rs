@@ -26,6 +26,16 @@ pub enum Problem {
     },
     /// A direction of length 0: no direction can be formed.
     ZeroLength,
+    /// Not below the (exclusive) limit of a fixed-point format ([`crate::fixed`]).
+    NotBelow {
+        /// The smallest rejected magnitude.
+        limit: f64,
+    },
+    /// Not an integer (the fixed-point path's ν, [`crate::fixed`]).
+    NotInteger,
+    /// A setting the fixed-point path has no integer form for ([`crate::fixed::Output`]'s
+    /// [`Gamma::Power`](crate::led::Gamma::Power)).
+    Unsupported,
     /// [`Shader::shade_batch`](crate::Shader::shade_batch) was given slices of different
     /// lengths (nothing was written).
     LengthMismatch {
@@ -79,6 +89,14 @@ pub enum Field {
     LedBrightness,
     /// [`Gamma::power`](crate::led::Gamma::power)'s γ.
     LedGamma,
+    /// A [`fixed::Point`](crate::fixed::Point)'s coordinate (a surface point or the eye).
+    FixedPoint,
+    /// A [`fixed::Direction`](crate::fixed::Direction)'s component.
+    FixedDirection,
+    /// The most light the fixed-point path can return in one band,
+    /// `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` ([`fixed::Shader::new`](crate::fixed::Shader::new));
+    /// [`Error::light`] is the light that took it over the limit.
+    FixedLight,
 }
 
 impl Field {
@@ -106,6 +124,9 @@ impl Field {
             Self::ShadeBatch => "Shader::shade_batch",
             Self::LedBrightness => "LedOutput::brightness",
             Self::LedGamma => "Gamma::power",
+            Self::FixedPoint => "fixed::Point",
+            Self::FixedDirection => "fixed::Direction",
+            Self::FixedLight => "fixed::Shader::new",
         }
     }
 
@@ -128,6 +149,11 @@ impl Field {
             Self::ShadeBatch => "shade_batch",
             Self::LedBrightness => "the LED brightness",
             Self::LedGamma => "the LED gamma exponent γ",
+            Self::FixedPoint => "the fixed-point point",
+            Self::FixedDirection => "the fixed-point direction",
+            Self::FixedLight => {
+                "the most light the fixed-point path can return, I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w),"
+            }
         }
     }
 }
@@ -237,7 +263,13 @@ impl fmt::Display for Error {
         }
         f.write_str(self.field.words())?;
         match (self.field, self.index) {
-            (Field::LightPosition | Field::LightDirection, Some(i)) => {
+            (
+                Field::LightPosition
+                | Field::LightDirection
+                | Field::FixedPoint
+                | Field::FixedDirection,
+                Some(i),
+            ) => {
                 write!(
                     f,
                     " has {} = ",
@@ -259,6 +291,11 @@ impl fmt::Display for Error {
             Problem::TooLarge { limit } => write!(f, "it must be at most {}", Short(limit)),
             Problem::TooSmall { min } => write!(f, "it must be at least {}", Short(min)),
             Problem::ZeroLength => f.write_str("a direction needs a non-zero length"),
+            Problem::NotBelow { limit } => {
+                write!(f, "its magnitude must be below {}", Short(limit))
+            }
+            Problem::NotInteger => f.write_str("it must be an integer"),
+            Problem::Unsupported => f.write_str("the fixed-point path does not support it"),
             Problem::LengthMismatch { .. } => Ok(()), // written above
         }
     }

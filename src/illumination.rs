@@ -91,7 +91,7 @@ pub trait EffectSet {
 /// let fixed = scene.shader(&m).effects::<AmbientDiffuse>();
 /// assert_eq!(fixed.shade(p, n, eye), scene.shade(&m, p, n, eye));
 /// ```
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Terms<
     const AMBIENT: bool,
     const DIFFUSE: bool,

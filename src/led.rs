@@ -183,9 +183,9 @@ impl<T: Real> Gamma<T> {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LedOutput<T> {
-    brightness: T,
-    gamma: Gamma<T>,
-    keep_lit: bool,
+    pub(crate) brightness: T,
+    pub(crate) gamma: Gamma<T>,
+    pub(crate) keep_lit: bool,
 }
 
 impl<T: Real> Default for LedOutput<T> {

@@ -210,6 +210,7 @@ mod attenuation;
 pub mod case;
 mod elementary;
 mod error;
+pub mod fixed;
 #[cfg(feature = "arbitrary")]
 mod fuzzing;
 mod illumination;

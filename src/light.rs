@@ -21,6 +21,34 @@ pub enum Source<T> {
     },
 }
 
+/// Widening, exact (valid: f64's limits are wider).
+///
+/// ```
+/// use phong::{Attenuation, Light, Rgb, Vec3};
+/// let l = Light::point(Vec3::new(0.1_f32, 0.0, 1.0), Rgb::splat(0.3), Attenuation::NONE)?;
+/// assert_eq!(Light::<f64, 3>::from(l).intensity(), Rgb::splat(f64::from(0.3_f32)));
+/// # Ok::<(), phong::Error>(())
+/// ```
+impl<const N: usize> From<Light<f32, N>> for Light<f64, N> {
+    fn from(l: Light<f32, N>) -> Self {
+        Self {
+            source: match l.source {
+                Source::Point {
+                    position,
+                    attenuation,
+                } => Source::Point {
+                    position: position.into(),
+                    attenuation: attenuation.into(),
+                },
+                Source::Directional { towards_light } => Source::Directional {
+                    towards_light: towards_light.into(),
+                },
+            },
+            intensity: l.intensity.into(),
+        }
+    }
+}
+
 /// A light source `L_l` with its intensity `I_l` per band, validated at construction.
 ///
 /// ```

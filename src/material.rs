@@ -32,6 +32,29 @@ pub struct Material<T, const N: usize> {
     reflects: Reflects,
 }
 
+/// Widening, exact (valid: f64's limits are wider).
+///
+/// ```
+/// use phong::{Material, Rgb, Specular};
+/// let m = Material::new(Rgb::splat(0.1_f32), Rgb::splat(0.7), Rgb::splat(0.2), 24.0)?
+///     .with_specular_model(Specular::BlinnPhong);
+/// let w = Material::<f64, 3>::from(m);
+/// assert_eq!((w.shininess(), w.specular_model()), (24.0, Specular::BlinnPhong));
+/// # Ok::<(), phong::Error>(())
+/// ```
+impl<const N: usize> From<Material<f32, N>> for Material<f64, N> {
+    fn from(m: Material<f32, N>) -> Self {
+        Self {
+            ambient: m.ambient.into(),
+            diffuse: m.diffuse.into(),
+            specular: m.specular.into(),
+            shininess: f64::from(m.shininess),
+            model: m.model,
+            reflects: m.reflects,
+        }
+    }
+}
+
 /// Which reflection terms a material can contribute to (its coefficient is not all zero).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Reflects {

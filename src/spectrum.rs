@@ -93,6 +93,19 @@ impl<T, const N: usize> From<[T; N]> for Spectrum<T, N> {
     }
 }
 
+/// Widening, exact.
+///
+/// ```
+/// use phong::Rgb;
+/// assert_eq!(Rgb::<f64>::from(Rgb::from([0.5_f32, 0.25, 1.0])), Rgb::from([0.5, 0.25, 1.0]));
+/// ```
+impl<const N: usize> From<Spectrum<f32, N>> for Spectrum<f64, N> {
+    #[inline]
+    fn from(s: Spectrum<f32, N>) -> Self {
+        Self(s.0.map(f64::from))
+    }
+}
+
 impl<T, const N: usize> From<Spectrum<T, N>> for [T; N] {
     #[inline]
     fn from(s: Spectrum<T, N>) -> Self {

@@ -404,6 +404,19 @@ impl<T> From<Vec3<T>> for [T; 3] {
     }
 }
 
+/// Widening, exact: every f32 is an f64.
+///
+/// ```
+/// use phong::Vec3;
+/// assert_eq!(Vec3::<f64>::from(Vec3::new(0.1_f32, 2.0, -3.0)), Vec3::new(f64::from(0.1_f32), 2.0, -3.0));
+/// ```
+impl From<Vec3<f32>> for Vec3<f64> {
+    #[inline]
+    fn from(v: Vec3<f32>) -> Self {
+        Self::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+    }
+}
+
 /// `Vec3<f32>`.
 pub type Vec3f = Vec3<f32>;
 /// `Vec3<f64>`.

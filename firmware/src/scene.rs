@@ -7,7 +7,9 @@
 //! bit-identical inputs.
 
 use phong::led::LedOutput;
-use phong::{Attenuation, Light, Material, Rgb, Scene, Selection, Spectrum, Vec3};
+use phong::{
+    Attenuation, EffectSet, Full, Light, Material, Rgb, Scene, Selection, Spectrum, Vec3, fixed,
+};
 
 /// LEDs on the ring.
 pub const LEDS: usize = 60;
@@ -94,3 +96,38 @@ pub fn shade_leds<E: Selection>(
 
 /// The golden file's bytes: `GOLDEN_FRAMES` frames of `LEDS` RGB triples, frame after frame.
 pub const GOLDEN_LEN: usize = GOLDEN_FRAMES as usize * LEDS * 3;
+
+/// Every LED's position and normal in the fixed-point path's formats.
+pub fn fixed_leds() -> [(fixed::Point, fixed::Direction); LEDS] {
+    core::array::from_fn(|i| {
+        let (p, n) = led(i);
+        (
+            fixed::Point::new(p).unwrap(),
+            fixed::Direction::new(n).unwrap(),
+        )
+    })
+}
+
+/// Shades `frame` with the fixed-point path (every term) into `out`.
+pub fn shade_frame_fixed(frame: u32, out: &mut Frame) {
+    shade_leds_fixed::<Full>(frame, &fixed_leds(), out);
+}
+
+/// Shades the given LEDs in `frame` with the fixed-point path and the effect set `E`: the
+/// scene is bound once per frame (floating point), every LED is shaded in integers.
+pub fn shade_leds_fixed<E: EffectSet>(
+    frame: u32,
+    leds: &[(fixed::Point, fixed::Direction); LEDS],
+    out: &mut Frame,
+) {
+    let lights = lights(frame);
+    let scene = Scene::new(Spectrum::splat(AMBIENT), &lights).unwrap();
+    let shader = fixed::Shader::<3, 2>::new(&scene, &material())
+        .unwrap()
+        .effects::<E>();
+    let o = fixed::Output::new(&output()).unwrap();
+    let eye = fixed::Point::new(EYE).unwrap();
+    for (px, &(p, n)) in out.iter_mut().zip(leds) {
+        *px = o.encode(shader.shade(p, n, eye));
+    }
+}

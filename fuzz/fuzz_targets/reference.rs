@@ -7,53 +7,16 @@
 
 use libfuzzer_sys::fuzz_target;
 use phong::case::Case;
-use phong::{Attenuation, Falloff, FastPow, Light, Material, Scene, Source, Spectrum, Vec3};
-
-fn v64(v: Vec3<f32>) -> Vec3<f64> {
-    Vec3::new(v.x.into(), v.y.into(), v.z.into())
-}
-
-fn s64(s: Spectrum<f32, 3>) -> Spectrum<f64, 3> {
-    Spectrum(s.0.map(f64::from))
-}
-
-/// The same light in f64: every f32 value is an f64 value, and within the f64 limits.
-fn light64(l: &Light<f32, 3>) -> Light<f64, 3> {
-    match *l.source() {
-        Source::Directional { towards_light } => {
-            Light::directional(v64(towards_light), s64(l.intensity()))
-        }
-        Source::Point {
-            position,
-            attenuation: a,
-        } => {
-            let c = [a.constant(), a.linear(), a.quadratic()].map(f64::from);
-            let a = match a.falloff() {
-                Falloff::Clamped => Attenuation::clamped(c[0], c[1], c[2]),
-                Falloff::OpenGl => Attenuation::opengl(c[0], c[1], c[2]),
-            }
-            .unwrap();
-            Light::point(v64(position), s64(l.intensity()), a)
-        }
-    }
-    .unwrap()
-}
+use phong::{FastPow, Light, Material, Scene, Spectrum, Vec3};
 
 fuzz_target!(|case: Case<f32, 3>| {
     let m = case.material();
-    let m64 = Material::new(
-        s64(m.ambient()),
-        s64(m.diffuse()),
-        s64(m.specular()),
-        m.shininess().into(),
-    )
-    .unwrap()
-    .with_specular_model(m.specular_model());
-    let lights64: Vec<_> = case.lights().iter().map(light64).collect();
-    let scene64 = Scene::new(s64(case.ambient()), &lights64).unwrap();
+    let m64 = Material::<f64, 3>::from(*m);
+    let lights64: Vec<Light<f64, 3>> = case.lights().iter().map(|&l| l.into()).collect();
+    let scene64 = Scene::new(case.ambient().into(), &lights64).unwrap();
     let scene = case.scene();
     let (p, n, e) = (case.point(), case.normal(), case.eye());
-    let (p64, n64, e64) = (v64(p), v64(n), v64(e));
+    let (p64, n64, e64): (Vec3<f64>, Vec3<f64>, Vec3<f64>) = (p.into(), n.into(), e.into());
     let exact = scene64.shader(&m64);
     let near = exact.shade(p64, n64, e64);
     let tol64 = exact.tolerance(p64, n64, e64);

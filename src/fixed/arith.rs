@@ -1,0 +1,359 @@
+//! The integer operations of the fixed-point path: the high word of a product from 16-bit
+//! halves, the inverse square root, normalisation, the dot product and the power.
+//!
+//! Every operation is written in 32-bit integer arithmetic that a Cortex-M0 (no 32×32→64
+//! multiply, no divide, no `clz`) runs as a handful of instructions, and it is *defined* by
+//! this code: the host, an FPU-less chip and a RISC-V core compute the same bits.
+
+/// `⌊a·b/2³²⌋` up to −2: the product of the 16-bit halves without the low×low term and the
+/// middle terms' low halves. `a` signed, `b` unsigned; the result lies in
+/// `(a·b/2³² − 3, a·b/2³²]`. Three 16×16 multiplies (a Cortex-M0 has no 32×32→64 multiply).
+#[inline(always)]
+#[allow(clippy::cast_possible_wrap, reason = "b's halves are below 2¹⁶")]
+pub(crate) const fn mul_su(a: i32, b: u32) -> i32 {
+    let (a1, a0) = (a >> 16, (a & 0xffff) as u32);
+    let (b1, b0) = ((b >> 16) as i32, (b & 0xffff) as i32);
+    (a1 * b1)
+        .wrapping_add((a1 * b0) >> 16)
+        .wrapping_add(((a0 * b1 as u32) >> 16) as i32)
+}
+
+/// [`mul_su`] for two signed operands (magnitudes at most 2³⁰).
+#[inline(always)]
+pub(crate) const fn mul_ss(a: i32, b: i32) -> i32 {
+    let (a1, a0) = (a >> 16, a & 0xffff);
+    let (b1, b0) = (b >> 16, b & 0xffff);
+    (a1 * b1)
+        .wrapping_add((a1 * b0) >> 16)
+        .wrapping_add((a0 * b1) >> 16)
+}
+
+/// [`mul_su`] for two unsigned operands: in `(a·b/2³² − 3, a·b/2³²]`.
+#[inline(always)]
+pub(crate) const fn mul_uu(a: u32, b: u32) -> u32 {
+    let (a1, a0) = (a >> 16, a & 0xffff);
+    let (b1, b0) = (b >> 16, b & 0xffff);
+    (a1 * b1)
+        .wrapping_add((a1 * b0) >> 16)
+        .wrapping_add((a0 * b1) >> 16)
+}
+
+/// `1.0` in Q30 (the unit vectors, the cosines before their last shift, the power).
+pub(crate) const ONE_Q30: u32 = 1 << 30;
+/// `1.0` in Q31 (the factors applied to the coefficients).
+pub(crate) const ONE_Q31: u32 = 1 << 31;
+
+/// Knots of `1/√X` for `X = k/128`, `k = 31..=128`, in Q30 (`⌊√(2⁶⁷/k)⌋`; `k = 32` is
+/// `X = ¼`, exactly `2³¹`).
+const KNOTS: [u32; 98] = {
+    let mut t = [0u32; 98];
+    let mut i = 0;
+    while i < 98 {
+        #[allow(clippy::cast_possible_truncation, reason = "√(2⁶⁷/31) < 2³²")]
+        {
+            t[i] = ((1u128 << 67) / (i as u128 + 31)).isqrt() as u32;
+        }
+        i += 1;
+    }
+    t
+};
+
+/// `⌊c²/2³²⌋` up to −1, for `c ≤ 2³¹ + 2¹⁶`: the square's high word from its 16-bit halves
+/// (`c² = a₁²·2³² + 2a₁a₀·2¹⁶ + a₀²`), in `(c²/2³² − 2, c²/2³²]`.
+#[inline(always)]
+pub(crate) const fn square(c: u32) -> u32 {
+    let (a1, a0) = (c >> 16, c & 0xffff);
+    a1 * a1 + ((a1 * a0 + ((a0 * a0) >> 17)) >> 15)
+}
+
+/// The inverse square root's relative error bound, as measured over every 2⁷th input by
+/// `inverse_square_root_is_within_its_bound` (the seed's interpolation error, squared by
+/// the Newton step: `1.5·(9.2·10⁻⁵)²`, plus the multiplies' truncation; measured 1.13·10⁻⁸).
+#[cfg(test)]
+pub(crate) const INV_SQRT_ERROR: f64 = 1.2e-8;
+
+/// `2³⁰/√X` (Q30) for `x = X·2³²` in `[2³⁰ − 64, 2³²)`: linear interpolation between the
+/// knots (relative error ≤ 9.2·10⁻⁵, at `X = ¼`), then one Newton step
+/// `g ← g + g·(1 − X·g²)/2`, within [`INV_SQRT_ERROR`].
+#[inline]
+pub(crate) const fn inv_sqrt(x: u32) -> u32 {
+    let k = (x >> 25) as usize; // 31..=127
+    let f = (x >> 11) & 0x3fff; // the position between knots k and k + 1, 14 bits
+    let (t0, t1) = (KNOTS[k - 31], KNOTS[k - 30]);
+    let g = t0 - ((((t0 - t1) >> 10) * f) >> 4);
+    let y = mul_uu(x, g); // X·g = √X·(1 + error), Q30
+    let p = mul_uu(y << 1, g); // X·g², Q29, close to 1
+    #[allow(clippy::cast_possible_wrap, reason = "p < 2³⁰")]
+    let e = (1 << 29) - p as i32;
+    let delta = mul_uu(g, e.unsigned_abs() << 2); // g·|e|/2 in Q30
+    if e >= 0 { g + delta } else { g - delta }
+}
+
+/// A vector scaled to unit length (Q30 components) and, if asked for, its length in the
+/// input's units (`LENGTH`; the length must be below 2³², as every difference of two
+/// [`Point`](super::Point)s is); `None` for the zero vector.
+#[inline]
+pub(crate) fn normalise<const LENGTH: bool>(v: [i32; 3]) -> Option<([i32; 3], u32)> {
+    // The OR of the magnitudes has the leading zeros of the largest one.
+    let m = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
+    if m == 0 {
+        return None;
+    }
+    let lz = m.leading_zeros();
+    // Scale by a power of two so that the largest magnitude is in [2³⁰, 2³¹) (i32::MIN alone
+    // has no leading zero: halved).
+    let a = if lz >= 1 {
+        v.map(|c| c << (lz - 1))
+    } else {
+        v.map(|c| c >> 1)
+    };
+    let q = a.iter().fold(0u32, |s, c| s + square(c.unsigned_abs())); // |a|²/2³², [2²⁸ − 2, 3·2³⁰)
+    let (x, j) = if q < 1 << 30 { (q << 2, 1) } else { (q, 0) };
+    let g = inv_sqrt(x);
+    let unit = a.map(|c| mul_su(c, g) << j);
+    let length = if LENGTH {
+        let a_len = mul_uu(x, g) << (2 - j); // |a| = √X·2^(32 − j)
+        if lz >= 1 {
+            a_len >> (lz - 1)
+        } else {
+            a_len << 1
+        }
+    } else {
+        0
+    };
+    Some((unit, length))
+}
+
+/// `a·b` of two Q30 vectors, in Q28.
+#[inline(always)]
+pub(crate) const fn dot(a: [i32; 3], b: [i32; 3]) -> i32 {
+    mul_ss(a[0], b[0])
+        .wrapping_add(mul_ss(a[1], b[1]))
+        .wrapping_add(mul_ss(a[2], b[2]))
+}
+
+/// `t^ν` for `t` in `[0, 1]` (Q30) by repeated squaring; `t⁰ = 1` for every `t`.
+#[inline]
+pub(crate) fn power(t: u32, nu: u32) -> u32 {
+    let (mut result, mut base, mut n) = (ONE_Q30, t, nu);
+    while n != 0 {
+        if n & 1 != 0 {
+            result = mul_uu(result, base) << 2;
+        }
+        n >>= 1;
+        if n != 0 {
+            base = square(base) << 2;
+        }
+    }
+    result
+}
+
+/// The attenuation `min(1, 1/x)` in Q31 for `x = c0 + c1·d + c2·d²` (`c` and `d` in Q24,
+/// `c < 2³²`, `d < 2³²`).
+#[inline]
+#[allow(
+    clippy::cast_possible_truncation,
+    reason = "shifted into 32 bits first"
+)]
+pub(crate) fn falloff(d: u32, c: [u32; 3]) -> u32 {
+    // x in Q32, in 64 bits: c2·d·d with d split so that no product exceeds 2⁶⁴.
+    let d64 = u64::from(d);
+    let c2d = (u64::from(c[2]) * d64) >> 16; // Q32, < 2⁴⁸
+    let (dh, dl) = (u64::from(d >> 16), u64::from(d & 0xffff));
+    let x = (u64::from(c[0]) << 8)
+        + ((u64::from(c[1]) * d64) >> 16)
+        + ((c2d * dh) >> 8)
+        + ((c2d * dl) >> 24);
+    if x <= 1 << 32 {
+        return ONE_Q31;
+    }
+    // x = xn·2^r with xn in [2³⁰, 2³²) and r even (2..=24), so 1/x = (1/√xn)²·2^(−r).
+    let bits = 64 - x.leading_zeros(); // 33..=57
+    let r = bits - 32 + (bits & 1);
+    let xn = (x >> r) as u32;
+    let s2 = square(inv_sqrt(xn)); // 1/Xn in Q28, Xn = xn/2³²
+    // 1/x = (1/Xn)·2^(−r); in Q31 that is s2·2^(3 − r).
+    let g = if r == 2 { s2 << 1 } else { s2 >> (r - 3) };
+    if g > ONE_Q31 { ONE_Q31 } else { g }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The 16-bit-halves products lie within their documented window of the exact product,
+    /// on the edges of their operand ranges and on a pseudo-random sweep.
+    #[test]
+    fn products_are_within_three_units_below_the_exact_high_word() {
+        let mut s = 0x1234_5678_9abc_def0u64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let edges = [
+            0u32,
+            1,
+            0xffff,
+            0x1_0000,
+            1 << 30,
+            (1 << 31) - 1,
+            1 << 31,
+            u32::MAX,
+        ];
+        let mut pairs: Vec<(u32, u32)> = edges
+            .iter()
+            .flat_map(|&a| edges.iter().map(move |&b| (a, b)))
+            .collect();
+        pairs.extend((0..200_000).map(|_| {
+            let r = next();
+            (r as u32, (r >> 32) as u32)
+        }));
+        for (a, b) in pairs {
+            let exact = (u64::from(a) * u64::from(b)) >> 32;
+            let got = u64::from(mul_uu(a, b));
+            assert!(got <= exact && exact - got < 3, "uu {a} {b}");
+            let sa = a as i32;
+            let exact = (i64::from(sa) * i64::from(b)).div_euclid(1 << 32);
+            let got = i64::from(mul_su(sa, b));
+            assert!(got <= exact && exact - got < 3, "su {sa} {b}");
+            let (sa, sb) = ((a as i32) >> 1, (b as i32) >> 1);
+            let exact = (i64::from(sa) * i64::from(sb)).div_euclid(1 << 32);
+            let got = i64::from(mul_ss(sa, sb));
+            assert!(got <= exact && exact - got < 3, "ss {sa} {sb}");
+        }
+    }
+
+    /// The inverse square root over its whole input range (every 2⁷th input): within
+    /// [`INV_SQRT_ERROR`] relative of `2³⁰/√X`.
+    #[test]
+    fn inverse_square_root_is_within_its_bound() {
+        const TOLERANCE: f64 = INV_SQRT_ERROR;
+        let mut worst = 0.0f64;
+        for x in ((1u32 << 30) - 64..=u32::MAX).step_by(128) {
+            let exact = (1u64 << 30) as f64 / (f64::from(x) / 2f64.powi(32)).sqrt();
+            let rel = (f64::from(inv_sqrt(x)) - exact).abs() / exact;
+            worst = worst.max(rel);
+        }
+        println!("inverse square root: worst relative error {worst:e}");
+        assert!(worst < TOLERANCE, "worst {worst:e}");
+    }
+
+    /// The square's high word is within its window, on the edges and a sweep.
+    #[test]
+    fn square_is_within_two_units_below_the_exact_high_word() {
+        let top = (1u32 << 31) + (1 << 16);
+        for c in (0..=top)
+            .step_by(4099)
+            .chain([0, 1, 0xffff, 1 << 16, 1 << 30, 1 << 31, top])
+        {
+            let exact = (u64::from(c) * u64::from(c)) >> 32;
+            let got = u64::from(square(c));
+            assert!(got <= exact && exact - got < 2, "{c}: {got} vs {exact}");
+        }
+    }
+
+    /// Unit vectors and lengths against f64 for vectors of every scale the path accepts,
+    /// and the zero vector. Tolerances: components within [`INV_SQRT_ERROR`] plus 2⁻²⁷ (the
+    /// three squares' truncation, `3·2/2²⁸` of `|a|² ≥ 2²⁸`, halved by the root) plus 2⁻²⁷
+    /// (the unit product's truncation, up to 3 units, shifted by `j ≤ 1`); lengths the same
+    /// relative, plus one unit of the input (the final shift).
+    #[test]
+    fn normalise_matches_f64() {
+        assert_eq!(normalise::<true>([0; 3]), None);
+        assert_eq!(
+            normalise::<false>([i32::MIN, 0, 0]).map(|u| u.0),
+            Some([-(1 << 30), 0, 0])
+        );
+        let mut worst = [0.0f64; 2];
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        for i in 0..100_000u32 {
+            s = s
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let scale = i % 31; // magnitudes below 2^(scale + 1): every scale up to 2³¹
+            let c = |k: u32| (s.rotate_left(k * 21) as i32) >> (31 - scale);
+            let v = [c(0), c(1), c(2)];
+            let Some((u, len)) = normalise::<true>(v) else {
+                assert_eq!(v, [0; 3]);
+                continue;
+            };
+            let f: Vec<f64> = v.iter().map(|&c| f64::from(c)).collect();
+            let l = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+            let tolerance = INV_SQRT_ERROR + 2.0 * 2f64.powi(-27);
+            for k in 0..3 {
+                let got = f64::from(u[k]) / f64::from(ONE_Q30);
+                let e = (got - f[k] / l).abs();
+                worst[0] = worst[0].max(e);
+                assert!(e < tolerance, "{v:?}: {u:?}");
+            }
+            let e = (f64::from(len) - l).abs();
+            worst[1] = worst[1].max((e - 1.0).max(0.0) / l);
+            assert!(e <= l * tolerance + 1.0, "{v:?}: {len} vs {l}");
+        }
+        println!(
+            "normalise: worst component error {:e}, worst relative length error {:e}",
+            worst[0], worst[1]
+        );
+    }
+
+    /// Squaring against f64's `powi`, Q30 in and out: within `3·(ν + 17)·2⁻²⁸`. Each multiply
+    /// truncates by less than `3·2⁻²⁸`; squaring doubles the error of the base at most
+    /// (`2t ≤ 2`), so the `k`-th square carries `3·(2ᵏ − 1)·2⁻²⁸`, and the selected squares
+    /// sum to `3ν·2⁻²⁸` plus one truncation per multiply (at most 17 for ν < 2¹⁶).
+    #[test]
+    fn power_matches_powi() {
+        for nu in [0u32, 1, 2, 3, 5, 24, 40, 128, 1000, 65_535] {
+            for i in 0..=1024u32 {
+                let t = (u64::from(i) * u64::from(ONE_Q30) / 1024) as u32;
+                let exact = (f64::from(t) / f64::from(ONE_Q30)).powi(nu as i32);
+                let got = f64::from(power(t, nu)) / f64::from(ONE_Q30);
+                let tolerance = 3.0 * f64::from(nu + 17) * 2f64.powi(-28);
+                assert!(
+                    (got - exact).abs() <= tolerance,
+                    "{nu} {t}: {got} vs {exact}"
+                );
+            }
+        }
+        assert_eq!(power(0, 0), ONE_Q30);
+    }
+
+    /// The attenuation against f64 over distances and coefficients of the accepted ranges:
+    /// within `2·INV_SQRT_ERROR` (the reciprocal is the inverse square root squared) plus
+    /// 2⁻²⁷ (the square's truncation, 2 units of Q28 on `1/Xn ≥ 1`) plus 2⁻²⁶ (the Q32 sum's
+    /// truncations: four units and `c2·d`'s unit times `d < 256`, relative to `x > 1`).
+    #[test]
+    fn falloff_matches_f64() {
+        let q24 = |x: f64| (x * 2f64.powi(24)).round() as u32;
+        let mut worst = 0.0f64;
+        for c in [
+            [1.0, 0.0, 0.0],
+            [0.4, 0.6, 1.2],
+            [0.0, 0.0, 1.0],
+            [1.0, 0.2, 0.05],
+            [2.0, 255.0, 255.0],
+            [0.0, 1.0, 0.0],
+        ] {
+            for i in 0..2000 {
+                let d = 221.0 * (f64::from(i) / 2000.0).powi(3);
+                let cq = c.map(q24);
+                let exact = {
+                    let x = f64::from(cq[0]) / 2f64.powi(24)
+                        + f64::from(cq[1]) / 2f64.powi(24) * f64::from(q24(d)) / 2f64.powi(24)
+                        + f64::from(cq[2]) / 2f64.powi(24)
+                            * (f64::from(q24(d)) / 2f64.powi(24)).powi(2);
+                    (1.0 / x).min(1.0)
+                };
+                let got = f64::from(falloff(q24(d), cq)) / f64::from(ONE_Q31);
+                let tolerance = 2.0 * INV_SQRT_ERROR + 2f64.powi(-27) + 2f64.powi(-26);
+                worst = worst.max((got - exact).abs());
+                assert!(
+                    (got - exact).abs() < tolerance,
+                    "{c:?} {d}: {got} vs {exact}"
+                );
+            }
+        }
+        println!("falloff: worst absolute error {worst:e}");
+    }
+}

@@ -1,0 +1,611 @@
+//! The whole model in integer arithmetic, for chips without an FPU (Cortex-M0/M0+, RV32IMC):
+//! fixed-point points and directions, a shader bound once from an ordinary [`Scene`] and
+//! [`Material`], and the LED output step.
+//!
+//! ```
+//! use phong::fixed::{self, Direction, Point};
+//! use phong::led::LedOutput;
+//! use phong::{Attenuation, Light, Material, Rgb, Scene, Vec3};
+//!
+//! let lamp = [Light::point(Vec3::new(0.0_f32, 0.5, 1.0), Rgb::splat(1.0),
+//!                          Attenuation::clamped(1.0, 0.0, 2.0)?)?];
+//! let scene = Scene::new(Rgb::splat(0.02), &lamp)?;
+//! let paint = Material::new(Rgb::splat(1.0), Rgb::from([1.0, 0.6, 0.2]), Rgb::splat(0.3), 16.0)?;
+//! // Bound once per frame (the conversion runs in floating point, once):
+//! let shader = fixed::Shader::<3, 4>::new(&scene, &paint)?;
+//! let out = fixed::Output::new(&LedOutput::new().with_brightness(0.5)?)?;
+//! // Per LED, integer arithmetic only:
+//! let (led, normal, eye) = (Point::new(Vec3::new(0.1_f32, 0.0, 0.0))?,
+//!                           Direction::new(Vec3::new(0.0_f32, 0.0, 1.0))?,
+//!                           Point::new(Vec3::new(0.0_f32, 0.0, 2.0))?);
+//! let rgb: [u8; 3] = out.encode(shader.shade(led, normal, eye));
+//!
+//! // Within one 8-bit step of the exact f64 evaluation (see "Accuracy" below):
+//! let exact = LedOutput::<f32>::new().with_brightness(0.5)?.encode(scene.shade(
+//!     &paint, Vec3::new(0.1, 0.0, 0.0), Vec3::Z, Vec3::new(0.0, 0.0, 2.0)));
+//! for (a, b) in rgb.iter().zip(exact) {
+//!     assert!(a.abs_diff(b) <= 1);
+//! }
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! # Formats and ranges (decision 10)
+//!
+//! The fixed-point path is the same model (decisions 1–9 hold: clamps, back faces, ν = 0,
+//! degenerate geometry contributes nothing, never a panic) on validated integer data:
+//!
+//! | quantity | format | accepted range |
+//! | --- | --- | --- |
+//! | points, the eye, light positions ([`Point`]) | Q8.24 (`i32`, `1.0 = 2²⁴`) | every coordinate `|x| < 64` ([`POSITION_LIMIT`]) |
+//! | normals ([`Direction`]) | any `i32` vector (only its direction counts) | any; zero is degenerate |
+//! | unit vectors, cosines, `t^ν` | Q30 inside, Q31 as factors | `[−1, 1]` |
+//! | `I·R` products per band | Q7.25 | see the sum below |
+//! | shaded light ([`Shader::shade`]) | Q8.24 (`u32`, [`ONE`] `= 2²⁴`) | `[0, 64)` |
+//! | ν | integer | `0..=65 535` ([`SHININESS_LIMIT`]) |
+//! | attenuation `c_i·max(f_l)` | Q8.24 | `< 256` each |
+//!
+//! [`Shader::new`] refuses what does not fit with the crate's usual [`Error`]: a coordinate
+//! out of range ([`Problem::NotBelow`]), a non-integer ν ([`Problem::NotInteger`]), a band
+//! whose most reflected light `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` exceeds
+//! [`LIGHT_LIMIT`] ([`Field::FixedLight`], naming the light), more lights than the shader's
+//! capacity `L` ([`Field::SceneLights`]). With every sum at most 63, no integer operation can
+//! overflow: each product is the high word of a 32×32 product of operands below 2³¹, and the
+//! per-band sum of at most `63·2²⁴ < 2³⁰`. Positions within `±64` keep every difference below
+//! 2³¹ and every distance below 2³².
+//!
+//! Values below the formats' resolution round to 0 (a coefficient product below 2⁻²⁶, a
+//! coordinate below 2⁻²⁵). OpenGL attenuation is supported: its largest factor `1/c0` is
+//! folded into the products, so the kernel only ever evaluates `min(1, 1/x)`.
+//!
+//! # How it computes
+//!
+//! Every product is the high word of a 32×32 multiply built from three 16×16 multiplies (a
+//! Cortex-M0 has no 32×32→64 multiply); vectors are normalised by an integer inverse square
+//! root (a 98-entry knot table with linear interpolation and one Newton step, relative error
+//! about 2⁻²⁷); the mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue: fixed
+//! point has uniform absolute resolution, 2⁻²⁸ here); the power is repeated squaring (ν is an
+//! integer); the attenuation's reciprocal is the square of the inverse square root. The code
+//! is the definition: a Cortex-M0, a Cortex-M4F, an RV32IMC core and the host compute the
+//! same bits (the repository's `firmware/run` checks it on all three in QEMU).
+//!
+//! # Accuracy
+//!
+//! After the LED output step ([`Output`], linear gamma), the fixed-point 8-bit values are
+//! within ±1 of the exact f64 evaluation's everywhere and equal in more than 99.9 % of bands,
+//! on the accuracy example's 512 scenes and on the firmware's LED ring; the counts are in
+//! [`precision`](crate::precision) ("Fixed point"), enforced by the repository's
+//! `tests/fixed.rs` in both directions.
+
+mod arith;
+mod output;
+
+pub use output::Output;
+
+use crate::error::{Error, Field, Problem};
+use crate::illumination::{EffectSet, Full};
+use crate::light::Source;
+use crate::{Material, Real, Scene, Specular, Vec3};
+use arith::{dot, falloff, mul_ss, mul_su, mul_uu, normalise, power};
+use core::marker::PhantomData;
+
+/// `1.0` of the shaded light [`Shader::shade`] returns (Q8.24).
+pub const ONE: u32 = 1 << 24;
+/// Every coordinate of a [`Point`] is below this in magnitude (`2⁶`).
+pub const POSITION_LIMIT: f64 = 64.0;
+/// A band's most reflected light, `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)`, is at most this.
+pub const LIGHT_LIMIT: f64 = 63.0;
+/// The largest ν the fixed-point path takes (an integer).
+pub const SHININESS_LIMIT: u32 = 65_535;
+
+/// `x` in Q`bits`, rounded to nearest (halves away from 0); `|x|·2^bits < 2³²` by the
+/// caller's check.
+#[allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "the callers bound x"
+)]
+fn to_q(x: f64, bits: i32) -> i64 {
+    let scaled = x * f64::from(1u32 << bits); // exact: a power of two
+    (if scaled < 0.0 {
+        scaled - 0.5
+    } else {
+        scaled + 0.5
+    }) as i64
+}
+
+/// A point (a surface point, the eye, a light position) in Q8.24: every coordinate in
+/// `(−64, 64)`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Point([i32; 3]);
+
+impl Point {
+    /// The point nearest to `p` (each coordinate rounded to a multiple of 2⁻²⁴).
+    ///
+    /// # Errors
+    /// A coordinate that is not finite, or not below [`POSITION_LIMIT`] in magnitude:
+    /// [`Field::FixedPoint`] with the component and the value.
+    ///
+    /// ```
+    /// use phong::fixed::Point;
+    /// use phong::{Field, Problem, Vec3};
+    /// assert_eq!(Point::new(Vec3::new(1.0_f32, -0.5, 0.0))?.raw(), [1 << 24, -(1 << 23), 0]);
+    /// let e = Point::new(Vec3::new(0.0_f64, 64.0, 0.0)).unwrap_err();
+    /// assert_eq!((e.field(), e.index(), e.problem()), (Field::FixedPoint, Some(1), Problem::NotBelow { limit: 64.0 }));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn new<T: Real>(p: Vec3<T>) -> Result<Self, Error> {
+        Self::in_field(p, Field::FixedPoint)
+    }
+
+    fn in_field<T: Real>(p: Vec3<T>, field: Field) -> Result<Self, Error> {
+        let mut raw = [0i32; 3];
+        for (axis, (c, out)) in <[T; 3]>::from(p).into_iter().zip(&mut raw).enumerate() {
+            let v = c.to_f64();
+            let problem = if !c.is_finite() {
+                Problem::NotFinite
+            } else if !(v.abs() < POSITION_LIMIT) {
+                Problem::NotBelow {
+                    limit: POSITION_LIMIT,
+                }
+            } else {
+                #[allow(clippy::cast_possible_truncation, reason = "|v| < 2⁶: below 2³⁰")]
+                {
+                    *out = to_q(v, 24) as i32;
+                }
+                continue;
+            };
+            return Err(Error::new(field, Some(axis), v, problem));
+        }
+        Self::from_raw(raw).map_err(|e| Error::new(field, e.index(), e.value(), e.problem()))
+    }
+
+    /// A point from its Q8.24 coordinates (`1.0 = 2²⁴`).
+    ///
+    /// # Errors
+    /// A coordinate of magnitude `2³⁰` or more: [`Field::FixedPoint`], the value in units.
+    ///
+    /// ```
+    /// use phong::fixed::Point;
+    /// assert!(Point::from_raw([(1 << 30) - 1, 0, -(1 << 30) + 1]).is_ok());
+    /// assert!(Point::from_raw([0, 1 << 30, 0]).is_err());
+    /// ```
+    pub fn from_raw(raw: [i32; 3]) -> Result<Self, Error> {
+        for (axis, c) in raw.into_iter().enumerate() {
+            if c.unsigned_abs() >= 1 << 30 {
+                return Err(Error::new(
+                    Field::FixedPoint,
+                    Some(axis),
+                    f64::from(c) / f64::from(ONE),
+                    Problem::NotBelow {
+                        limit: POSITION_LIMIT,
+                    },
+                ));
+            }
+        }
+        Ok(Self(raw))
+    }
+
+    /// The Q8.24 coordinates.
+    #[must_use]
+    pub const fn raw(self) -> [i32; 3] {
+        self.0
+    }
+
+    /// `self − other`, exact (both within ±2³⁰).
+    const fn minus(self, other: Self) -> [i32; 3] {
+        [
+            self.0[0] - other.0[0],
+            self.0[1] - other.0[1],
+            self.0[2] - other.0[2],
+        ]
+    }
+}
+
+/// A direction (a surface normal) as an integer vector of any length: only its direction
+/// counts. The zero vector is accepted and is degenerate (no diffuse and no specular light,
+/// decision 5).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Direction([i32; 3]);
+
+impl Direction {
+    /// The direction of `v`, scaled by a power of two so that its largest component has
+    /// magnitude in `[2²⁹, 2³⁰)` and rounded (relative error below 2⁻²⁹ per component).
+    ///
+    /// # Errors
+    /// A component that is NaN or ±∞: [`Field::FixedDirection`].
+    ///
+    /// ```
+    /// use phong::fixed::Direction;
+    /// use phong::Vec3;
+    /// assert_eq!(Direction::new(Vec3::new(0.0_f32, 0.0, 3.0))?.raw(), [0, 0, 3 << 28]);
+    /// assert_eq!(Direction::new(Vec3::<f64>::ZERO)?.raw(), [0, 0, 0]);
+    /// assert!(Direction::new(Vec3::new(f32::NAN, 0.0, 1.0)).is_err());
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn new<T: Real>(v: Vec3<T>) -> Result<Self, Error> {
+        let c = <[T; 3]>::from(v);
+        for (axis, x) in c.into_iter().enumerate() {
+            if !x.is_finite() {
+                return Err(Error::new(
+                    Field::FixedDirection,
+                    Some(axis),
+                    x.to_f64(),
+                    Problem::NotFinite,
+                ));
+            }
+        }
+        let f = c.map(Real::to_f64);
+        let m = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if m == 0.0 {
+            return Ok(Self([0; 3]));
+        }
+        // 2^k·m in [2²⁹, 2³⁰): k from m's exponent (m ≥ 2⁻¹⁰⁷⁴, so k is at most 1103).
+        let mut scale = 1.0f64;
+        let mut s = m;
+        while s >= f64::from(1u32 << 30) {
+            s *= 0.5;
+            scale *= 0.5;
+        }
+        while s < f64::from(1u32 << 29) {
+            s *= 2.0;
+            scale *= 2.0;
+        }
+        #[allow(clippy::cast_possible_truncation, reason = "below 2³⁰ by the scale")]
+        let raw = f.map(|x| {
+            let y = x * scale;
+            (if y < 0.0 { y - 0.5 } else { y + 0.5 }) as i32
+        });
+        Ok(Self(raw))
+    }
+
+    /// A direction from integer components (any, including `i32::MIN`).
+    #[must_use]
+    pub const fn from_raw(raw: [i32; 3]) -> Self {
+        Self(raw)
+    }
+
+    /// The integer components.
+    #[must_use]
+    pub const fn raw(self) -> [i32; 3] {
+        self.0
+    }
+}
+
+/// One light of a bound [`Shader`], in the kernel's formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Lamp<const N: usize> {
+    /// A light position (Q8.24) or the unit vector towards a directional light (Q30).
+    at: [i32; 3],
+    positional: bool,
+    /// Evaluate the attenuation (a positional light whose factor is not constant 1).
+    falls: bool,
+    /// `c_i·max(f_l)` in Q8.24: the kernel evaluates `min(1, 1/(c0' + c1'·d + c2'·d²))`.
+    c: [u32; 3],
+    /// `max(f_l)·I_l·R_d` and `max(f_l)·I_l·R_w` per band, Q7.25.
+    diffuse: [i32; N],
+    specular: [i32; N],
+}
+
+/// A scene and a material bound in fixed point: per point, [`shade`](Self::shade) runs
+/// integer arithmetic only. `N` bands, room for `L` lights, and the compile-time effect set
+/// `E` (default [`Full`]: every term the data calls for), as [`crate::Shader::effects`].
+///
+/// Build it once per frame (or whenever a light moves) with [`new`](Self::new): the
+/// conversion is floating point (soft float on an FPU-less chip: a few thousand instructions
+/// per light, once), the shading is not.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shader<const N: usize, const L: usize, E = Full> {
+    ambient: [i32; N],
+    lamps: [Lamp<N>; L],
+    count: usize,
+    nu: u32,
+    blinn: bool,
+    /// Some light has a specular product above 0.
+    specular: bool,
+    effects: PhantomData<E>,
+}
+
+impl<const N: usize, const L: usize> Shader<N, L> {
+    /// Binds `scene` and `material` (decision 10's formats and ranges).
+    ///
+    /// # Errors
+    /// More than `L` lights ([`Field::SceneLights`], [`Problem::TooLarge`] with the count); a
+    /// light position out of range ([`Field::LightPosition`]); ν not an integer
+    /// ([`Problem::NotInteger`]) or above [`SHININESS_LIMIT`]; an attenuation coefficient
+    /// whose `c_i·max(f_l)` reaches 256 ([`Field::AttenuationLinear`] and its siblings); a
+    /// band whose most reflected light exceeds [`LIGHT_LIMIT`] ([`Field::FixedLight`], with the
+    /// band and the light that took it over).
+    ///
+    /// ```
+    /// use phong::fixed::Shader;
+    /// use phong::{Field, Light, Material, Problem, Rgb, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(40.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let m = Material::new(Rgb::splat(0.0), Rgb::splat(1.0), Rgb::splat(1.0), 10.5)?;
+    /// let e = Shader::<3, 1>::new(&scene, &m).unwrap_err();
+    /// assert_eq!((e.field(), e.problem()), (Field::MaterialShininess, Problem::NotInteger));
+    /// let m = Material::new(Rgb::splat(0.0), Rgb::splat(1.0), Rgb::splat(1.0), 10.0)?;
+    /// let e = Shader::<3, 1>::new(&scene, &m).unwrap_err();
+    /// assert_eq!((e.field(), e.light()), (Field::FixedLight, Some(0)));
+    /// assert_eq!(e.to_string(), "the most light the fixed-point path can return, \
+    ///     I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w), in band 0 is 80 with light 0, but it must be at most 63");
+    /// assert!(Shader::<3, 0>::new(&scene, &m).is_err()); // no room for the light
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn new<T: Real>(scene: &Scene<'_, T, N>, material: &Material<T, N>) -> Result<Self, Error> {
+        let lights = scene.lights();
+        if lights.len() > L {
+            #[allow(
+                clippy::cast_precision_loss,
+                reason = "a slice length, shown in an error"
+            )]
+            return Err(Error::new(
+                Field::SceneLights,
+                None,
+                lights.len() as f64,
+                Problem::TooLarge { limit: L as f64 },
+            ));
+        }
+        let nu = shininess(material.shininess())?;
+        let mut sums = [0.0f64; N];
+        let mut ambient = [0i32; N];
+        for b in 0..N {
+            sums[b] = scene.ambient()[b].to_f64() * material.ambient()[b].to_f64();
+            ambient[b] = checked_q(sums[b], 24, b, None)?;
+        }
+        let dark = Lamp {
+            at: [0; 3],
+            positional: false,
+            falls: false,
+            c: [0; 3],
+            diffuse: [0; N],
+            specular: [0; N],
+        };
+        let mut lamps = [dark; L];
+        for (l, (light, lamp)) in lights.iter().zip(&mut lamps).enumerate() {
+            let mut m = 1.0;
+            match *light.source() {
+                Source::Point {
+                    position,
+                    attenuation,
+                } => {
+                    lamp.at = Point::in_field(position, Field::LightPosition)
+                        .map_err(|e| e.of_light(l))?
+                        .raw();
+                    lamp.positional = true;
+                    lamp.falls = !attenuation.is_none();
+                    m = attenuation.max_factor().to_f64();
+                    let c = [
+                        attenuation.constant(),
+                        attenuation.linear(),
+                        attenuation.quadratic(),
+                    ];
+                    let fields = [
+                        Field::AttenuationConstant,
+                        Field::AttenuationLinear,
+                        Field::AttenuationQuadratic,
+                    ];
+                    for i in 0..3 {
+                        let v = c[i].to_f64() * m;
+                        if !(v < 256.0) {
+                            return Err(Error::new(
+                                fields[i],
+                                None,
+                                c[i].to_f64(),
+                                Problem::NotBelow { limit: 256.0 / m },
+                            )
+                            .of_light(l));
+                        }
+                        #[allow(
+                            clippy::cast_possible_truncation,
+                            clippy::cast_sign_loss,
+                            reason = "in [0, 2³²)"
+                        )]
+                        {
+                            lamp.c[i] = to_q(v, 24) as u32;
+                        }
+                    }
+                }
+                Source::Directional { towards_light } => {
+                    let d = Direction::new(towards_light)?;
+                    lamp.at = normalise::<false>(d.0).map_or([0; 3], |(u, _)| u);
+                }
+            }
+            #[allow(clippy::needless_range_loop, reason = "four arrays, one band index")]
+            for b in 0..N {
+                let i = m * light.intensity()[b].to_f64();
+                let (kd, kw) = (
+                    i * material.diffuse()[b].to_f64(),
+                    i * material.specular()[b].to_f64(),
+                );
+                sums[b] += kd + kw;
+                checked_q(sums[b], 24, b, Some(l))?;
+                lamp.diffuse[b] = checked_q(kd, 25, b, Some(l))?;
+                lamp.specular[b] = checked_q(kw, 25, b, Some(l))?;
+            }
+        }
+        Ok(Self {
+            ambient,
+            specular: lamps.iter().any(|l| l.specular.iter().any(|&k| k != 0)),
+            lamps,
+            count: lights.len(),
+            nu,
+            blinn: material.specular_model() == Specular::BlinnPhong,
+            effects: PhantomData,
+        })
+    }
+}
+
+/// ν as an integer in `0..=SHININESS_LIMIT`.
+fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
+    let v = nu.to_f64();
+    let reject = |problem| Err(Error::new(Field::MaterialShininess, None, v, problem));
+    if v > f64::from(SHININESS_LIMIT) {
+        return reject(Problem::TooLarge {
+            limit: f64::from(SHININESS_LIMIT),
+        });
+    }
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "validated ν ≥ 0 and ≤ 65 535"
+    )]
+    let n = v as u32;
+    if f64::from(n) == v {
+        Ok(n)
+    } else {
+        reject(Problem::NotInteger)
+    }
+}
+
+/// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (a band's running sum, or one
+/// product of it).
+fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32, Error> {
+    if !(x <= LIGHT_LIMIT) {
+        let e = Error::new(
+            Field::FixedLight,
+            Some(band),
+            x,
+            Problem::TooLarge { limit: LIGHT_LIMIT },
+        );
+        return Err(light.map_or(e, |l| e.of_light(l)));
+    }
+    #[allow(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q25")]
+    Ok(to_q(x, bits) as i32)
+}
+
+impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
+    /// The same binding with the compile-time effect set `F` (terms outside it are not
+    /// compiled in), as [`crate::Shader::effects`].
+    ///
+    /// ```
+    /// use phong::fixed::{Direction, Point, Shader};
+    /// use phong::{AmbientOnly, Light, Material, Rgb, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.5), &lights)?;
+    /// let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.0), 1.0)?;
+    /// let ambient = Shader::<3, 1>::new(&scene, &m)?.effects::<AmbientOnly>();
+    /// let p = Point::new(Vec3::<f32>::ZERO)?;
+    /// assert_eq!(ambient.shade(p, Direction::from_raw([0, 0, 1]), p), [1 << 22; 3]); // 0.25
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub const fn effects<F: EffectSet>(self) -> Shader<N, L, F> {
+        Shader {
+            ambient: self.ambient,
+            lamps: self.lamps,
+            count: self.count,
+            nu: self.nu,
+            blinn: self.blinn,
+            specular: self.specular,
+            effects: PhantomData,
+        }
+    }
+
+    /// The light leaving `point` towards `eye` per band, in Q8.24 (`ONE = 2²⁴` is 1.0): the
+    /// model of the crate docs, integer arithmetic only.
+    ///
+    /// Decisions 1–5 hold: a light behind or exactly grazing (`n·r ≤ 0`) gives nothing; the
+    /// cosines are clamped to `[0, 1]`; `x⁰ = 1`; a zero normal gives the ambient part only; a
+    /// light at the point nothing; an eye at the point no specular light. Total and
+    /// panic-free for every input (the types hold only values in range); no allocation.
+    ///
+    /// Accuracy: every band within about 2⁻²² of the exact model (relative to the band's most
+    /// reflected light) — see the module docs for what that means after 8-bit quantisation.
+    ///
+    /// ```
+    /// use phong::fixed::{Direction, Point, Shader, ONE};
+    /// use phong::{Light, Material, Mono, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Mono::splat(1.0))?];
+    /// let scene = Scene::new(Mono::splat(0.0), &lights)?;
+    /// let m = Material::new(Mono::splat(0.0), Mono::splat(0.5), Mono::splat(0.0), 1.0)?;
+    /// let s = Shader::<1, 1>::new(&scene, &m)?;
+    /// let p = Point::new(Vec3::<f32>::ZERO)?;
+    /// let up = s.shade(p, Direction::from_raw([0, 0, 7]), p)[0];
+    /// assert!(up.abs_diff(ONE / 2) <= 4);                               // cos 0 · 0.5
+    /// assert_eq!(s.shade(p, Direction::from_raw([0, 0, -7]), p)[0], 0); // back face
+    /// assert_eq!(s.shade(p, Direction::from_raw([0, 0, 0]), p)[0], 0);  // no normal
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn shade(&self, point: Point, normal: Direction, eye: Point) -> [u32; N] {
+        let fx = E::EFFECTS;
+        let mut out = if fx.ambient { self.ambient } else { [0; N] };
+        if fx.diffuse || fx.specular {
+            if let Some((n, _)) = normalise::<false>(normal.0) {
+                self.lights(point, n, eye, &mut out);
+            }
+        }
+        out.map(i32::unsigned_abs)
+    }
+
+    /// The light terms of every light, added to `out`.
+    #[inline]
+    fn lights(&self, point: Point, n: [i32; 3], eye: Point, out: &mut [i32; N]) {
+        let fx = E::EFFECTS;
+        let specular = fx.specular && self.specular;
+        // The eye direction and n·v, once per point (no eye direction: no specular light).
+        let eye = if specular {
+            normalise::<false>(eye.minus(point)).map(|(v, _)| (v, dot(n, v)))
+        } else {
+            None
+        };
+        for lamp in self.lamps.iter().take(self.count) {
+            let (r, d) = if lamp.positional {
+                match normalise::<true>(Point(lamp.at).minus(point)) {
+                    Some(found) => found,
+                    None => continue, // the light at the point
+                }
+            } else {
+                (lamp.at, 0)
+            };
+            let n_dot_r = dot(n, r); // Q28
+            if n_dot_r <= 0 {
+                continue; // behind or grazing: no light at all (decision 1)
+            }
+            #[allow(clippy::cast_sign_loss, reason = "positive")]
+            let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31
+            let mut highlight = match eye {
+                Some((v, n_dot_v)) if fx.specular => {
+                    let t = if self.blinn {
+                        half_cosine(n, r, v)
+                    } else {
+                        // v·s = 2(n·r)(n·v) − r·v, s = 2(n·r)n − r
+                        (mul_ss(n_dot_r << 2, n_dot_v << 2) << 1) - dot(r, v)
+                    };
+                    #[allow(clippy::cast_sign_loss, reason = "clamped to [0, 2²⁸]")]
+                    let t = (t.clamp(0, 1 << 28) as u32) << 2; // Q30
+                    power(t, self.nu) << 1 // Q31
+                }
+                _ => 0,
+            };
+            if fx.attenuation && lamp.falls {
+                let g = falloff(d, lamp.c);
+                lambert = mul_uu(lambert, g) << 1;
+                highlight = mul_uu(highlight, g) << 1;
+            }
+            #[allow(clippy::needless_range_loop, reason = "three arrays, one band index")]
+            for b in 0..N {
+                let mut add = 0;
+                if fx.diffuse {
+                    add += mul_su(lamp.diffuse[b], lambert);
+                }
+                if fx.specular {
+                    add += mul_su(lamp.specular[b], highlight);
+                }
+                out[b] += add; // both products ≥ 0: non-negative operands
+            }
+        }
+    }
+}
+
+/// `n·h` (Q28) for `h = normalize(r + v)`; 0 without a half vector (`r = −v`).
+#[inline]
+fn half_cosine(n: [i32; 3], r: [i32; 3], v: [i32; 3]) -> i32 {
+    let sum = [
+        (r[0] >> 1) + (v[0] >> 1),
+        (r[1] >> 1) + (v[1] >> 1),
+        (r[2] >> 1) + (v[2] >> 1),
+    ];
+    normalise::<false>(sum).map_or(0, |(h, _)| dot(n, h))
+}

@@ -1,0 +1,140 @@
+//! The fixed-point path against the exact f64 evaluation, after the LED output step (linear
+//! gamma): on the accuracy example's scene set and on the firmware's LED ring, every 8-bit
+//! output within ±1, and the counts of equal and off-by-one outputs exactly those that
+//! `src/precision.md` states ("Fixed point"), so the page cannot drift from the code in either
+//! direction.
+
+#[path = "../firmware/src/scene.rs"]
+#[allow(dead_code, reason = "the firmware uses parts the host test does not")]
+mod ring;
+#[path = "../examples/support/scene_set.rs"]
+mod scene_set;
+
+use phong::fixed::{self, Direction, Point};
+use phong::led::LedOutput;
+use phong::{Light, Material, Scene, Spectrum, Vec3};
+use scene_set::{Built, EYE, scenes, sphere_points, v};
+
+/// How the fixed-point outputs compare with the reference's.
+#[derive(Debug, Default, PartialEq, Eq)]
+struct Counts {
+    outputs: usize,
+    equal: usize,
+    off_by_one: usize,
+    worse: usize,
+}
+
+impl Counts {
+    fn add(&mut self, fixed: &[u8], exact: &[u8]) {
+        for (a, b) in fixed.iter().zip(exact) {
+            self.outputs += 1;
+            match a.abs_diff(*b) {
+                0 => self.equal += 1,
+                1 => self.off_by_one += 1,
+                _ => self.worse += 1,
+            }
+        }
+    }
+}
+
+/// The accuracy example's 512 scenes × 256 sphere points × 3 bands.
+fn scene_set() -> Counts {
+    let (specs, points) = (scenes(512), sphere_points(256));
+    let b = Built::<f64>::new(&specs, &points);
+    let (out, exact_out) = (
+        fixed::Output::new(&LedOutput::<f64>::new()).unwrap(),
+        LedOutput::<f64>::new(),
+    );
+    let eye64 = v::<f64>(EYE);
+    let eye = Point::new(eye64).unwrap();
+    let mut counts = Counts::default();
+    for (scene, m) in b.scenes().iter().zip(&b.materials) {
+        let shader = fixed::Shader::<3, 4>::new(scene, m).unwrap();
+        for &p in &b.points {
+            let got =
+                out.encode(shader.shade(Point::new(p).unwrap(), Direction::new(p).unwrap(), eye));
+            let want = exact_out.encode(scene.shade(m, p, p, eye64));
+            counts.add(&got, &want);
+        }
+    }
+    counts
+}
+
+/// The firmware's ring, every frame of one orbit: the fixed-point path (as the firmware runs
+/// it, `ring::shade_frame_fixed`) against the f64 evaluation of the same scene, both through
+/// the ring's output step (80 % brightness, keep-lit).
+fn led_ring() -> Counts {
+    let m = Material::<f64, 3>::from(ring::material());
+    let out = LedOutput::<f64>::new()
+        .with_brightness(f64::from(0.8f32))
+        .unwrap()
+        .keep_lit(true);
+    let eye = Vec3::new(0.0, 0.0, f64::from(ring::EYE.z));
+    let mut counts = Counts::default();
+    for frame in 0..ring::FRAMES_PER_TURN {
+        let lights = ring::lights(frame).map(Light::<f64, 3>::from);
+        let scene = Scene::new(Spectrum::splat(f64::from(ring::AMBIENT)), &lights).unwrap();
+        let mut got: ring::Frame = [[0; 3]; ring::LEDS];
+        ring::shade_frame_fixed(frame, &mut got);
+        for (i, px) in got.iter().enumerate() {
+            let (p, n) = ring::led(i);
+            counts.add(px, &out.encode(scene.shade(&m, p.into(), n.into(), eye)));
+        }
+    }
+    counts
+}
+
+/// The counts `src/precision.md` states for `set`: its row `| set | outputs | equal | off by
+/// one | worse |`.
+fn stated(set: &str) -> Counts {
+    let page = include_str!("../src/precision.md");
+    let row = page
+        .lines()
+        .find(|l| l.starts_with(&format!("| {set} |")))
+        .unwrap_or_else(|| panic!("src/precision.md has no fixed-point row for {set}"));
+    let n: Vec<usize> = row
+        .split('|')
+        .skip(2)
+        .filter_map(|c| c.split('(').next()?.trim().replace(' ', "").parse().ok())
+        .collect();
+    assert_eq!(n.len(), 4, "{row}");
+    Counts {
+        outputs: n[0],
+        equal: n[1],
+        off_by_one: n[2],
+        worse: n[3],
+    }
+}
+
+#[test]
+fn fixed_point_outputs_are_within_one_and_as_stated() {
+    for (set, counts) in [
+        ("accuracy scene set", scene_set()),
+        ("LED ring", led_ring()),
+    ] {
+        println!("{set}: {counts:?}");
+        assert_eq!(counts.worse, 0, "{set}: an output off by more than one");
+        assert!(
+            counts.equal * 100 >= counts.outputs * 99,
+            "{set}: fewer than 99 % equal"
+        );
+        assert_eq!(counts, stated(set), "{set}: src/precision.md's counts");
+    }
+}
+
+/// Every scalar the path accepts binds the same: an f32 scene and its exact f64 copy give
+/// the same shader, so the choice of float type for the set-up does not change a bit.
+#[test]
+fn f32_and_f64_set_ups_bind_the_same() {
+    for frame in 0..ring::FRAMES_PER_TURN {
+        let l32 = ring::lights(frame);
+        let l64 = l32.map(Light::<f64, 3>::from);
+        let s32 = Scene::new(Spectrum::splat(ring::AMBIENT), &l32).unwrap();
+        let s64 = Scene::new(Spectrum::splat(f64::from(ring::AMBIENT)), &l64).unwrap();
+        let (m32, m64) = (ring::material(), Material::<f64, 3>::from(ring::material()));
+        assert_eq!(
+            fixed::Shader::<3, 2>::new(&s32, &m32).unwrap(),
+            fixed::Shader::<3, 2>::new(&s64, &m64).unwrap()
+        );
+    }
+}
