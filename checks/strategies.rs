@@ -33,6 +33,13 @@ macro_rules! for_each_normalizer {
 macro_rules! for_each_effect_set {
     ($m:ident $(, $extra:tt)*) => {
         $m!(phong::FromData, "FromData" $(, $extra)*);
+        for_each_compile_time_effect_set!($m $(, $extra)*);
+    };
+}
+
+/// The named compile-time effect sets (the `EffectSet`s: what `fixed::Shader::effects` takes).
+macro_rules! for_each_compile_time_effect_set {
+    ($m:ident $(, $extra:tt)*) => {
         $m!(phong::AmbientOnly, "AmbientOnly" $(, $extra)*);
         $m!(phong::DiffuseOnly, "DiffuseOnly" $(, $extra)*);
         $m!(phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);

@@ -73,6 +73,32 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
     })
 }
 
+/// The fixed-point path (`phong::fixed`): the scenes bound from their f64 values, the points
+/// converted once, before timing; each output converted back to f64 (Q8.24 / 2²⁴, exact).
+fn fixed_point(b: &Built<f64>, repeats: usize) -> (Vec<f64>, f64) {
+    use phong::fixed::{Direction, ONE, Point, Shader};
+    let shaders: Vec<_> = b
+        .scenes()
+        .iter()
+        .zip(&b.materials)
+        .map(|(s, m)| Shader::<3, 4>::new(s, m).expect("the scene set fits the fixed-point ranges"))
+        .collect();
+    let points: Vec<_> = b
+        .points
+        .iter()
+        .map(|&p| (Point::new(p).unwrap(), Direction::new(p).unwrap()))
+        .collect();
+    let eye = Point::new(v::<f64>(EYE)).unwrap();
+    time(b, repeats, |out| {
+        for sh in &shaders {
+            out.extend(points.iter().map(|&(p, n)| {
+                sh.shade(black_box(p), n, eye)
+                    .map(|x| f64::from(x) / f64::from(ONE))
+            }));
+        }
+    })
+}
+
 /// The compile-time effect set `E` with the exact power.
 fn effect_set<T: Real, E: Selection>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
     let scenes = b.scenes();
@@ -248,6 +274,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
     }
     for_each_power!(in_f64);
+    rows.push(row(
+        "fixed point (`phong::fixed`)",
+        "Q8.24",
+        fixed_point(&b64, repeats),
+        r,
+    ));
 
     let mut effects = Vec::new();
     macro_rules! with_effects {

@@ -21,7 +21,12 @@ fn main() {
     if env::vars().any(|(k, _)| k.starts_with("CARGO_FEATURE_SIZE_")) {
         println!("cargo:rustc-cfg=probe");
     }
-    for f in ["build.rs", "link-virt.x", "memory-microbit.x", "memory-mps2-an386.x"] {
+    for f in [
+        "build.rs",
+        "link-virt.x",
+        "memory-microbit.x",
+        "memory-mps2-an386.x",
+    ] {
         println!("cargo:rerun-if-changed={f}");
     }
 }

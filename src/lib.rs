@@ -95,6 +95,11 @@
 //! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
 //!    and at most `I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
 //!    [`FastInvSqrt`] up to its error, as its docs say).
+//! 10. **Fixed point** ([`fixed`]): the same model in integers for chips without an FPU, on
+//!     validated ranges — points in Q8.24 with every coordinate below 64 in magnitude, ν an
+//!     integer up to 65 535, every band's `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
+//!     `c_i·max(f_l)` below 256 — so that no integer operation can overflow; outside them
+//!     [`fixed::Shader::new`] refuses with an [`Error`]. Decisions 1–5 and 9 hold.
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

@@ -14,7 +14,10 @@ use phong::{DiffuseOnly, Full};
 use scene::{Frame, GOLDEN_FRAMES, GOLDEN_LEN, LEDS};
 
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/firmware/golden/ring.bin");
-const GOLDEN_FIXED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/firmware/golden/ring-fixed.bin");
+const GOLDEN_FIXED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/firmware/golden/ring-fixed.bin"
+);
 
 /// The golden frames, each shaded by `shade`.
 fn frames_with(shade: impl Fn(u32, &mut Frame)) -> Vec<u8> {
@@ -41,7 +44,12 @@ fn fixed_point_golden_file_matches_the_crate() {
     let bytes = frames_with(scene::shade_frame_fixed);
     // The two paths differ (they round differently) but by at most one step.
     let f32_bytes = frames();
-    assert!(bytes.iter().zip(&f32_bytes).all(|(a, b)| a.abs_diff(*b) <= 1));
+    assert!(
+        bytes
+            .iter()
+            .zip(&f32_bytes)
+            .all(|(a, b)| a.abs_diff(*b) <= 1)
+    );
     check_golden(GOLDEN_FIXED, &bytes);
 }
 
@@ -57,7 +65,10 @@ fn check_golden(path: &str, bytes: &[u8]) {
     let old = std::fs::read(path).unwrap_or_else(|e| {
         panic!("{path} is missing ({e}): write it with PHONG_BLESS=1 and commit it")
     });
-    assert!(old == bytes, "{path} is stale: rerun with PHONG_BLESS=1 and commit it");
+    assert!(
+        old == bytes,
+        "{path} is stale: rerun with PHONG_BLESS=1 and commit it"
+    );
 }
 
 #[test]

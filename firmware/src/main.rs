@@ -13,11 +13,18 @@
 #![no_std]
 #![no_main]
 
-#[cfg_attr(probe, allow(dead_code, reason = "the size probes use only part of the scene"))]
+#[cfg_attr(
+    probe,
+    allow(dead_code, reason = "the size probes use only part of the scene")
+)]
 mod scene;
 
 #[cfg_attr(target_arch = "arm", path = "platform/arm.rs")]
 #[cfg_attr(target_arch = "riscv32", path = "platform/riscv.rs")]
+#[cfg_attr(
+    probe,
+    allow(dead_code, reason = "the size probes neither count nor print")
+)]
 mod platform;
 
 use core::fmt::{self, Write as _};
@@ -82,12 +89,24 @@ mod check {
                 if px[..] != *want {
                     mismatches += 1;
                     if mismatches <= 5 {
-                        say!("MISMATCH {} frame {} led {}: got {:?}, golden {:?}", name, f, i, px, want);
+                        say!(
+                            "MISMATCH {} frame {} led {}: got {:?}, golden {:?}",
+                            name,
+                            f,
+                            i,
+                            px,
+                            want
+                        );
                     }
                 }
             }
         }
-        say!("golden {}: {} of {} LEDs differ", name, mismatches, GOLDEN_FRAMES as usize * LEDS);
+        say!(
+            "golden {}: {} of {} LEDs differ",
+            name,
+            mismatches,
+            GOLDEN_FRAMES as usize * LEDS
+        );
         mismatches
     }
 
@@ -101,8 +120,13 @@ mod check {
         let light =
             [Light::point(scene::moving_light(5), Rgb::splat(1.0), Attenuation::NONE).unwrap()];
         let cost_scene = Scene::new(Spectrum::ZERO, &light).unwrap();
-        let m = Material::new(Spectrum::ZERO, Spectrum::splat(0.9), Spectrum::splat(0.6), 24.0)
-            .unwrap();
+        let m = Material::new(
+            Spectrum::ZERO,
+            Spectrum::splat(0.9),
+            Spectrum::splat(0.6),
+            24.0,
+        )
+        .unwrap();
         let leds: [_; LEDS] = core::array::from_fn(scene::led);
         let mut sink = 0.0f32;
         let empty = counter.tenths(|| {
@@ -144,17 +168,29 @@ mod check {
         }
         strategy!("Exact", cost_scene.shader(&m).power::<phong::Exact>());
         strategy!("FastPow", cost_scene.shader(&m).power::<phong::FastPow>());
-        strategy!("IntegerPower", cost_scene.shader(&m).power::<phong::IntegerPower>());
-        strategy!("Table<256>", cost_scene.shader(&m).power::<phong::Table<256>>());
+        strategy!(
+            "IntegerPower",
+            cost_scene.shader(&m).power::<phong::IntegerPower>()
+        );
+        strategy!(
+            "Table<256>",
+            cost_scene.shader(&m).power::<phong::Table<256>>()
+        );
         strategy!("Schlick", cost_scene.shader(&m).power::<phong::Schlick>());
         strategy!("Powf", cost_scene.shader(&m).power::<phong::Powf>());
         strategy!(
             "DiffuseSpecular + FastPow (fixed set)",
-            cost_scene.shader(&m).effects::<DiffuseSpecular>().power::<phong::FastPow>()
+            cost_scene
+                .shader(&m)
+                .effects::<DiffuseSpecular>()
+                .power::<phong::FastPow>()
         );
         strategy!(
             "FastPow + FastInvSqrt",
-            cost_scene.shader(&m).power::<phong::FastPow>().normalizer::<phong::FastInvSqrt>()
+            cost_scene
+                .shader(&m)
+                .power::<phong::FastPow>()
+                .normalizer::<phong::FastInvSqrt>()
         );
         black_box(sink);
 
@@ -168,7 +204,10 @@ mod check {
         let t = counter.tenths(|| {
             for &(pt, n) in &leds64 {
                 let (pt, n) = black_box((pt, n));
-                sink64 += scene64.shader(&m64).effects::<DiffuseSpecular>().shade(pt, n, eye64)[0];
+                sink64 += scene64
+                    .shader(&m64)
+                    .effects::<DiffuseSpecular>()
+                    .shade(pt, n, eye64)[0];
             }
         });
         black_box(sink64);
@@ -177,7 +216,10 @@ mod check {
         // The same scene in fixed point: bound once (as per frame), then integers per LED.
         let mut bound = None;
         let t_bind = counter.tenths(|| {
-            bound = Some(fixed::Shader::<3, 1>::new(black_box(&cost_scene), black_box(&m)));
+            bound = Some(fixed::Shader::<3, 1>::new(
+                black_box(&cost_scene),
+                black_box(&m),
+            ));
         });
         let shader = bound.unwrap().unwrap().effects::<DiffuseSpecular>();
         let fixed_leds = scene::fixed_leds();
@@ -190,7 +232,10 @@ mod check {
             }
         });
         report("(the same in fixed point)", t);
-        say!("cost: {} instructions to bind the fixed-point shader (once per frame)", t_bind / 10);
+        say!(
+            "cost: {} instructions to bind the fixed-point shader (once per frame)",
+            t_bind / 10
+        );
         // The ring's own scene (two lights, attenuation, ambient) with the output step.
         let lights = scene::lights(5);
         let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
@@ -203,7 +248,10 @@ mod check {
                 sink8 = sink8.wrapping_add(out.encode(shader.shade(pt, n, eye))[0]);
             }
         });
-        report("(the ring: two lights, attenuation, ambient, output step; fixed point)", t);
+        report(
+            "(the ring: two lights, attenuation, ambient, output step; fixed point)",
+            t,
+        );
         black_box((sink_fixed, sink8));
 
         let ok = mismatches == 0;

@@ -77,9 +77,12 @@ pub(crate) const INV_SQRT_ERROR: f64 = 1.2e-8;
 /// `g ← g + g·(1 − X·g²)/2`, within [`INV_SQRT_ERROR`].
 #[inline]
 pub(crate) const fn inv_sqrt(x: u32) -> u32 {
-    let k = (x >> 25) as usize; // 31..=127
+    // The knot interval, 31..=127 for the documented inputs (clamped so that no index can
+    // be out of bounds for any input).
+    let k = (x >> 25) as usize;
+    let i = k.saturating_sub(31);
     let f = (x >> 11) & 0x3fff; // the position between knots k and k + 1, 14 bits
-    let (t0, t1) = (KNOTS[k - 31], KNOTS[k - 30]);
+    let (t0, t1) = (KNOTS[i], KNOTS[i + 1]);
     let g = t0 - ((((t0 - t1) >> 10) * f) >> 4);
     let y = mul_uu(x, g); // X·g = √X·(1 + error), Q30
     let p = mul_uu(y << 1, g); // X·g², Q29, close to 1
@@ -89,30 +92,59 @@ pub(crate) const fn inv_sqrt(x: u32) -> u32 {
     if e >= 0 { g + delta } else { g - delta }
 }
 
+/// The leading zeros of `m > 0` by binary search: the same bits as `u32::leading_zeros`, in
+/// about 15 instructions on cores without a count-leading-zeros instruction (Cortex-M0,
+/// RV32IMC), where the compiler's fallback costs twice that.
+#[inline(always)]
+const fn leading_zeros(m: u32) -> u32 {
+    let (mut n, mut m) = (0, m);
+    if m >> 16 == 0 {
+        n += 16;
+        m <<= 16;
+    }
+    if m >> 24 == 0 {
+        n += 8;
+        m <<= 8;
+    }
+    if m >> 28 == 0 {
+        n += 4;
+        m <<= 4;
+    }
+    if m >> 30 == 0 {
+        n += 2;
+        m <<= 2;
+    }
+    if m >> 31 == 0 {
+        n += 1;
+    }
+    n
+}
+
 /// A vector scaled to unit length (Q30 components) and, if asked for, its length in the
 /// input's units (`LENGTH`; the length must be below 2³², as every difference of two
 /// [`Point`](super::Point)s is); `None` for the zero vector.
-#[inline]
-pub(crate) fn normalise<const LENGTH: bool>(v: [i32; 3]) -> Option<([i32; 3], u32)> {
+#[inline(always)]
+pub(crate) fn normalise<const LENGTH: bool>([x, y, z]: [i32; 3]) -> Option<([i32; 3], u32)> {
     // The OR of the magnitudes has the leading zeros of the largest one.
-    let m = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
+    let m = x.unsigned_abs() | y.unsigned_abs() | z.unsigned_abs();
     if m == 0 {
         return None;
     }
-    let lz = m.leading_zeros();
     // Scale by a power of two so that the largest magnitude is in [2³⁰, 2³¹) (i32::MIN alone
     // has no leading zero: halved).
-    let a = if lz >= 1 {
-        v.map(|c| c << (lz - 1))
+    let lz = leading_zeros(m);
+    let (x, y, z) = if lz >= 1 {
+        (x << (lz - 1), y << (lz - 1), z << (lz - 1))
     } else {
-        v.map(|c| c >> 1)
+        (x >> 1, y >> 1, z >> 1)
     };
-    let q = a.iter().fold(0u32, |s, c| s + square(c.unsigned_abs())); // |a|²/2³², [2²⁸ − 2, 3·2³⁰)
-    let (x, j) = if q < 1 << 30 { (q << 2, 1) } else { (q, 0) };
-    let g = inv_sqrt(x);
-    let unit = a.map(|c| mul_su(c, g) << j);
+    // |a|²/2³², in [2²⁸ − 2, 3·2³⁰)
+    let q = square(x.unsigned_abs()) + square(y.unsigned_abs()) + square(z.unsigned_abs());
+    let (q, j) = if q < 1 << 30 { (q << 2, 1) } else { (q, 0) };
+    let g = inv_sqrt(q);
+    let unit = [mul_su(x, g) << j, mul_su(y, g) << j, mul_su(z, g) << j];
     let length = if LENGTH {
-        let a_len = mul_uu(x, g) << (2 - j); // |a| = √X·2^(32 − j)
+        let a_len = mul_uu(q, g) << (2 - j); // |a| = √X·2^(32 − j)
         if lz >= 1 {
             a_len >> (lz - 1)
         } else {
@@ -135,17 +167,21 @@ pub(crate) const fn dot(a: [i32; 3], b: [i32; 3]) -> i32 {
 /// `t^ν` for `t` in `[0, 1]` (Q30) by repeated squaring; `t⁰ = 1` for every `t`.
 #[inline]
 pub(crate) fn power(t: u32, nu: u32) -> u32 {
-    let (mut result, mut base, mut n) = (ONE_Q30, t, nu);
+    // `result` stays `None` (1) until the first set bit of ν, which then takes `base` as is.
+    let (mut result, mut base, mut n) = (None, t, nu);
     while n != 0 {
         if n & 1 != 0 {
-            result = mul_uu(result, base) << 2;
+            result = Some(match result {
+                None => base,
+                Some(r) => mul_uu(r, base) << 2,
+            });
         }
         n >>= 1;
         if n != 0 {
             base = square(base) << 2;
         }
     }
-    result
+    result.unwrap_or(ONE_Q30)
 }
 
 /// The attenuation `min(1, 1/x)` in Q31 for `x = c0 + c1·d + c2·d²` (`c` and `d` in Q24,
@@ -227,6 +263,17 @@ mod tests {
 
     /// The inverse square root over its whole input range (every 2⁷th input): within
     /// [`INV_SQRT_ERROR`] relative of `2³⁰/√X`.
+    #[test]
+    fn leading_zeros_is_the_core_one() {
+        for m in (1..=u32::MAX)
+            .step_by(997)
+            .chain((0..32).map(|k| 1 << k))
+            .chain([u32::MAX])
+        {
+            assert_eq!(leading_zeros(m), m.leading_zeros(), "{m}");
+        }
+    }
+
     #[test]
     fn inverse_square_root_is_within_its_bound() {
         const TOLERANCE: f64 = INV_SQRT_ERROR;

@@ -510,8 +510,13 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     /// light at the point nothing; an eye at the point no specular light. Total and
     /// panic-free for every input (the types hold only values in range); no allocation.
     ///
-    /// Accuracy: every band within about 2⁻²² of the exact model (relative to the band's most
-    /// reflected light) — see the module docs for what that means after 8-bit quantisation.
+    /// Accuracy: where the model is well-posed (no light within 10⁻³ of grazing, lights and
+    /// eye at least 2⁻¹⁰ from the point, ν ≤ 1000), every band is within
+    /// `B·(2⁻²⁰ + ν·2⁻²¹) + (6L + 1)·2⁻²⁴` of the exact model for the same integer inputs (`B`
+    /// decision 9's bound, `L` lights; the mirror cosine is within about 2⁻²²·³, which `t^ν`
+    /// multiplies by up to ν; each light's two band products truncate by up to three units of
+    /// the output's 2⁻²⁴) — checked by the repository's `fixed` fuzz target; see the
+    /// module docs for what that means after 8-bit quantisation.
     ///
     /// ```
     /// use phong::fixed::{Direction, Point, Shader, ONE};

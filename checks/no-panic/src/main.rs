@@ -107,6 +107,7 @@ fn exercise<T: Real, const N: usize>() -> T {
     }
     for_each_effect_set!(with_effects);
     acc += led::<T, N>(outs[0]);
+    acc += T::from_f64(f64::from(fixed_point(&scene, &m) + fixed_point(&scene, &blinn)));
     acc += reflect(n, e).x
         + lambert(n, e)
         + phong(n, e, p, black_box(T::TWO))
@@ -136,6 +137,43 @@ fn led<T: Real, const N: usize>(x: Spectrum<T, N>) -> T {
     let q = rgb8_to_rgbw8(black_box([quantise(x.max_band()), 3, 200]));
     acc += u32::from(q[3]) + u32::from(phong::srgb::encode_u8(black_box(x.max_band())));
     clamp01(w.max_band()) + T::from_f64(f64::from(acc)) + phong::srgb::encode(x.max_band())
+}
+
+/// The fixed-point path: binding (an error, not a panic, when out of range), every
+/// compile-time effect set, points and directions at the ends of their ranges (`i32::MIN`
+/// included), the output step with both integer gammas, keep-lit, RGBW.
+fn fixed_point<T: Real, const N: usize>(scene: &Scene<'_, T, N>, m: &Material<T, N>) -> u32 {
+    use phong::fixed::{Direction, Output, Point, Shader};
+    use phong::led::{Gamma, LedOutput};
+    let Ok(shader) = Shader::<N, 4>::new(black_box(scene), black_box(m)) else {
+        return 0;
+    };
+    let raw = || black_box([black_box(1 << 29), black_box(-(1 << 29) + 1), black_box(7)]);
+    let (Ok(p), Ok(e)) = (Point::from_raw(raw()), Point::from_raw(raw())) else {
+        return 0;
+    };
+    let normals = [Direction::from_raw(raw()), Direction::from_raw(black_box([i32::MIN; 3]))];
+    let mut acc = 0u32;
+    for gamma in [Gamma::Linear, Gamma::Table28] {
+        for keep in [false, true] {
+            let Ok(out) = Output::new(&LedOutput::<T>::new().with_gamma(gamma).keep_lit(keep)) else {
+                continue;
+            };
+            for n in normals {
+                macro_rules! with_set {
+                    ($e:ty, $name:expr) => {
+                        let light = shader.effects::<$e>().shade(p, n, e);
+                        acc += out.encode(light).iter().map(|&q| u32::from(q)).sum::<u32>();
+                        acc += u32::from(out.encode_band(black_box(light[0])));
+                    };
+                }
+                for_each_compile_time_effect_set!(with_set);
+                let l = shader.shade(p, n, e);
+                acc += out.encode_rgbw(black_box([l[0], l[N / 2], l[N - 1]])).iter().map(|&q| u32::from(q)).sum::<u32>();
+            }
+        }
+    }
+    acc
 }
 
 /// `shade_batch` on 70 points (one block of 64 and a tail of 6), and on slices that disagree.

@@ -26,7 +26,11 @@ pub fn write(s: &str) {
 
 /// Ends the run: the QEMU exit status is 0 only for `ok`.
 pub fn exit(ok: bool) -> ! {
-    debug::exit(if ok { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
     loop {}
 }
 

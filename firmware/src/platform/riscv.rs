@@ -56,7 +56,11 @@ impl Counter {
         crate::say!(
             "calibration: {} loop instructions counted {} by minstret ({} and {} for {} and {} iterations)",
             expected,
-            b - a, a, b, short, long
+            b - a,
+            a,
+            b,
+            short,
+            long
         );
         if b.abs_diff(a + expected) > 4 {
             crate::say!("FAIL: minstret does not count instructions");
