@@ -12,18 +12,18 @@
 //! the Cortex-M chips, calibrated on a loop of known length, and by `minstret` on RV32IMC; one
 //! point light, diffuse + specular, per LED):
 //!
-//! - **Without an FPU, use [`fixed`](crate::fixed).** On a Cortex-M0 a shaded LED costs 990
-//!   instructions in fixed point against 10 985 in f32 soft float (RV32IMC: 775 against
-//!   5 666); its 8-bit outputs are within ±1 of the exact f64 evaluation and equal in
+//! - **Without an FPU, use [`fixed`](crate::fixed).** On a Cortex-M0 a shaded LED costs 973
+//!   instructions in fixed point against 10 986 in f32 soft float (RV32IMC: 778 against
+//!   5 676); its 8-bit outputs are within ±1 of the exact f64 evaluation and equal in
 //!   99.997 % of bands. Bind the [`fixed::Shader`](crate::fixed::Shader) once per frame
-//!   (about 17 000 instructions on the M0), then shade every LED in integers.
-//! - **With an FPU, use f32.** On a Cortex-M4F an LED costs about 800 instructions in f32
-//!   with `FastPow` (fixed point: 758) and 9 400 in f64; f32's error after 8-bit
+//!   (about 23 000 instructions on the M0), then shade every LED in integers.
+//! - **With an FPU, use f32.** On a Cortex-M4F an LED costs about 790 instructions in f32
+//!   with `FastPow` (fixed point: 765) and 9 400 in f64; f32's error after 8-bit
 //!   quantisation is invisible (see below); f64 buys nothing an LED can show.
 //! - **On a chip, pick the power.** The default [`Exact`](crate::Exact) forms its f32 power in
 //!   f64 (half an ulp, and straight-line code that vectorises on a PC), which is software
-//!   arithmetic on these chips: on the M4F it costs 1 544 instructions per LED where
-//!   [`FastPow`](crate::FastPow) costs 797, [`IntegerPower`](crate::IntegerPower),
+//!   arithmetic on these chips: on the M4F it costs 1 541 instructions per LED where
+//!   [`FastPow`](crate::FastPow) costs 793, [`IntegerPower`](crate::IntegerPower),
 //!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) about 605; on the M0 the
 //!   strategies cost 8 200–10 700. [`FastInvSqrt`](crate::FastInvSqrt) saves another 190 on
 //!   the M4F (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`).

@@ -138,3 +138,66 @@ fn f32_and_f64_set_ups_bind_the_same() {
         );
     }
 }
+
+/// The fuzzer's findings on the way (fuzz target `fixed`), kept as hard cases: a tiny
+/// quadratic coefficient at a large distance (once rounded to Q8.24: 5·10⁻⁶ relative in the
+/// factor), and an OpenGL light with a small `c0` close to the point (its distance once
+/// truncated: 1.5·10⁻⁶ relative). Both must be within `Shader::shade`'s documented bound of
+/// the f64 evaluation of the same values: `B·2⁻²⁰ + (6L + 1)·2⁻²⁴ + f²·(c1 + 2c2·d)·2⁻²⁵`
+/// (ν = 0 here, so no highlight term).
+#[test]
+fn attenuation_keeps_its_precision_for_small_coefficients_and_near_lights() {
+    use phong::Attenuation;
+    let q = |x: f64| (x * 16_777_216.0).round() / 16_777_216.0; // on the Q8.24 grid
+    let cases = [
+        // (light position, attenuation, point)
+        (
+            [58.0, 0.243_133_544_921_875, 0.0],
+            Attenuation::clamped(0.0, 0.0, 0.000_244_144_350_347_142_75),
+            [-17.006_862_759_590_15, 0.000_716_090_202_331_543, 0.0],
+        ),
+        (
+            [0.0, 0.0, 0.0],
+            Attenuation::opengl(0.05, 3.968_749_523_155_566, 0.674_509_803_921_568_7),
+            [
+                -0.003_906_25,
+                0.000_933_349_132_537_841_8,
+                0.000_747_680_664_062_5,
+            ],
+        ),
+    ];
+    for (at, a, p) in cases {
+        let a = a.unwrap();
+        let light = [Light::point(Vec3::from(at.map(q)), Spectrum::splat(1.5), a).unwrap()];
+        let scene = Scene::new(Spectrum::splat(0.0), &light).unwrap();
+        let m = Material::new(
+            Spectrum::splat(0.0),
+            Spectrum::splat(0.5),
+            Spectrum::splat(0.25),
+            0.0,
+        )
+        .unwrap();
+        let p = Vec3::from(p.map(q));
+        let to_light = Vec3::from(at.map(q)) - p;
+        let (n, eye) = (to_light, p + to_light * (1.0 / to_light.length()));
+        let shader = fixed::Shader::<3, 1>::new(&scene, &m).unwrap();
+        let got = shader.shade(
+            Point::new(p).unwrap(),
+            Direction::new(n).unwrap(),
+            Point::new(eye).unwrap(),
+        );
+        let exact = scene.shade(&m, p, n, eye);
+        let d = to_light.length();
+        let f = a.factor(d);
+        let b = scene.shader(&m).bound(p)[0];
+        let tol = b * 2f64.powi(-20)
+            + 7.0 * 2f64.powi(-24)
+            + f * f * (a.linear() + 2.0 * a.quadratic() * d) * 2f64.powi(-25) * 1.5 * 0.75;
+        let x = f64::from(got[0]) / f64::from(fixed::ONE);
+        assert!(
+            (x - exact[0]).abs() <= tol,
+            "{at:?}: fixed {x} vs f64 {} (tol {tol:e})",
+            exact[0]
+        );
+    }
+}

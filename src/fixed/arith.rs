@@ -124,7 +124,7 @@ const fn leading_zeros(m: u32) -> u32 {
 /// input's units (`LENGTH`; the length must be below 2³², as every difference of two
 /// [`Point`](super::Point)s is); `None` for the zero vector.
 #[inline(always)]
-pub(crate) fn normalise<const LENGTH: bool>([x, y, z]: [i32; 3]) -> Option<([i32; 3], u32)> {
+pub(crate) fn normalise_inline<const LENGTH: bool>([x, y, z]: [i32; 3]) -> Option<([i32; 3], u32)> {
     // The OR of the magnitudes has the leading zeros of the largest one.
     let m = x.unsigned_abs() | y.unsigned_abs() | z.unsigned_abs();
     if m == 0 {
@@ -145,15 +145,24 @@ pub(crate) fn normalise<const LENGTH: bool>([x, y, z]: [i32; 3]) -> Option<([i32
     let unit = [mul_su(x, g) << j, mul_su(y, g) << j, mul_su(z, g) << j];
     let length = if LENGTH {
         let a_len = mul_uu(q, g) << (2 - j); // |a| = √X·2^(32 − j)
-        if lz >= 1 {
-            a_len >> (lz - 1)
-        } else {
-            a_len << 1
+        // Back to the input's units, rounded to nearest (a truncation would bias the
+        // distance of a near light by up to one unit).
+        match lz {
+            0 => a_len << 1,
+            1 => a_len,
+            _ => (a_len >> (lz - 2)).div_ceil(2),
         }
     } else {
         0
     };
     Some((unit, length))
+}
+
+/// [`normalise_inline`] as a call: for the vectors formed once per point or per binding (the
+/// eye direction, the half vector), so that flash holds two copies of the code, not four.
+#[inline(never)]
+pub(crate) fn normalise(v: [i32; 3]) -> Option<[i32; 3]> {
+    normalise_inline::<false>(v).map(|(u, _)| u)
 }
 
 /// `a·b` of two Q30 vectors, in Q28.
@@ -184,32 +193,53 @@ pub(crate) fn power(t: u32, nu: u32) -> u32 {
     result.unwrap_or(ONE_Q30)
 }
 
-/// The attenuation `min(1, 1/x)` in Q31 for `x = c0 + c1·d + c2·d²` (`c` and `d` in Q24,
-/// `c < 2³²`, `d < 2³²`).
+/// An attenuation coefficient as `m·2^−(24 + e)`: a 32-bit mantissa and its own exponent
+/// `e` in `0..=24`, so that small coefficients keep 32 significant bits (a plain Q8.24 would
+/// give `c2 = 2.4·10⁻⁴` a resolution of 10⁻⁴ relative).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub(crate) struct Coefficient {
+    pub(crate) m: u32,
+    pub(crate) e: u32,
+}
+
+impl Coefficient {
+    /// The largest exponent.
+    pub(crate) const MAX_EXPONENT: u32 = 24;
+}
+
+/// The attenuation `min(1, 1/x)` in Q31 for `x = c0 + c1·d + c2·d²` (`d` in Q24, below 2³²;
+/// every coefficient below 256).
 #[inline]
 #[allow(
     clippy::cast_possible_truncation,
     reason = "shifted into 32 bits first"
 )]
-pub(crate) fn falloff(d: u32, c: [u32; 3]) -> u32 {
-    // x in Q32, in 64 bits: c2·d·d with d split so that no product exceeds 2⁶⁴.
+pub(crate) fn falloff(d: u32, [c0, c1, c2]: [Coefficient; 3]) -> u32 {
+    // Each term in Q(32 + e_i), in 64 bits (each below 2⁵⁶: c_i·2^e_i < 2⁸, d < 2⁸ in value);
+    // c2·d·d with d split so that no product exceeds 2⁶⁴.
     let d64 = u64::from(d);
-    let c2d = (u64::from(c[2]) * d64) >> 16; // Q32, < 2⁴⁸
+    let t0 = u64::from(c0.m) << 8;
+    let t1 = (u64::from(c1.m) * d64) >> 16;
+    let c2d = (u64::from(c2.m) * d64) >> 16; // < 2⁴⁸
     let (dh, dl) = (u64::from(d >> 16), u64::from(d & 0xffff));
-    let x = (u64::from(c[0]) << 8)
-        + ((u64::from(c[1]) * d64) >> 16)
-        + ((c2d * dh) >> 8)
-        + ((c2d * dl) >> 24);
-    if x <= 1 << 32 {
+    let t2 = ((c2d * dh) >> 8) + ((c2d * dl) >> 24);
+    // Aligned to the finest common format Q(32 + e).
+    let e = c0.e.min(c1.e).min(c2.e);
+    let x = (t0 >> (c0.e - e)) + (t1 >> (c1.e - e)) + (t2 >> (c2.e - e));
+    if x <= 1 << (32 + e) {
         return ONE_Q31;
     }
-    // x = xn·2^r with xn in [2³⁰, 2³²) and r even (2..=24), so 1/x = (1/√xn)²·2^(−r).
-    let bits = 64 - x.leading_zeros(); // 33..=57
+    // x = xn·2^r with xn in [2³⁰, 2³²) and r even, so 1/x = (1/√xn)²·2^(−r).
+    let bits = 64 - x.leading_zeros(); // 33..=58
     let r = bits - 32 + (bits & 1);
     let xn = (x >> r) as u32;
     let s2 = square(inv_sqrt(xn)); // 1/Xn in Q28, Xn = xn/2³²
-    // 1/x = (1/Xn)·2^(−r); in Q31 that is s2·2^(3 − r).
-    let g = if r == 2 { s2 << 1 } else { s2 >> (r - 3) };
+    // x's value is Xn·2^(r − e): g = (1/Xn)·2^(e − r), in Q31 s2·2^(3 + e − r).
+    let g = if r < e + 3 {
+        s2 << (e + 3 - r)
+    } else {
+        s2.checked_shr(r - e - 3).unwrap_or(0)
+    };
     if g > ONE_Q31 { ONE_Q31 } else { g }
 }
 
@@ -263,6 +293,33 @@ mod tests {
 
     /// The inverse square root over its whole input range (every 2⁷th input): within
     /// [`INV_SQRT_ERROR`] relative of `2³⁰/√X`.
+    /// `Shader::new`'s coefficient form: the largest exponent (so the most significant bits),
+    /// and the value within half a unit of the mantissa.
+    #[test]
+    fn coefficients_keep_32_significant_bits() {
+        let mut v = 255.999f64;
+        while v > 1e-12 {
+            let c = super::super::coefficient(v);
+            let unit = 2f64.powi(-(24 + c.e as i32));
+            assert!(
+                (f64::from(c.m) * unit - v).abs() <= unit / 2.0,
+                "{v}: {c:?}"
+            );
+            assert!(
+                c.e == Coefficient::MAX_EXPONENT || v / unit >= 2f64.powi(31) - 0.5,
+                "{v}: {c:?}"
+            );
+            v *= 0.937;
+        }
+        assert_eq!(
+            super::super::coefficient(0.0),
+            Coefficient {
+                m: 0,
+                e: Coefficient::MAX_EXPONENT
+            }
+        );
+    }
+
     #[test]
     fn leading_zeros_is_the_core_one() {
         for m in (1..=u32::MAX)
@@ -308,11 +365,8 @@ mod tests {
     /// relative, plus one unit of the input (the final shift).
     #[test]
     fn normalise_matches_f64() {
-        assert_eq!(normalise::<true>([0; 3]), None);
-        assert_eq!(
-            normalise::<false>([i32::MIN, 0, 0]).map(|u| u.0),
-            Some([-(1 << 30), 0, 0])
-        );
+        assert_eq!(normalise_inline::<true>([0; 3]), None);
+        assert_eq!(normalise([i32::MIN, 0, 0]), Some([-(1 << 30), 0, 0]));
         let mut worst = [0.0f64; 2];
         let mut s = 0x9e37_79b9_7f4a_7c15u64;
         for i in 0..100_000u32 {
@@ -322,7 +376,7 @@ mod tests {
             let scale = i % 31; // magnitudes below 2^(scale + 1): every scale up to 2³¹
             let c = |k: u32| (s.rotate_left(k * 21) as i32) >> (31 - scale);
             let v = [c(0), c(1), c(2)];
-            let Some((u, len)) = normalise::<true>(v) else {
+            let Some((u, len)) = normalise_inline::<true>(v) else {
                 assert_eq!(v, [0; 3]);
                 continue;
             };
@@ -366,12 +420,17 @@ mod tests {
         assert_eq!(power(0, 0), ONE_Q30);
     }
 
-    /// The attenuation against f64 over distances and coefficients of the accepted ranges:
-    /// within `2·INV_SQRT_ERROR` (the reciprocal is the inverse square root squared) plus
-    /// 2⁻²⁷ (the square's truncation, 2 units of Q28 on `1/Xn ≥ 1`) plus 2⁻²⁶ (the Q32 sum's
-    /// truncations: four units and `c2·d`'s unit times `d < 256`, relative to `x > 1`).
+    /// The attenuation against f64 over distances and coefficients of the accepted ranges,
+    /// small coefficients included: within `2·INV_SQRT_ERROR` (the reciprocal is the inverse
+    /// square root squared) plus 2⁻²⁷ (the square's truncation, 2 units of Q28 on `1/Xn ≥ 1`)
+    /// plus 2⁻²⁶ (the terms' truncations: a few units of `x`'s last place, relative to `x > 1`).
     #[test]
     fn falloff_matches_f64() {
+        // The coefficient as Shader::new stores it, and its exact value.
+        let coefficient = |v: f64| {
+            let c = super::super::coefficient(v);
+            (c, f64::from(c.m) / 2f64.powi(24 + c.e as i32))
+        };
         let q24 = |x: f64| (x * 2f64.powi(24)).round() as u32;
         let mut worst = 0.0f64;
         for c in [
@@ -381,17 +440,16 @@ mod tests {
             [1.0, 0.2, 0.05],
             [2.0, 255.0, 255.0],
             [0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.000_244_144_350_347_142_75],
+            [1.0, 1e-7, 3e-9],
         ] {
+            let (cq, exact_c): (Vec<Coefficient>, Vec<f64>) =
+                c.iter().map(|&v| coefficient(v)).unzip();
+            let cq = [cq[0], cq[1], cq[2]];
             for i in 0..2000 {
-                let d = 221.0 * (f64::from(i) / 2000.0).powi(3);
-                let cq = c.map(q24);
-                let exact = {
-                    let x = f64::from(cq[0]) / 2f64.powi(24)
-                        + f64::from(cq[1]) / 2f64.powi(24) * f64::from(q24(d)) / 2f64.powi(24)
-                        + f64::from(cq[2]) / 2f64.powi(24)
-                            * (f64::from(q24(d)) / 2f64.powi(24)).powi(2);
-                    (1.0 / x).min(1.0)
-                };
+                let d = f64::from(q24(221.0 * (f64::from(i) / 2000.0).powi(3))) / 2f64.powi(24);
+                let x = exact_c[0] + exact_c[1] * d + exact_c[2] * d * d;
+                let exact = (1.0 / x).min(1.0);
                 let got = f64::from(falloff(q24(d), cq)) / f64::from(ONE_Q31);
                 let tolerance = 2.0 * INV_SQRT_ERROR + 2f64.powi(-27) + 2f64.powi(-26);
                 worst = worst.max((got - exact).abs());

@@ -42,7 +42,7 @@
 //! | `I·R` products per band | Q7.25 | see the sum below |
 //! | shaded light ([`Shader::shade`]) | Q8.24 (`u32`, [`ONE`] `= 2²⁴`) | `[0, 64)` |
 //! | ν | integer | `0..=65 535` ([`SHININESS_LIMIT`]) |
-//! | attenuation `c_i·max(f_l)` | Q8.24 | `< 256` each |
+//! | attenuation `c_i·max(f_l)` | 32-bit mantissa, own exponent (down to 2⁻⁴⁸) | `< 256` each |
 //!
 //! [`Shader::new`] refuses what does not fit with the crate's usual [`Error`]: a coordinate
 //! out of range ([`Problem::NotBelow`]), a non-integer ν ([`Problem::NotInteger`]), a band
@@ -68,6 +68,15 @@
 //! is the definition: a Cortex-M0, a Cortex-M4F, an RV32IMC core and the host compute the
 //! same bits (the repository's `firmware/run` checks it on all three in QEMU).
 //!
+//! Why its own operations and not the `fixed` crate's types behind a feature: the crate's
+//! scalar trait [`Real`] is a floating-point interface (ε, `MAX`, `exp`, `ln_1p`, bit-level
+//! seeds; sealed, so that every documented error bound stays closed), which a fixed-point
+//! type cannot honour; and the model needs mixed formats (Q8.24 geometry, Q30 unit vectors,
+//! Q7.25 products, Q31 factors) with 32-bit high-word products, where one-format fixed-point
+//! arithmetic would convert at every step and widen each product to 64 bits (a library call
+//! on a Cortex-M0). The few operations written here are exact or bounded, tested against
+//! 64-bit arithmetic, and add no dependency.
+//!
 //! # Accuracy
 //!
 //! After the LED output step ([`Output`], linear gamma), the fixed-point 8-bit values are
@@ -85,7 +94,9 @@ use crate::error::{Error, Field, Problem};
 use crate::illumination::{EffectSet, Full};
 use crate::light::Source;
 use crate::{Material, Real, Scene, Specular, Vec3};
-use arith::{dot, falloff, mul_ss, mul_su, mul_uu, normalise, power};
+use arith::{
+    Coefficient, dot, falloff, mul_ss, mul_su, mul_uu, normalise, normalise_inline, power,
+};
 use core::marker::PhantomData;
 
 /// `1.0` of the shaded light [`Shader::shade`] returns (Q8.24).
@@ -104,6 +115,7 @@ pub const SHININESS_LIMIT: u32 = 65_535;
     clippy::cast_sign_loss,
     reason = "the callers bound x"
 )]
+#[inline(never)]
 fn to_q(x: f64, bits: i32) -> i64 {
     let scaled = x * f64::from(1u32 << bits); // exact: a power of two
     (if scaled < 0.0 {
@@ -279,8 +291,9 @@ struct Lamp<const N: usize> {
     positional: bool,
     /// Evaluate the attenuation (a positional light whose factor is not constant 1).
     falls: bool,
-    /// `c_i·max(f_l)` in Q8.24: the kernel evaluates `min(1, 1/(c0' + c1'·d + c2'·d²))`.
-    c: [u32; 3],
+    /// `c_i·max(f_l)`, each with its own exponent: the kernel evaluates
+    /// `min(1, 1/(c0' + c1'·d + c2'·d²))`.
+    c: [Coefficient; 3],
     /// `max(f_l)·I_l·R_d` and `max(f_l)·I_l·R_w` per band, Q7.25.
     diffuse: [i32; N],
     specular: [i32; N],
@@ -357,7 +370,10 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             at: [0; 3],
             positional: false,
             falls: false,
-            c: [0; 3],
+            c: [Coefficient {
+                m: 0,
+                e: Coefficient::MAX_EXPONENT,
+            }; 3],
             diffuse: [0; N],
             specular: [0; N],
         };
@@ -396,19 +412,12 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                             )
                             .of_light(l));
                         }
-                        #[allow(
-                            clippy::cast_possible_truncation,
-                            clippy::cast_sign_loss,
-                            reason = "in [0, 2³²)"
-                        )]
-                        {
-                            lamp.c[i] = to_q(v, 24) as u32;
-                        }
+                        lamp.c[i] = coefficient(v);
                     }
                 }
                 Source::Directional { towards_light } => {
                     let d = Direction::new(towards_light)?;
-                    lamp.at = normalise::<false>(d.0).map_or([0; 3], |(u, _)| u);
+                    lamp.at = normalise(d.0).unwrap_or([0; 3]);
                 }
             }
             #[allow(clippy::needless_range_loop, reason = "four arrays, one band index")]
@@ -436,6 +445,33 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     }
 }
 
+/// `v` in `[0, 256)` as `m·2^−(24 + e)` with the largest `e ≤ 24` that keeps `m` below 2³²
+/// (`e` from `v`'s binary exponent, then one check for the rounding edge).
+#[inline(never)]
+fn coefficient(v: f64) -> Coefficient {
+    let max = Coefficient::MAX_EXPONENT;
+    // v in [2^k, 2^(k+1)): m = v·2^(24+e) < 2³² for e ≤ 7 − k.
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        reason = "11 bits"
+    )]
+    let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    #[allow(clippy::cast_sign_loss, reason = "clamped to 0..=24")]
+    let mut e = (7 - k).clamp(0, max as i32) as u32;
+    let scaled = |e: u32| v * f64::from(1u32 << 24) * f64::from(1u32 << e);
+    if e > 0 && scaled(e) + 0.5 >= f64::from(u32::MAX) {
+        e -= 1;
+    }
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "in [0, 2³²)"
+    )]
+    let m = (scaled(e) + 0.5) as u32;
+    Coefficient { m, e }
+}
+
 /// ν as an integer in `0..=SHININESS_LIMIT`.
 fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
     let v = nu.to_f64();
@@ -460,6 +496,7 @@ fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
 
 /// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (a band's running sum, or one
 /// product of it).
+#[inline(never)]
 fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32, Error> {
     if !(x <= LIGHT_LIMIT) {
         let e = Error::new(
@@ -511,12 +548,15 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     /// panic-free for every input (the types hold only values in range); no allocation.
     ///
     /// Accuracy: where the model is well-posed (no light within 10⁻³ of grazing, lights and
-    /// eye at least 2⁻¹⁰ from the point, ν ≤ 1000), every band is within
+    /// eye at least 2⁻¹⁰ from the point, ν ≤ 1000, and for Blinn–Phong `‖r̂ + v̂‖ ≥ 0.1`: the
+    /// conditions of the precision page), every band is within
     /// `B·(2⁻²⁰ + ν·2⁻²¹) + (6L + 1)·2⁻²⁴` of the exact model for the same integer inputs (`B`
     /// decision 9's bound, `L` lights; the mirror cosine is within about 2⁻²²·³, which `t^ν`
     /// multiplies by up to ν; each light's two band products truncate by up to three units of
-    /// the output's 2⁻²⁴) — checked by the repository's `fixed` fuzz target; see the
-    /// module docs for what that means after 8-bit quantisation.
+    /// the output's 2⁻²⁴), plus for each attenuated light the distance's resolution: `d` is
+    /// rounded to Q8.24, which moves `f_l` by up to `f_l²·(c1 + 2c2·d)·2⁻²⁵`. The
+    /// repository's `fixed` fuzz target checks this bound; see the module docs for what it
+    /// means after 8-bit quantisation.
     ///
     /// ```
     /// use phong::fixed::{Direction, Point, Shader, ONE};
@@ -537,7 +577,7 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
         let fx = E::EFFECTS;
         let mut out = if fx.ambient { self.ambient } else { [0; N] };
         if fx.diffuse || fx.specular {
-            if let Some((n, _)) = normalise::<false>(normal.0) {
+            if let Some((n, _)) = normalise_inline::<false>(normal.0) {
                 self.lights(point, n, eye, &mut out);
             }
         }
@@ -551,13 +591,13 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
         let specular = fx.specular && self.specular;
         // The eye direction and n·v, once per point (no eye direction: no specular light).
         let eye = if specular {
-            normalise::<false>(eye.minus(point)).map(|(v, _)| (v, dot(n, v)))
+            normalise(eye.minus(point)).map(|v| (v, dot(n, v)))
         } else {
             None
         };
         for lamp in self.lamps.iter().take(self.count) {
             let (r, d) = if lamp.positional {
-                match normalise::<true>(Point(lamp.at).minus(point)) {
+                match normalise_inline::<true>(Point(lamp.at).minus(point)) {
                     Some(found) => found,
                     None => continue, // the light at the point
                 }
@@ -612,5 +652,5 @@ fn half_cosine(n: [i32; 3], r: [i32; 3], v: [i32; 3]) -> i32 {
         (r[1] >> 1) + (v[1] >> 1),
         (r[2] >> 1) + (v[2] >> 1),
     ];
-    normalise::<false>(sum).map_or(0, |(h, _)| dot(n, h))
+    normalise(sum).map_or(0, |h| dot(n, h))
 }
