@@ -4,6 +4,11 @@
 //! `src/precision.md` states ("Fixed point"), so the page cannot drift from the code in either
 //! direction.
 
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
+#[path = "../checks/fixed_oracle.rs"]
+mod fixed_oracle;
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the host test does not")]
 mod ring;
@@ -200,4 +205,30 @@ fn attenuation_keeps_its_precision_for_small_coefficients_and_near_lights() {
             exact[0]
         );
     }
+}
+
+/// The fuzz target's oracle (`checks/fixed_oracle.rs`: no panic or overflow on any input,
+/// every band within the documented bound of the f64 evaluation where well-posed, the output
+/// step within one step) on 4 096 seeded random byte strings, so that `cargo test` runs it too.
+#[test]
+fn the_fuzz_oracle_holds_on_random_bytes() {
+    let mut state = 0x5eed_f1c5_u64;
+    let mut bytes = vec![0u8; 512];
+    let mut checked = 0;
+    for _ in 0..4096 {
+        for b in &mut bytes {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            *b = (state >> 56) as u8;
+        }
+        checked +=
+            usize::from(fixed_oracle::run(&mut arbitrary::Unstructured::new(&bytes)) == Ok(true));
+    }
+    println!("{checked} of 4096 byte strings bound and checked");
+    // Most random scenes bind: a test where few did would check little.
+    assert!(
+        checked >= 1024,
+        "only {checked} of 4096 scenes were checked"
+    );
 }
