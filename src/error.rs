@@ -124,8 +124,8 @@ impl Field {
             Self::ShadeBatch => "Shader::shade_batch",
             Self::LedBrightness => "LedOutput::brightness",
             Self::LedGamma => "Gamma::power",
-            Self::FixedPoint => "fixed::Point",
-            Self::FixedDirection => "fixed::Direction",
+            Self::FixedPoint => "fixed::Point::new",
+            Self::FixedDirection => "fixed::Direction::new",
             Self::FixedLight => "fixed::Shader::new",
         }
     }

@@ -996,3 +996,118 @@ fn effects_are_the_conjunction_of_scene_and_material() {
         }
     }
 }
+
+/// `Attenuation::is_none` is true exactly where the factor is 1 at every distance: for every
+/// pattern of zero, small, one and large coefficients, in both forms, against the factor
+/// itself at distances from 0 to 10⁶.
+#[test]
+fn is_none_is_exactly_a_constant_factor_of_one() {
+    use phong::Attenuation;
+    let values = [0.0f64, 0.5, 1.0, 2.0];
+    for c0 in values {
+        for c1 in values {
+            for c2 in values {
+                for a in [
+                    Attenuation::clamped(c0, c1, c2),
+                    Attenuation::opengl(c0, c1, c2),
+                ] {
+                    let Ok(a) = a else { continue };
+                    let constant_one = [0.0, 0.25, 1.0, 10.0, 1e6]
+                        .iter()
+                        .all(|&d| a.factor(d) == 1.0);
+                    assert_eq!(a.is_none(), constant_one, "{a:?}");
+                }
+            }
+        }
+    }
+}
+
+/// Every `Field`'s name is a distinct path as code spells it (`Type::parameter`, from the
+/// crate root: `fixed::…` for the fixed-point types).
+#[test]
+fn field_names_are_distinct_paths() {
+    use phong::Field::*;
+    let fields = [
+        MaterialAmbient,
+        MaterialDiffuse,
+        MaterialSpecular,
+        MaterialShininess,
+        MaterialReflectance,
+        AttenuationConstant,
+        AttenuationLinear,
+        AttenuationQuadratic,
+        LightPosition,
+        LightDirection,
+        LightIntensity,
+        SceneAmbient,
+        SceneLights,
+        ShadeBatch,
+        LedBrightness,
+        LedGamma,
+        FixedPoint,
+        FixedDirection,
+        FixedLight,
+    ];
+    let names: std::collections::BTreeSet<&str> = fields.iter().map(|f| f.name()).collect();
+    assert_eq!(names.len(), fields.len(), "{names:?}");
+    for n in names {
+        let path = n.strip_prefix("fixed::").unwrap_or(n);
+        let (ty, param) = path
+            .split_once("::")
+            .unwrap_or_else(|| panic!("{n:?} is not a path"));
+        assert!(
+            ty.chars().next().is_some_and(char::is_uppercase) && !param.is_empty(),
+            "{n:?}"
+        );
+    }
+}
+
+/// Messages write values from 10⁻⁴ up in plain notation and below it in exponent form.
+#[test]
+fn messages_switch_to_exponent_form_below_one_ten_thousandth() {
+    let message = |x: f64| {
+        Material::<f64, 1>::new(Spectrum::ZERO, Spectrum::splat(-x), Spectrum::ZERO, 1.0)
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(message(1e-4).contains("is -0.0001,"), "{}", message(1e-4));
+    assert!(message(0.9e-4).contains("is -9e-5,"), "{}", message(0.9e-4));
+}
+
+/// `Effects::contains` is the termwise implication, and a compile-time set's shader reports
+/// that set whatever the data calls for.
+#[test]
+fn effects_containment_and_compile_time_terms() {
+    use phong::{AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full};
+    let all: Vec<Effects> = (0..16u8)
+        .map(|b| Effects {
+            ambient: b & 1 != 0,
+            diffuse: b & 2 != 0,
+            specular: b & 4 != 0,
+            attenuation: b & 8 != 0,
+        })
+        .collect();
+    for a in &all {
+        for b in &all {
+            let implied = (!b.ambient || a.ambient)
+                && (!b.diffuse || a.diffuse)
+                && (!b.specular || a.specular)
+                && (!b.attenuation || a.attenuation);
+            assert_eq!(a.contains(*b), implied, "{a:?} ⊇ {b:?}");
+        }
+    }
+    let lights = [
+        Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Spectrum::<f32, 3>::splat(1.0)).unwrap(),
+    ];
+    let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
+    let m = Material::new(Spectrum::ZERO, Spectrum::splat(0.5), Spectrum::ZERO, 1.0).unwrap();
+    let s = scene.shader(&m);
+    assert_eq!(s.effects::<Full>().terms(), Full::EFFECTS);
+    assert_eq!(s.effects::<AmbientOnly>().terms(), AmbientOnly::EFFECTS);
+    assert_eq!(s.effects::<DiffuseOnly>().terms(), DiffuseOnly::EFFECTS);
+    assert_eq!(
+        s.effects::<DiffuseSpecular>().terms(),
+        DiffuseSpecular::EFFECTS
+    );
+    assert_eq!(s.terms(), scene.effects(&m));
+}
