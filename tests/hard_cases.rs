@@ -1111,3 +1111,45 @@ fn effects_containment_and_compile_time_terms() {
     );
     assert_eq!(s.terms(), scene.effects(&m));
 }
+
+/// Where `c0 + c1·d + c2·d²` overflows f32, the factor is the correctly scaled tiny value
+/// (decision in `Attenuation::factor`'s docs), not 0: against f64 within 3 ulp where it is
+/// normal, and within 3 units of the smallest subnormal where it is subnormal (the tolerance
+/// is the documented accuracy; subnormal results have absolute, not relative, resolution).
+#[test]
+fn overflowing_denominators_give_the_scaled_tiny_factor() {
+    use phong::Attenuation;
+    let cases: [(f32, f32, f32, f32); 6] = [
+        (1.0, 0.0, 1.0, 1e20),
+        (0.0, 0.0, 2.0, 3e19),
+        (1.0, 0.5, 0.25, 1e22),
+        (0.5, 1e10, 0.0, 1e30),
+        (2.0, 3.0, 1e-10, 1e25),
+        (1.0, 0.0, 1.0, 2e19),
+    ];
+    for (c0, c1, c2, d) in cases {
+        for a in [
+            Attenuation::clamped(c0, c1, c2),
+            Attenuation::opengl(c0.max(1.0), c1, c2),
+        ] {
+            let a = a.unwrap();
+            let (c0, d64) = (f64::from(a.constant()), f64::from(d));
+            let den = c0 + f64::from(c1) * d64 + f64::from(c2) * d64 * d64;
+            assert!(
+                den > f64::from(f32::MAX),
+                "the case must overflow f32: {den:e}"
+            );
+            let exact = (1.0 / den).min(f64::from(a.max_factor()));
+            let got = f64::from(a.factor(d));
+            let tolerance = if exact >= f64::from(f32::MIN_POSITIVE) {
+                3.0 * exact * f64::from(f32::EPSILON)
+            } else {
+                3.0 * 2f64.powi(-149)
+            };
+            assert!(
+                got > 0.0 && (got - exact).abs() <= tolerance,
+                "{a:?} at {d:e}: {got:e} vs {exact:e}"
+            );
+        }
+    }
+}
