@@ -62,8 +62,9 @@
 //! Every product is the high word of a 32×32 multiply built from three 16×16 multiplies (a
 //! Cortex-M0 has no 32×32→64 multiply); vectors are normalised by an integer inverse square
 //! root (a 98-entry knot table with linear interpolation and one Newton step, relative error
-//! about 2⁻²⁷); the mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue: fixed
-//! point has uniform absolute resolution, 2⁻²⁸ here); the power is repeated squaring (ν is an
+//! 1.1·10⁻⁸, measured); the mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue:
+//! fixed point has uniform absolute resolution, 2⁻²⁸ here; its error is about 2⁻²²·³, from the
+//! three dot products' truncation); the power is repeated squaring (ν is an
 //! integer); the attenuation's reciprocal is the square of the inverse square root. The code
 //! is the definition: a Cortex-M0, a Cortex-M4F, an RV32IMC core and the host compute the
 //! same bits (the repository's `firmware/run` checks it on all three in QEMU).
