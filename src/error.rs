@@ -48,114 +48,114 @@ pub enum Problem {
     },
 }
 
-/// The value a constructor rejected: which parameter of which type.
-///
-/// [`name`](Self::name) is the parameter's path as code spells it (`"Material::diffuse"`);
-/// `Display` says what it is in words.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum Field {
+/// Declares [`Field`] from one table — variant, [`Field::name`], the words of its `Display` —
+/// and [`Field::ALL`] from the same rows, so that no list can miss a variant.
+macro_rules! fields {
+    ($($(#[$doc:meta])* $variant:ident => $name:literal, $words:literal;)*) => {
+        /// The value a constructor rejected: which parameter of which type.
+        ///
+        /// [`name`](Self::name) is the parameter's path as code spells it (`"Material::diffuse"`);
+        /// `Display` says what it is in words.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        #[non_exhaustive]
+        pub enum Field {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Field {
+            /// Every field, in declaration order.
+            ///
+            /// ```
+            /// use phong::Field;
+            /// assert!(Field::ALL.contains(&Field::MaterialDiffuse));
+            /// assert!(Field::ALL.iter().all(|f| !f.name().is_empty()));
+            /// ```
+            pub const ALL: &'static [Self] = &[$(Self::$variant),*];
+
+            /// The parameter's path as code spells it, e.g. `"Material::diffuse"`.
+            ///
+            /// ```
+            /// assert_eq!(phong::Field::MaterialDiffuse.name(), "Material::diffuse");
+            /// ```
+            #[must_use]
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $name,)*
+                }
+            }
+
+            /// What the parameter is, in words (the start of an [`Error`]'s message).
+            const fn words(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $words,)*
+                }
+            }
+        }
+    };
+}
+
+fields! {
     /// [`Material::new`](crate::Material::new)'s `ambient`, `R_a`.
-    MaterialAmbient,
+    MaterialAmbient => "Material::ambient",
+        "the material's ambient coefficient R_a";
     /// [`Material::new`](crate::Material::new)'s `diffuse`, `R_d`.
-    MaterialDiffuse,
+    MaterialDiffuse => "Material::diffuse",
+        "the material's diffuse coefficient R_d";
     /// [`Material::new`](crate::Material::new)'s `specular`, `R_w`.
-    MaterialSpecular,
+    MaterialSpecular => "Material::specular",
+        "the material's specular coefficient R_w";
     /// [`Material::new`](crate::Material::new)'s `shininess`, ν.
-    MaterialShininess,
+    MaterialShininess => "Material::shininess",
+        "the material's shininess ν";
     /// `R_d + R_w` of one band: their sum bounds the reflected light, so it is limited too.
-    MaterialReflectance,
+    MaterialReflectance => "Material::diffuse + Material::specular",
+        "the material's R_d + R_w";
     /// An [`Attenuation`](crate::Attenuation)'s constant coefficient `c0`.
-    AttenuationConstant,
+    AttenuationConstant => "Attenuation::constant",
+        "the attenuation's constant coefficient c0";
     /// An [`Attenuation`](crate::Attenuation)'s linear coefficient `c1`.
-    AttenuationLinear,
+    AttenuationLinear => "Attenuation::linear",
+        "the attenuation's linear coefficient c1";
     /// An [`Attenuation`](crate::Attenuation)'s quadratic coefficient `c2`.
-    AttenuationQuadratic,
+    AttenuationQuadratic => "Attenuation::quadratic",
+        "the attenuation's quadratic coefficient c2";
     /// [`Light::point`](crate::Light::point)'s `position`.
-    LightPosition,
+    LightPosition => "Light::position",
+        "the light's position";
     /// [`Light::directional`](crate::Light::directional)'s `towards_light`.
-    LightDirection,
+    LightDirection => "Light::towards_light",
+        "the light's direction";
     /// A light's intensity `I_l` ([`Light::point`](crate::Light::point),
     /// [`Light::directional`](crate::Light::directional), [`Light::scaled`](crate::Light::scaled)).
-    LightIntensity,
+    LightIntensity => "Light::intensity",
+        "the light's intensity";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
-    SceneAmbient,
+    SceneAmbient => "Scene::ambient",
+        "the scene's ambient light I_a";
     /// The most light that can arrive in one band of a [`Scene`](crate::Scene),
     /// `I_a + Σ_l max(f_l)·I_l`; [`Error::light`] is the light that took it over the limit.
-    SceneLights,
+    SceneLights => "Scene::lights",
+        "the most light that can arrive, I_a + Σ max(f_l)·I_l,";
     /// The slices given to [`Shader::shade_batch`](crate::Shader::shade_batch).
-    ShadeBatch,
+    ShadeBatch => "Shader::shade_batch",
+        "shade_batch";
     /// [`LedOutput::with_brightness`](crate::led::LedOutput::with_brightness)'s `brightness`.
-    LedBrightness,
+    LedBrightness => "LedOutput::brightness",
+        "the LED brightness";
     /// [`Gamma::power`](crate::led::Gamma::power)'s γ.
-    LedGamma,
+    LedGamma => "Gamma::power",
+        "the LED gamma exponent γ";
     /// A [`fixed::Point`](crate::fixed::Point)'s coordinate (a surface point or the eye).
-    FixedPoint,
+    FixedPoint => "fixed::Point::new",
+        "the fixed-point point";
     /// A [`fixed::Direction`](crate::fixed::Direction)'s component.
-    FixedDirection,
+    FixedDirection => "fixed::Direction::new",
+        "the fixed-point direction";
     /// The most light the fixed-point path can return in one band,
     /// `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` ([`fixed::Shader::new`](crate::fixed::Shader::new));
     /// [`Error::light`] is the light that took it over the limit.
-    FixedLight,
-}
-
-impl Field {
-    /// The parameter's path as code spells it, e.g. `"Material::diffuse"`.
-    ///
-    /// ```
-    /// assert_eq!(phong::Field::MaterialDiffuse.name(), "Material::diffuse");
-    /// ```
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::MaterialAmbient => "Material::ambient",
-            Self::MaterialDiffuse => "Material::diffuse",
-            Self::MaterialSpecular => "Material::specular",
-            Self::MaterialShininess => "Material::shininess",
-            Self::MaterialReflectance => "Material::diffuse + Material::specular",
-            Self::AttenuationConstant => "Attenuation::constant",
-            Self::AttenuationLinear => "Attenuation::linear",
-            Self::AttenuationQuadratic => "Attenuation::quadratic",
-            Self::LightPosition => "Light::position",
-            Self::LightDirection => "Light::towards_light",
-            Self::LightIntensity => "Light::intensity",
-            Self::SceneAmbient => "Scene::ambient",
-            Self::SceneLights => "Scene::lights",
-            Self::ShadeBatch => "Shader::shade_batch",
-            Self::LedBrightness => "LedOutput::brightness",
-            Self::LedGamma => "Gamma::power",
-            Self::FixedPoint => "fixed::Point::new",
-            Self::FixedDirection => "fixed::Direction::new",
-            Self::FixedLight => "fixed::Shader::new",
-        }
-    }
-
-    /// What the parameter is, in words (the start of an [`Error`]'s message).
-    const fn words(self) -> &'static str {
-        match self {
-            Self::MaterialAmbient => "the material's ambient coefficient R_a",
-            Self::MaterialDiffuse => "the material's diffuse coefficient R_d",
-            Self::MaterialSpecular => "the material's specular coefficient R_w",
-            Self::MaterialShininess => "the material's shininess ν",
-            Self::MaterialReflectance => "the material's R_d + R_w",
-            Self::AttenuationConstant => "the attenuation's constant coefficient c0",
-            Self::AttenuationLinear => "the attenuation's linear coefficient c1",
-            Self::AttenuationQuadratic => "the attenuation's quadratic coefficient c2",
-            Self::LightPosition => "the light's position",
-            Self::LightDirection => "the light's direction",
-            Self::LightIntensity => "the light's intensity",
-            Self::SceneAmbient => "the scene's ambient light I_a",
-            Self::SceneLights => "the most light that can arrive, I_a + Σ max(f_l)·I_l,",
-            Self::ShadeBatch => "shade_batch",
-            Self::LedBrightness => "the LED brightness",
-            Self::LedGamma => "the LED gamma exponent γ",
-            Self::FixedPoint => "the fixed-point point",
-            Self::FixedDirection => "the fixed-point direction",
-            Self::FixedLight => {
-                "the most light the fixed-point path can return, I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w),"
-            }
-        }
-    }
+    FixedLight => "fixed::Shader::new",
+        "the most light the fixed-point path can return, I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w),";
 }
 
 impl fmt::Display for Field {

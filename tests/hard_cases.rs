@@ -1026,30 +1026,12 @@ fn is_none_is_exactly_a_constant_factor_of_one() {
 /// crate root: `fixed::…` for the fixed-point types).
 #[test]
 fn field_names_are_distinct_paths() {
-    use phong::Field::*;
-    let fields = [
-        MaterialAmbient,
-        MaterialDiffuse,
-        MaterialSpecular,
-        MaterialShininess,
-        MaterialReflectance,
-        AttenuationConstant,
-        AttenuationLinear,
-        AttenuationQuadratic,
-        LightPosition,
-        LightDirection,
-        LightIntensity,
-        SceneAmbient,
-        SceneLights,
-        ShadeBatch,
-        LedBrightness,
-        LedGamma,
-        FixedPoint,
-        FixedDirection,
-        FixedLight,
-    ];
+    let fields = phong::Field::ALL;
     let names: std::collections::BTreeSet<&str> = fields.iter().map(|f| f.name()).collect();
     assert_eq!(names.len(), fields.len(), "{names:?}");
+    // The words of `Display` are distinct too (a message names exactly one parameter).
+    let words: std::collections::BTreeSet<String> = fields.iter().map(|f| f.to_string()).collect();
+    assert_eq!(words.len(), fields.len(), "{words:?}");
     for n in names {
         let path = n.strip_prefix("fixed::").unwrap_or(n);
         let (ty, param) = path
