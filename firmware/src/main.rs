@@ -271,54 +271,60 @@ mod probe {
     #[allow(unused_imports, reason = "each probe uses one")]
     use phong::{AmbientOnly, DiffuseOnly, Full};
 
+    /// One probe family: the frame shaded by `$shade::<set>` for the compile-time set its
+    /// feature names, or with the shading call left out (`$none`: the output step alone).
+    macro_rules! probes {
+        ($frame:ident, $leds:expr, $($shade:ident)::+,
+         [$full:literal, $diffuse:literal, $ambient:literal, $none_feature:literal],
+         $o:ident = $output:expr => $none:expr) => {
+            #[cfg(any(
+                feature = $full,
+                feature = $diffuse,
+                feature = $ambient,
+                feature = $none_feature
+            ))]
+            {
+                let leds = black_box($leds);
+                #[cfg(feature = $full)]
+                $($shade)::+::<Full>(black_box(1), &leds, &mut $frame);
+                #[cfg(feature = $diffuse)]
+                $($shade)::+::<DiffuseOnly>(black_box(1), &leds, &mut $frame);
+                #[cfg(feature = $ambient)]
+                $($shade)::+::<AmbientOnly>(black_box(1), &leds, &mut $frame);
+                #[cfg(feature = $none_feature)]
+                {
+                    let $o = $output;
+                    for (px, led) in $frame.iter_mut().zip(&leds) {
+                        black_box(led);
+                        *px = $none;
+                    }
+                }
+            }
+        };
+    }
+
     pub fn run() -> ! {
         let mut frame: scene::Frame = [[0; 3]; scene::LEDS];
-        #[cfg(any(
-            feature = "size-none",
-            feature = "size-ambient-only",
-            feature = "size-diffuse-only",
-            feature = "size-full"
-        ))]
-        {
-            let leds = black_box(scene::leds());
-            #[cfg(feature = "size-full")]
-            scene::shade_leds::<Full>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-diffuse-only")]
-            scene::shade_leds::<DiffuseOnly>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-ambient-only")]
-            scene::shade_leds::<AmbientOnly>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-none")]
-            {
-                let o = scene::output();
-                for (px, led) in frame.iter_mut().zip(&leds) {
-                    black_box(led);
-                    *px = o.encode(black_box(phong::Spectrum::splat(scene::AMBIENT)));
-                }
-            }
-        }
-        #[cfg(any(
-            feature = "size-fixed-none",
-            feature = "size-fixed-ambient-only",
-            feature = "size-fixed-diffuse-only",
-            feature = "size-fixed-full"
-        ))]
-        {
-            let leds = black_box(scene::fixed_leds());
-            #[cfg(feature = "size-fixed-full")]
-            scene::shade_leds_fixed::<Full>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-fixed-diffuse-only")]
-            scene::shade_leds_fixed::<DiffuseOnly>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-fixed-ambient-only")]
-            scene::shade_leds_fixed::<AmbientOnly>(black_box(1), &leds, &mut frame);
-            #[cfg(feature = "size-fixed-none")]
-            {
-                let o = phong::fixed::Output::new(&scene::output()).unwrap();
-                for (px, led) in frame.iter_mut().zip(&leds) {
-                    black_box(led);
-                    *px = o.encode(black_box([phong::fixed::ONE / 32; 3]));
-                }
-            }
-        }
+        probes!(
+            frame,
+            scene::leds(),
+            scene::shade_leds,
+            ["size-full", "size-diffuse-only", "size-ambient-only", "size-none"],
+            o = scene::output() => o.encode(black_box(phong::Spectrum::splat(scene::AMBIENT)))
+        );
+        probes!(
+            frame,
+            scene::fixed_leds(),
+            scene::shade_leds_fixed,
+            [
+                "size-fixed-full",
+                "size-fixed-diffuse-only",
+                "size-fixed-ambient-only",
+                "size-fixed-none"
+            ],
+            o = phong::fixed::Output::new(&scene::output()).unwrap() =>
+                o.encode(black_box([phong::fixed::ONE / 32; 3]))
+        );
         black_box(&frame);
         platform::exit(true)
     }
