@@ -232,3 +232,66 @@ fn the_fuzz_oracle_holds_on_random_bytes() {
         "only {checked} of 4096 scenes were checked"
     );
 }
+
+/// A coordinate is limited after rounding to Q8.24: `64 − 2⁻²⁶` rounds to `2³⁰` units and is
+/// refused with its own value; `64 − 2⁻²⁴` is the largest point (`2³⁰ − 1` units). Points from
+/// raw units obey the same limit.
+#[test]
+fn points_are_limited_after_rounding() {
+    use phong::{Field, Problem};
+    let limit = Problem::NotBelow { limit: 64.0 };
+    let just_below = 64.0 - 2f64.powi(-26);
+    let e = Point::new(Vec3::new(0.0, -just_below, 0.0)).unwrap_err();
+    assert_eq!(
+        (e.field(), e.index(), e.value(), e.problem()),
+        (Field::FixedPoint, Some(1), -just_below, limit)
+    );
+    let largest = 64.0 - 2f64.powi(-24);
+    assert_eq!(
+        Point::new(Vec3::new(largest, -largest, 0.0)).unwrap().raw(),
+        [(1 << 30) - 1, -(1 << 30) + 1, 0]
+    );
+    assert_eq!(
+        Point::new(Vec3::new(0.0, 0.0, 1e300))
+            .unwrap_err()
+            .problem(),
+        limit
+    );
+    assert_eq!(
+        Point::new(Vec3::new(f64::NAN, 0.0, 0.0))
+            .unwrap_err()
+            .problem(),
+        Problem::NotFinite
+    );
+    assert_eq!(
+        Point::from_raw([0, 0, -(1 << 30)]).unwrap_err().problem(),
+        limit
+    );
+    assert_eq!(
+        Point::from_raw([0, 0, i32::MIN]).unwrap_err().index(),
+        Some(2)
+    );
+}
+
+/// Keep-lit lights a band that receives light but rounds to 0, as `LedOutput` does: not at
+/// brightness 0 (no light arrives), but at the smallest brightness Q31 holds (2⁻³¹).
+#[test]
+fn keep_lit_needs_light_that_arrives() {
+    let dark = LedOutput::<f64>::new()
+        .with_brightness(0.0)
+        .unwrap()
+        .keep_lit(true);
+    let dim = LedOutput::<f64>::new()
+        .with_brightness(2f64.powi(-31))
+        .unwrap()
+        .keep_lit(true);
+    let x = fixed::ONE / 1000;
+    let light = f64::from(x) / f64::from(fixed::ONE);
+    for (output, want) in [(dark, 0), (dim, 1)] {
+        assert_eq!(output.encode_band(light), want);
+        assert_eq!(
+            fixed::Output::new(&output).unwrap().encode([x, 0]),
+            [want, 0]
+        );
+    }
+}

@@ -154,22 +154,29 @@ impl Point {
         let mut raw = [0i32; 3];
         for (axis, (c, out)) in <[T; 3]>::from(p).into_iter().zip(&mut raw).enumerate() {
             let v = c.to_f64();
-            let problem = if !c.is_finite() {
-                Problem::NotFinite
-            } else if !(v.abs() < POSITION_LIMIT) {
+            if !c.is_finite() {
+                return Err(Error::new(field, Some(axis), v, Problem::NotFinite));
+            }
+            // Rounded to Q8.24 first (within ±128 the units fit an i64), then limited once:
+            // a coordinate just below 64 can round to 2³⁰ units.
+            *out = Self::coordinate(field, axis, to_q(v.clamp(-128.0, 128.0), 24), v)?;
+        }
+        Ok(Self(raw))
+    }
+
+    /// `units` of 2⁻²⁴ as a coordinate when below 2³⁰ in magnitude (`value` for the error).
+    fn coordinate(field: Field, axis: usize, units: i64, value: f64) -> Result<i32, Error> {
+        match i32::try_from(units) {
+            Ok(c) if c.unsigned_abs() < 1 << 30 => Ok(c),
+            _ => Err(Error::new(
+                field,
+                Some(axis),
+                value,
                 Problem::NotBelow {
                     limit: POSITION_LIMIT,
-                }
-            } else {
-                #[allow(clippy::cast_possible_truncation, reason = "|v| < 2⁶: below 2³⁰")]
-                {
-                    *out = to_q(v, 24) as i32;
-                }
-                continue;
-            };
-            return Err(Error::new(field, Some(axis), v, problem));
+                },
+            )),
         }
-        Self::from_raw(raw).map_err(|e| Error::new(field, e.index(), e.value(), e.problem()))
     }
 
     /// A point from its Q8.24 coordinates (`1.0 = 2²⁴`).
@@ -184,16 +191,12 @@ impl Point {
     /// ```
     pub fn from_raw(raw: [i32; 3]) -> Result<Self, Error> {
         for (axis, c) in raw.into_iter().enumerate() {
-            if c.unsigned_abs() >= 1 << 30 {
-                return Err(Error::new(
-                    Field::FixedPoint,
-                    Some(axis),
-                    f64::from(c) / f64::from(ONE),
-                    Problem::NotBelow {
-                        limit: POSITION_LIMIT,
-                    },
-                ));
-            }
+            Self::coordinate(
+                Field::FixedPoint,
+                axis,
+                i64::from(c),
+                f64::from(c) / f64::from(ONE),
+            )?;
         }
         Ok(Self(raw))
     }

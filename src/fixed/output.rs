@@ -27,6 +27,7 @@ pub struct Output {
     /// Q31.
     brightness: u32,
     table: bool,
+    /// The keep-lit rule, on only where the brightness is not 0.
     keep_lit: bool,
 }
 
@@ -59,7 +60,8 @@ impl Output {
         Ok(Self {
             brightness,
             table,
-            keep_lit: output.keep_lit,
+            // Keep-lit needs light that arrives: with a zero brightness none does.
+            keep_lit: output.keep_lit && brightness > 0,
         })
     }
 
@@ -76,7 +78,7 @@ impl Output {
         } else {
             q
         };
-        if self.keep_lit && q == 0 && clamped > 0 && self.brightness > 0 {
+        if self.keep_lit && q == 0 && clamped > 0 {
             1
         } else {
             q
