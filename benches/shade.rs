@@ -26,82 +26,9 @@ use phong::{
 };
 use std::hint::black_box;
 
-const POINTS: usize = 4096;
-const EYE: [f32; 3] = [0.3, 0.2, 5.0];
-const C: [f32; 3] = [1.0, 0.1, 0.02];
-const IA: [f32; 3] = [0.1; 3];
-const RA: [f32; 3] = [0.2, 0.1, 0.1];
-const RD: [f32; 3] = [0.7, 0.2, 0.2];
-const RW: [f32; 3] = [0.5; 3];
-const INTENSITY: f32 = 0.8;
-
-/// A fixed-seed linear congruential generator: the same inputs in every run.
-struct Lcg(u64);
-
-impl Lcg {
-    /// Uniform in [−1, 1).
-    fn next(&mut self) -> f32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((self.0 >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-    }
-    fn vec(&mut self) -> [f32; 3] {
-        [self.next(), self.next(), self.next()]
-    }
-}
-
-/// A workload: points, normals, ν.
-struct Workload {
-    name: &'static str,
-    points: Vec<[f32; 3]>,
-    normals: Vec<[f32; 3]>,
-    nu: f32,
-}
-
-fn sphere() -> Workload {
-    let mut rng = Lcg(0x5eed);
-    let points: Vec<[f32; 3]> = (0..POINTS)
-        .map(|_| {
-            let mut n = rng.vec();
-            n[2] = n[2].abs() + 0.1;
-            let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-            n.map(|c| c / l)
-        })
-        .collect();
-    Workload {
-        name: "sphere",
-        normals: points.clone(),
-        points,
-        nu: 40.0,
-    }
-}
-
-fn random_box(name: &'static str, nu: f32) -> Workload {
-    let mut rng = Lcg(0xb0c5);
-    let points = (0..POINTS).map(|_| rng.vec().map(|c| c * 2.0)).collect();
-    let normals = (0..POINTS)
-        .map(|_| {
-            let [x, y, z] = rng.vec();
-            [x, y, z + 0.4]
-        })
-        .collect();
-    Workload {
-        name,
-        points,
-        normals,
-        nu,
-    }
-}
-
-fn light_positions(count: usize) -> Vec<[f32; 3]> {
-    let mut rng = Lcg(0x11);
-    (0..count)
-        .map(|_| rng.vec().map(|c| c * 4.0))
-        .map(|[x, y, z]| [x, y, z.abs() + 2.0])
-        .collect()
-}
+#[path = "support/workloads.rs"]
+mod workloads;
+use workloads::*;
 
 fn v3(a: &[[f32; 3]]) -> Vec<Vec3<f32>> {
     a.iter().map(|&p| Vec3::from(p)).collect()

@@ -1,0 +1,79 @@
+//! The workloads and the scene constants of `benches/shade.rs`, shared with
+//! `benches/before` (the same inputs for both comparisons).
+
+pub const POINTS: usize = 4096;
+pub const EYE: [f32; 3] = [0.3, 0.2, 5.0];
+pub const C: [f32; 3] = [1.0, 0.1, 0.02];
+pub const IA: [f32; 3] = [0.1; 3];
+pub const RA: [f32; 3] = [0.2, 0.1, 0.1];
+pub const RD: [f32; 3] = [0.7, 0.2, 0.2];
+pub const RW: [f32; 3] = [0.5; 3];
+pub const INTENSITY: f32 = 0.8;
+
+/// A fixed-seed linear congruential generator: the same inputs in every run.
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// Uniform in [−1, 1).
+    pub fn next(&mut self) -> f32 {
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((self.0 >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+    }
+    pub fn vec(&mut self) -> [f32; 3] {
+        [self.next(), self.next(), self.next()]
+    }
+}
+
+/// A workload: points, normals, ν.
+pub struct Workload {
+    pub name: &'static str,
+    pub points: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    pub nu: f32,
+}
+
+pub fn sphere() -> Workload {
+    let mut rng = Lcg(0x5eed);
+    let points: Vec<[f32; 3]> = (0..POINTS)
+        .map(|_| {
+            let mut n = rng.vec();
+            n[2] = n[2].abs() + 0.1;
+            let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            n.map(|c| c / l)
+        })
+        .collect();
+    Workload {
+        name: "sphere",
+        normals: points.clone(),
+        points,
+        nu: 40.0,
+    }
+}
+
+pub fn random_box(name: &'static str, nu: f32) -> Workload {
+    let mut rng = Lcg(0xb0c5);
+    let points = (0..POINTS).map(|_| rng.vec().map(|c| c * 2.0)).collect();
+    let normals = (0..POINTS)
+        .map(|_| {
+            let [x, y, z] = rng.vec();
+            [x, y, z + 0.4]
+        })
+        .collect();
+    Workload {
+        name,
+        points,
+        normals,
+        nu,
+    }
+}
+
+pub fn light_positions(count: usize) -> Vec<[f32; 3]> {
+    let mut rng = Lcg(0x11);
+    (0..count)
+        .map(|_| rng.vec().map(|c| c * 4.0))
+        .map(|[x, y, z]| [x, y, z.abs() + 2.0])
+        .collect()
+}
