@@ -1135,3 +1135,96 @@ fn overflowing_denominators_give_the_scaled_tiny_factor() {
         }
     }
 }
+
+/// `LedOutput`'s builders set what they name: brightness up to and including 1 (above it an
+/// error), the gamma, and `encode` / `encode_rgbw` apply `encode_band` to every band (of the
+/// RGBW split for the latter). Expected bytes are `round(255·x)` of the stated inputs.
+#[test]
+fn led_output_builders_and_encoders() {
+    use phong::led::{GAMMA_2_8, Gamma, LedOutput, quantise};
+    let out = LedOutput::<f32>::new();
+    assert_eq!(out.with_brightness(1.0).unwrap().encode_band(1.0), 255);
+    assert_eq!(out.with_brightness(0.5).unwrap().encode_band(1.0), 128);
+    let over = out.with_brightness(1.0 + f32::EPSILON).unwrap_err();
+    assert_eq!(over.problem(), Problem::TooLarge { limit: 1.0 });
+    // Table gamma: 0.5 → quantise 128 → the table's entry (not 128).
+    let table = out.with_gamma(Gamma::Table28);
+    assert_eq!(table.encode_band(0.5), GAMMA_2_8[128]);
+    assert_ne!(GAMMA_2_8[128], 128);
+    // Every band, in order: 0, 64 (63.75 rounded), 128, 255, clamped 2 → 255, NaN → 0.
+    let s = Spectrum::from([0.0, 0.25, 0.5, 1.0, 2.0, f32::NAN]);
+    assert_eq!(out.encode(s), [0, 64, 128, 255, 255, 0]);
+    assert_eq!(table.encode(s), s.bands().map(|x| table.encode_band(x)));
+    // RGBW: the common part 0.25 moves to white: (0.5, 0.25, 0, 0.25).
+    let rgb = Rgb::from([0.75, 0.5, 0.25]);
+    assert_eq!(
+        out.encode_rgbw(rgb),
+        [0.5, 0.25, 0.0, 0.25].map(|x: f32| quantise(x))
+    );
+    assert_eq!(out.encode_rgbw(rgb), [128, 64, 0, 64]);
+}
+
+/// `rgb8_to_rgbw8` moves `w = min(R, G, B)` to white and keeps `R = r + w` per band (also at
+/// 0 and 255), and the `rgb` pixel conversions keep every channel in place.
+#[test]
+fn rgb8_to_rgbw8_conserves_each_band() {
+    use phong::led::rgb8_to_rgbw8;
+    for rgb in [
+        [200, 120, 80],
+        [0, 255, 7],
+        [255, 255, 255],
+        [9, 3, 250],
+        [0, 0, 0],
+    ] {
+        let [r, g, b, w] = rgb8_to_rgbw8(rgb);
+        assert_eq!(w, rgb.into_iter().min().unwrap(), "{rgb:?}");
+        assert_eq!([r + w, g + w, b + w], rgb, "{rgb:?}");
+    }
+    assert_eq!(rgb8_to_rgbw8([200, 120, 80]), [120, 40, 0, 80]);
+    use phong::led::rgb_pixels::{to_rgb8, to_rgbw};
+    assert_eq!(to_rgb8([1, 2, 3]), rgb::RGB8 { r: 1, g: 2, b: 3 });
+    let px = to_rgbw([1, 2, 3, 4], |w| u32::from(w) * 10);
+    assert_eq!((px.r, px.g, px.b, px.a), (1, 2, 3, 40));
+}
+
+/// Each normaliser's `error()` is its precision-table figure, and the figure holds both ways
+/// on 20 000 seeded vectors of magnitudes 10⁻³…10³ (the direct range): no component of a unit
+/// vector is further from the exact one (double-double) than `error()`, and `error()` is at
+/// most twice the worst error seen plus 1 ε (the table's own tightness rule). `ExactSqrt`'s
+/// length is the correctly rounded `√x`; `FastInvSqrt`'s is within `error()` relative.
+#[test]
+fn normaliser_error_figures_hold_both_ways() {
+    use phong::{ExactSqrt, FastInvSqrt, Normalizer};
+    fn check<T: Real, R: Normalizer<T>>(name: &str, exact_length: bool) {
+        let mut rng = Rng(0x6e6f_726d_616c);
+        let figure = R::error() / eps::<T>();
+        let mut worst = 0.0_f64;
+        for _ in 0..20_000 {
+            let scale = 10f64.powf(rng.range(-3.0, 3.0));
+            let x = v::<T>(rng.unit_vec().map(|c| c * scale));
+            let Some((u_ref, l_ref)) = dd::normalize(reference::vec_dd(x)) else {
+                continue;
+            };
+            let (u, len) = R::unit_and_length(x, x.dot(x));
+            for (got, want) in v64(u).into_iter().zip(u_ref) {
+                worst = worst.max((dd::Dd::from(got) - want).to_f64().abs() / eps::<T>());
+            }
+            if exact_length {
+                assert_eq!(len, x.dot(x).sqrt(), "{name}: {x:?}");
+            } else {
+                let rel = ((dd::Dd::from(len.to_f64()) - l_ref) / l_ref)
+                    .to_f64()
+                    .abs();
+                assert!(rel <= R::error(), "{name}: length of {x:?} off by {rel:e}");
+            }
+        }
+        assert!(
+            worst <= figure && figure <= 2.0 * worst + 1.0,
+            "{name}: worst {worst} ε against error() = {figure} ε"
+        );
+    }
+    check::<f32, ExactSqrt>("ExactSqrt f32", true);
+    check::<f64, ExactSqrt>("ExactSqrt f64", true);
+    check::<f32, FastInvSqrt>("FastInvSqrt f32", false);
+    check::<f64, FastInvSqrt>("FastInvSqrt f64", false);
+}
