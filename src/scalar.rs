@@ -113,14 +113,31 @@ pub trait Real:
     /// of `2^k` built directly (exact). Used by [`FastPow`](crate::FastPow)'s `exp2`.
     fn times_pow2(self, k: i32) -> Self;
 
-    /// The larger of two values (a select: returns `other` when `self` is NaN).
+    /// The larger of two values (a select: returns `other` when `self` is NaN, and when the
+    /// two are equal, so `(−0).max(+0)` is `+0` and `(+0).max(−0)` is `−0`). This is SSE's
+    /// `maxss`/`maxps` rule, so a lane loop compiles it to one packed instruction.
+    ///
+    /// ```
+    /// use phong::Real;
+    /// assert_eq!(Real::max(-0.0_f32, 0.0).to_bits(), 0.0_f32.to_bits());
+    /// assert_eq!(Real::max(0.0_f64, -0.0).to_bits(), (-0.0_f64).to_bits());
+    /// assert_eq!(Real::max(f32::NAN, 1.0), 1.0);
+    /// ```
     #[inline]
     #[must_use]
     fn max(self, other: Self) -> Self {
         if self > other { self } else { other }
     }
 
-    /// The smaller of two values (a select: returns `other` when `self` is NaN).
+    /// The smaller of two values (a select: returns `other` when `self` is NaN, and when the
+    /// two are equal: SSE's `minss`/`minps` rule, as for [`max`](Self::max)).
+    ///
+    /// ```
+    /// use phong::Real;
+    /// assert_eq!(Real::min(0.0_f32, -0.0).to_bits(), (-0.0_f32).to_bits());
+    /// assert_eq!(Real::min(-0.0_f64, 0.0).to_bits(), 0.0_f64.to_bits());
+    /// assert_eq!(Real::min(f64::NAN, 1.0), 1.0);
+    /// ```
     #[inline]
     #[must_use]
     fn min(self, other: Self) -> Self {

@@ -1228,3 +1228,22 @@ fn normaliser_error_figures_hold_both_ways() {
     check::<f32, FastInvSqrt>("FastInvSqrt f32", false);
     check::<f64, FastInvSqrt>("FastInvSqrt f64", false);
 }
+
+/// `Real::max`/`min` are SSE's selects: `other` for NaN and for equal values (±0 tell them
+/// apart); `Spectrum::max_band` is the largest band; widening a spectrum keeps every band.
+#[test]
+fn selects_max_band_and_widening() {
+    let bits = |x: f32| x.to_bits();
+    assert_eq!(bits(Real::max(-0.0_f32, 0.0)), bits(0.0));
+    assert_eq!(bits(Real::max(0.0_f32, -0.0)), bits(-0.0));
+    assert_eq!(bits(Real::min(0.0_f32, -0.0)), bits(-0.0));
+    assert_eq!(bits(Real::min(-0.0_f32, 0.0)), bits(0.0));
+    assert_eq!(Real::max(f32::NAN, 2.0), 2.0);
+    assert_eq!(Real::min(f32::NAN, 2.0), 2.0);
+    let s = Spectrum::from([0.25_f32, 0.75, 0.5]);
+    assert_eq!(s.max_band(), 0.75);
+    assert_eq!(
+        Spectrum::<f64, 3>::from(s),
+        Spectrum::from([0.25, 0.75, 0.5])
+    );
+}
