@@ -1263,3 +1263,55 @@ fn blinn_phong_is_the_power_of_the_half_vector_cosine() {
     assert!((f64::from(blinn_phong(n, r, r, 5.0)) - want).abs() < 1e-6);
     assert_eq!(blinn_phong(n, -r, mirror, 40.0), 0.0);
 }
+
+/// Each strategy draws at least the words its value consumes (`Source::word` gives 0 once
+/// they run out, which would pin the last fields): on 2 000 draws each, the fields read last
+/// keep their documented distribution — a spectrum's last band is non-zero (90 % minus the
+/// rare exact 0), a clamped light's `c2` is zeroed in about 25 %, `lights(8)` draws every count
+/// 0..=8 and its eighth light has light, a material's last specular band is non-zero.
+/// Bounds: the shares are binomial over ≥ 100 draws; ±10 points is over 2 standard deviations.
+#[test]
+fn strategies_draw_every_word_they_read() {
+    use phong::{Falloff, strategy};
+    let mut r = runner();
+    let share = |hits: usize, of: usize| hits as f64 / of.max(1) as f64;
+    const DRAWS: usize = 2_000;
+    let spectra = strategy::spectrum::<f64, 3>(2.0);
+    let lit = (0..DRAWS)
+        .filter(|_| draw(&spectra, &mut r)[2] > 0.0)
+        .count();
+    assert!((0.8..=1.0).contains(&share(lit, DRAWS)), "{lit}");
+    let lights = strategy::light::<f64, 3>();
+    let (mut clamped, mut zero_c2) = (0, 0);
+    for _ in 0..DRAWS {
+        if let phong::Source::Point { attenuation, .. } = *draw(&lights, &mut r).source() {
+            if attenuation.falloff() == Falloff::Clamped && !attenuation.is_none() {
+                clamped += 1;
+                zero_c2 += usize::from(attenuation.quadratic() == 0.0);
+            }
+        }
+    }
+    assert!(clamped >= 100, "{clamped}");
+    assert!(
+        (0.15..=0.35).contains(&share(zero_c2, clamped)),
+        "{zero_c2}/{clamped}"
+    );
+    let many = strategy::lights::<f64, 3>(8);
+    let mut counts = [0usize; 9];
+    let (mut eighth, mut eighth_lit) = (0, 0);
+    for _ in 0..DRAWS {
+        let ls = draw(&many, &mut r);
+        counts[ls.len()] += 1;
+        if let Some(l) = ls.get(7) {
+            eighth += 1;
+            eighth_lit += usize::from(l.intensity().max_band() > 0.0);
+        }
+    }
+    assert!(counts.iter().all(|&c| c > 0), "{counts:?}");
+    assert!(share(eighth_lit, eighth) >= 0.8, "{eighth_lit}/{eighth}");
+    let materials = strategy::material::<f64, 3>();
+    let shiny = (0..DRAWS)
+        .filter(|_| draw(&materials, &mut r).specular()[2] > 0.0)
+        .count();
+    assert!(share(shiny, DRAWS) >= 0.8, "{shiny}");
+}

@@ -14,18 +14,10 @@ use phong::{Falloff, Light, Material, Normalizer, Power, Real, Scene, Source, Ve
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
 use support::dd::Dd;
-use support::{LightSpec, MaterialSpec, SourceSpec, reference, v64};
+use support::{LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
 
 /// Draws per strategy in the validity test (the 10⁵).
 const DRAWS: usize = 100_000;
-
-fn runner() -> TestRunner {
-    TestRunner::new(support::config(1))
-}
-
-fn draw<S: Strategy>(s: &S, runner: &mut TestRunner) -> S::Value {
-    s.new_tree(runner).unwrap().current()
-}
 
 /// Rebuilds `light` through its public constructor: it must be accepted and equal.
 fn reconstruct<T: Real, const N: usize>(light: &Light<T, N>) {

@@ -374,6 +374,17 @@ pub fn config(cases: u32) -> ProptestConfig {
     }
 }
 
+/// A runner with [`config`]'s fixed seed, for drawing values from strategies directly.
+pub fn runner() -> proptest::test_runner::TestRunner {
+    proptest::test_runner::TestRunner::new(config(1))
+}
+
+/// One value of `s`.
+pub fn draw<S: Strategy>(s: &S, runner: &mut proptest::test_runner::TestRunner) -> S::Value {
+    use proptest::strategy::ValueTree;
+    s.new_tree(runner).unwrap().current()
+}
+
 // ---------------------------------------------------------------------------------------
 // A seeded generator for large samples (proptest's machinery is too slow for 10⁶ cases):
 // the distributions of the strategies above, with one difference on purpose: ν is drawn in
