@@ -1250,10 +1250,10 @@ fn selects_max_band_and_widening() {
 
 /// `blinn_phong` is `clamp(n·h, 0, 1)^ν` with `h = normalize(r + v)`: 1 where the half vector
 /// is the normal; `cos(45°)^5` where light and eye both lie at 45° (`h = r`); 0 for a light
-/// behind. Tolerance: the cosine is within 3ε (two normalisations and a dot product), which
+/// behind. `phong` likewise around the mirror direction. Tolerance: the cosine is within 3ε (two normalisations and a dot product), which
 /// ν·cos^(ν−1) ≤ 1.25 carries into the power, plus its half ulp: 1e-6 covers both.
 #[test]
-fn blinn_phong_is_the_power_of_the_half_vector_cosine() {
+fn specular_factors_are_the_power_of_their_cosine() {
     use phong::blinn_phong;
     let n = Vec3::new(0.0_f32, 0.0, 1.0);
     let r = Vec3::new(1.0, 0.0, 1.0).normalize();
@@ -1262,6 +1262,11 @@ fn blinn_phong_is_the_power_of_the_half_vector_cosine() {
     let want = 0.5_f64.sqrt().powi(5);
     assert!((f64::from(blinn_phong(n, r, r, 5.0)) - want).abs() < 1e-6);
     assert_eq!(blinn_phong(n, -r, mirror, 40.0), 0.0);
+    // Phong's lobe the same way: 1 at the mirror direction, cos(45°)^5 at 45° off it (the
+    // eye on the normal), through the stable 1 − cos form.
+    assert!((phong(n, r, mirror, 40.0) - 1.0).abs() < 1e-6);
+    assert!((f64::from(phong(n, r, n, 5.0)) - want).abs() < 1e-6);
+    assert_eq!(phong(n, -r, mirror, 40.0), 0.0);
 }
 
 /// Each strategy draws at least the words its value consumes (`Source::word` gives 0 once
