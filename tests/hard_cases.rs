@@ -1320,3 +1320,19 @@ fn strategies_draw_every_word_they_read() {
         .count();
     assert!(share(shiny, DRAWS) >= 0.8, "{shiny}");
 }
+
+/// A normaliser the crate has not measured claims an error of 1 (the documented default), so
+/// tolerances built from it are loose rather than wrong.
+#[test]
+fn an_unmeasured_normaliser_claims_an_error_of_one() {
+    use phong::Normalizer;
+    struct Mine;
+    impl<T: Real> Normalizer<T> for Mine {
+        fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
+            let s = x.sqrt();
+            (v * (T::ONE / s), s)
+        }
+    }
+    assert_eq!(<Mine as Normalizer<f32>>::error(), 1.0);
+    assert_eq!(<Mine as Normalizer<f64>>::error(), 1.0);
+}
