@@ -11,8 +11,6 @@ mod strategies;
 
 use phong::case::{Case, Region};
 use phong::{Falloff, Light, Material, Normalizer, Power, Real, Scene, Source, Vec3, strategy};
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::TestRunner;
 use support::dd::Dd;
 use support::{LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
 
