@@ -1336,3 +1336,24 @@ fn an_unmeasured_normaliser_claims_an_error_of_one() {
     assert_eq!(<Mine as Normalizer<f32>>::error(), 1.0);
     assert_eq!(<Mine as Normalizer<f64>>::error(), 1.0);
 }
+
+/// The stable highlight is `h = |v − s|²/(|v|² + |s|²)` (the documented formula), also for a
+/// direction off unit length within `UNIT_TOLERANCE`: with `|v| = 1 + 5·10⁻⁵`, ν = 100 and
+/// `1 − cos ≈ 0.01`, `phong` matches `(1 − h)^ν` from that formula in f64 within 10⁻⁶
+/// relative. The division by `|v|² + |s|² = 2 + δ` is done as `·(1 − (2 + δ)/4)`, exact to
+/// `O(δ²)` ≈ 10⁻⁸ relative in `h`, i.e. 10⁻⁸ in `S` here; a first-order mistake (`O(δ)`,
+/// 5·10⁻⁵ in `h`) would move `S` by 5·10⁻⁵.
+#[test]
+fn the_stable_highlight_divides_by_the_squared_lengths() {
+    let n = Vec3::new(0.0_f64, 0.0, 1.0);
+    let r = Vec3::new(1.0, 0.0, 1.0).normalize();
+    let s = reflect(n, r);
+    let perp = Vec3::new(1.0, 0.0, 1.0).normalize();
+    let v = (s + perp * 0.1421).normalize() * (1.0 + 5e-5);
+    let d = v - s;
+    let h = d.dot(d) / (v.dot(v) + s.dot(s));
+    assert!((h - 0.01).abs() < 1e-3, "h = {h}");
+    let want = (1.0 - h).powf(100.0);
+    let got = phong(n, r, v, 100.0);
+    assert!(((got - want) / want).abs() < 1e-6, "{got} vs {want}");
+}
