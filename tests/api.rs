@@ -1,0 +1,211 @@
+//! The public functions' documented behaviour, asserted directly: what each builder sets,
+//! what each encoder and conversion returns, each normaliser's stated error, the select rule
+//! of `Real::max`/`min`, the specular factors' values, and that the proptest strategies keep
+//! their documented distributions. These are the statements the doc examples make, checked
+//! where the quick mutation profile (`.cargo/mutants.toml`) sees them.
+
+mod support;
+
+use phong::{Problem, Real, Rgb, Spectrum, Vec3, phong};
+use support::*;
+
+/// `LedOutput`'s builders set what they name: brightness up to and including 1 (above it an
+/// error), the gamma, and `encode` / `encode_rgbw` apply `encode_band` to every band (of the
+/// RGBW split for the latter). Expected bytes are `round(255·x)` of the stated inputs.
+#[test]
+fn led_output_builders_and_encoders() {
+    use phong::led::{GAMMA_2_8, Gamma, LedOutput, quantise};
+    let out = LedOutput::<f32>::new();
+    assert_eq!(out.with_brightness(1.0).unwrap().encode_band(1.0), 255);
+    assert_eq!(out.with_brightness(0.5).unwrap().encode_band(1.0), 128);
+    let over = out.with_brightness(1.0 + f32::EPSILON).unwrap_err();
+    assert_eq!(over.problem(), Problem::TooLarge { limit: 1.0 });
+    // Table gamma: 0.5 → quantise 128 → the table's entry (not 128).
+    let table = out.with_gamma(Gamma::Table28);
+    assert_eq!(table.encode_band(0.5), GAMMA_2_8[128]);
+    assert_ne!(GAMMA_2_8[128], 128);
+    // Every band, in order: 0, 64 (63.75 rounded), 128, 255, clamped 2 → 255, NaN → 0.
+    let s = Spectrum::from([0.0, 0.25, 0.5, 1.0, 2.0, f32::NAN]);
+    assert_eq!(out.encode(s), [0, 64, 128, 255, 255, 0]);
+    assert_eq!(table.encode(s), s.bands().map(|x| table.encode_band(x)));
+    // RGBW: the common part 0.25 moves to white: (0.5, 0.25, 0, 0.25).
+    let rgb = Rgb::from([0.75, 0.5, 0.25]);
+    assert_eq!(
+        out.encode_rgbw(rgb),
+        [0.5, 0.25, 0.0, 0.25].map(|x: f32| quantise(x))
+    );
+    assert_eq!(out.encode_rgbw(rgb), [128, 64, 0, 64]);
+}
+
+/// `rgb8_to_rgbw8` moves `w = min(R, G, B)` to white and keeps `R = r + w` per band (also at
+/// 0 and 255), and the `rgb` pixel conversions keep every channel in place.
+#[test]
+fn rgb8_to_rgbw8_conserves_each_band() {
+    use phong::led::rgb8_to_rgbw8;
+    for rgb in [
+        [200, 120, 80],
+        [0, 255, 7],
+        [255, 255, 255],
+        [9, 3, 250],
+        [0, 0, 0],
+    ] {
+        let [r, g, b, w] = rgb8_to_rgbw8(rgb);
+        assert_eq!(w, rgb.into_iter().min().unwrap(), "{rgb:?}");
+        assert_eq!([r + w, g + w, b + w], rgb, "{rgb:?}");
+    }
+    assert_eq!(rgb8_to_rgbw8([200, 120, 80]), [120, 40, 0, 80]);
+    use phong::led::rgb_pixels::{to_rgb8, to_rgbw};
+    assert_eq!(to_rgb8([1, 2, 3]), rgb::RGB8 { r: 1, g: 2, b: 3 });
+    let px = to_rgbw([1, 2, 3, 4], |w| u32::from(w) * 10);
+    assert_eq!((px.r, px.g, px.b, px.a), (1, 2, 3, 40));
+}
+
+/// Each normaliser's `error()` is its precision-table figure, and the figure holds both ways
+/// on 20 000 seeded vectors of magnitudes 10⁻³…10³ (the direct range): no component of a unit
+/// vector is further from the exact one (double-double) than `error()`, and `error()` is at
+/// most twice the worst error seen plus 1 ε (the table's own tightness rule). `ExactSqrt`'s
+/// length is the correctly rounded `√x`; `FastInvSqrt`'s is within `error()` relative.
+#[test]
+fn normaliser_error_figures_hold_both_ways() {
+    use phong::{ExactSqrt, FastInvSqrt, Normalizer};
+    fn check<T: Real, R: Normalizer<T>>(name: &str, exact_length: bool) {
+        let mut rng = Rng(0x6e6f_726d_616c);
+        let figure = R::error() / eps::<T>();
+        let mut worst = 0.0_f64;
+        for _ in 0..20_000 {
+            let scale = 10f64.powf(rng.range(-3.0, 3.0));
+            let x = v::<T>(rng.unit_vec().map(|c| c * scale));
+            let Some((u_ref, l_ref)) = dd::normalize(reference::vec_dd(x)) else {
+                continue;
+            };
+            let (u, len) = R::unit_and_length(x, x.dot(x));
+            for (got, want) in v64(u).into_iter().zip(u_ref) {
+                worst = worst.max((dd::Dd::from(got) - want).to_f64().abs() / eps::<T>());
+            }
+            if exact_length {
+                assert_eq!(len, x.dot(x).sqrt(), "{name}: {x:?}");
+            } else {
+                let rel = ((dd::Dd::from(len.to_f64()) - l_ref) / l_ref)
+                    .to_f64()
+                    .abs();
+                assert!(rel <= R::error(), "{name}: length of {x:?} off by {rel:e}");
+            }
+        }
+        assert!(
+            worst <= figure && figure <= 2.0 * worst + 1.0,
+            "{name}: worst {worst} ε against error() = {figure} ε"
+        );
+    }
+    check::<f32, ExactSqrt>("ExactSqrt f32", true);
+    check::<f64, ExactSqrt>("ExactSqrt f64", true);
+    check::<f32, FastInvSqrt>("FastInvSqrt f32", false);
+    check::<f64, FastInvSqrt>("FastInvSqrt f64", false);
+}
+
+/// `Real::max`/`min` are SSE's selects: `other` for NaN and for equal values (±0 tell them
+/// apart); `Spectrum::max_band` is the largest band; widening a spectrum keeps every band.
+#[test]
+fn selects_max_band_and_widening() {
+    let bits = |x: f32| x.to_bits();
+    assert_eq!(bits(Real::max(-0.0_f32, 0.0)), bits(0.0));
+    assert_eq!(bits(Real::max(0.0_f32, -0.0)), bits(-0.0));
+    assert_eq!(bits(Real::min(0.0_f32, -0.0)), bits(-0.0));
+    assert_eq!(bits(Real::min(-0.0_f32, 0.0)), bits(0.0));
+    assert_eq!(Real::max(f32::NAN, 2.0), 2.0);
+    assert_eq!(Real::min(f32::NAN, 2.0), 2.0);
+    let s = Spectrum::from([0.25_f32, 0.75, 0.5]);
+    assert_eq!(s.max_band(), 0.75);
+    assert_eq!(
+        Spectrum::<f64, 3>::from(s),
+        Spectrum::from([0.25, 0.75, 0.5])
+    );
+}
+
+/// `blinn_phong` is `clamp(n·h, 0, 1)^ν` with `h = normalize(r + v)`: 1 where the half vector
+/// is the normal; `cos(45°)^5` where light and eye both lie at 45° (`h = r`); 0 for a light
+/// behind. `phong` likewise around the mirror direction. Tolerance: the cosine is within 3ε (two normalisations and a dot product), which
+/// ν·cos^(ν−1) ≤ 1.25 carries into the power, plus its half ulp: 1e-6 covers both.
+#[test]
+fn specular_factors_are_the_power_of_their_cosine() {
+    use phong::blinn_phong;
+    let n = Vec3::new(0.0_f32, 0.0, 1.0);
+    let r = Vec3::new(1.0, 0.0, 1.0).normalize();
+    let mirror = Vec3::new(-1.0, 0.0, 1.0).normalize();
+    assert!((blinn_phong(n, r, mirror, 40.0) - 1.0).abs() < 1e-6);
+    let want = 0.5_f64.sqrt().powi(5);
+    assert!((f64::from(blinn_phong(n, r, r, 5.0)) - want).abs() < 1e-6);
+    assert_eq!(blinn_phong(n, -r, mirror, 40.0), 0.0);
+    // Phong's lobe the same way: 1 at the mirror direction, cos(45°)^5 at 45° off it (the
+    // eye on the normal), through the stable 1 − cos form.
+    assert!((phong(n, r, mirror, 40.0) - 1.0).abs() < 1e-6);
+    assert!((f64::from(phong(n, r, n, 5.0)) - want).abs() < 1e-6);
+    assert_eq!(phong(n, -r, mirror, 40.0), 0.0);
+}
+
+/// Each strategy draws at least the words its value consumes (`Source::word` gives 0 once
+/// they run out, which would pin the last fields): on 2 000 draws each, the fields read last
+/// keep their documented distribution — a spectrum's last band is non-zero (90 % minus the
+/// rare exact 0), a clamped light's `c2` is zeroed in about 25 %, `lights(8)` draws every count
+/// 0..=8 and its eighth light has light, a material's last specular band is non-zero.
+/// Bounds: the shares are binomial over ≥ 100 draws; ±10 points is over 2 standard deviations.
+#[test]
+fn strategies_draw_every_word_they_read() {
+    use phong::{Falloff, strategy};
+    let mut r = runner();
+    let share = |hits: usize, of: usize| hits as f64 / of.max(1) as f64;
+    const DRAWS: usize = 2_000;
+    let spectra = strategy::spectrum::<f64, 3>(2.0);
+    let lit = (0..DRAWS)
+        .filter(|_| draw(&spectra, &mut r)[2] > 0.0)
+        .count();
+    assert!((0.8..=1.0).contains(&share(lit, DRAWS)), "{lit}");
+    let lights = strategy::light::<f64, 3>();
+    let (mut clamped, mut zero_c2) = (0, 0);
+    for _ in 0..DRAWS {
+        if let phong::Source::Point { attenuation, .. } = *draw(&lights, &mut r).source() {
+            if attenuation.falloff() == Falloff::Clamped && !attenuation.is_none() {
+                clamped += 1;
+                zero_c2 += usize::from(attenuation.quadratic() == 0.0);
+            }
+        }
+    }
+    assert!(clamped >= 100, "{clamped}");
+    assert!(
+        (0.15..=0.35).contains(&share(zero_c2, clamped)),
+        "{zero_c2}/{clamped}"
+    );
+    let many = strategy::lights::<f64, 3>(8);
+    let mut counts = [0usize; 9];
+    let (mut eighth, mut eighth_lit) = (0, 0);
+    for _ in 0..DRAWS {
+        let ls = draw(&many, &mut r);
+        counts[ls.len()] += 1;
+        if let Some(l) = ls.get(7) {
+            eighth += 1;
+            eighth_lit += usize::from(l.intensity().max_band() > 0.0);
+        }
+    }
+    assert!(counts.iter().all(|&c| c > 0), "{counts:?}");
+    assert!(share(eighth_lit, eighth) >= 0.8, "{eighth_lit}/{eighth}");
+    let materials = strategy::material::<f64, 3>();
+    let shiny = (0..DRAWS)
+        .filter(|_| draw(&materials, &mut r).specular()[2] > 0.0)
+        .count();
+    assert!(share(shiny, DRAWS) >= 0.8, "{shiny}");
+}
+
+/// A normaliser the crate has not measured claims an error of 1 (the documented default), so
+/// tolerances built from it are loose rather than wrong.
+#[test]
+fn an_unmeasured_normaliser_claims_an_error_of_one() {
+    use phong::Normalizer;
+    struct Mine;
+    impl<T: Real> Normalizer<T> for Mine {
+        fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
+            let s = x.sqrt();
+            (v * (T::ONE / s), s)
+        }
+    }
+    assert_eq!(<Mine as Normalizer<f32>>::error(), 1.0);
+    assert_eq!(<Mine as Normalizer<f64>>::error(), 1.0);
+}
