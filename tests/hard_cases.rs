@@ -1136,6 +1136,25 @@ fn overflowing_denominators_give_the_scaled_tiny_factor() {
     }
 }
 
+/// The same through `shade`: a light 10¹⁰ away with `c2 = 4·10¹⁸` (near its limit), so the
+/// distance is in the kernel's direct range but `c0 + c2·d²` overflows f32 — the kernel must
+/// flag the lane and the robust form give the scaled factor (subnormal, ≈ 2.5·10⁻³⁹), not
+/// `1/∞ = 0`. The light
+/// is straight above the normal, so the result is `I·R_d·f`, with `f` the same
+/// `Attenuation::factor` (bit for bit: one formula).
+#[test]
+fn the_kernel_redoes_overflowing_attenuation() {
+    let a = Attenuation::clamped(1.0_f32, 0.0, 4e18).unwrap();
+    let d = 1e10_f32;
+    let light = [Light::point(Vec3::new(0.0, 0.0, d), Spectrum::splat(1.0), a).unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &light).unwrap();
+    let m = Material::new(Spectrum::ZERO, Spectrum::splat(1.0), Spectrum::ZERO, 1.0).unwrap();
+    let out: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 1.0, 1.0));
+    let f = a.factor(d);
+    assert!(f > 0.0 && f < f32::MIN_POSITIVE, "{f:e}");
+    assert_eq!(out[0], f);
+}
+
 /// The stable highlight is `h = |v − s|²/(|v|² + |s|²)` (the documented formula), also for a
 /// direction off unit length within `UNIT_TOLERANCE`: with `|v| = 1 + 5·10⁻⁵`, ν = 100 and
 /// `1 − cos ≈ 0.01`, `phong` matches `(1 − h)^ν` from that formula in f64 within 10⁻⁶
