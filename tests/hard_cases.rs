@@ -1101,7 +1101,9 @@ fn effects_containment_and_compile_time_terms() {
 #[test]
 fn overflowing_denominators_give_the_scaled_tiny_factor() {
     use phong::Attenuation;
-    let cases: [(f32, f32, f32, f32); 6] = [
+    let cases: [(f32, f32, f32, f32); 7] = [
+        // c0 at its limit: the scaled c0·ε² must not become c0/ε² or similar.
+        (4e18, 0.0, 4e18, 1e10),
         (1.0, 0.0, 1.0, 1e20),
         (0.0, 0.0, 2.0, 3e19),
         (1.0, 0.5, 0.25, 1e22),
