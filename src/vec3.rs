@@ -102,11 +102,10 @@ impl<T: Real> Vec3<T> {
         if in_direct_range(l2) {
             return l2.sqrt();
         }
-        // The scaled path's length; where it finds none, the vector is zero (its length 0) or
-        // not finite, and √(v·v) is then already the answer (∞ or NaN).
-        let (_, len) = self.normalize_scaled();
-        if len > T::ZERO || self.is_finite() {
-            len
+        // A finite vector takes the scaled path's length (0 for the zero vector); for one that
+        // is not finite, √(v·v) is already the answer (∞, or NaN where a component is NaN).
+        if self.is_finite() {
+            self.normalize_scaled().1
         } else {
             l2.sqrt()
         }

@@ -209,3 +209,31 @@ fn an_unmeasured_normaliser_claims_an_error_of_one() {
     assert_eq!(<Mine as Normalizer<f32>>::error(), 1.0);
     assert_eq!(<Mine as Normalizer<f64>>::error(), 1.0);
 }
+
+/// `Vec3::is_finite`, and `length` on and off the direct path: `1e30` and `(3, 4, 0)·10⁻³⁰`
+/// (whose squares overflow and underflow f32) come out exact, `±∞` gives `+∞`, NaN gives NaN;
+/// `direction_to` as documented (a unit direction and the distance, `None` at the point).
+#[test]
+fn vector_lengths_off_the_direct_path() {
+    assert!(Vec3::new(1.0_f32, -2.0, 3.0).is_finite());
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        for axis in 0..3 {
+            let mut c = [0.0_f32; 3];
+            c[axis] = bad;
+            assert!(!Vec3::from(c).is_finite(), "{c:?}");
+        }
+    }
+    assert_eq!(Vec3::new(1e30_f32, 0.0, 0.0).length(), 1e30);
+    assert_eq!(Vec3::new(3e-30_f32, 4e-30, 0.0).length(), 5e-30);
+    assert_eq!(Vec3::new(0.0_f32, 0.0, 0.0).length(), 0.0);
+    assert_eq!(
+        Vec3::new(f32::NEG_INFINITY, 1.0, 0.0).length(),
+        f32::INFINITY
+    );
+    assert!(Vec3::new(f32::INFINITY, f32::NAN, 0.0).length().is_nan());
+    let (dir, d) = Vec3::new(1.0_f32, 1.0, 1.0)
+        .direction_to(Vec3::new(1.0, 1.0, 3.0))
+        .unwrap();
+    assert_eq!((dir, d), (Vec3::Z, 2.0));
+    assert!(Vec3::<f32>::ONE.direction_to(Vec3::ONE).is_none());
+}
