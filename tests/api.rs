@@ -212,7 +212,8 @@ fn an_unmeasured_normaliser_claims_an_error_of_one() {
 
 /// `Vec3::is_finite`, and `length` on and off the direct path: `1e30` and `(3, 4, 0)·10⁻³⁰`
 /// (whose squares overflow and underflow f32) come out exact, `±∞` gives `+∞`, NaN gives NaN;
-/// `direction_to` as documented (a unit direction and the distance, `None` at the point).
+/// `direction_to` as documented (a unit direction and the distance, `None` at the point or for
+/// non-finite points), also where the difference overflows or is subnormal.
 #[test]
 fn vector_lengths_off_the_direct_path() {
     assert!(Vec3::new(1.0_f32, -2.0, 3.0).is_finite());
@@ -236,4 +237,18 @@ fn vector_lengths_off_the_direct_path() {
         .unwrap();
     assert_eq!((dir, d), (Vec3::Z, 2.0));
     assert!(Vec3::<f32>::ONE.direction_to(Vec3::ONE).is_none());
+    // Off the direct path: a difference that overflows is formed at half scale (the distance
+    // 2·MAX is +∞, the direction exact); one of the smallest subnormal is kept whole.
+    let far = Vec3::new(f32::MAX, 0.0, 0.0);
+    assert_eq!(far.direction_to(-far), Some((-Vec3::X, f32::INFINITY)));
+    let tiny = f32::from_bits(1);
+    assert_eq!(
+        Vec3::ZERO.direction_to(Vec3::new(0.0, tiny, 0.0)),
+        Some((Vec3::Y, tiny))
+    );
+    assert!(
+        far.direction_to(Vec3::new(f32::INFINITY, 0.0, 0.0))
+            .is_none()
+    );
+    assert!(Vec3::new(0.0, f32::NAN, 0.0).direction_to(far).is_none());
 }
