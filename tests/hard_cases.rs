@@ -1157,6 +1157,35 @@ fn the_kernel_redoes_overflowing_attenuation() {
     assert_eq!(out[0], f);
 }
 
+/// A normal too short for the direct path (`10⁻³⁰` along any one axis, whose square
+/// underflows f32) is redone by the robust normalisation and shades exactly like the unit
+/// normal along that axis (the scaled path divides by the component itself, exactly), for
+/// each axis: the kernel's "exactly zero" test must look at all three components.
+#[test]
+fn tiny_normals_along_each_axis_shade_as_unit_normals() {
+    let lights = [Light::directional(Vec3::new(1.0_f32, 2.0, 3.0), Spectrum::splat(1.0)).unwrap()];
+    let scene = Scene::new(Spectrum::splat(0.1), &lights).unwrap();
+    let m = Material::new(
+        Spectrum::splat(0.5),
+        Spectrum::splat(0.6),
+        Spectrum::splat(0.3),
+        8.0,
+    )
+    .unwrap();
+    let eye = Vec3::new(2.0, 1.0, 3.0);
+    for axis in 0..3 {
+        let mut unit = [0.0_f32; 3];
+        unit[axis] = 1.0;
+        let tiny = Vec3::from(unit) * 1e-30;
+        let (got, want): (Mono<f32>, Mono<f32>) = (
+            scene.shade(&m, Vec3::ZERO, tiny, eye),
+            scene.shade(&m, Vec3::ZERO, Vec3::from(unit), eye),
+        );
+        assert_eq!(got, want, "axis {axis}");
+        assert!(want[0] > 0.1 * 0.5, "axis {axis}: the light reaches it");
+    }
+}
+
 /// The stable highlight is `h = |v − s|²/(|v|² + |s|²)` (the documented formula), also for a
 /// direction off unit length within `UNIT_TOLERANCE`: with `|v| = 1 + 5·10⁻⁵`, ν = 100 and
 /// `1 − cos ≈ 0.01`, `phong` matches `(1 − h)^ν` from that formula in f64 within 10⁻⁶
