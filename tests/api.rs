@@ -251,4 +251,22 @@ fn vector_lengths_off_the_direct_path() {
             .is_none()
     );
     assert!(Vec3::new(0.0, f32::NAN, 0.0).direction_to(far).is_none());
+    // Squares in f32's subnormal range lose digits, so such vectors take the scaled path and
+    // stay within the documented 1.5 ε per component of the exact (f64) unit vector.
+    for v in [
+        [3e-20_f32, 4e-20, 0.0],
+        [1e-20, -2e-20, 2e-20],
+        [7e-21, 0.0, 0.0],
+    ] {
+        let (u, len) = Vec3::from(v).normalize_and_length().unwrap();
+        let exact = unit64(v.map(f64::from));
+        for (got, want) in v64(u).into_iter().zip(exact) {
+            assert!((got - want).abs() <= 1.5 * eps::<f32>(), "{v:?}: {u:?}");
+        }
+        let l = len64(v.map(f64::from));
+        assert!(
+            (f64::from(len) - l).abs() <= 2.0 * eps::<f32>() * l,
+            "{v:?}: {len:e}"
+        );
+    }
 }
