@@ -270,3 +270,19 @@ fn vector_lengths_off_the_direct_path() {
         );
     }
 }
+
+/// `Vec3`'s operators and conversions act on each component: `+`, `−`, unary `−`, `·s`, the
+/// dot product, `[T; 3]` both ways and the exact f32 → f64 widening (distinct components, so
+/// a swapped or dropped one shows).
+#[test]
+fn vector_arithmetic_is_componentwise() {
+    let (a, b) = (Vec3::new(1.0_f32, 2.0, 4.0), Vec3::new(0.5_f32, -3.0, 8.0));
+    assert_eq!(a + b, Vec3::new(1.5, -1.0, 12.0));
+    assert_eq!(a - b, Vec3::new(0.5, 5.0, -4.0));
+    assert_eq!(-a, Vec3::new(-1.0, -2.0, -4.0));
+    assert_eq!(a * 0.5, Vec3::new(0.5, 1.0, 2.0));
+    assert_eq!(a.dot(b), 0.5 - 6.0 + 32.0);
+    assert_eq!(<[f32; 3]>::from(a), [1.0, 2.0, 4.0]);
+    assert_eq!(Vec3::from([1.0_f32, 2.0, 4.0]), a);
+    assert_eq!(Vec3::<f64>::from(b), Vec3::new(0.5, -3.0, 8.0));
+}
