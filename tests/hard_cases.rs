@@ -1186,6 +1186,20 @@ fn tiny_normals_along_each_axis_shade_as_unit_normals() {
     }
 }
 
+/// An eye 10³⁰ away (its squared distance overflows f32) is found by the robust form, also
+/// under a directional light: the highlight is the same as with the eye at distance 1 in the
+/// same direction (the scaled normalisation gives exactly `z`).
+#[test]
+fn a_far_eye_keeps_its_highlight_under_a_directional_light() {
+    let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Spectrum::splat(1.0)).unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    let m = Material::new(Spectrum::ZERO, Spectrum::ZERO, Spectrum::splat(0.5), 10.0).unwrap();
+    let near: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1.0));
+    let far: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1e30));
+    assert_eq!(near[0], 0.5);
+    assert_eq!(far, near);
+}
+
 /// The stable highlight is `h = |v − s|²/(|v|² + |s|²)` (the documented formula), also for a
 /// direction off unit length within `UNIT_TOLERANCE`: with `|v| = 1 + 5·10⁻⁵`, ν = 100 and
 /// `1 − cos ≈ 0.01`, `phong` matches `(1 − h)^ν` from that formula in f64 within 10⁻⁶
