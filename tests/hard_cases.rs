@@ -1141,17 +1141,16 @@ fn overflowing_denominators_give_the_scaled_tiny_factor() {
 /// The same through `shade`: a light 10¹⁰ away with `c2 = 4·10¹⁸` (near its limit), so the
 /// distance is in the kernel's direct range but `c0 + c2·d²` overflows f32 — the kernel must
 /// flag the lane and the robust form give the scaled factor (subnormal, ≈ 2.5·10⁻³⁹), not
-/// `1/∞ = 0`. The light
-/// is straight above the normal, so the result is `I·R_d·f`, with `f` the same
-/// `Attenuation::factor` (bit for bit: one formula).
+/// `1/∞ = 0`. The light is straight above the normal, so the result is `I·R_d·f`, with `f`
+/// the same `Attenuation::factor` (bit for bit: one formula).
 #[test]
 fn the_kernel_redoes_overflowing_attenuation() {
     let a = Attenuation::clamped(1.0_f32, 0.0, 4e18).unwrap();
     let d = 1e10_f32;
-    let light = [Light::point(Vec3::new(0.0, 0.0, d), Spectrum::splat(1.0), a).unwrap()];
+    let light = lamp(Vec3::new(0.0, 0.0, d), a);
     let scene = Scene::new(Spectrum::ZERO, &light).unwrap();
-    let m = Material::new(Spectrum::ZERO, Spectrum::splat(1.0), Spectrum::ZERO, 1.0).unwrap();
-    let out: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 1.0, 1.0));
+    let m = Material::new(Spectrum::ZERO, white(), Spectrum::ZERO, 1.0).unwrap();
+    let out = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 1.0, 1.0));
     let f = a.factor(d);
     assert!(f > 0.0 && f < f32::MIN_POSITIVE, "{f:e}");
     assert_eq!(out[0], f);
@@ -1163,7 +1162,7 @@ fn the_kernel_redoes_overflowing_attenuation() {
 /// each axis: the kernel's "exactly zero" test must look at all three components.
 #[test]
 fn tiny_normals_along_each_axis_shade_as_unit_normals() {
-    let lights = [Light::directional(Vec3::new(1.0_f32, 2.0, 3.0), Spectrum::splat(1.0)).unwrap()];
+    let lights = [Light::directional(Vec3::new(1.0_f32, 2.0, 3.0), white()).unwrap()];
     let scene = Scene::new(Spectrum::splat(0.1), &lights).unwrap();
     let m = Material::new(
         Spectrum::splat(0.5),
@@ -1177,7 +1176,7 @@ fn tiny_normals_along_each_axis_shade_as_unit_normals() {
         let mut unit = [0.0_f32; 3];
         unit[axis] = 1.0;
         let tiny = Vec3::from(unit) * 1e-30;
-        let (got, want): (Mono<f32>, Mono<f32>) = (
+        let (got, want) = (
             scene.shade(&m, Vec3::ZERO, tiny, eye),
             scene.shade(&m, Vec3::ZERO, Vec3::from(unit), eye),
         );
@@ -1191,11 +1190,11 @@ fn tiny_normals_along_each_axis_shade_as_unit_normals() {
 /// same direction (the scaled normalisation gives exactly `z`).
 #[test]
 fn a_far_eye_keeps_its_highlight_under_a_directional_light() {
-    let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Spectrum::splat(1.0)).unwrap()];
+    let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), white()).unwrap()];
     let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
     let m = Material::new(Spectrum::ZERO, Spectrum::ZERO, Spectrum::splat(0.5), 10.0).unwrap();
-    let near: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1.0));
-    let far: Mono<f32> = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1e30));
+    let near = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1.0));
+    let far = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1e30));
     assert_eq!(near[0], 0.5);
     assert_eq!(far, near);
 }
