@@ -80,7 +80,7 @@ fn normaliser_error_figures_hold_both_ways() {
             };
             let (u, len) = R::unit_and_length(x, x.dot(x));
             for (got, want) in v64(u).into_iter().zip(u_ref) {
-                worst = worst.max((dd::Dd::from(got) - want).to_f64().abs() / eps::<T>());
+                worst = worst.max(err_eps::<T>(got, want, 1.0));
             }
             if exact_length {
                 assert_eq!(len, x.dot(x).sqrt(), "{name}: {x:?}");

@@ -13,7 +13,7 @@ use phong::{
     Spectrum, Vec3, ambient, blinn_phong, lambert, phong, reflect,
 };
 use support::dd::{self, Dd};
-use support::{Case, LightSpec, Rng, SourceSpec, reference, v, v64};
+use support::{Case, LightSpec, Rng, SourceSpec, eps, err_eps, reference, v, v64};
 
 /// Random samples per measured row (the table says 10⁶).
 const SAMPLES: usize = 1_000_000;
@@ -152,20 +152,6 @@ impl Worst {
             self.eps = err_eps;
             self.at = at();
         }
-    }
-}
-
-fn eps<T: Real>() -> f64 {
-    T::EPSILON.to_f64()
-}
-
-/// `|got − want| / B` in units of ε (0 when both are 0).
-fn err_eps<T: Real>(got: f64, want: Dd, b: f64) -> f64 {
-    let diff = (Dd::from(got) - want).to_f64().abs();
-    if diff == 0.0 {
-        0.0
-    } else {
-        diff / b / eps::<T>()
     }
 }
 

@@ -374,6 +374,17 @@ pub fn config(cases: u32) -> ProptestConfig {
     }
 }
 
+/// `|got − want| / B` in units of ε of `T` (0 when both are 0): the error measure of the
+/// precision table.
+pub fn err_eps<T: Real>(got: f64, want: dd::Dd, b: f64) -> f64 {
+    let diff = (dd::Dd::from(got) - want).to_f64().abs();
+    if diff == 0.0 {
+        0.0
+    } else {
+        diff / b / eps::<T>()
+    }
+}
+
 /// A runner with [`config`]'s fixed seed, for drawing values from strategies directly.
 pub fn runner() -> proptest::test_runner::TestRunner {
     proptest::test_runner::TestRunner::new(config(1))
