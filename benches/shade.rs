@@ -27,6 +27,7 @@ use phong::{
 use std::hint::black_box;
 
 #[path = "support/workloads.rs"]
+#[macro_use]
 mod workloads;
 use workloads::*;
 
@@ -194,29 +195,13 @@ fn phong_benches<P: Power<f32>, R: Normalizer<f32>>(
     let mut out = vec![Spectrum::ZERO; POINTS];
     for &form in forms {
         group.bench_function(format!("{id}/{form}"), |b| match form {
-            "shade per call" => b.iter(|| {
-                for (&p, &n) in pts.iter().zip(&nrm) {
-                    black_box(shader.shade(black_box(p), black_box(n), eye));
-                }
-            }),
-            "shade per call, by ref" => b.iter(|| {
-                for (p, n) in pts.iter().zip(&nrm) {
-                    black_box(shader.shade(*black_box(p), *black_box(n), eye));
-                }
-            }),
-            "shade loop" => b.iter(|| {
-                for ((o, &p), &n) in out.iter_mut().zip(black_box(&pts)).zip(black_box(&nrm)) {
-                    *o = shader.shade(p, n, eye);
-                }
-                black_box(&mut out);
-            }),
             "shade_batch" => b.iter(|| {
                 shader
                     .shade_batch(black_box(&pts), black_box(&nrm), eye, &mut out)
                     .unwrap();
                 black_box(&mut out);
             }),
-            _ => unreachable!("{form}"),
+            form => per_point_form!(b, form, shader, pts, nrm, eye, out),
         });
     }
 }
@@ -238,12 +223,7 @@ fn bench_workloads(c: &mut Criterion) {
             "1 light",
             &shader,
             &w,
-            &[
-                "shade per call",
-                "shade per call, by ref",
-                "shade loop",
-                "shade_batch",
-            ],
+            &[PER_POINT_FORMS.as_slice(), &["shade_batch"]].concat(),
         );
         let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
         group.bench_function("1 light/scene.shade per call", |b| {

@@ -77,3 +77,38 @@ pub fn light_positions(count: usize) -> Vec<[f32; 3]> {
         .map(|[x, y, z]| [x, y, z.abs() + 2.0])
         .collect()
 }
+
+/// The per-point forms of both benches, by name.
+pub const PER_POINT_FORMS: [&str; 3] = ["shade per call", "shade per call, by ref", "shade loop"];
+
+/// Runs the per-point form `$form` (one of [`PER_POINT_FORMS`]) of `$shader` on the bencher
+/// `$b`: per call with the inputs through `black_box` copies, per call by reference, or as a
+/// plain loop the compiler may vectorise. A macro because the two benches' shaders are types
+/// of two different crates (`phong` now and `phong_before`).
+macro_rules! per_point_form {
+    ($b:expr, $form:expr, $shader:expr, $pts:expr, $nrm:expr, $eye:expr, $out:expr) => {
+        match $form {
+            "shade per call" => $b.iter(|| {
+                for (&p, &n) in $pts.iter().zip($nrm.iter()) {
+                    black_box($shader.shade(black_box(p), black_box(n), $eye));
+                }
+            }),
+            "shade per call, by ref" => $b.iter(|| {
+                for (p, n) in $pts.iter().zip($nrm.iter()) {
+                    black_box($shader.shade(*black_box(p), *black_box(n), $eye));
+                }
+            }),
+            "shade loop" => $b.iter(|| {
+                for ((o, &p), &n) in $out
+                    .iter_mut()
+                    .zip(black_box(&$pts).iter())
+                    .zip(black_box(&$nrm).iter())
+                {
+                    *o = $shader.shade(p, n, $eye);
+                }
+                black_box(&mut $out);
+            }),
+            other => unreachable!("{other}"),
+        }
+    };
+}

@@ -7,6 +7,7 @@
     reason = "shared with benches/shade.rs, which uses all of it"
 )]
 #[path = "../../support/workloads.rs"]
+#[macro_use]
 mod workloads;
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -38,28 +39,11 @@ macro_rules! forms {
         let nrm: Vec<Vec3<f32>> = w.normals.iter().map(|&p| Vec3::from(p)).collect();
         let eye = Vec3::from(EYE);
         let mut out = vec![Spectrum::<f32, 3>::ZERO; POINTS];
-        $group.bench_function(concat!($label, "/shade per call"), |b| {
-            b.iter(|| {
-                for (&p, &n) in pts.iter().zip(&nrm) {
-                    black_box(shader.shade(black_box(p), black_box(n), eye));
-                }
-            })
-        });
-        $group.bench_function(concat!($label, "/shade per call, by ref"), |b| {
-            b.iter(|| {
-                for (p, n) in pts.iter().zip(&nrm) {
-                    black_box(shader.shade(*black_box(p), *black_box(n), eye));
-                }
-            })
-        });
-        $group.bench_function(concat!($label, "/shade loop"), |b| {
-            b.iter(|| {
-                for ((o, &p), &n) in out.iter_mut().zip(black_box(&pts)).zip(black_box(&nrm)) {
-                    *o = shader.shade(p, n, eye);
-                }
-                black_box(&mut out);
-            })
-        });
+        for form in PER_POINT_FORMS {
+            $group.bench_function(format!("{}/{form}", $label), |b| {
+                per_point_form!(b, form, shader, pts, nrm, eye, out)
+            });
+        }
     }};
 }
 
