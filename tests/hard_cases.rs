@@ -4,7 +4,7 @@
 mod support;
 
 use phong::{
-    Attenuation, Error, Light, Material, Mono, Problem, Real, Rgb, Scene, Spectrum, Vec3,
+    Attenuation, Error, Light, Material, Mono, Problem, Real, Rgb, Scene, Spectrum, Specular, Vec3,
     attenuation, lambert, phong, reflect,
 };
 use support::*;
@@ -1218,4 +1218,38 @@ fn the_stable_highlight_divides_by_the_squared_lengths() {
     let want = (1.0 - h).powf(100.0);
     let got = phong(n, r, v, 100.0);
     assert!(((got - want) / want).abs() < 1e-6, "{got} vs {want}");
+}
+
+/// A Blinn–Phong lane that the direct path cannot decide for two reasons at once — its half
+/// vector `r + v` is `10⁻²⁰` long (the square underflows the direct range) and its attenuation
+/// denominator `c0 + c2·d²` overflows — is redone and gets both parts: the scaled attenuation
+/// factor times the diffuse term and the highlight of the normalised half vector. One slow
+/// flag must not cancel the other.
+///
+/// `r = z` (the light is straight up), `v = (10⁻²⁰, 0, −1)` (its length rounds to 1), so
+/// `h = normalize(r + v) = x`; with `n = normalize(0.6, 0, 0.8)`, ν = 1 and white `R_d = R_s`,
+/// the result is `f·(n·r + n·h) = f·(n_z + n_x)` for the subnormal factor `f`.
+#[test]
+fn a_lane_slow_for_two_reasons_is_redone() {
+    /// Relative: `f ≈ 2.5·10⁻³⁹` is subnormal, where each of the kernel's three roundings
+    /// (two products, one sum) is off by at most half of 2⁻¹⁴⁹, 3·10⁻⁷ of the result; the
+    /// lost redo this guards against gives 0.
+    const TOLERANCE: f32 = 1e-5;
+    let a = Attenuation::clamped(1.0_f32, 0.0, 4e18).unwrap();
+    let d = 1e10_f32;
+    let light = lamp(Vec3::new(0.0, 0.0, d), a);
+    let scene = Scene::new(Spectrum::ZERO, &light).unwrap();
+    let m = Material::new(Spectrum::ZERO, white(), white(), 1.0)
+        .unwrap()
+        .with_specular_model(Specular::BlinnPhong);
+    let n = Vec3::new(0.6_f32, 0.0, 0.8).normalize();
+    let out = scene.shade(&m, Vec3::ZERO, n, Vec3::new(1e-20, 0.0, -1.0));
+    let f = a.factor(d);
+    assert!(f > 0.0 && f < f32::MIN_POSITIVE, "{f:e}");
+    let want = f * (n.z + n.x);
+    assert!(
+        ((out[0] - want) / want).abs() < TOLERANCE,
+        "{:e} vs {want:e}",
+        out[0]
+    );
 }
