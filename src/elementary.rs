@@ -55,9 +55,16 @@ fn pow2_from_rounded(t: f64) -> f64 {
 /// `e^x` for f64 (msun's `exp` on the reduced argument, branch-free).
 ///
 /// `x` below `−1022·ln 2` (where the result would be subnormal) and NaN give 0; above
-/// `ln(MAX)` the result is `+∞`.
+/// `ln(MAX)` the result is `+∞`, and below it finite (up to `MAX`).
 #[inline]
 pub(crate) fn exp_f64(x: f64) -> f64 {
+    exp_f64_with::<true>(x)
+}
+
+/// [`exp_f64`]; with `TOP = false` only for `x < 1023.5·ln 2` (the power's arguments are
+/// `≤ 0`), where it saves the select for `k = 1024` on the result's dependency chain.
+#[inline]
+fn exp_f64_with<const TOP: bool>(x: f64) -> f64 {
     const P1: f64 = 1.666_666_666_666_660_190_37e-1;
     const P2: f64 = -2.777_777_777_701_559_338_42e-3;
     const P3: f64 = 6.613_756_321_437_934_361_17e-5;
@@ -72,7 +79,14 @@ pub(crate) fn exp_f64(x: f64) -> f64 {
     let rr = r * r;
     let c = r - rr * (P1 + rr * (P2 + rr * (P3 + rr * (P4 + rr * P5))));
     let y = 1.0 + (r * c / (2.0 - c) - lo + hi);
-    let e = y * pow2_from_rounded(t);
+    // For k = 1024 (x in [1023.5·ln 2, ln MAX], results up to MAX) the exponent field of 2^k
+    // would be 2047, which is ∞: scale by 2^1023 and then by 2 (exact) instead.
+    let (t, two) = if TOP && t >= ROUND_F64 + 1024.0 {
+        (t - 1.0, 2.0)
+    } else {
+        (t, 1.0)
+    };
+    let e = (y * two) * pow2_from_rounded(t);
     if x > EXP_HIGHEST_F64 {
         f64::INFINITY
     } else if x >= EXP_LOWEST_F64 {
@@ -217,7 +231,7 @@ pub(crate) fn ln_1p_f32(x: f32) -> f32 {
 /// `h = 1`), 0 where the result would be subnormal, at most 1.
 #[inline]
 pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
-    let p = exp_f64(nu * ln_1p_f64(-h)).min(1.0);
+    let p = exp_f64_with::<false>(nu * ln_1p_f64(-h)).min(1.0);
     if nu == 0.0 { 1.0 } else { p }
 }
 

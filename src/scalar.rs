@@ -82,12 +82,14 @@ pub trait Real:
     fn abs(self) -> Self;
     /// `self^exponent` (libm `powf`/`pow`; `x^0 = 1` for every `x`, including 0 and NaN).
     fn powf(self, exponent: Self) -> Self;
-    /// `e^self`, the crate's own branch-free exponential (not libm's), for `self ≤ 0`; where
-    /// the result would be subnormal, and for NaN, it returns 0.
+    /// `e^self`, the crate's own branch-free exponential (not libm's). Where the result would
+    /// be subnormal (`self` below `−126·ln 2` for f32, `−1022·ln 2` for f64), and for NaN, it
+    /// returns 0; above `ln(MAX)` it returns `+∞`, and up to there a finite value.
     ///
-    /// Accuracy: f32 within 0.501 ulp over every f32 in `[−87.34, 0]` (measured exhaustively:
-    /// `PHONG_EXHAUSTIVE=1 cargo test --release --test exhaustive`); f64 within 1 ulp
-    /// (FreeBSD msun's method; sampled against a double-double reference).
+    /// Accuracy: f32 within 0.501 ulp over every f32 in `[−87.34, 88.72]` (measured
+    /// exhaustively: `PHONG_EXHAUSTIVE=1 cargo test --release --test exhaustive`); f64 within
+    /// 1 ulp (FreeBSD msun's method; sampled over `[−600, ln(MAX)]` against a double-double
+    /// reference).
     fn exp(self) -> Self;
     /// `ln(1 + self)` for `self` in `[−1, 0]`, the crate's own branch-free logarithm, accurate
     /// also for `self` near 0 (`−1` gives `−∞`).

@@ -286,3 +286,27 @@ fn vector_arithmetic_is_componentwise() {
     assert_eq!(Vec3::from([1.0_f32, 2.0, 4.0]), a);
     assert_eq!(Vec3::<f64>::from(b), Vec3::new(0.5, -3.0, 8.0));
 }
+
+/// `Real::exp` for f64 is finite up to and including `709.782712893384` (`ln(MAX)` rounded,
+/// whose exponential `1.797693134862273·10³⁰⁸` is still below `MAX`) and `+∞` above it — the
+/// documented overflow edge, checked on both sides and at the edge itself against libm.
+#[test]
+fn exp_f64_overflows_exactly_above_ln_max() {
+    let edge = 709.782_712_893_384_f64;
+    let at = Real::exp(edge);
+    assert!(at.is_finite(), "{at:e}");
+    let ulp = f64::from_bits(at.to_bits() + 1) - at;
+    assert!(
+        (at - libm::exp(edge)).abs() <= ulp,
+        "{at:e} vs {:e}",
+        libm::exp(edge)
+    );
+    for above in [
+        f64::from_bits(edge.to_bits() + 1),
+        710.0,
+        1e300,
+        f64::INFINITY,
+    ] {
+        assert_eq!(Real::exp(above), f64::INFINITY, "exp({above:e})");
+    }
+}

@@ -281,9 +281,10 @@ fn ulps(got: f64, exact: f64, digits: i32) -> f64 {
     (got - exact).abs() / ulp
 }
 
-/// Sweeps `f` over the f32 bit patterns `lo..=hi` (negative numbers: −0 upwards in magnitude)
-/// against `exact`, on two threads: the worst ulps and where, and whether `f` is monotone
-/// (non-increasing for `exp` as the magnitude grows, likewise for `ln_1p`).
+/// Sweeps `f` over the f32 bit patterns `lo..=hi` (in the order of the bit patterns: for
+/// negative numbers from −0 upwards in magnitude) against `exact`: the worst ulps and where,
+/// and whether `f` is monotone — non-increasing along the patterns for negative numbers
+/// (`exp`, `ln_1p` as the magnitude grows), non-decreasing for positive ones (`exp`).
 fn elementary_half(
     f: fn(f32) -> f32,
     exact: fn(f64) -> f64,
@@ -291,12 +292,15 @@ fn elementary_half(
     hi: u32,
     step: u32,
 ) -> (f64, f32) {
-    let (mut worst, mut at, mut prev) = (0.0f64, 0.0f32, f32::INFINITY);
+    let falling = f32::from_bits(lo).is_sign_negative();
+    let (mut worst, mut at) = (0.0f64, 0.0f32);
+    let mut prev = if falling { f32::INFINITY } else { 0.0 };
     for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
         let x = f32::from_bits(bits);
         let got = f(x);
         let want = exact(f64::from(x));
-        assert!(got <= prev, "not monotone at {x:e}: {prev} then {got}");
+        let monotone = if falling { got <= prev } else { got >= prev };
+        assert!(monotone, "not monotone at {x:e}: {prev} then {got}");
         prev = got;
         let e = ulps(f64::from(got), want, 24);
         if e > worst {
@@ -306,8 +310,10 @@ fn elementary_half(
     (worst, at)
 }
 
-fn elementary_sweep(name: &str, f: fn(f32) -> f32, exact: fn(f64) -> f64, last: f32) {
-    let (lo, hi, step) = (0x8000_0000u32, last.to_bits(), stride());
+/// [`elementary_half`] over the f32 from `first` to `last` (of one sign; in bit-pattern order),
+/// on two threads.
+fn elementary_sweep(name: &str, f: fn(f32) -> f32, exact: fn(f64) -> f64, first: f32, last: f32) {
+    let (lo, hi, step) = (first.to_bits(), last.to_bits(), stride());
     let mid = lo + (hi - lo) / 2 / step * step;
     let start = Instant::now();
     let (a, b) = std::thread::scope(|s| {
@@ -329,10 +335,17 @@ fn elementary_sweep(name: &str, f: fn(f32) -> f32, exact: fn(f64) -> f64, last: 
 
 #[test]
 fn exp_over_every_f32() {
-    // Down to −126·ln 2, where the result reaches the smallest normal (below: 0 by contract).
-    let last = -87.336_54_f32;
-    elementary_sweep("exp", <f32 as Real>::exp, f64::exp, last);
+    // Down to −126·ln 2, where the result reaches the smallest normal (below: 0 by contract),
+    // and up to ln(MAX), the largest f32 whose exponential rounds to a finite f32.
+    let (lowest, highest) = (-87.336_54_f32, f32::from_bits(0x42b1_7217));
+    elementary_sweep("exp", <f32 as Real>::exp, f64::exp, -0.0, lowest);
+    elementary_sweep("exp", <f32 as Real>::exp, f64::exp, 0.0, highest);
     assert_eq!(Real::exp(-87.4_f32), 0.0);
+    assert!(Real::exp(highest).is_finite());
+    assert_eq!(
+        Real::exp(f32::from_bits(highest.to_bits() + 1)),
+        f32::INFINITY
+    );
 }
 
 #[test]
@@ -342,6 +355,7 @@ fn ln_1p_over_every_f32() {
         "ln_1p",
         <f32 as Real>::ln_1p,
         f64::ln_1p,
+        -0.0,
         f32::from_bits((-1.0f32).to_bits() - 1),
     );
     assert_eq!(Real::ln_1p(-1.0_f32), f32::NEG_INFINITY);
@@ -382,8 +396,21 @@ fn elementary_f64_sampled() {
         );
         worst_ln = worst_ln.max(l);
     }
+    // Positive arguments up to ln(MAX) (the last 10⁻³ of them next to it, where 2^k is 2¹⁰²⁴).
+    let edge = 709.782_712_893_384_f64;
+    for i in 0..100_000 {
+        let x = if i % 2 == 0 {
+            rng.unit() * edge
+        } else {
+            edge - rng.unit() * 1e-3
+        };
+        let e = ulps(Real::exp(x), Dd::from(x).exp().to_f64(), 53);
+        assert!(e <= ELEMENTARY_F64_ULPS, "exp({x:e}): {e} ulp");
+        worst_exp = worst_exp.max(e);
+    }
+    assert_eq!(Real::exp(f64::from_bits(edge.to_bits() + 1)), f64::INFINITY);
     println!(
-        "exp f64: worst {worst_exp:.4} ulp; ln_1p f64: worst {worst_ln:.4} ulp (10⁶ samples each)"
+        "exp f64: worst {worst_exp:.4} ulp (1.1·10⁶ samples); ln_1p f64: worst {worst_ln:.4} ulp (10⁶ samples)"
     );
     assert!(worst_exp <= ELEMENTARY_F64_ULPS, "exp f64: {worst_exp} ulp");
     assert!(worst_ln <= ELEMENTARY_F64_ULPS, "ln_1p f64: {worst_ln} ulp");
