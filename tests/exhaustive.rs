@@ -361,6 +361,16 @@ fn ln_1p_over_every_f32() {
     assert_eq!(Real::ln_1p(-1.0_f32), f32::NEG_INFINITY);
 }
 
+/// The error of the f64 `got` in ulps of `exact`, measured against the double-double value
+/// itself (not its rounding to f64, which would round the error to whole ulps and hide
+/// anything below 1.5 ulp).
+fn ulps_dd(got: f64, exact: Dd) -> f64 {
+    let e = exact.to_f64().abs().log2().floor() as i32 + 1 - 53;
+    // In two factors: below 2⁻¹⁰²² the ulp is subnormal, and `powi` of it alone gives 0.
+    let ulp = 2f64.powi(e / 2) * 2f64.powi(e - e / 2);
+    (Dd::from(got) - exact).to_f64().abs() / ulp
+}
+
 #[test]
 fn elementary_f64_sampled() {
     let mut rng = support::Rng(0x656c_656d);
@@ -373,26 +383,30 @@ fn elementary_f64_sampled() {
         } else {
             -(-rng.unit() * 40.0).exp()
         };
-        let e = ulps(Real::exp(x), Dd::from(x).exp().to_f64(), 53);
+        let e = ulps_dd(Real::exp(x), Dd::from(x).exp());
         assert!(e <= ELEMENTARY_F64_ULPS, "exp({x:e}): {e} ulp");
         worst_exp = worst_exp.max(e);
+        // Every significand bit random (`unit()` alone is a multiple of 2⁻⁵³, for which
+        // `1 − h` is exact in [¼, 1) and the reduction's rounding correction never acts).
         let h = if i % 2 == 0 {
-            rng.unit()
+            let u = rng.unit();
+            f64::from_bits((u.to_bits() & !0x000f_ffff_ffff_ffff) | (rng.next_u64() >> 12))
         } else {
             (-rng.unit() * 700.0).exp()
         };
         // ln(1 − h) = −h − h²/2 − h³/3 − …: for tiny h the series, exactly enough in f64
         // (the double-double 1 − h would round h away).
         let want = if h < 1e-9 {
-            -h - h * h / 2.0
+            -Dd::from(h) - Dd::from(h) * Dd::from(h) * Dd::from(0.5)
         } else {
-            (Dd::ONE - Dd::from(h)).ln().to_f64()
+            (Dd::ONE - Dd::from(h)).ln()
         };
-        let l = ulps(Real::ln_1p(-h), want, 53);
+        let l = ulps_dd(Real::ln_1p(-h), want);
         assert!(
             l <= ELEMENTARY_F64_ULPS,
-            "ln_1p(−{h:e}) = {} vs {want}: {l} ulp",
-            Real::ln_1p(-h)
+            "ln_1p(−{h:e}) = {} vs {}: {l} ulp",
+            Real::ln_1p(-h),
+            want.to_f64()
         );
         worst_ln = worst_ln.max(l);
     }
@@ -404,7 +418,7 @@ fn elementary_f64_sampled() {
         } else {
             edge - rng.unit() * 1e-3
         };
-        let e = ulps(Real::exp(x), Dd::from(x).exp().to_f64(), 53);
+        let e = ulps_dd(Real::exp(x), Dd::from(x).exp());
         assert!(e <= ELEMENTARY_F64_ULPS, "exp({x:e}): {e} ulp");
         worst_exp = worst_exp.max(e);
     }
