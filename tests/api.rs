@@ -310,3 +310,28 @@ fn exp_f64_overflows_exactly_above_ln_max() {
         assert_eq!(Real::exp(above), f64::INFINITY, "exp({above:e})");
     }
 }
+
+/// `Real::one_minus_pow` at its documented edges: `(1 − h)^ν` is 0 at `h = 1` for every
+/// `ν > 0` (also small ν, where the logarithm's `k = −1023` stand-in would still give a
+/// normal power of two), 1 for `ν = 0` (also at `h = 1`), and 0 — not the smallest normal —
+/// where the result would be subnormal; a tiny normal result is kept.
+#[test]
+fn one_minus_pow_edges() {
+    for nu in [0.1_f32, 1e-3, 1.0, 40.0] {
+        assert_eq!(Real::one_minus_pow(1.0_f32, nu), 0.0, "f32 0^{nu}");
+        assert_eq!(
+            Real::one_minus_pow(1.0_f64, f64::from(nu)),
+            0.0,
+            "f64 0^{nu}"
+        );
+    }
+    assert_eq!(Real::one_minus_pow(1.0_f32, 0.0), 1.0);
+    assert_eq!(Real::one_minus_pow(1.0_f64, 0.0), 1.0);
+    // ½^200 ≈ 6·10⁻⁶¹ is below f32's range; ½^1100 below f64's normal range.
+    assert_eq!(Real::one_minus_pow(0.5_f32, 200.0), 0.0);
+    assert_eq!(Real::one_minus_pow(0.5_f64, 1100.0), 0.0);
+    // ½^120 = 2⁻¹²⁰ is a normal f32, exactly representable.
+    assert_eq!(Real::one_minus_pow(0.5_f32, 120.0), 2f32.powi(-120));
+    let tiny = Real::one_minus_pow(0.5_f64, 200.0);
+    assert!((tiny / 2f64.powi(-200) - 1.0).abs() < 1e-14, "{tiny:e}");
+}
