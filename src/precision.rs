@@ -166,7 +166,8 @@ pub(crate) fn column<T: crate::Real>() -> usize {
 
 /// A strategy row's bound at exponent `nu`: the largest figure of the columns up to the first
 /// one at or above `nu` (ν = 1 is exact for every strategy and is used only at ν = 1 itself);
-/// beyond the last column, `growth(ν/1000)` times the last figure.
+/// beyond the last column, `growth(ν/1000)` times the last figure (`growth` is at least 1
+/// there: the strategies' growths are 1 and `x`).
 pub(crate) fn strategy_error(row: &[f64; 6], nu: f64, growth: fn(f64) -> f64) -> f64 {
     if nu == 1.0 || nu == 0.0 {
         return row[0];
@@ -179,7 +180,7 @@ pub(crate) fn strategy_error(row: &[f64; 6], nu: f64, growth: fn(f64) -> f64) ->
             return worst;
         }
         if k == nus.len() - 1 {
-            return worst * growth(nu / column).max(1.0);
+            return worst * growth(nu / column);
         }
     }
     worst

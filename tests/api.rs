@@ -335,3 +335,17 @@ fn one_minus_pow_edges() {
     let tiny = Real::one_minus_pow(0.5_f64, 200.0);
     assert!((tiny / 2f64.powi(-200) - 1.0).abs() < 1e-14, "{tiny:e}");
 }
+
+/// Beyond the strategies table's last column (ν = 1000) a strategy's `error` is that column's
+/// figure times its documented growth: flat for `Exact` (the same figure at ν = 10⁴), ν-fold
+/// for `IntegerPower` (`n` roundings; ν integral, so no exponent rounding is added).
+#[test]
+fn strategy_errors_beyond_the_last_column() {
+    use phong::{Exact, IntegerPower, Power};
+    let exact = <Exact as Power<f32>>::error(1000.0);
+    assert!(exact > 0.0);
+    assert_eq!(<Exact as Power<f32>>::error(1e4), exact);
+    let integer = <IntegerPower as Power<f64>>::error(1000.0);
+    assert!(integer > 0.0);
+    assert_eq!(<IntegerPower as Power<f64>>::error(1e4), integer * 10.0);
+}
