@@ -349,3 +349,147 @@ fn strategy_errors_beyond_the_last_column() {
     assert!(integer > 0.0);
     assert_eq!(<IntegerPower as Power<f64>>::error(1e4), integer * 10.0);
 }
+
+/// Each strategy's `Power::error` at the strategies table's exponents is the precision page's
+/// figure — the largest of its row up to that column (at ν = 1 its own) — read here from the
+/// page itself: `Table` adds twice `Exact`'s figure (capped at 1) and takes the `Table<1024>`
+/// row scaled by `(1023/(SIZE − 1))²` where the page has no row of its own, `Naive<P>` is
+/// `P`'s, `Schlick` is the same in f64 as in f32, and `IntegerPower` off the integers adds the
+/// exponent's rounding `|ν − n|/(e·min(ν, n))`. The exhaustive sweeps take their bounds from
+/// `error`, so one that said 0 or 1 would make them wrong or vacuous.
+#[test]
+fn power_errors_are_the_pages_figures() {
+    use phong::{Exact, FastPow, IntegerPower, Naive, Power, Powf, Schlick, Table};
+    /// Relative: the crate reads the page's decimals at compile time with at most `k + |e|`
+    /// roundings (≤ 31 for these cells, e.g. `1.0e-29`), 31·ε/2 ≈ 3.4·10⁻¹⁵ relative.
+    const PARSE: f64 = 1e-14;
+    fn page(key: &str, k: usize) -> f64 {
+        let row = documented(key);
+        if k == 0 {
+            row[0]
+        } else {
+            row[1..=k].iter().copied().fold(0.0, f64::max)
+        }
+    }
+    fn close(what: &str, got: f64, want: f64) {
+        assert!(
+            (got - want).abs() <= PARSE * want,
+            "{what}: {got:e} vs the page's {want:e}"
+        );
+    }
+    let table = |key: &str, scale: f64, exact: &str, k: usize| {
+        (page(key, k) * scale * scale + 2.0 * page(exact, k)).min(1.0)
+    };
+    for (k, &nu) in STRATEGY_NUS.iter().enumerate() {
+        let n32 = nu as f32;
+        macro_rules! check {
+            ($p:ty, $t:ty, $nu:expr, $want:expr) => {
+                close(
+                    concat!(stringify!($p), " ", stringify!($t)),
+                    <$p as Power<$t>>::error($nu),
+                    $want,
+                )
+            };
+        }
+        for (key, got32, got64) in [
+            (
+                "Exact",
+                <Exact as Power<f32>>::error(n32),
+                <Exact as Power<f64>>::error(nu),
+            ),
+            (
+                "Powf",
+                <Powf as Power<f32>>::error(n32),
+                <Powf as Power<f64>>::error(nu),
+            ),
+            (
+                "IntegerPower",
+                <IntegerPower as Power<f32>>::error(n32),
+                <IntegerPower as Power<f64>>::error(nu),
+            ),
+            (
+                "FastPow",
+                <FastPow as Power<f32>>::error(n32),
+                <FastPow as Power<f64>>::error(nu),
+            ),
+        ] {
+            close(key, got32, page(&format!("`{key}` f32"), k));
+            close(key, got64, page(&format!("`{key}` f64"), k));
+        }
+        check!(Naive<Exact>, f32, n32, page("`Exact` f32", k));
+        check!(Naive<Exact>, f64, nu, page("`Exact` f64", k));
+        check!(Schlick, f32, n32, page("`Schlick` f32", k));
+        check!(Schlick, f64, nu, page("`Schlick` f32", k));
+        check!(
+            Table<256>,
+            f32,
+            n32,
+            table("`Table<256>` f32", 1.0, "`Exact` f32", k)
+        );
+        check!(
+            Table<1024>,
+            f32,
+            n32,
+            table("`Table<1024>` f32", 1.0, "`Exact` f32", k)
+        );
+        check!(
+            Table<1024>,
+            f64,
+            nu,
+            table("`Table<1024>` f64", 1.0, "`Exact` f64", k)
+        );
+        let scale = 1023.0 / 255.0;
+        check!(
+            Table<256>,
+            f64,
+            nu,
+            table("`Table<1024>` f64", scale, "`Exact` f64", k)
+        );
+    }
+    let rounding = 0.5 / (core::f64::consts::E * 40.5);
+    let want = page("`IntegerPower` f64", 4) + rounding;
+    close(
+        "IntegerPower ν = 40.5",
+        <IntegerPower as Power<f64>>::error(40.5),
+        want,
+    );
+    // ν < ½ rounds to n = 0: t⁰ = 1 against t^ν, anything in [0, 1].
+    let want = page("`IntegerPower` f64", 1) + 1.0;
+    let got = <IntegerPower as Power<f64>>::error(0.25);
+    close("IntegerPower ν = 0.25", got, want);
+}
+
+/// A strategy that does not measure itself claims an error of 1 (every power is in
+/// `[0, 1]`, so that always holds): `Power::error`'s default.
+#[test]
+fn an_unmeasured_power_claims_an_error_of_one() {
+    use phong::{Base, Power};
+    struct Square;
+    impl Power<f32> for Square {
+        type Prepared = ();
+        fn prepare(_: f32) {}
+        fn pow((): &(), base: Base<f32>) -> f32 {
+            base.cos * base.cos
+        }
+    }
+    assert_eq!(
+        Square::pow(&Square::prepare(2.0), Base::from_cos(0.5)),
+        0.25
+    );
+    assert_eq!(<Square as Power<f32>>::error(2.0), 1.0);
+}
+
+/// `Base`'s two constructors keep `cos + one_minus_cos = 1` (exactly, for these values) and
+/// clamp to `[0, 1]`.
+#[test]
+fn power_bases_from_either_side() {
+    use phong::Base;
+    let b = Base::from_one_minus_cos(0.25_f32);
+    assert_eq!((b.cos, b.one_minus_cos), (0.75, 0.25));
+    let b = Base::from_one_minus_cos(1.5_f64);
+    assert_eq!((b.cos, b.one_minus_cos), (0.0, 1.0));
+    let b = Base::from_cos(0.75_f64);
+    assert_eq!((b.cos, b.one_minus_cos), (0.75, 0.25));
+    let b = Base::from_cos(-0.5_f32);
+    assert_eq!((b.cos, b.one_minus_cos), (0.0, 1.0));
+}

@@ -13,7 +13,9 @@ use phong::{
     Spectrum, Vec3, ambient, blinn_phong, lambert, phong, reflect,
 };
 use support::dd::{self, Dd};
-use support::{Case, LightSpec, Rng, SourceSpec, eps, err_eps, reference, v, v64};
+use support::{
+    Case, LightSpec, Rng, STRATEGY_NUS, SourceSpec, documented, eps, err_eps, reference, v, v64,
+};
 
 /// Random samples per measured row (the table says 10⁶).
 const SAMPLES: usize = 1_000_000;
@@ -337,24 +339,6 @@ fn measure_catalogue<T: Real>() -> Worst {
 // The documented table, parsed from src/precision.md, and its enforcement.
 // ---------------------------------------------------------------------------------------
 
-const TABLE: &str = include_str!("../src/precision.md");
-
-/// The numeric cells of the table row whose first cell is `key`.
-fn documented(key: &str) -> Vec<f64> {
-    let row = TABLE
-        .lines()
-        .filter(|l| l.starts_with('|'))
-        .map(|l| {
-            l.split('|')
-                .map(str::trim)
-                .filter(|c| !c.is_empty())
-                .collect::<Vec<_>>()
-        })
-        .find(|cells| cells.first() == Some(&key))
-        .unwrap_or_else(|| panic!("src/precision.md has no row {key}"));
-    row[1..].iter().filter_map(|c| c.parse().ok()).collect()
-}
-
 /// Enforces one figure both ways: it must hold, and it must not be loose.
 fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
     let bound = documented(key)[column];
@@ -545,8 +529,6 @@ fn error_against_light_count() {
 // ---------------------------------------------------------------------------------------
 
 /// The exponents of the strategies table.
-const STRATEGY_NUS: [f64; 6] = [1.0, 5.0, 10.0, 40.0, 128.0, 1000.0];
-
 /// Bases: 2¹⁶ values of t spread uniformly over [0, 1], and 2¹⁶ values of h = x/ν with x in
 /// [0, 30], where the power falls from 1 to e^(−30) and a strategy's error shows.
 fn bases<T: Real>(nu: f64) -> Vec<phong::Base<T>> {

@@ -740,3 +740,28 @@ impl Case {
             })
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The crate's precision page, parsed here on its own (the crate reads it at compile time).
+// ---------------------------------------------------------------------------------------
+
+const PRECISION_PAGE: &str = include_str!("../../src/precision.md");
+
+/// The exponents of the page's strategies table, its columns in order.
+pub const STRATEGY_NUS: [f64; 6] = [1.0, 5.0, 10.0, 40.0, 128.0, 1000.0];
+
+/// The numeric cells of the page's table row whose first cell is `key`.
+pub fn documented(key: &str) -> Vec<f64> {
+    let row = PRECISION_PAGE
+        .lines()
+        .filter(|l| l.starts_with('|'))
+        .map(|l| {
+            l.split('|')
+                .map(str::trim)
+                .filter(|c| !c.is_empty())
+                .collect::<Vec<_>>()
+        })
+        .find(|cells| cells.first() == Some(&key))
+        .unwrap_or_else(|| panic!("src/precision.md has no row {key}"));
+    row[1..].iter().filter_map(|c| c.parse().ok()).collect()
+}
