@@ -453,6 +453,21 @@ fn power_errors_are_the_pages_figures() {
         <IntegerPower as Power<f64>>::error(40.5),
         want,
     );
+    // Table below ν = 1, where t^ν is not Lipschitz at 0: plus the last interval's
+    // `(1/(SIZE − 1))^ν`; at ν = 0 (t⁰ = 1 exactly) nothing is added.
+    let steep = (1.0_f64 / 255.0).sqrt();
+    let want = (page("`Table<256>` f32", 1) + steep + 2.0 * page("`Exact` f32", 1)).min(1.0);
+    close(
+        "Table<256> ν = ½",
+        <Table<256> as Power<f32>>::error(0.5),
+        want,
+    );
+    let want = (page("`Table<256>` f32", 0) + 2.0 * page("`Exact` f32", 0)).min(1.0);
+    close(
+        "Table<256> ν = 0",
+        <Table<256> as Power<f32>>::error(0.0),
+        want,
+    );
     // ν < ½ rounds to n = 0: t⁰ = 1 against t^ν, anything in [0, 1].
     let want = page("`IntegerPower` f64", 1) + 1.0;
     let got = <IntegerPower as Power<f64>>::error(0.25);
@@ -492,4 +507,27 @@ fn power_bases_from_either_side() {
     assert_eq!((b.cos, b.one_minus_cos), (0.75, 0.25));
     let b = Base::from_cos(-0.5_f32);
     assert_eq!((b.cos, b.one_minus_cos), (0.0, 1.0));
+}
+
+/// A `Table` covers `u = ν·h` up to `min(ν, 20)`: at the last entry it returns that entry
+/// (`(1 − h_max)^ν`, here `½⁴⁰` for ν = 40, `h_max = ½`), and past it exactly 0 — also within
+/// the first index step past the end, where an interpolation towards a missing entry would
+/// still give a fraction of the last value.
+#[test]
+fn a_table_is_zero_past_its_range() {
+    use phong::{Base, Power, Table};
+    let t = <Table<256> as Power<f32>>::prepare(40.0);
+    let last = Table::<256>::pow(&t, Base::from_one_minus_cos(0.5));
+    let want = 0.5_f32.powi(40);
+    assert!(
+        (last - want).abs() <= want * f32::EPSILON,
+        "{last:e} vs {want:e}"
+    );
+    for h in [0.501_f32, 0.502, 0.6, 1.0] {
+        assert_eq!(
+            Table::<256>::pow(&t, Base::from_one_minus_cos(h)),
+            0.0,
+            "h = {h}"
+        );
+    }
 }
