@@ -4,6 +4,9 @@
 //! their documented distributions. These are the statements the doc examples make, checked
 //! where the quick mutation profile (`.cargo/mutants.toml`) sees them.
 
+#[macro_use]
+#[path = "../checks/strategies.rs"]
+mod strategies;
 mod support;
 
 use phong::{Problem, Real, Rgb, Spectrum, Vec3, phong};
@@ -468,6 +471,11 @@ fn power_errors_are_the_pages_figures() {
         <Table<256> as Power<f32>>::error(0.0),
         want,
     );
+    // Schlick below ν = 1 goes to 0 like t/ν where t^ν stays large: unbounded below 1.
+    assert_eq!(<Schlick as Power<f32>>::error(0.5), 1.0);
+    assert_eq!(<Schlick as Power<f64>>::error(0.5), 1.0);
+    let want = page("`Schlick` f32", 0);
+    close("Schlick ν = 0", <Schlick as Power<f64>>::error(0.0), want);
     // ν < ½ rounds to n = 0: t⁰ = 1 against t^ν, anything in [0, 1].
     let want = page("`IntegerPower` f64", 1) + 1.0;
     let got = <IntegerPower as Power<f64>>::error(0.25);
@@ -530,4 +538,30 @@ fn a_table_is_zero_past_its_range() {
             "h = {h}"
         );
     }
+}
+
+/// Every strategy of the one list, in f32 and f64, stays within its `Power::error` at each of
+/// the strategies table's exponents on a quick sample (2¹¹ bases against the double-double
+/// power; `tests/reference.rs` measures the table's figures on 2¹⁷ and enforces them both
+/// ways). The f32 sweeps in `tests/exhaustive.rs` cannot see an f64-only loss.
+#[test]
+fn every_strategy_holds_its_error_on_a_sample() {
+    use phong::Power;
+    macro_rules! holds {
+        ($p:ty, $name:expr) => {
+            for nu in STRATEGY_NUS {
+                let (e32, e64) = (
+                    strategy_error::<f32, $p>(nu, 10),
+                    strategy_error::<f64, $p>(nu, 10),
+                );
+                let (b32, b64) = (
+                    <$p as Power<f32>>::error(nu as f32),
+                    <$p as Power<f64>>::error(nu),
+                );
+                assert!(e32 <= b32, "{} f32 ν = {nu}: {e32:e} > {b32:e}", $name);
+                assert!(e64 <= b64, "{} f64 ν = {nu}: {e64:e} > {b64:e}", $name);
+            }
+        };
+    }
+    for_each_power!(holds);
 }

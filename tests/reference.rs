@@ -14,7 +14,8 @@ use phong::{
 };
 use support::dd::{self, Dd};
 use support::{
-    Case, LightSpec, Rng, STRATEGY_NUS, SourceSpec, documented, eps, err_eps, reference, v, v64,
+    Case, LightSpec, Rng, STRATEGY_NUS, SourceSpec, documented, eps, err_eps, reference,
+    strategy_error, v, v64,
 };
 
 /// Random samples per measured row (the table says 10⁶).
@@ -528,44 +529,6 @@ fn error_against_light_count() {
 // The power strategies: maximum absolute error over t in [0, 1] for each documented ν.
 // ---------------------------------------------------------------------------------------
 
-/// The exponents of the strategies table.
-/// Bases: 2¹⁶ values of t spread uniformly over [0, 1], and 2¹⁶ values of h = x/ν with x in
-/// [0, 30], where the power falls from 1 to e^(−30) and a strategy's error shows.
-fn bases<T: Real>(nu: f64) -> Vec<phong::Base<T>> {
-    let n = 1 << 16;
-    let uniform = (0..=n).map(|i| phong::Base::from_cos(T::from_f64(f64::from(i) / f64::from(n))));
-    let highlight = (0..n).map(|i| {
-        phong::Base::from_one_minus_cos(T::from_f64(
-            30.0 * f64::from(i) / f64::from(n) / nu.max(1.0),
-        ))
-    });
-    uniform.chain(highlight).collect()
-}
-
-/// The largest `|P(t) − t^ν|` for the strategy `P`, exact against the input it uses: `1 − h`
-/// for the stable strategies, `t` itself for the naive ones.
-fn strategy_error<T: Real, P: Power<T>>(nu: f64) -> f64 {
-    let nu_t = T::from_f64(nu);
-    let prepared = P::prepare(nu_t);
-    let nu_dd = Dd::from(nu_t.to_f64());
-    let mut worst = 0.0f64;
-    for b in bases::<T>(nu) {
-        let got = P::pow(&prepared, b).to_f64();
-        assert!(
-            (0.0..=1.0).contains(&got),
-            "{} at {b:?}, ν = {nu}: {got}",
-            core::any::type_name::<P>()
-        );
-        let x = match P::HIGHLIGHT {
-            phong::Highlight::Stable => Dd::ONE - Dd::from(b.one_minus_cos.to_f64()),
-            phong::Highlight::Naive => Dd::from(b.cos.to_f64()),
-        };
-        let want = x.powf(nu_dd);
-        worst = worst.max((Dd::from(got) - want).to_f64().abs());
-    }
-    worst
-}
-
 /// Enforces one strategy row (absolute errors): every figure holds, none is looser than twice
 /// the measurement plus one ε of the type.
 fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
@@ -576,7 +539,7 @@ fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
         "{key}: one figure per ν"
     );
     for (nu, bound) in STRATEGY_NUS.into_iter().zip(documented) {
-        let measured = strategy_error::<T, P>(nu);
+        let measured = strategy_error::<T, P>(nu, 16);
         println!("{key} ν = {nu}: measured {measured:.2e}, documented {bound:.2e}");
         if std::env::var_os("PHONG_TABLE_REPORT").is_some() {
             continue;

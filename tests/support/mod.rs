@@ -765,3 +765,46 @@ pub fn documented(key: &str) -> Vec<f64> {
         .unwrap_or_else(|| panic!("src/precision.md has no row {key}"));
     row[1..].iter().filter_map(|c| c.parse().ok()).collect()
 }
+
+/// Bases as the evaluator makes them for the highlight formula `form`: `2^log2_n` values of
+/// t spread uniformly over [0, 1], and as many near the highlight, `h = x/ν` with x in
+/// [0, 30], where the power falls from 1 to e^(−30) and a strategy's error shows. The stable
+/// formula hands a strategy `h` itself (`Base::from_one_minus_cos`); the naive one the
+/// cosine `t = 1 − h` (`Base::from_cos`, whose `h = 1 − t` is then exact for `t ≥ ½`).
+fn bases<T: Real>(nu: f64, log2_n: u32, form: phong::Highlight) -> Vec<phong::Base<T>> {
+    let n = 1u32 << log2_n;
+    let uniform = (0..=n).map(|i| phong::Base::from_cos(T::from_f64(f64::from(i) / f64::from(n))));
+    let highlight = (0..n).map(move |i| {
+        let h = 30.0 * f64::from(i) / f64::from(n) / nu.max(1.0);
+        match form {
+            phong::Highlight::Stable => phong::Base::from_one_minus_cos(T::from_f64(h)),
+            phong::Highlight::Naive => phong::Base::from_cos(T::from_f64(1.0 - h)),
+        }
+    });
+    uniform.chain(highlight).collect()
+}
+
+/// The largest `|P(t) − t^ν|` for the strategy `P` over the [`bases`] for `log2_n`, exact
+/// (double-double) against the input it uses: `1 − h` for the stable strategies, `t` itself
+/// for the naive ones.
+pub fn strategy_error<T: Real, P: phong::Power<T>>(nu: f64, log2_n: u32) -> f64 {
+    let nu_t = T::from_f64(nu);
+    let prepared = P::prepare(nu_t);
+    let nu_dd = dd::Dd::from(nu_t.to_f64());
+    let mut worst = 0.0f64;
+    for b in bases::<T>(nu, log2_n, P::HIGHLIGHT) {
+        let got = P::pow(&prepared, b).to_f64();
+        assert!(
+            (0.0..=1.0).contains(&got),
+            "{} at {b:?}, ν = {nu}: {got}",
+            core::any::type_name::<P>()
+        );
+        let x = match P::HIGHLIGHT {
+            phong::Highlight::Stable => dd::Dd::ONE - dd::Dd::from(b.one_minus_cos.to_f64()),
+            phong::Highlight::Naive => dd::Dd::from(b.cos.to_f64()),
+        };
+        let want = x.powf(nu_dd);
+        worst = worst.max((dd::Dd::from(got) - want).to_f64().abs());
+    }
+    worst
+}
