@@ -581,6 +581,15 @@ fn fast_pow_keeps_the_smallest_normal_results() {
     let t64 = 2f64.powi(-1021);
     let p64 = FastPow::pow(&<FastPow as Power<f64>>::prepare(1.0), Base::from_cos(t64));
     assert!((p64 / t64 - 1.0).abs() < RELATIVE, "{p64:e}");
+    // 0^ν = 0 for ν > 0: the logarithm of t = 0 is garbage, selected away, also for small ν
+    // (where it would not be far enough below the normal range to vanish by itself).
+    for nu in [0.5_f32, 1.0, 40.0] {
+        let p = FastPow::pow(&<FastPow as Power<f32>>::prepare(nu), Base::from_cos(0.0));
+        assert_eq!(p, 0.0, "0^{nu}");
+        let nu = f64::from(nu);
+        let p = FastPow::pow(&<FastPow as Power<f64>>::prepare(nu), Base::from_cos(0.0));
+        assert_eq!(p, 0.0, "0^{nu} f64");
+    }
     let below = 2f32.powi(-127);
     let p = FastPow::pow(
         &<FastPow as Power<f32>>::prepare(1.0),
