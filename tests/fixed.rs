@@ -235,7 +235,7 @@ fn the_fuzz_oracle_holds_on_random_bytes() {
 
 /// A coordinate is limited after rounding to Q8.24: `64 − 2⁻²⁶` rounds to `2³⁰` units and is
 /// refused with its own value; `64 − 2⁻²⁴` is the largest point (`2³⁰ − 1` units). Points from
-/// raw units obey the same limit.
+/// raw units obey the same limit, and their error names the value in units of 1.
 #[test]
 fn points_are_limited_after_rounding() {
     use phong::{Field, Problem};
@@ -263,10 +263,9 @@ fn points_are_limited_after_rounding() {
             .problem(),
         Problem::NotFinite
     );
-    assert_eq!(
-        Point::from_raw([0, 0, -(1 << 30)]).unwrap_err().problem(),
-        limit
-    );
+    // The error names the coordinate's value: −2³⁰ units are −64.
+    let e = Point::from_raw([0, 0, -(1 << 30)]).unwrap_err();
+    assert_eq!((e.value(), e.problem()), (-64.0, limit));
     assert_eq!(
         Point::from_raw([0, 0, i32::MIN]).unwrap_err().index(),
         Some(2)

@@ -182,7 +182,8 @@ impl Point {
     /// A point from its Q8.24 coordinates (`1.0 = 2²⁴`).
     ///
     /// # Errors
-    /// A coordinate of magnitude `2³⁰` or more: [`Field::FixedPoint`], the value in units.
+    /// A coordinate of magnitude `2³⁰` or more: [`Field::FixedPoint`], with the coordinate's
+    /// value (`raw/2²⁴`, e.g. −64 for `−2³⁰`).
     ///
     /// ```
     /// use phong::fixed::Point;
