@@ -294,3 +294,67 @@ fn keep_lit_needs_light_that_arrives() {
         );
     }
 }
+
+/// Each compile-time effect set runs exactly its terms in fixed point too: on the accuracy
+/// example's first 32 scenes (attenuated point lights, shiny materials) every 8-bit output of
+/// `fixed::Shader::effects::<E>()` is within one step of the f64 evaluation with the same
+/// effect set — a diffuse-only set still lights, a set without attenuation does not attenuate.
+#[test]
+fn compile_time_effect_sets_match_the_float_path() {
+    let (specs, points) = (scenes(32), sphere_points(64));
+    let b = Built::<f64>::new(&specs, &points);
+    let (out, exact_out) = (
+        fixed::Output::new(&LedOutput::<f64>::new()).unwrap(),
+        LedOutput::<f64>::new(),
+    );
+    let eye64 = v::<f64>(EYE);
+    let eye = Point::new(eye64).unwrap();
+    macro_rules! compare {
+        ($e:ty, $name:expr) => {{
+            let mut counts = Counts::default();
+            let mut lit = false;
+            for (scene, m) in b.scenes().iter().zip(&b.materials) {
+                let shader = fixed::Shader::<3, 4>::new(scene, m)
+                    .unwrap()
+                    .effects::<$e>();
+                let float = scene.shader(m).effects::<$e>();
+                for &p in &b.points {
+                    let n = Direction::new(p).unwrap();
+                    let got = out.encode(shader.shade(Point::new(p).unwrap(), n, eye));
+                    let want = exact_out.encode(float.shade(p, p, eye64));
+                    lit |= want.iter().any(|&w| w > 8);
+                    counts.add(&got, &want);
+                }
+            }
+            assert_eq!(counts.worse, 0, "{}: {counts:?}", $name);
+            assert!(lit, "{}: nothing lit, the comparison would be empty", $name);
+        }};
+    }
+    for_each_compile_time_effect_set!(compare);
+}
+
+/// ν up to `SHININESS_LIMIT` (65 535, an integer) binds; above it is refused as too large.
+#[test]
+fn shininess_is_limited_to_its_largest_integer() {
+    use phong::{Field, Problem};
+    let lights = [Light::directional(Vec3::new(0.0_f64, 0.0, 1.0), Spectrum::splat(1.0)).unwrap()];
+    let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
+    let with = |nu: f64| {
+        let m = Material::new(
+            Spectrum::ZERO,
+            Spectrum::splat(0.5),
+            Spectrum::splat(0.5),
+            nu,
+        );
+        fixed::Shader::<3, 1>::new(&scene, &m.unwrap())
+    };
+    let limit = f64::from(fixed::SHININESS_LIMIT);
+    assert!(with(limit).is_ok());
+    for nu in [limit + 1.0, 70_000.0, 1e6] {
+        let e = with(nu).unwrap_err();
+        assert_eq!(
+            (e.field(), e.value(), e.problem()),
+            (Field::MaterialShininess, nu, Problem::TooLarge { limit })
+        );
+    }
+}

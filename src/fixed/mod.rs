@@ -465,7 +465,8 @@ fn coefficient(v: f64) -> Coefficient {
     #[allow(clippy::cast_sign_loss, reason = "clamped to 0..=24")]
     let mut e = (7 - k).clamp(0, max as i32) as u32;
     let scaled = |e: u32| v * f64::from(1u32 << 24) * f64::from(1u32 << e);
-    if e > 0 && scaled(e) + 0.5 >= f64::from(u32::MAX) {
+    // m = round(scaled(e)) reaches 2³² (one past u32) only within half a unit of it.
+    if e > 0 && scaled(e) + 0.5 >= 4_294_967_296.0 {
         e -= 1;
     }
     #[allow(
@@ -615,8 +616,9 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
             }
             #[allow(clippy::cast_sign_loss, reason = "positive")]
             let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31
+            // (`eye` is `None` unless the specular term is on.)
             let mut highlight = match eye {
-                Some((v, n_dot_v)) if fx.specular => {
+                Some((v, n_dot_v)) => {
                     let t = if self.blinn {
                         half_cosine(n, r, v)
                     } else {
@@ -658,4 +660,38 @@ fn half_cosine(n: [i32; 3], r: [i32; 3], v: [i32; 3]) -> i32 {
         (r[2] >> 1) + (v[2] >> 1),
     ];
     normalise(sum).map_or(0, |h| dot(n, h))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::coefficient;
+
+    /// `coefficient(v)` is `v` to half a unit of its 32-bit mantissa, with the mantissa's top
+    /// bit set (the largest exponent that keeps `m < 2³²`), also next to the rounding edge:
+    /// `2 − 2⁻⁴⁰` would round to `m = 2³²` at `e = 7` and takes `e = 6` (`m = 2³¹`), while
+    /// `(2³² − 1)·2⁻³¹` is exactly `m = 2³² − 1` at `e = 7`.
+    #[test]
+    fn coefficients_round_to_half_a_unit_with_a_full_mantissa() {
+        let edge = f64::from(u32::MAX) * 2f64.powi(-31);
+        for v in [
+            2.0 - 2f64.powi(-40),
+            edge,
+            0.3,
+            1.0,
+            1.5,
+            7.25,
+            63.0,
+            2.4e-4,
+        ] {
+            let c = coefficient(v);
+            let unit = 2f64.powi(-24 - i32::try_from(c.e).unwrap());
+            let back = f64::from(c.m) * unit;
+            assert!((back - v).abs() <= 0.5 * unit, "{v:e}: {c:?}");
+            assert!(c.m >= 1 << 31, "{v:e}: {c:?}");
+        }
+        let c = coefficient(2.0 - 2f64.powi(-40));
+        assert_eq!((c.m, c.e), (1 << 31, 6));
+        let c = coefficient(edge);
+        assert_eq!((c.m, c.e), (u32::MAX, 7));
+    }
 }
