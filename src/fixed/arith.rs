@@ -58,8 +58,10 @@ const KNOTS: [u32; 98] = {
     t
 };
 
-/// `⌊c²/2³²⌋` up to −1, for `c ≤ 2³¹ + 2¹⁶`: the square's high word from its 16-bit halves
-/// (`c² = a₁²·2³² + 2a₁a₀·2¹⁶ + a₀²`), in `(c²/2³² − 2, c²/2³²]`.
+/// `⌊c²/2³²⌋`, for `c ≤ 2³¹ + 2¹⁶`: the square's high word from its 16-bit halves
+/// (`c² = a₁²·2³² + 2a₁a₀·2¹⁶ + a₀²`). Exact: `⌊(A + ⌊B⌋)/2¹⁵⌋ = ⌊(A + B)/2¹⁵⌋` for an
+/// integer `A = a₁a₀` and `B = a₀²/2¹⁷` (checked over every such `c`; the error analyses
+/// of the callers allow it the window `(c²/2³² − 2, c²/2³²]`).
 #[inline(always)]
 pub(crate) const fn square(c: u32) -> u32 {
     let (a1, a0) = (c >> 16, c & 0xffff);
@@ -344,17 +346,29 @@ mod tests {
         assert!(worst < TOLERANCE, "worst {worst:e}");
     }
 
-    /// The square's high word is within its window, on the edges and a sweep.
+    /// The square's high word is exactly `⌊c²/2³²⌋`, on the edges and a sweep (every `c` up
+    /// to `2³¹ + 2¹⁶` when checked by hand: the identity in [`square`]'s doc).
     #[test]
-    fn square_is_within_two_units_below_the_exact_high_word() {
+    fn square_is_the_exact_high_word() {
         let top = (1u32 << 31) + (1 << 16);
         for c in (0..=top)
             .step_by(4099)
             .chain([0, 1, 0xffff, 1 << 16, 1 << 30, 1 << 31, top])
         {
             let exact = (u64::from(c) * u64::from(c)) >> 32;
-            let got = u64::from(square(c));
-            assert!(got <= exact && exact - got < 2, "{c}: {got} vs {exact}");
+            assert_eq!(u64::from(square(c)), exact, "{c}");
+        }
+    }
+
+    /// At each knot `X = k/128` the seed is the knot itself, `⌊2³⁰/√X⌋`, at most one unit
+    /// below the root: the Newton step from below must not go down (`X·g² < 1` adds
+    /// `g·(1 − X·g²)/2`), so the result is at least the knot.
+    #[test]
+    fn inverse_square_root_rises_from_a_seed_below_the_root() {
+        for k in 32..=127u32 {
+            let knot = u32::try_from(((1u128 << 67) / u128::from(k)).isqrt()).unwrap();
+            let got = inv_sqrt(k << 25);
+            assert!(got >= knot, "k = {k}: {got} below the seed {knot}");
         }
     }
 
