@@ -358,3 +358,33 @@ fn shininess_is_limited_to_its_largest_integer() {
         );
     }
 }
+
+/// A normal with an `i32::MIN` component (the only magnitude without a leading zero, halved
+/// before normalising) shades exactly like the same direction at half the scale, which
+/// takes the ordinary path: the halving must apply to every component.
+#[test]
+fn a_normal_at_the_integer_limit_shades_like_its_half() {
+    let lights = [
+        Light::directional(Vec3::new(-1.0_f64, 1.0, 0.5), Spectrum::splat(1.0)).unwrap(),
+        Light::directional(Vec3::new(-1.0, -0.3, 2.0), Spectrum::splat(1.0)).unwrap(),
+    ];
+    let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
+    let m = Material::new(
+        Spectrum::ZERO,
+        Spectrum::splat(0.5),
+        Spectrum::splat(0.5),
+        8.0,
+    )
+    .unwrap();
+    let shader = fixed::Shader::<3, 2>::new(&scene, &m).unwrap();
+    let (p, eye) = (
+        Point::new(Vec3::<f64>::ZERO).unwrap(),
+        Point::new(Vec3::new(-1.0, 0.5, 1.0)).unwrap(),
+    );
+    for (y, z) in [(1 << 30, 0), (-(1 << 29), 1 << 30), (12_345, -(1 << 30))] {
+        let limit = shader.shade(p, Direction::from_raw([i32::MIN, y, z]), eye);
+        let half = shader.shade(p, Direction::from_raw([-(1 << 30), y / 2, z / 2]), eye);
+        assert_eq!(limit, half, "({y}, {z})");
+        assert!(half[0] > 0, "({y}, {z}): lit");
+    }
+}
