@@ -388,3 +388,27 @@ fn a_normal_at_the_integer_limit_shades_like_its_half() {
         assert!(half[0] > 0, "({y}, {z}): lit");
     }
 }
+
+/// `fixed::Output::encode_rgbw` moves the common part `min(R, G, B)` to the white channel and
+/// encodes every band as `encode` does: the doc example, and the same as the float path's
+/// `LedOutput::encode_rgbw` (within one step) on a grid of lights.
+#[test]
+fn rgbw_output_moves_the_common_part_to_white() {
+    let led = LedOutput::<f64>::new();
+    let out = fixed::Output::new(&led).unwrap();
+    let one = fixed::ONE;
+    assert_eq!(out.encode_rgbw([one, one / 2, one / 4]), [191, 64, 0, 64]);
+    for r in (0..=one).step_by(one as usize / 7) {
+        for g in (0..=one).step_by(one as usize / 5) {
+            let b = one / 3;
+            let w = r.min(g).min(b);
+            let got = out.encode_rgbw([r, g, b]);
+            assert_eq!(got, out.encode([r - w, g - w, b - w, w]));
+            let q = |x: u32| f64::from(x) / f64::from(one);
+            let want = led.encode_rgbw(Spectrum::from([q(r), q(g), q(b)]));
+            for (a, e) in got.iter().zip(want) {
+                assert!(a.abs_diff(e) <= 1, "{r} {g} {b}: {got:?} vs {want:?}");
+            }
+        }
+    }
+}

@@ -434,6 +434,24 @@ mod tests {
         assert_eq!(power(0, 0), ONE_Q30);
     }
 
+    /// Just past the clamp the factor is at most 1, whatever the roundings.
+    #[test]
+    fn falloff_never_exceeds_one() {
+        // Just past the clamp, x = 1 + δ, the root's and the square's roundings can put
+        // 1/x above 1: the factor must still be at most 1 (Q31).
+        for c1 in [1e-9, 1e-8, 1e-7, 1e-6] {
+            let cq = [
+                super::super::coefficient(1.0),
+                super::super::coefficient(c1),
+                Coefficient::default(),
+            ];
+            for d in (0..1u32 << 26).step_by(997) {
+                let f = falloff(d, cq);
+                assert!(f <= ONE_Q31, "c1 = {c1:e}, d = {d}: {f}");
+            }
+        }
+    }
+
     /// The attenuation against f64 over distances and coefficients of the accepted ranges,
     /// small coefficients included: within `2·INV_SQRT_ERROR` (the reciprocal is the inverse
     /// square root squared) plus 2⁻²⁷ (the square's truncation, 2 units of Q28 on `1/Xn ≥ 1`)
