@@ -669,7 +669,8 @@ mod tests {
     /// `coefficient(v)` is `v` to half a unit of its 32-bit mantissa, with the mantissa's top
     /// bit set (the largest exponent that keeps `m < 2³²`), also next to the rounding edge:
     /// `2 − 2⁻⁴⁰` would round to `m = 2³²` at `e = 7` and takes `e = 6` (`m = 2³¹`), while
-    /// `(2³² − 1)·2⁻³¹` is exactly `m = 2³² − 1` at `e = 7`.
+    /// `(2³² − 1)·2⁻³¹` is exactly `m = 2³² − 1` at `e = 7`; next to 256 (`e = 0`) the mantissa
+    /// saturates.
     #[test]
     fn coefficients_round_to_half_a_unit_with_a_full_mantissa() {
         let edge = f64::from(u32::MAX) * 2f64.powi(-31);
@@ -693,5 +694,11 @@ mod tests {
         assert_eq!((c.m, c.e), (1 << 31, 6));
         let c = coefficient(edge);
         assert_eq!((c.m, c.e), (u32::MAX, 7));
+        // At e = 0 there is no coarser exponent: just below 256 the mantissa saturates at
+        // 2³² − 1, within one unit.
+        let top = 256.0 - 2f64.powi(-30);
+        let c = coefficient(top);
+        assert_eq!((c.m, c.e), (u32::MAX, 0));
+        assert!((f64::from(c.m) * 2f64.powi(-24) - top).abs() <= 2f64.powi(-24));
     }
 }
