@@ -10,31 +10,36 @@ const PAGE: &[u8] = include_bytes!("precision.md");
 /// The first `K` cells after the first of the table row `| key | …`, as numbers (a missing row
 /// or a cell that is not a number stops the build).
 pub(crate) const fn row<const K: usize>(key: &str) -> [f64; K] {
+    row_in(PAGE, key)
+}
+
+/// [`row`] in the text `page`: the first line that starts with `| key |`.
+const fn row_in<const K: usize>(page: &[u8], key: &str) -> [f64; K] {
     let key = key.as_bytes();
     let mut at = 0;
     loop {
         // At the start of a line: does it read "| key |"?
-        if at + key.len() + 4 > PAGE.len() {
+        if at + key.len() + 4 > page.len() {
             panic!("src/precision.md has no such row");
         }
-        if PAGE[at] == b'|' && PAGE[at + 1] == b' ' && starts_with(at + 2, key) {
+        if page[at] == b'|' && page[at + 1] == b' ' && starts_with(page, at + 2, key) {
             let end = at + 2 + key.len();
-            if PAGE[end] == b' ' && PAGE[end + 1] == b'|' {
-                return cells(end + 2);
+            if page[end] == b' ' && page[end + 1] == b'|' {
+                return cells(page, end + 2);
             }
         }
         // Next line.
-        while at < PAGE.len() && PAGE[at] != b'\n' {
+        while at < page.len() && page[at] != b'\n' {
             at += 1;
         }
         at += 1;
     }
 }
 
-const fn starts_with(at: usize, key: &[u8]) -> bool {
+const fn starts_with(page: &[u8], at: usize, key: &[u8]) -> bool {
     let mut i = 0;
     while i < key.len() {
-        if PAGE[at + i] != key[i] {
+        if page[at + i] != key[i] {
             return false;
         }
         i += 1;
@@ -43,20 +48,20 @@ const fn starts_with(at: usize, key: &[u8]) -> bool {
 }
 
 /// `K` numeric cells `| 1.5 | 3.1e-8 | …` from `at` (just after a `|`).
-const fn cells<const K: usize>(mut at: usize) -> [f64; K] {
+const fn cells<const K: usize>(page: &[u8], mut at: usize) -> [f64; K] {
     let mut out = [0.0; K];
     let mut k = 0;
     while k < K {
-        while PAGE[at] == b' ' {
+        while page[at] == b' ' {
             at += 1;
         }
-        let (value, next) = number(at);
+        let (value, next) = number(page, at);
         out[k] = value;
         at = next;
-        while PAGE[at] == b' ' {
+        while page[at] == b' ' {
             at += 1;
         }
-        if PAGE[at] != b'|' {
+        if page[at] != b'|' {
             panic!("src/precision.md: a cell is not a plain number");
         }
         at += 1;
@@ -66,11 +71,11 @@ const fn cells<const K: usize>(mut at: usize) -> [f64; K] {
 }
 
 /// A decimal `d[.d][e[-]d]` at `at`, and the index after it.
-const fn number(mut at: usize) -> (f64, usize) {
+const fn number(page: &[u8], mut at: usize) -> (f64, usize) {
     let (mut mantissa, mut digits, mut scale) = (0.0_f64, 0, 0_i32);
     let mut fraction = false;
     loop {
-        let c = PAGE[at];
+        let c = page[at];
         if c.is_ascii_digit() {
             mantissa = mantissa * 10.0 + (c - b'0') as f64;
             digits += 1;
@@ -87,15 +92,15 @@ const fn number(mut at: usize) -> (f64, usize) {
     if digits == 0 {
         panic!("src/precision.md: a cell is not a plain number");
     }
-    if PAGE[at] == b'e' {
+    if page[at] == b'e' {
         at += 1;
-        let negative = PAGE[at] == b'-';
+        let negative = page[at] == b'-';
         if negative {
             at += 1;
         }
         let mut e = 0;
-        while PAGE[at].is_ascii_digit() {
-            e = e * 10 + (PAGE[at] - b'0') as i32;
+        while page[at].is_ascii_digit() {
+            e = e * 10 + (page[at] - b'0') as i32;
             at += 1;
         }
         scale += if negative { -e } else { e };
@@ -210,6 +215,27 @@ mod tests {
         close(figures::EXACT[0][1], 3.1e-8);
         close(figures::EXACT[0][0], 1.0e-29);
         close(figures::SCHLICK[5], 2.3e-1);
+    }
+
+    /// The reader on pages made for it: the row is the first *line* that starts with
+    /// exactly `| key |` — not a line where the key is only a prefix of the first cell, nor
+    /// one where `| key |` appears later in the line — and its cells are plain decimals
+    /// with an optional fraction and exponent, spaces around them.
+    #[test]
+    fn reads_the_first_line_that_starts_with_the_key() {
+        let page =
+            b"intro | k | 9 |\n| k2 | 8 | 8 |\n| k 7 | 6 |\n| k | 1.5 | 25e-2 | 3e2 |\n| k | 7 |\n";
+        assert_eq!(super::row_in::<3>(page, "k"), [1.5, 0.25, 300.0]);
+        assert_eq!(super::row_in::<2>(page, "k2"), [8.0, 8.0]);
+        let last = b"| a | 1 |\n| b |  0.125  |";
+        assert_eq!(super::row_in::<1>(last, "b"), [0.125]);
+        assert_eq!(super::row_in::<1>(last, "a"), [1.0]);
+        let long = b"| a | 1 |\n| a longer key | 2 |";
+        assert_eq!(super::row_in::<1>(long, "a longer key"), [2.0]);
+        let (value, next) = super::number(b"12.5e-1 |", 0);
+        assert_eq!((value, next), (1.25, 7));
+        assert_eq!(super::number(b"3e12|", 0), (3e12, 4));
+        assert_eq!(super::number(b"7.|", 0), (7.0, 2));
     }
 
     #[test]
