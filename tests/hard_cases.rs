@@ -1253,3 +1253,22 @@ fn a_lane_slow_for_two_reasons_is_redone() {
         out[0]
     );
 }
+
+/// A Blinn–Phong half vector too short for the direct path (`r + v` is `10⁻²⁰` long: its
+/// square underflows) is the lane's only reason to be redone, and the robust form finds it:
+/// `h = normalize(r + v) = x`, so with ν = 1 and white `R_s` the result is `n·h = n_x` — not
+/// the 0 of a half vector taken as missing.
+#[test]
+fn a_half_vector_too_short_for_the_direct_path_is_redone() {
+    let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), white()).unwrap()];
+    let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+    let m = Material::new(Spectrum::ZERO, Spectrum::ZERO, white(), 1.0)
+        .unwrap()
+        .with_specular_model(Specular::BlinnPhong);
+    let n = Vec3::new(0.6_f32, 0.0, 0.8).normalize();
+    /// Absolute: the stable `1 − cos` rounds `|n − h|²`, `|n|² + |h|²` and their quotient (each
+    /// half an ulp, on `h ≈ 0.4`) and the power its result: a few ε, far from the lost 0.6.
+    const TOLERANCE: f32 = 4.0 * f32::EPSILON;
+    let out = scene.shade(&m, Vec3::ZERO, n, Vec3::new(1e-20, 0.0, -1.0));
+    assert!((out[0] - n.x).abs() <= TOLERANCE, "{} vs {}", out[0], n.x);
+}
