@@ -1272,3 +1272,24 @@ fn a_half_vector_too_short_for_the_direct_path_is_redone() {
     let out = scene.shade(&m, Vec3::ZERO, n, Vec3::new(1e-20, 0.0, -1.0));
     assert!((out[0] - n.x).abs() <= TOLERANCE, "{} vs {}", out[0], n.x);
 }
+
+/// A term set with the specular term but not the diffuse one (`Terms<false, false, true,
+/// true>`) gives the attenuated highlight alone: bit for bit what the full model gives for the
+/// same material without ambient and diffuse reflectance (whose products are then `+0`).
+#[test]
+fn a_specular_only_term_set_gives_the_highlight_alone() {
+    use phong::Terms;
+    let a = Attenuation::clamped(1.0_f64, 0.2, 0.05).unwrap();
+    let light = lamp(Vec3::new(1.0, 0.5, 2.0), a);
+    let scene = Scene::new(Spectrum::splat(0.3), &light).unwrap();
+    let m = shiny::<f64>(20.0);
+    let bare = Material::new(Spectrum::ZERO, Spectrum::ZERO, m.specular(), 20.0).unwrap();
+    let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(-0.9, -0.4, 2.0));
+    let only = scene
+        .shader(&m)
+        .effects::<Terms<false, false, true, true>>()
+        .shade(p, n, eye);
+    let want = scene.shade(&bare, p, n, eye);
+    assert!(want[0] > 0.01, "the eye is in the highlight: {}", want[0]);
+    assert_eq!(only, want);
+}
