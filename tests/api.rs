@@ -292,7 +292,8 @@ fn vector_arithmetic_is_componentwise() {
 
 /// `Real::exp` for f64 is finite up to and including `709.782712893384` (`ln(MAX)` rounded,
 /// whose exponential `1.797693134862273·10³⁰⁸` is still below `MAX`) and `+∞` above it — the
-/// documented overflow edge, checked on both sides and at the edge itself against libm.
+/// documented overflow edge, checked on both sides and at the edge itself against libm — and
+/// normal down to `−1022·ln 2`, 0 below.
 #[test]
 fn exp_f64_overflows_exactly_above_ln_max() {
     let edge = 709.782_712_893_384_f64;
@@ -312,6 +313,15 @@ fn exp_f64_overflows_exactly_above_ln_max() {
     ] {
         assert_eq!(Real::exp(above), f64::INFINITY, "exp({above:e})");
     }
+    // The other end: down to −1022·ln 2 the result is normal (there `2^k` is `2⁻¹⁰²²`, whose
+    // half would be subnormal), below it 0.
+    for x in [-708.396_418_532_264_f64, -708.3, -708.2, -708.05] {
+        let got = Real::exp(x);
+        let ulp = f64::from_bits(got.to_bits() + 1) - got;
+        assert!(got >= f64::MIN_POSITIVE, "exp({x}) = {got:e}");
+        assert!((got - libm::exp(x)).abs() <= ulp, "exp({x}) = {got:e}");
+    }
+    assert_eq!(Real::exp(-708.4_f64), 0.0);
 }
 
 /// `Real::one_minus_pow` at its documented edges: `(1 − h)^ν` is 0 at `h = 1` for every
