@@ -295,7 +295,7 @@ fn vector_arithmetic_is_componentwise() {
 /// documented overflow edge, checked on both sides and at the edge itself against libm — and
 /// normal down to `−1022·ln 2`, 0 below.
 #[test]
-fn exp_f64_overflows_exactly_above_ln_max() {
+fn exp_f64_at_both_ends_of_its_range() {
     let edge = 709.782_712_893_384_f64;
     let at = Real::exp(edge);
     assert!(at.is_finite(), "{at:e}");
