@@ -577,18 +577,19 @@ fn every_strategy_holds_its_error_on_a_sample() {
 }
 
 /// `FastPow` returns results down to the smallest normal number and 0 only below it: at
-/// ν = 1 a base of `2⁻¹²⁵` (f32) or `2⁻¹⁰²¹` (f64) comes back as itself, to the strategy's
-/// relative accuracy (its polynomials, `10⁻⁹`, and the product `ν·log₂ t`).
+/// ν = 1 a base of `1.5·2⁻¹²⁶` (f32) or `1.5·2⁻¹⁰²²` (f64), in the lowest binade, comes back
+/// as itself, to the strategy's relative accuracy (its polynomials, `10⁻⁹`, and the product
+/// `ν·log₂ t`).
 #[test]
 fn fast_pow_keeps_the_smallest_normal_results() {
     use phong::{Base, FastPow, Power};
     /// Relative: the degree-7 `2^f` and the atanh series are within `2·10⁻⁹`; f32's own
     /// rounding of `ν·log₂e·ln t ≈ −125` moves `2^y` by up to `125·ε·ln 2 ≈ 10⁻⁵`.
     const RELATIVE: f64 = 2e-5;
-    let t32 = 2f32.powi(-125);
+    let t32 = 1.5 * 2f32.powi(-126);
     let p32 = FastPow::pow(&<FastPow as Power<f32>>::prepare(1.0), Base::from_cos(t32));
     assert!((f64::from(p32 / t32) - 1.0).abs() < RELATIVE, "{p32:e}");
-    let t64 = 2f64.powi(-1021);
+    let t64 = 1.5 * 2f64.powi(-1022);
     let p64 = FastPow::pow(&<FastPow as Power<f64>>::prepare(1.0), Base::from_cos(t64));
     assert!((p64 / t64 - 1.0).abs() < RELATIVE, "{p64:e}");
     // 0^ν = 0 for ν > 0: the logarithm of t = 0 is garbage, selected away, also for small ν
