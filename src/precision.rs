@@ -238,6 +238,13 @@ mod tests {
         assert_eq!(super::number(b"7.|", 0), (7.0, 2));
     }
 
+    /// A page without the row stops with the reader's own message (in the crate: the build).
+    #[test]
+    #[should_panic(expected = "src/precision.md has no such row")]
+    fn a_missing_row_is_reported_as_such() {
+        let _: [f64; 1] = super::row_in(b"| a | 1 |\n| b | 2 |\n", "c");
+    }
+
     #[test]
     fn strategy_error_takes_the_worst_column_up_to_nu() {
         let row = [0.0, 1.0, 3.0, 2.0, 5.0, 4.0];
