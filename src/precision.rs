@@ -242,7 +242,7 @@ mod tests {
     #[test]
     #[should_panic(expected = "src/precision.md has no such row")]
     fn a_missing_row_is_reported_as_such() {
-        let _: [f64; 1] = super::row_in(b"| a | 1 |\n| b | 2 |\n", "c");
+        let _: [f64; 1] = super::row_in(b"| a | 1 |\n| b | 2 |", "c");
     }
 
     #[test]
