@@ -72,13 +72,13 @@ const fn cells<const K: usize>(page: &[u8], mut at: usize) -> [f64; K] {
 
 /// A decimal `d[.d][e[-]d]` at `at`, and the index after it.
 const fn number(page: &[u8], mut at: usize) -> (f64, usize) {
-    let (mut mantissa, mut digits, mut scale) = (0.0_f64, 0, 0_i32);
+    let (mut mantissa, mut any_digit, mut scale) = (0.0_f64, false, 0_i32);
     let mut fraction = false;
     loop {
         let c = page[at];
         if c.is_ascii_digit() {
             mantissa = mantissa * 10.0 + (c - b'0') as f64;
-            digits += 1;
+            any_digit = true;
             if fraction {
                 scale -= 1;
             }
@@ -89,7 +89,7 @@ const fn number(page: &[u8], mut at: usize) -> (f64, usize) {
         }
         at += 1;
     }
-    if digits == 0 {
+    if !any_digit {
         panic!("src/precision.md: a cell is not a plain number");
     }
     if page[at] == b'e' {
@@ -236,6 +236,7 @@ mod tests {
         assert_eq!((value, next), (1.25, 7));
         assert_eq!(super::number(b"3e12|", 0), (3e12, 4));
         assert_eq!(super::number(b"7.|", 0), (7.0, 2));
+        assert_eq!(super::number(b".5|", 0), (0.5, 2));
     }
 
     /// A page without the row stops with the reader's own message (in the crate: the build).
