@@ -237,6 +237,9 @@ mod tests {
         assert_eq!(super::number(b"3e12|", 0), (3e12, 4));
         assert_eq!(super::number(b"7.|", 0), (7.0, 2));
         assert_eq!(super::number(b".5|", 0), (0.5, 2));
+        // An integer is read without scaling: 17 digits, where ×10 then ÷10 would round.
+        let (big, _) = super::number(b"34423483389004869|", 0);
+        assert_eq!(big, 34_423_483_389_004_868.0);
     }
 
     /// A page without the row stops with the reader's own message (in the crate: the build).
