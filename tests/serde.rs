@@ -124,6 +124,12 @@ fn invalid_data_is_an_error_naming_the_field_and_the_value() {
         e.contains("invalid value: string \"shiny\", expected a number"),
         "{e}"
     );
+    // Bands that are no list: the error says what was expected.
+    let e = error::<Material<f32, 3>>(&m(r#""red""#, "1"));
+    assert!(
+        e.contains("invalid type: string \"red\", expected a list of 3 numbers"),
+        "{e}"
+    );
     // Wrong band count.
     let e = error::<Material<f32, 3>>(&m("[0.5, 0.5]", "1"));
     assert!(
