@@ -42,16 +42,22 @@ impl Counts {
     }
 }
 
+/// The default LED output step of both paths, and the accuracy example's eye (fixed and f64).
+fn outputs_and_eye() -> (fixed::Output, LedOutput<f64>, Point, Vec3<f64>) {
+    let eye64 = v::<f64>(EYE);
+    (
+        fixed::Output::new(&LedOutput::<f64>::new()).unwrap(),
+        LedOutput::<f64>::new(),
+        Point::new(eye64).unwrap(),
+        eye64,
+    )
+}
+
 /// The accuracy example's 512 scenes × 256 sphere points × 3 bands.
 fn scene_set() -> Counts {
     let (specs, points) = (scenes(512), sphere_points(256));
     let b = Built::<f64>::new(&specs, &points);
-    let (out, exact_out) = (
-        fixed::Output::new(&LedOutput::<f64>::new()).unwrap(),
-        LedOutput::<f64>::new(),
-    );
-    let eye64 = v::<f64>(EYE);
-    let eye = Point::new(eye64).unwrap();
+    let (out, exact_out, eye, eye64) = outputs_and_eye();
     let mut counts = Counts::default();
     for (scene, m) in b.scenes().iter().zip(&b.materials) {
         let shader = fixed::Shader::<3, 4>::new(scene, m).unwrap();
@@ -303,12 +309,7 @@ fn keep_lit_needs_light_that_arrives() {
 fn compile_time_effect_sets_match_the_float_path() {
     let (specs, points) = (scenes(32), sphere_points(64));
     let b = Built::<f64>::new(&specs, &points);
-    let (out, exact_out) = (
-        fixed::Output::new(&LedOutput::<f64>::new()).unwrap(),
-        LedOutput::<f64>::new(),
-    );
-    let eye64 = v::<f64>(EYE);
-    let eye = Point::new(eye64).unwrap();
+    let (out, exact_out, eye, eye64) = outputs_and_eye();
     macro_rules! compare {
         ($e:ty, $name:expr) => {{
             let mut counts = Counts::default();
