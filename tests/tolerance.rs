@@ -10,9 +10,12 @@ mod support;
 mod strategies;
 
 use phong::case::{Case, Region};
-use phong::{Falloff, Light, Material, Normalizer, Power, Real, Scene, Source, Vec3, strategy};
+use phong::{
+    Effects, Falloff, Highlight, Light, Material, Normalizer, Power, Real, Rgb, Scene, Source,
+    Specular, Vec3, strategy,
+};
 use support::dd::Dd;
-use support::{LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
+use support::{LightSpec, MaterialSpec, SourceSpec, documented, draw, reference, runner, v64};
 
 /// Draws per strategy in the validity test (the 10⁵).
 const DRAWS: usize = 100_000;
@@ -332,4 +335,392 @@ fn tolerance_holds_against_the_reference_f32() {
 #[test]
 fn tolerance_holds_against_the_reference_f64() {
     tolerance_holds::<f64>();
+}
+
+// ---------------------------------------------------------------------------------------
+// `Shader::bound`, `tolerance` and `check` are the formulas their docs state.
+// ---------------------------------------------------------------------------------------
+
+/// A case's parts, for hand-built cases as well as drawn ones.
+struct Parts<T> {
+    ambient: Rgb<T>,
+    lights: Vec<Light<T, 3>>,
+    material: Material<T, 3>,
+    point: Vec3<T>,
+    normal: Vec3<T>,
+    eye: Vec3<T>,
+}
+
+impl<T: Real> Parts<T> {
+    fn of(case: &Case<T, 3>) -> Self {
+        Self {
+            ambient: case.ambient(),
+            lights: case.lights().to_vec(),
+            material: *case.material(),
+            point: case.point(),
+            normal: case.normal(),
+            eye: case.eye(),
+        }
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The page's highlight figure `H(ν)` as `Shader::tolerance` documents it: the row of the next
+/// tabulated ν, beyond the last row grown like `√ν` (stable) or `ν` (naive).
+fn highlight_figure(form: Highlight, nu: f64) -> f64 {
+    let rows = [
+        "ν = 1",
+        "ν = 10",
+        "ν = 100",
+        "ν = 1000",
+        "ν = 10000",
+        "ν = 100000",
+    ];
+    let at = [1.0, 10.0, 100.0, 1e3, 1e4, 1e5];
+    let figure = |key: &str| {
+        let row = documented(key);
+        match form {
+            Highlight::Stable => row[0],
+            Highlight::Naive => row[1].max(row[2]),
+        }
+    };
+    match at.iter().position(|&a| nu <= a) {
+        Some(i) => figure(rows[i]),
+        None => {
+            let grown = match form {
+                Highlight::Stable => (nu / 1e5).sqrt(),
+                Highlight::Naive => nu / 1e5,
+            };
+            figure(rows[5]) * grown
+        }
+    }
+}
+
+/// `(tolerance, B)` per band as the docs of `Shader::tolerance` and `Shader::bound` state them,
+/// from the page's figures, `P::error`, `R::error` and the terms `on`, in f64.
+fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> [[f64; 3]; 2] {
+    let eps = T::EPSILON.to_f64();
+    let col = usize::from(eps < 1e-10); // the page's f32 or f64 column
+    let figure = |key: &str| documented(key)[col];
+    let k = (R::error() / (figure("`Vec3::normalize`") * eps)).max(1.0);
+    let s = figure("`Scene::shade`, random scenes").max(figure("`Scene::shade`, hard cases"));
+    let nu = c.material.shininess().to_f64();
+    let used = |x: Rgb<T>, on: bool| x.0.map(|v| if on { v.to_f64() } else { 0.0 });
+    let (ia, ra) = (
+        used(c.ambient, true),
+        used(c.material.ambient(), on.ambient),
+    );
+    let (rd, rw) = (
+        used(c.material.diffuse(), on.diffuse),
+        used(c.material.specular(), on.specular),
+    );
+    let mut bound: [f64; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
+    let (mut specular, mut switchable) = ([0.0; 3], [0.0; 3]);
+    let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
+    let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
+    // Within this of grazing the highlight may switch; for 0 < ν < 1 a cosine error of ε·k·S
+    // becomes (ε·k·S)^ν.
+    let grazing = 2.0 * k * eps * figure("`lambert`");
+    let steep = if nu > 0.0 && nu < 1.0 {
+        (eps * k * s).powf(nu)
+    } else {
+        0.0
+    };
+    for light in &c.lights {
+        let (r, f) = match *light.source() {
+            Source::Directional { towards_light } => (v64(towards_light), 1.0),
+            Source::Point {
+                position,
+                attenuation,
+            } => match c.point.direction_to(position) {
+                None => continue, // a light at P adds nothing
+                Some((r, d)) if on.attenuation => (v64(r), attenuation.factor(d).to_f64()),
+                Some((r, _)) => (v64(r), 1.0),
+            },
+        };
+        let switch = match n {
+            Some(n) if on.specular => {
+                let cos = dot(n, r);
+                let half = v.is_some_and(|v| {
+                    let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
+                    c.material.specular_model() == Specular::BlinnPhong && dot(h, h).sqrt() < 0.1
+                });
+                if cos.abs() <= grazing || half {
+                    1.0
+                } else if cos > 0.0 {
+                    steep
+                } else {
+                    0.0
+                }
+            }
+            _ => 0.0,
+        };
+        let il = used(light.intensity(), true);
+        for i in 0..3 {
+            bound[i] += f * il[i] * (rd[i] + rw[i]);
+            specular[i] += f * il[i] * rw[i];
+            switchable[i] += f * il[i] * rw[i] * switch;
+        }
+    }
+    // The spacing of subnormals, 4 + 4L times.
+    let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * c.lights.len() as f64);
+    let finite = c.point.is_finite() && c.normal.is_finite() && c.eye.is_finite();
+    if !finite {
+        return [[tiny; 3], bound];
+    }
+    let geometry = eps * k * (s + highlight_figure(P::HIGHLIGHT, nu));
+    let power = P::error(c.material.shininess());
+    let tolerance =
+        core::array::from_fn(|i| geometry * bound[i] + power * specular[i] + switchable[i] + tiny);
+    [tolerance, bound]
+}
+
+/// The crate rounds its f64 figures to `T` (½ ε) after summing them in another order (at most
+/// 64 lights, 2⁻⁵³ each, far below ε of f32 and within 2ε of f64 for the few terms of a band),
+/// and the products of a light that underflow may round differently: 2ε relative and one
+/// subnormal spacing.
+fn same_figure<T: Real>(what: &str, got: T, want: f64) {
+    let slack = 2.0 * T::EPSILON.to_f64() * want.abs() + (T::MIN_POSITIVE * T::EPSILON).to_f64();
+    support::assert_close(what, got.to_f64(), want, slack);
+}
+
+fn compare<T: Real, P: Power<T>, R: Normalizer<T>, E: phong::Selection>(c: &Parts<T>, name: &str) {
+    let scene = Scene::new(c.ambient, &c.lights).expect("a valid scene");
+    let shader = scene
+        .shader(&c.material)
+        .power::<P>()
+        .normalizer::<R>()
+        .effects::<E>();
+    let [tolerance, bound] = stated::<T, P, R>(c, shader.terms());
+    let (got_t, got_b) = (
+        shader.tolerance(c.point, c.normal, c.eye),
+        shader.bound(c.point),
+    );
+    for i in 0..3 {
+        same_figure(&format!("{name}: B[{i}]"), got_b[i], bound[i]);
+        same_figure(&format!("{name}: tolerance[{i}]"), got_t[i], tolerance[i]);
+    }
+}
+
+/// Every knob pair of the one list with the run-time selection and every compile-time set.
+fn compare_everywhere<T: Real>(c: &Parts<T>, what: &str) {
+    macro_rules! with_knobs {
+        ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+            macro_rules! with_set {
+                ($e:ty, $ename:expr) => {
+                    compare::<T, $p, $r, $e>(
+                        c,
+                        &format!("{what}, {} + {}, {}", $pname, $rname, $ename),
+                    );
+                };
+            }
+            for_each_effect_set!(with_set);
+        };
+    }
+    for_each_power_and_normalizer!(with_knobs);
+}
+
+/// A unit vector in the plane of `n` and the x axis at the given cosine to `n` = +z.
+fn at_cosine(cos: f64) -> [f64; 3] {
+    [(1.0 - cos * cos).sqrt(), 0.0, cos]
+}
+
+/// Hand-built cases for the branches the drawn ones reach rarely or never: each cosine
+/// against the grazing limit, a short half vector under either model, ν in `(0, 1)` in front
+/// and behind, ν beyond the last tabulated row, a light at the point, a dark scene (the
+/// tolerance is the subnormal spacing alone), and non-finite geometry.
+fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
+    let v = |a: [f64; 3]| Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]));
+    let rgb = |a: f64, b: f64, c: f64| Rgb::from([a, b, c].map(T::from_f64));
+    let sun = |towards: [f64; 3]| Light::directional(v(towards), rgb(1.0, 0.5, 2.0)).unwrap();
+    let lamp = |at: [f64; 3], c: [f64; 3], opengl: bool| {
+        let c = c.map(T::from_f64);
+        let a = if opengl {
+            phong::Attenuation::opengl(c[0], c[1], c[2])
+        } else {
+            phong::Attenuation::clamped(c[0], c[1], c[2])
+        };
+        Light::point(v(at), rgb(0.7, 1.5, 0.25), a.unwrap()).unwrap()
+    };
+    let material = |nu: f64, blinn: bool| {
+        let m = Material::new(
+            rgb(0.2, 0.4, 0.1),
+            rgb(0.6, 0.3, 0.5),
+            rgb(0.4, 0.9, 0.7),
+            T::from_f64(nu),
+        )
+        .unwrap();
+        if blinn {
+            m.with_specular_model(Specular::BlinnPhong)
+        } else {
+            m
+        }
+    };
+    let parts = |lights: Vec<Light<T, 3>>, m: Material<T, 3>, eye: [f64; 3]| Parts {
+        ambient: rgb(0.3, 0.1, 0.6),
+        lights,
+        material: m,
+        point: Vec3::ZERO,
+        normal: v([0.0, 0.0, 2.0]),
+        eye: v(eye),
+    };
+    let mirror = |r: [f64; 3]| [-r[0], -r[1], r[2]]; // about n = +z
+    let front = at_cosine(0.6);
+    let mut cases: Vec<(String, Parts<T>)> = [
+        (
+            "a directional light in front",
+            parts(vec![sun(front)], material(40.0, false), mirror(front)),
+        ),
+        (
+            "clamped and OpenGL lamps at f < 1, Blinn–Phong",
+            parts(
+                vec![
+                    lamp([0.0, 0.0, 2.0], [1.0, 0.5, 0.25], false),
+                    lamp([2.0, 0.0, 2.0], [0.5, 0.0, 0.5], true),
+                ],
+                material(10.0, true),
+                [0.0, 1.0, 3.0],
+            ),
+        ),
+        (
+            "a light behind",
+            parts(
+                vec![sun(at_cosine(-0.3))],
+                material(0.5, false),
+                [0.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "ν in (0, 1), in front",
+            parts(vec![sun(front)], material(0.5, false), mirror(front)),
+        ),
+        (
+            "ν = 0",
+            parts(vec![sun(front)], material(0.0, false), mirror(front)),
+        ),
+        (
+            "a light in the tangent plane",
+            parts(
+                vec![sun(at_cosine(0.0))],
+                material(40.0, false),
+                [0.0, 0.0, 1.0],
+            ),
+        ),
+        (
+            "a light at the point and one in front",
+            parts(
+                vec![lamp([0.0, 0.0, 0.0], [1.0, 0.0, 1.0], false), sun(front)],
+                material(40.0, false),
+                mirror(front),
+            ),
+        ),
+        (
+            "Blinn–Phong with the eye opposite the light (short half vector)",
+            parts(
+                vec![sun(front)],
+                material(40.0, true),
+                [-front[0], 0.0, -front[2]],
+            ),
+        ),
+        (
+            "Phong with the eye opposite the light",
+            parts(
+                vec![sun(front)],
+                material(40.0, false),
+                [-front[0], 0.0, -front[2]],
+            ),
+        ),
+        (
+            "Blinn–Phong with the eye towards the light (long half vector)",
+            parts(vec![sun(front)], material(40.0, true), front),
+        ),
+        (
+            "a dark scene of three lights",
+            Parts {
+                ambient: Rgb::ZERO,
+                lights: vec![sun(front), sun(front), sun(front)],
+                material: Material::new(Rgb::ZERO, Rgb::ZERO, Rgb::ZERO, T::from_f64(40.0))
+                    .unwrap(),
+                point: Vec3::ZERO,
+                normal: Vec3::Z,
+                eye: Vec3::Z,
+            },
+        ),
+    ]
+    .into_iter()
+    .map(|(n, c)| (n.to_string(), c))
+    .collect();
+    // Every tabulated ν, between two rows, and beyond the last.
+    for nu in [1.0, 3.0, 10.0, 100.0, 1e3, 1e4, 5e4, 1e5, 4e5] {
+        cases.push((
+            format!("ν = {nu}"),
+            parts(vec![sun(front)], material(nu, false), mirror(front)),
+        ));
+    }
+    // Cosines at multiples of the grazing limit 2kε·lambert (k = 1 and FastInvSqrt's k).
+    let eps = T::EPSILON.to_f64();
+    let limit = 2.0 * eps * documented("`lambert`")[usize::from(eps < 1e-10)];
+    let fast_k = <phong::FastInvSqrt as Normalizer<T>>::error()
+        / (documented("`Vec3::normalize`")[usize::from(eps < 1e-10)] * eps);
+    for k in [1.0, fast_k] {
+        for m in [0.5, 0.9, 1.2, 1.6, 2.5] {
+            let cos = m * k * limit;
+            cases.push((
+                format!("a light at cos {cos:e} ({m} × the grazing limit for k = {k})"),
+                parts(
+                    vec![sun(at_cosine(cos)), sun(at_cosine(-cos))],
+                    material(40.0, false),
+                    [0.0, 0.0, 1.0],
+                ),
+            ));
+        }
+    }
+    // Non-finite geometry, one vector at a time.
+    for (which, bad) in [("point", 0), ("normal", 1), ("eye", 2)] {
+        for x in [f64::NAN, f64::INFINITY] {
+            let mut c = parts(
+                vec![sun(front), lamp([1.0, 1.0, 1.0], [1.0, 1.0, 0.0], false)],
+                material(40.0, false),
+                mirror(front),
+            );
+            let broken = Vec3::new(T::ONE, T::from_f64(x), T::ONE);
+            match bad {
+                0 => c.point = broken,
+                1 => c.normal = broken,
+                _ => c.eye = broken,
+            }
+            cases.push((format!("a {x} in the {which}"), c));
+        }
+    }
+    cases
+}
+
+/// Drawn cases per scalar for the formula check (every region, a few hundred of each).
+const FORMULA_CASES: usize = 2_000;
+
+fn tolerance_is_its_formula<T: Real>() {
+    for (what, c) in hand_cases::<T>() {
+        compare_everywhere(&c, &what);
+    }
+    let mut r = runner();
+    let cases = strategy::case::<T, 3>();
+    for i in 0..FORMULA_CASES {
+        compare_everywhere(
+            &Parts::of(&draw(&cases, &mut r)),
+            &format!("drawn case {i}"),
+        );
+    }
+}
+
+#[test]
+fn bound_and_tolerance_are_their_documented_formulas_f32() {
+    tolerance_is_its_formula::<f32>();
+}
+
+#[test]
+fn bound_and_tolerance_are_their_documented_formulas_f64() {
+    tolerance_is_its_formula::<f64>();
 }
