@@ -112,8 +112,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// - `C`, the model's conditioning: where a light grazes the surface (`|n̂·r̂| ≤ 2k·ε`
     ///   times the `lambert` figure) the highlight may switch either way, and so may
     ///   Blinn–Phong's where `‖r̂ + v̂‖ < 0.1`: their whole specular term `f·I·R_w` is allowed;
-    ///   for `0 < ν < 1` (`x^ν` is not Lipschitz at 0) `f·I·R_w·(ε·k·S)^ν`; plus the spacing of
-    ///   subnormals per operation.
+    ///   for `0 < ν < 1` (`x^ν` is not Lipschitz at 0) `f·I·R_w·(ε·k·S)^ν`; plus `4 + 4L`
+    ///   spacings of subnormals `MIN_POSITIVE·ε` for `L` lights (one per operation of a band's
+    ///   sum, for results that underflow).
     ///
     /// For validated data and finite geometry; with non-finite geometry the bands are 0 or the
     /// ambient part exactly, and the tolerance is the subnormal spacing only. Checked over 10⁵
@@ -207,11 +208,10 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         if !finite {
             return ([tiny; N], budget.bound);
         }
-        let col = column::<T>();
         let nu = self.bound.shininess;
-        let s = figures::SHADE_RANDOM[col].max(figures::SHADE_HARD[col]);
-        let geometry =
-            eps * normaliser_factor::<T, R>() * (s + highlight(P::HIGHLIGHT, nu.to_f64()));
+        let geometry = eps
+            * normaliser_factor::<T, R>()
+            * (evaluator_figure::<T>() + highlight(P::HIGHLIGHT, nu.to_f64()));
         let power = P::error(nu);
         let tolerance = core::array::from_fn(|i| {
             geometry * budget.bound[i] + power * budget.specular[i] + budget.switchable[i] + tiny
@@ -242,7 +242,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         // For 0 < ν < 1, a cosine error of ε·k·S becomes (ε·k·S)^ν.
         let nu = b.shininess.to_f64();
         let steep = if nu > 0.0 && nu < 1.0 {
-            libm::pow(eps * k * figures::SHADE_RANDOM[col], nu)
+            libm::pow(eps * k * evaluator_figure::<T>(), nu)
         } else {
             0.0
         };
@@ -287,6 +287,13 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         }
         budget
     }
+}
+
+/// `S`: the evaluator's figure for `T`, the larger of the page's random-scene and hard-case
+/// rows.
+fn evaluator_figure<T: Real>() -> f64 {
+    let col = column::<T>();
+    figures::SHADE_RANDOM[col].max(figures::SHADE_HARD[col])
 }
 
 /// `k`: how much larger the normaliser `R`'s direction error is than the exact one's (at

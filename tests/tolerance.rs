@@ -724,3 +724,85 @@ fn bound_and_tolerance_are_their_documented_formulas_f32() {
 fn bound_and_tolerance_are_their_documented_formulas_f64() {
     tolerance_is_its_formula::<f64>();
 }
+
+/// `Shader::check` accepts a band within `their_error·ε·B + tolerance` of phong's value and
+/// rejects one outside (or NaN), naming the first such band with the figures of its docs.
+#[test]
+fn check_accepts_within_both_tolerances_and_names_the_first_band_outside() {
+    let lights = [
+        Light::directional(Vec3::new(0.3, 0.0, 1.0), Rgb::from([1.0, 0.5, 2.0])).unwrap(),
+        Light::point(
+            Vec3::new(1.0, 1.0, 2.0),
+            Rgb::from([0.5, 1.0, 0.25]),
+            phong::Attenuation::clamped(1.0, 0.5, 0.25).unwrap(),
+        )
+        .unwrap(),
+    ];
+    let scene = Scene::new(Rgb::from([0.1, 0.2, 0.3]), &lights).unwrap();
+    let m = Material::new(Rgb::splat(0.3), Rgb::splat(0.5), Rgb::splat(0.4), 40.0).unwrap();
+    let shader = scene.shader(&m);
+    let (p, n, e) = (
+        Vec3::ZERO,
+        Vec3::new(0.0, 0.0, 2.0),
+        Vec3::new(-0.5, 0.1, 1.0),
+    );
+    let ours = shader.shade(p, n, e);
+    let (tolerance, b) = (shader.tolerance(p, n, e), shader.bound(p));
+    let their_error = 4.0;
+    let unit = |i: usize| f64::EPSILON * b[i];
+    let allowed = |i: usize| their_error * unit(i) + tolerance[i];
+    // Band 1 off by `share` of what is allowed (band 2 by 3 times that when `both`).
+    let off = |share: f64, both: bool| {
+        let mut theirs = ours;
+        theirs[1] += share * allowed(1);
+        if both {
+            theirs[2] -= 3.0 * share * allowed(2);
+        }
+        shader.check(p, n, e, theirs, their_error)
+    };
+    assert!(shader.check(p, n, e, ours, 0.0).is_ok());
+    assert!(off(0.98, false).is_ok(), "within both tolerances");
+    assert!(off(-0.98, false).is_ok(), "within both tolerances, below");
+    // Without their allowance, only phong's own tolerance is left.
+    let mut theirs = ours;
+    theirs[1] += 1.02 * tolerance[1];
+    assert!(shader.check(p, n, e, theirs, 0.0).is_err());
+    theirs[1] = ours[1] + 0.98 * tolerance[1];
+    assert!(shader.check(p, n, e, theirs, 0.0).is_ok());
+    let wrong = off(1.02, true).unwrap_err();
+    let theirs = ours[1] + 1.02 * allowed(1);
+    // The fields in units of ε·B, formed from the rounded f64 values: a few ulps.
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    assert_eq!(
+        (wrong.band, wrong.phong, wrong.theirs, wrong.bound),
+        (1, ours[1], theirs, b[1])
+    );
+    assert!(
+        close(wrong.difference, (theirs - ours[1]).abs() / unit(1)),
+        "{wrong:?}"
+    );
+    assert!(
+        close(wrong.phong_error, tolerance[1] / unit(1)),
+        "{wrong:?}"
+    );
+    assert_eq!(wrong.their_error, their_error);
+    assert_eq!((wrong.point, wrong.normal, wrong.eye), (p, n, e));
+    let said = wrong.to_string();
+    assert!(said.starts_with("band 1 differs: phong "), "{said}");
+    assert!(
+        said.contains(&format!("by {:.3e} ε·B", wrong.difference)),
+        "{said}"
+    );
+    // Band 2 alone is reported once band 1 agrees; a NaN never agrees.
+    let mut theirs = ours;
+    theirs[2] += 2.0 * allowed(2);
+    assert_eq!(
+        shader.check(p, n, e, theirs, their_error).unwrap_err().band,
+        2
+    );
+    theirs[0] = f64::NAN;
+    assert_eq!(
+        shader.check(p, n, e, theirs, their_error).unwrap_err().band,
+        0
+    );
+}
