@@ -55,15 +55,16 @@ pub(crate) trait Source {
     /// An index drawn with the given weights; smaller words pick earlier entries.
     fn pick(&mut self, weights: &[u32]) -> usize {
         let total: u64 = weights.iter().map(|&w| u64::from(w)).sum();
+        // x < total: the index is that of the first running sum above x, always in range.
         let x = (u64::from(self.word()) * total) >> 32;
-        let mut sum = 0;
-        for (i, &w) in weights.iter().enumerate() {
-            sum += u64::from(w);
-            if x < sum {
-                return i;
-            }
-        }
-        weights.len() - 1
+        weights
+            .iter()
+            .scan(0, |sum, &w| {
+                *sum += u64::from(w);
+                Some(*sum)
+            })
+            .take_while(|&sum| sum <= x)
+            .count()
     }
 
     /// `true` with probability `percent`/100; `false` for a word of 0.
@@ -416,5 +417,63 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
         normal: to_t(normal * scale),
         eye: to_t(eye * scale),
         region,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Source, Words};
+
+    const HALF: u32 = 1 << 31;
+
+    #[test]
+    fn words_map_to_the_documented_values() {
+        let mut s = Words::new(&[0, HALF, u32::MAX, HALF, 3 << 30]);
+        assert_eq!(s.unit(), 0.0);
+        assert_eq!(s.unit(), 0.5);
+        assert_eq!(s.unit(), 1.0 - 1.0 / 4_294_967_296.0);
+        assert_eq!(s.range(2.0, 6.0), 4.0);
+        // e^(¾·ln 10⁴) through libm's log and exp: within a few ulps.
+        assert!((s.log_range(1.0, 1e4) - 1e3).abs() <= 1e3 * 8.0 * f64::EPSILON);
+        // Exhausted: zeros, the low end.
+        assert_eq!((s.word(), s.range(2.0, 6.0)), (0, 2.0));
+    }
+
+    #[test]
+    fn signed_words_cover_minus_one_to_one() {
+        let mut s = Words::new(&[0, 1 << 30, HALF, u32::MAX, HALF - 1]);
+        assert_eq!(s.signed(), 0.0);
+        assert_eq!(s.signed(), 0.5);
+        assert_eq!(s.signed(), -1.0);
+        assert_eq!(s.signed(), -1.0 / 2_147_483_648.0);
+        assert_eq!(s.signed(), 1.0 - 1.0 / 2_147_483_648.0);
+    }
+
+    /// `pick` splits the words into ranges proportional to the weights, the smallest words
+    /// first: with weights 1, 2, 1 the words below ¼ pick 0, below ¾ pick 1, the rest 2.
+    #[test]
+    fn pick_splits_the_words_by_weight() {
+        let quarter = 1 << 30;
+        let cases = [
+            (0, 0),
+            (quarter - 1, 0),
+            (quarter, 1),
+            (3 * quarter - 1, 1),
+            (3 * quarter, 2),
+            (u32::MAX, 2),
+        ];
+        for (word, index) in cases {
+            assert_eq!(
+                Words::new(&[word]).pick(&[1, 2, 1]),
+                index,
+                "word {word:#x}"
+            );
+        }
+        // A zero weight is never picked.
+        assert_eq!(Words::new(&[quarter]).pick(&[1, 0, 3]), 2);
+        // chance(p): the top p % of the words.
+        let top = |percent: u64| u32::try_from(((100 - percent) << 32).div_ceil(100)).unwrap();
+        assert!(!Words::new(&[0]).chance(10) && !Words::new(&[top(10) - 1]).chance(10));
+        assert!(Words::new(&[top(10)]).chance(10) && Words::new(&[u32::MAX]).chance(10));
     }
 }
