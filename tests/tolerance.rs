@@ -174,6 +174,295 @@ fn cases_reach_their_regions_with_the_documented_weights() {
     assert!((share(directional, all_lights) - 0.30).abs() <= SHARE_TOLERANCE);
 }
 
+/// Samples of one drawn quantity, against the distribution the module table documents.
+#[derive(Default)]
+struct Sample {
+    values: Vec<f64>,
+}
+
+/// A mean within 2 % of its range's width: every checked statistic has at least 4000
+/// samples, whose mean has a standard error of at most 0.29·w/√4000 = 0.0046·w for a uniform
+/// draw of width w, so 2 % is over four of them (the draws are seeded: the figures are the
+/// same on every run). Moving an end of a documented range by a tenth of its width moves the
+/// mean by 5 %.
+const MEAN_TOLERANCE: f64 = 0.02;
+
+/// Samples a statistic needs (see [`MEAN_TOLERANCE`]).
+const MIN_SAMPLES: usize = 4_000;
+
+impl Sample {
+    fn add(&mut self, x: f64) {
+        self.values.push(x);
+    }
+
+    /// Uniform in `[lo, hi)`: every value inside, the mean in the middle.
+    #[track_caller]
+    fn uniform(&self, what: &str, lo: f64, hi: f64) {
+        let v = &self.values;
+        assert!(v.len() >= MIN_SAMPLES, "{what}: only {} samples", v.len());
+        let (min, max) = v
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        assert!(
+            min >= lo && max <= hi,
+            "{what}: drawn in [{min}, {max}], documented [{lo}, {hi})"
+        );
+        let width = hi - lo;
+        assert!(
+            (mean - (lo + hi) / 2.0).abs() <= MEAN_TOLERANCE * width,
+            "{what}: mean {mean}, documented uniform in [{lo}, {hi})"
+        );
+        // Both ends are reached: the extremes are within 1 % of the width of them.
+        assert!(
+            min - lo <= 0.01 * width && hi - max <= 0.01 * width,
+            "{what}: [{min}, {max}]"
+        );
+    }
+
+    /// The share of the samples that are `true`.
+    #[track_caller]
+    fn share(&self, what: &str, documented: f64) {
+        let v = &self.values;
+        assert!(v.len() >= MIN_SAMPLES, "{what}: only {} samples", v.len());
+        let share = v.iter().sum::<f64>() / v.len() as f64;
+        assert!(
+            (share - documented).abs() <= SHARE_TOLERANCE,
+            "{what}: drawn {share}, documented {documented}"
+        );
+    }
+}
+
+/// Named samples.
+#[derive(Default)]
+struct Samples(std::collections::BTreeMap<&'static str, Sample>);
+
+impl Samples {
+    fn add(&mut self, what: &'static str, x: f64) {
+        self.0.entry(what).or_default().add(x);
+    }
+    fn flag(&mut self, what: &'static str, x: bool) {
+        self.add(what, f64::from(u8::from(x)));
+    }
+    fn get(&self, what: &str) -> &Sample {
+        &self.0[what]
+    }
+}
+
+/// `a × b`.
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `‖a‖`, scaled so that its squares neither overflow nor underflow.
+fn norm(a: [f64; 3]) -> f64 {
+    let big = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if big == 0.0 {
+        return 0.0;
+    }
+    let u = a.map(|x| x / big);
+    big * dot(u, u).sqrt()
+}
+
+/// Every band of a spectrum: the all-zero share, and the bands of the others.
+fn spectrum_sample(s: &mut Samples, zero: &'static str, bands: &'static str, x: Rgb<f64>) {
+    let all_zero = x.0.iter().all(|&b| b == 0.0);
+    s.flag(zero, all_zero);
+    if !all_zero {
+        x.0.iter().for_each(|&b| s.add(bands, b));
+    }
+}
+
+/// Every row of the module table of `phong::case` and of its list of what every region
+/// draws, measured on 10⁵ f64 cases (f64: no rounding blurs where a value came from).
+#[test]
+fn cases_draw_the_documented_distributions() {
+    let mut r = runner();
+    let cases = strategy::case::<f64, 3>();
+    let mut s = Samples::default();
+    let ln = f64::ln;
+    for _ in 0..DRAWS {
+        let case = draw(&cases, &mut r);
+        let region = case.region();
+        let scaled = region == Region::Scale;
+        let (p, n, e) = (v64(case.point()), v64(case.normal()), v64(case.eye()));
+        let n_hat = n.map(|x| x / norm(n));
+        let m = case.material();
+        let nu = m.shininess();
+        let lights = case.lights();
+        if region == Region::ManyLights {
+            s.add("lights, many-lights region", lights.len() as f64);
+        } else {
+            s.add("lights, other regions", lights.len() as f64);
+        }
+        if region == Region::Highlight {
+            s.add("ln ν, highlight region", ln(nu));
+        } else {
+            let integer = nu >= 1.0 && nu <= 64.0 && nu.fract() == 0.0;
+            let (zero, steep, large) = (nu == 0.0, nu > 0.0 && nu < 1.0, nu > 200.0);
+            s.flag("ν = 0", zero);
+            s.flag("ν in (0, 1)", steep);
+            s.flag("ν in {1, …, 64}", integer);
+            s.flag("ν in (200, 10⁴]", large);
+            if integer {
+                s.add("ν, the integers", nu);
+            } else if steep {
+                s.add("ν, the draws in (0, 1)", nu);
+            } else if large {
+                s.add("ln ν, above 200", ln(nu));
+            } else if !zero {
+                s.add("ν in [1, 200]", nu);
+            }
+        }
+        spectrum_sample(&mut s, "ambient all zero", "ambient bands", case.ambient());
+        for (zero, bands, x) in [
+            ("R_a all zero", "R_a bands", m.ambient()),
+            ("R_d all zero", "R_d bands", m.diffuse()),
+            ("R_w all zero", "R_w bands", m.specular()),
+        ] {
+            spectrum_sample(&mut s, zero, bands, x);
+        }
+        if !scaled {
+            s.add("ln |normal|", ln(norm(n)));
+            p.iter().for_each(|&x| s.add("point coordinates", x));
+            let to_eye = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
+            s.add("eye distance", norm(to_eye));
+        } else {
+            // |normal| = 10^k · 10^(±2), k uniform in ±305 for f64.
+            s.add("log10 |normal|, scale region", norm(n).log10());
+        }
+        for (i, l) in lights.iter().enumerate() {
+            spectrum_sample(
+                &mut s,
+                "intensity all zero",
+                "intensity bands",
+                l.intensity(),
+            );
+            let r = match *l.source() {
+                Source::Directional { towards_light } => v64(towards_light),
+                Source::Point {
+                    position,
+                    attenuation: a,
+                } => {
+                    let q = v64(position);
+                    let to = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+                    let d = norm(to);
+                    if region == Region::NearFar {
+                        s.add("ln light distance, near-far region", ln(d));
+                    } else if !scaled {
+                        s.add("light distance", d);
+                    }
+                    let c = [a.constant(), a.linear(), a.quadratic()];
+                    let none = c == [1.0, 0.0, 0.0] && a.falloff() == Falloff::Clamped;
+                    s.flag("no attenuation", none);
+                    s.flag("OpenGL attenuation", a.falloff() == Falloff::OpenGl);
+                    if a.falloff() == Falloff::OpenGl {
+                        s.flag("OpenGL c0 at its floor 0.05", c[0] == 0.05);
+                        if c[0] > 0.05 {
+                            s.add("OpenGL c0 above the floor", c[0]);
+                        }
+                        for (x, zero, values) in
+                            [(c[1], "c1 = 0", "c1 ≠ 0"), (c[2], "c2 = 0", "c2 ≠ 0")]
+                        {
+                            s.flag(zero, x == 0.0);
+                            if x != 0.0 {
+                                s.add(values, x);
+                            }
+                        }
+                    } else if !none && c[0] != 0.0 {
+                        s.add("clamped c0 ≠ 0", c[0]);
+                    }
+                    to.map(|x| x / d)
+                }
+            };
+            if i > 0 {
+                continue;
+            }
+            let cos = dot(n_hat, r);
+            if region == Region::Grazing {
+                let exact = cos.abs() < 1e-12; // an offset of 0, up to rounding
+                s.flag("grazing offset 0", exact);
+                if !exact {
+                    s.add("log10 |grazing offset|", cos.abs().log10());
+                    s.flag("grazing offset above the plane", cos > 0.0);
+                }
+            }
+            if region == Region::Highlight {
+                assert!(cos > 0.0, "the highlight's light is in front: cos {cos}");
+                // The eye leaves the mirror direction at tan θ = √(x/ν), x uniform in [0, 4).
+                let mirror = n_hat.map(|x| 2.0 * cos * x);
+                let mirror = [mirror[0] - r[0], mirror[1] - r[1], mirror[2] - r[2]];
+                let v = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
+                let tan = norm(cross(v, mirror)) / dot(v, mirror);
+                s.add("ν·tan²θ of the eye, highlight region", nu * tan * tan);
+            }
+        }
+    }
+    let get = |what| s.get(what);
+    get("lights, other regions").uniform("lights, other regions", 1.0, 4.0);
+    get("lights, many-lights region").uniform("lights, many-lights region", 16.0, 64.0);
+    get("ln ν, highlight region").uniform("ln ν, highlight region", ln(50.0), ln(1e5));
+    for (what, share) in [
+        ("ν = 0", 0.10),
+        ("ν in (0, 1)", 0.05),
+        ("ν in {1, …, 64}", 0.10),
+        ("ν in (200, 10⁴]", 0.15),
+    ] {
+        get(what).share(what, share);
+    }
+    get("ν, the integers").uniform("ν, the integers", 1.0, 64.0);
+    // (0, 1) starts at 10⁻³, the smallest drawn.
+    get("ν, the draws in (0, 1)").uniform("ν, the draws in (0, 1)", 1e-3, 1.0);
+    get("ln ν, above 200").uniform("ln ν, above 200", ln(200.0), ln(1e4));
+    get("ν in [1, 200]").uniform("ν in [1, 200]", 1.0, 200.0);
+    for (zero, bands, hi) in [
+        ("ambient all zero", "ambient bands", 1.0),
+        ("R_a all zero", "R_a bands", 1.0),
+        ("R_d all zero", "R_d bands", 1.0),
+        ("R_w all zero", "R_w bands", 1.0),
+        ("intensity all zero", "intensity bands", 2.0),
+    ] {
+        get(zero).share(zero, 0.10);
+        get(bands).uniform(bands, 0.0, hi);
+    }
+    get("ln |normal|").uniform("ln |normal|", ln(1e-2), ln(1e2));
+    get("point coordinates").uniform("point coordinates", -10.0, 10.0);
+    // The eye's distance is drawn in [0.5, 50); the point's rounding to f64 moves it by ulps.
+    get("eye distance").uniform("eye distance", 0.5 - 1e-12, 50.0 + 1e-12);
+    get("light distance").uniform("light distance", 0.5 - 1e-12, 20.0 + 1e-12);
+    get("ln light distance, near-far region").uniform(
+        "ln light distance, near-far region",
+        ln(1e-4) - 1e-9,
+        ln(1e6) + 1e-9,
+    );
+    // 10^k with k uniform in ±(308 − 3), times a length in 10^(±2).
+    get("log10 |normal|, scale region").uniform("log10 |normal|, scale region", -307.0, 307.0);
+    // Clamped 40 %, OpenGL 30 %, none 30 %, and a clamped draw of three zeros (25 % each)
+    // becomes no attenuation too: 0.3 + 0.4/64.
+    get("no attenuation").share("no attenuation", 0.3 + 0.4 / 64.0);
+    get("OpenGL attenuation").share("OpenGL attenuation", 0.3);
+    // c0 drawn in [0, 2), 0 with 25 %, then raised to 0.05: 0.25 + 0.75·0.05/2.
+    get("OpenGL c0 at its floor 0.05").share("OpenGL c0 at its floor 0.05", 0.25 + 0.75 * 0.025);
+    get("OpenGL c0 above the floor").uniform("OpenGL c0 above the floor", 0.05, 2.0);
+    get("clamped c0 ≠ 0").uniform("clamped c0 ≠ 0", 0.0, 2.0);
+    for (zero, values) in [("c1 = 0", "c1 ≠ 0"), ("c2 = 0", "c2 ≠ 0")] {
+        get(zero).share(zero, 0.25);
+        get(values).uniform(values, 0.0, 1.0);
+    }
+    get("grazing offset 0").share("grazing offset 0", 0.20);
+    get("log10 |grazing offset|").uniform("log10 |grazing offset|", -8.0 - 1e-6, -2.0 + 1e-6);
+    get("grazing offset above the plane").share("grazing offset above the plane", 0.5);
+    get("ν·tan²θ of the eye, highlight region").uniform(
+        "ν·tan²θ of the eye, highlight region",
+        0.0,
+        4.0 + 1e-6,
+    );
+}
+
 // ---------------------------------------------------------------------------------------
 // The tolerance against the double-double reference.
 // ---------------------------------------------------------------------------------------
