@@ -20,10 +20,16 @@
 //! | [`ManyLights`](Region::ManyLights) | 10 % | 16–64 lights |
 //!
 //! In every region: lights are positional (70 %) or directional, with clamped (40 %), OpenGL
-//! (30 %) or no attenuation; coefficients in `[0, 1]` and intensities in `[0, 2]`, each
-//! spectrum all zero with 10 % probability; ν is drawn in `[1, 200]` (60 %), `{1, …, 64}`
-//! (10 %), `[200, 10⁴]` (15 %), `(0, 1)` (5 %) or 0 (10 %) outside the highlight region;
-//! Blinn–Phong 30 %; normals of length `10⁻²…10²`.
+//! (30 %, `c0 ≥ 0.05`) or no attenuation (30 %; a clamped draw of three zero coefficients is
+//! none too), each coefficient 0 with 25 % probability, else `c0` in `[0, 2)`, `c1`, `c2` in
+//! `[0, 1)`; material coefficients in `[0, 1)` and intensities in `[0, 2)`, each spectrum all
+//! zero with 10 % probability; ν is drawn in `[1, 200)` (60 %), `{1, …, 64}` (10 %),
+//! `[200, 10⁴)` log-uniform (15 %), `[10⁻³, 1)` (5 %) or 0 (10 %) outside the highlight region;
+//! Blinn–Phong 30 %; normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
+//! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
+//! highlight region ν is log-uniform and the eye leaves the mirror direction at
+//! `tan θ = √(x/ν)`, `x` uniform in `[0, 4)`.
 
 use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 

@@ -402,6 +402,25 @@ fn cases_draw_the_documented_distributions() {
             }
         }
     }
+    // The strategies for single values draw from the same generator.
+    let (vectors, lights) = (strategy::vector::<f64>(), strategy::lights::<f64, 3>(8));
+    for _ in 0..DRAWS / 4 {
+        // 10^k times a direction, k uniform in [−1, 1] (80 %) or in ±305 (20 %).
+        let k = norm(v64(draw(&vectors, &mut r))).log10();
+        s.flag("a vector beyond 10^±1", k.abs() > 1.0 + 1e-12);
+        if k.abs() > 1.0 + 1e-12 {
+            s.add("log10 |vector| beyond 10^±1", k);
+        } else {
+            s.add("log10 |vector| within 10^±1", k);
+        }
+        let ls = draw(&lights, &mut r);
+        s.add("lights(8)", ls.len() as f64);
+        for l in &ls {
+            if let Source::Point { position, .. } = *l.source() {
+                s.add("light(): distance from the origin", norm(v64(position)));
+            }
+        }
+    }
     let get = |what| s.get(what);
     get("lights, other regions").uniform("lights, other regions", 1.0, 4.0);
     get("lights, many-lights region").uniform("lights, many-lights region", 16.0, 64.0);
@@ -456,6 +475,16 @@ fn cases_draw_the_documented_distributions() {
     get("grazing offset 0").share("grazing offset 0", 0.20);
     get("log10 |grazing offset|").uniform("log10 |grazing offset|", -8.0 - 1e-6, -2.0 + 1e-6);
     get("grazing offset above the plane").share("grazing offset above the plane", 0.5);
+    // Of the 20 %, those with |k| ≤ 1 count as within: 2/610 of them.
+    get("a vector beyond 10^±1").share("a vector beyond 10^±1", 0.2 * (1.0 - 2.0 / 610.0));
+    get("log10 |vector| within 10^±1").uniform("log10 |vector| within 10^±1", -1.0, 1.0);
+    get("log10 |vector| beyond 10^±1").uniform("log10 |vector| beyond 10^±1", -305.0, 305.0);
+    get("lights(8)").uniform("lights(8)", 0.0, 8.0);
+    get("light(): distance from the origin").uniform(
+        "light(): distance from the origin",
+        0.5 - 1e-12,
+        20.0 + 1e-12,
+    );
     get("ν·tan²θ of the eye, highlight region").uniform(
         "ν·tan²θ of the eye, highlight region",
         0.0,
