@@ -428,7 +428,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Source, Words};
+    use super::{Source, Vec3, Words, tangent};
 
     const HALF: u32 = 1 << 31;
 
@@ -481,5 +481,29 @@ mod tests {
         let top = |percent: u64| u32::try_from(((100 - percent) << 32).div_ceil(100)).unwrap();
         assert!(!Words::new(&[0]).chance(10) && !Words::new(&[top(10) - 1]).chance(10));
         assert!(Words::new(&[top(10)]).chance(10) && Words::new(&[u32::MAX]).chance(10));
+    }
+
+    /// `tangent` gives a unit vector orthogonal to `n` also where the drawn direction is
+    /// (anti)parallel to `n` and an axis must serve: `n` along each axis, with words that draw
+    /// that very axis (0 words draw `+z`).
+    #[test]
+    fn a_tangent_is_a_unit_vector_orthogonal_to_n() {
+        let most = i32::MAX as u32;
+        let cases = [
+            (Vec3::X, [most, 0, 0]),
+            (-Vec3::X, [most, 0, 0]),
+            (Vec3::Y, [0, most, 0]),
+            (Vec3::Z, [0, 0, 0]),
+            (Vec3::new(0.6, 0.8, 0.0), [0, 0, 0]),
+            (Vec3::new(0.0, 0.6, 0.8), [1 << 29, 3 << 28, 1 << 30]),
+        ];
+        for (n, words) in cases {
+            let t = tangent(&mut Words::new(&words), n);
+            assert!(
+                (t.length() - 1.0).abs() <= 4.0 * f64::EPSILON
+                    && t.dot(n).abs() <= 4.0 * f64::EPSILON,
+                "n {n:?}: tangent {t:?}"
+            );
+        }
     }
 }
