@@ -289,6 +289,10 @@ fn cases_draw_the_documented_distributions() {
         let case = draw(&cases, &mut r);
         let region = case.region();
         let scaled = region == Region::Scale;
+        let shaded = case
+            .scene()
+            .shade(case.material(), case.point(), case.normal(), case.eye());
+        assert_eq!(case.shade(), shaded, "Case::shade is its scene's");
         let (p, n, e) = (v64(case.point()), v64(case.normal()), v64(case.eye()));
         let n_hat = n.map(|x| x / norm(n));
         let m = case.material();
@@ -383,7 +387,22 @@ fn cases_draw_the_documented_distributions() {
                 continue;
             }
             let cos = dot(n_hat, r);
+            // |cos| of the angle between `w`'s part across `axis` and the x axis's part: 2/π
+            // on average where `w` turns about `axis` uniformly.
+            let azimuth = |w: [f64; 3], axis: [f64; 3]| {
+                let across = |u: [f64; 3]| {
+                    let along = dot(u, axis) / dot(axis, axis);
+                    [
+                        u[0] - along * axis[0],
+                        u[1] - along * axis[1],
+                        u[2] - along * axis[2],
+                    ]
+                };
+                let (w, x) = (across(w), across([1.0, 0.0, 0.0]));
+                (dot(w, x) / (norm(w) * norm(x))).abs()
+            };
             if region == Region::Grazing {
+                s.add("grazing light's |cos azimuth|", azimuth(r, n_hat));
                 let exact = cos.abs() < 1e-12; // an offset of 0, up to rounding
                 s.flag("grazing offset 0", exact);
                 if !exact {
@@ -399,6 +418,7 @@ fn cases_draw_the_documented_distributions() {
                 let v = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
                 let tan = norm(cross(v, mirror)) / dot(v, mirror);
                 s.add("ν·tan²θ of the eye, highlight region", nu * tan * tan);
+                s.add("eye's |cos azimuth| about the mirror", azimuth(v, mirror));
             }
         }
     }
@@ -471,6 +491,19 @@ fn cases_draw_the_documented_distributions() {
     for (zero, values) in [("c1 = 0", "c1 ≠ 0"), ("c2 = 0", "c2 ≠ 0")] {
         get(zero).share(zero, 0.25);
         get(values).uniform(values, 0.0, 1.0);
+    }
+    // The grazing light turns about the normal, and the eye about the mirror direction, in
+    // any direction: |cos| of a uniform angle has mean 2/π, an axis-bound one would be near 1.
+    for what in [
+        "grazing light's |cos azimuth|",
+        "eye's |cos azimuth| about the mirror",
+    ] {
+        let v = &get(what).values;
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        assert!(
+            (mean - 2.0 / std::f64::consts::PI).abs() <= MEAN_TOLERANCE,
+            "{what}: mean {mean}, uniform 2/π"
+        );
     }
     get("grazing offset 0").share("grazing offset 0", 0.20);
     get("log10 |grazing offset|").uniform("log10 |grazing offset|", -8.0 - 1e-6, -2.0 + 1e-6);
