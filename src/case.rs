@@ -13,7 +13,7 @@
 //! | --- | --- | --- |
 //! | [`General`](Region::General) | 30 % | 1–4 lights around the point, eye anywhere |
 //! | [`BackFacing`](Region::BackFacing) | 10 % | the first light behind the surface |
-//! | [`Grazing`](Region::Grazing) | 10 % | the first light in the tangent plane, offset by 0 or 10⁻⁸…10⁻² |
+//! | [`Grazing`](Region::Grazing) | 10 % | the first light in the tangent plane (in any direction in it), offset by 0 (20 %) or ±10⁻⁸…10⁻² (log-uniform) |
 //! | [`Highlight`](Region::Highlight) | 20 % | ν in 50…10⁵, the eye within a few widths `1/√ν` of the mirror direction (the flank) |
 //! | [`NearFar`](Region::NearFar) | 10 % | light distances 10⁻⁴…10⁶ |
 //! | [`Scale`](Region::Scale) | 10 % | the whole geometry scaled by `10^k`, `|k|` up to 3 decades inside the type's range |
@@ -29,7 +29,7 @@
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
-//! `tan θ = √(x/ν)`, `x` uniform in `[0, 4)`.
+//! `tan θ = √(x/ν)`, `x` uniform in `[0, 4)`, in any direction.
 
 use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 
