@@ -259,9 +259,10 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 },
             };
             let r = r.to_f64();
-            // How much of this light's highlight the rounding may switch, as a fraction.
+            // How much of this light's highlight the rounding may switch, as a fraction (of an
+            // `R_w` that is 0 where the specular term is off).
             let switch = match n {
-                Some(n) if on.specular => {
+                Some(n) => {
                     let cos = n.dot(r);
                     let half = v.is_some_and(|v| {
                         b.model == Specular::BlinnPhong && (r + v).length() < HALF_VECTOR
@@ -274,7 +275,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                         0.0
                     }
                 }
-                _ => 0.0,
+                None => 0.0,
             };
             let il = light.intensity();
             for i in 0..N {

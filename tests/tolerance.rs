@@ -306,7 +306,7 @@ fn cases_draw_the_documented_distributions() {
         if region == Region::Highlight {
             s.add("ln ν, highlight region", ln(nu));
         } else {
-            let integer = nu >= 1.0 && nu <= 64.0 && nu.fract() == 0.0;
+            let integer = (1.0..=64.0).contains(&nu) && nu.fract() == 0.0;
             let (zero, steep, large) = (nu == 0.0, nu > 0.0 && nu < 1.0, nu > 200.0);
             s.flag("ν = 0", zero);
             s.flag("ν in (0, 1)", steep);
@@ -1109,7 +1109,7 @@ fn check_accepts_within_both_tolerances_and_names_the_first_band_outside() {
         if both {
             theirs[2] -= 3.0 * share * allowed(2);
         }
-        shader.check(p, n, e, theirs, their_error)
+        shader.check(p, n, e, theirs, their_error).map_err(Box::new)
     };
     assert!(shader.check(p, n, e, ours, 0.0).is_ok());
     assert!(off(0.98, false).is_ok(), "within both tolerances");
