@@ -495,6 +495,8 @@ mod tests {
             (Vec3::Y, [0, most, 0]),
             (Vec3::Z, [0, 0, 0]),
             (Vec3::new(0.6, 0.8, 0.0), [0, 0, 0]),
+            // A direction within 10⁻⁹ of n = (0.6, 0.8, 0): the x axis serves, less its part along n.
+            (Vec3::new(0.6, 0.8, 0.0), [1_288_490_189, 1_717_986_918, 0]),
             (Vec3::new(0.0, 0.6, 0.8), [1 << 29, 3 << 28, 1 << 30]),
         ];
         for (n, words) in cases {

@@ -187,6 +187,11 @@ struct Sample {
 /// mean by 5 %.
 const MEAN_TOLERANCE: f64 = 0.02;
 
+/// A share within 3 % of the quarter a uniform draw puts in its range's first quarter: with
+/// at least 4000 samples the share's standard deviation is at most √(¼·¾/4000) = 0.68 %, so
+/// 3 % is over four of them.
+const QUARTILE_TOLERANCE: f64 = 0.03;
+
 /// Samples a statistic needs (see [`MEAN_TOLERANCE`]).
 const MIN_SAMPLES: usize = 4_000;
 
@@ -217,6 +222,21 @@ impl Sample {
         assert!(
             min - lo <= 0.01 * width && hi - max <= 0.01 * width,
             "{what}: [{min}, {max}]"
+        );
+    }
+
+    /// A continuous uniform draw in `[lo, hi)`: [`uniform`](Self::uniform), and a quarter of
+    /// the values in the first quarter, which a draw bunched at the mean or an atom inside the
+    /// range would miss.
+    #[track_caller]
+    fn continuous(&self, what: &str, lo: f64, hi: f64) {
+        self.uniform(what, lo, hi);
+        let v = &self.values;
+        let quarter = lo + (hi - lo) / 4.0;
+        let share = v.iter().filter(|&&x| x < quarter).count() as f64 / v.len() as f64;
+        assert!(
+            (share - 0.25).abs() <= QUARTILE_TOLERANCE,
+            "{what}: {share} of the values in the first quarter of [{lo}, {hi})"
         );
     }
 
@@ -444,7 +464,7 @@ fn cases_draw_the_documented_distributions() {
     let get = |what| s.get(what);
     get("lights, other regions").uniform("lights, other regions", 1.0, 4.0);
     get("lights, many-lights region").uniform("lights, many-lights region", 16.0, 64.0);
-    get("ln ν, highlight region").uniform("ln ν, highlight region", ln(50.0), ln(1e5));
+    get("ln ν, highlight region").continuous("ln ν, highlight region", ln(50.0), ln(1e5));
     for (what, share) in [
         ("ν = 0", 0.10),
         ("ν in (0, 1)", 0.05),
@@ -455,9 +475,9 @@ fn cases_draw_the_documented_distributions() {
     }
     get("ν, the integers").uniform("ν, the integers", 1.0, 64.0);
     // (0, 1) starts at 10⁻³, the smallest drawn.
-    get("ν, the draws in (0, 1)").uniform("ν, the draws in (0, 1)", 1e-3, 1.0);
-    get("ln ν, above 200").uniform("ln ν, above 200", ln(200.0), ln(1e4));
-    get("ν in [1, 200]").uniform("ν in [1, 200]", 1.0, 200.0);
+    get("ν, the draws in (0, 1)").continuous("ν, the draws in (0, 1)", 1e-3, 1.0);
+    get("ln ν, above 200").continuous("ln ν, above 200", ln(200.0), ln(1e4));
+    get("ν in [1, 200]").continuous("ν in [1, 200]", 1.0, 200.0);
     for (zero, bands, hi) in [
         ("ambient all zero", "ambient bands", 1.0),
         ("R_a all zero", "R_a bands", 1.0),
@@ -466,31 +486,31 @@ fn cases_draw_the_documented_distributions() {
         ("intensity all zero", "intensity bands", 2.0),
     ] {
         get(zero).share(zero, 0.10);
-        get(bands).uniform(bands, 0.0, hi);
+        get(bands).continuous(bands, 0.0, hi);
     }
-    get("ln |normal|").uniform("ln |normal|", ln(1e-2), ln(1e2));
-    get("point coordinates").uniform("point coordinates", -10.0, 10.0);
+    get("ln |normal|").continuous("ln |normal|", ln(1e-2), ln(1e2));
+    get("point coordinates").continuous("point coordinates", -10.0, 10.0);
     // The eye's distance is drawn in [0.5, 50); the point's rounding to f64 moves it by ulps.
-    get("eye distance").uniform("eye distance", 0.5 - 1e-12, 50.0 + 1e-12);
-    get("light distance").uniform("light distance", 0.5 - 1e-12, 20.0 + 1e-12);
-    get("ln light distance, near-far region").uniform(
+    get("eye distance").continuous("eye distance", 0.5 - 1e-12, 50.0 + 1e-12);
+    get("light distance").continuous("light distance", 0.5 - 1e-12, 20.0 + 1e-12);
+    get("ln light distance, near-far region").continuous(
         "ln light distance, near-far region",
         ln(1e-4) - 1e-9,
         ln(1e6) + 1e-9,
     );
     // 10^k with k uniform in ±(308 − 3), times a length in 10^(±2).
-    get("log10 |normal|, scale region").uniform("log10 |normal|, scale region", -307.0, 307.0);
+    get("log10 |normal|, scale region").continuous("log10 |normal|, scale region", -307.0, 307.0);
     // Clamped 40 %, OpenGL 30 %, none 30 %, and a clamped draw of three zeros (25 % each)
     // becomes no attenuation too: 0.3 + 0.4/64.
     get("no attenuation").share("no attenuation", 0.3 + 0.4 / 64.0);
     get("OpenGL attenuation").share("OpenGL attenuation", 0.3);
     // c0 drawn in [0, 2), 0 with 25 %, then raised to 0.05: 0.25 + 0.75·0.05/2.
     get("OpenGL c0 at its floor 0.05").share("OpenGL c0 at its floor 0.05", 0.25 + 0.75 * 0.025);
-    get("OpenGL c0 above the floor").uniform("OpenGL c0 above the floor", 0.05, 2.0);
-    get("clamped c0 ≠ 0").uniform("clamped c0 ≠ 0", 0.0, 2.0);
+    get("OpenGL c0 above the floor").continuous("OpenGL c0 above the floor", 0.05, 2.0);
+    get("clamped c0 ≠ 0").continuous("clamped c0 ≠ 0", 0.0, 2.0);
     for (zero, values) in [("c1 = 0", "c1 ≠ 0"), ("c2 = 0", "c2 ≠ 0")] {
         get(zero).share(zero, 0.25);
-        get(values).uniform(values, 0.0, 1.0);
+        get(values).continuous(values, 0.0, 1.0);
     }
     // The grazing light turns about the normal, and the eye about the mirror direction, in
     // any direction: |cos| of a uniform angle has mean 2/π, an axis-bound one would be near 1.
@@ -506,19 +526,19 @@ fn cases_draw_the_documented_distributions() {
         );
     }
     get("grazing offset 0").share("grazing offset 0", 0.20);
-    get("log10 |grazing offset|").uniform("log10 |grazing offset|", -8.0 - 1e-6, -2.0 + 1e-6);
+    get("log10 |grazing offset|").continuous("log10 |grazing offset|", -8.0 - 1e-6, -2.0 + 1e-6);
     get("grazing offset above the plane").share("grazing offset above the plane", 0.5);
     // Of the 20 %, those with |k| ≤ 1 count as within: 2/610 of them.
     get("a vector beyond 10^±1").share("a vector beyond 10^±1", 0.2 * (1.0 - 2.0 / 610.0));
-    get("log10 |vector| within 10^±1").uniform("log10 |vector| within 10^±1", -1.0, 1.0);
-    get("log10 |vector| beyond 10^±1").uniform("log10 |vector| beyond 10^±1", -305.0, 305.0);
+    get("log10 |vector| within 10^±1").continuous("log10 |vector| within 10^±1", -1.0, 1.0);
+    get("log10 |vector| beyond 10^±1").continuous("log10 |vector| beyond 10^±1", -305.0, 305.0);
     get("lights(8)").uniform("lights(8)", 0.0, 8.0);
-    get("light(): distance from the origin").uniform(
+    get("light(): distance from the origin").continuous(
         "light(): distance from the origin",
         0.5 - 1e-12,
         20.0 + 1e-12,
     );
-    get("ν·tan²θ of the eye, highlight region").uniform(
+    get("ν·tan²θ of the eye, highlight region").continuous(
         "ν·tan²θ of the eye, highlight region",
         0.0,
         4.0 + 1e-6,
