@@ -436,6 +436,7 @@ fn cases_draw_the_documented_distributions() {
                 let mirror = n_hat.map(|x| 2.0 * cos * x);
                 let mirror = [mirror[0] - r[0], mirror[1] - r[1], mirror[2] - r[2]];
                 let v = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
+                assert!(dot(v, mirror) > 0.0, "the eye is on the mirror side");
                 let tan = norm(cross(v, mirror)) / dot(v, mirror);
                 s.add("ν·tan²θ of the eye, highlight region", nu * tan * tan);
                 s.add("eye's |cos azimuth| about the mirror", azimuth(v, mirror));
