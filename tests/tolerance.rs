@@ -15,7 +15,9 @@ use phong::{
     Specular, Vec3, strategy,
 };
 use support::dd::Dd;
-use support::{LightSpec, MaterialSpec, SourceSpec, documented, draw, reference, runner, v64};
+use support::{
+    LightSpec, MaterialSpec, SourceSpec, documented, dot64, draw, reference, runner, v64,
+};
 
 /// Draws per strategy in the validity test (the 10⁵).
 const DRAWS: usize = 100_000;
@@ -285,7 +287,7 @@ fn norm(a: [f64; 3]) -> f64 {
         return 0.0;
     }
     let u = a.map(|x| x / big);
-    big * dot(u, u).sqrt()
+    big * dot64(u, u).sqrt()
 }
 
 /// Every band of a spectrum: the all-zero share, and the bands of the others.
@@ -406,12 +408,12 @@ fn cases_draw_the_documented_distributions() {
             if i > 0 {
                 continue;
             }
-            let cos = dot(n_hat, r);
+            let cos = dot64(n_hat, r);
             // |cos| of the angle between `w`'s part across `axis` and the x axis's part: 2/π
             // on average where `w` turns about `axis` uniformly.
             let azimuth = |w: [f64; 3], axis: [f64; 3]| {
                 let across = |u: [f64; 3]| {
-                    let along = dot(u, axis) / dot(axis, axis);
+                    let along = dot64(u, axis) / dot64(axis, axis);
                     [
                         u[0] - along * axis[0],
                         u[1] - along * axis[1],
@@ -419,7 +421,7 @@ fn cases_draw_the_documented_distributions() {
                     ]
                 };
                 let (w, x) = (across(w), across([1.0, 0.0, 0.0]));
-                (dot(w, x) / (norm(w) * norm(x))).abs()
+                (dot64(w, x) / (norm(w) * norm(x))).abs()
             };
             if region == Region::Grazing {
                 s.add("grazing light's |cos azimuth|", azimuth(r, n_hat));
@@ -436,8 +438,8 @@ fn cases_draw_the_documented_distributions() {
                 let mirror = n_hat.map(|x| 2.0 * cos * x);
                 let mirror = [mirror[0] - r[0], mirror[1] - r[1], mirror[2] - r[2]];
                 let v = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
-                assert!(dot(v, mirror) > 0.0, "the eye is on the mirror side");
-                let tan = norm(cross(v, mirror)) / dot(v, mirror);
+                assert!(dot64(v, mirror) > 0.0, "the eye is on the mirror side");
+                let tan = norm(cross(v, mirror)) / dot64(v, mirror);
                 s.add("ν·tan²θ of the eye, highlight region", nu * tan * tan);
                 s.add("eye's |cos azimuth| about the mirror", azimuth(v, mirror));
             }
@@ -736,10 +738,6 @@ impl<T: Real> Parts<T> {
     }
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 /// The page's highlight figure `H(ν)` as `Shader::tolerance` documents it: the row of the next
 /// tabulated ν, beyond the last row grown like `√ν` (stable) or `ν` (naive).
 fn highlight_figure(form: Highlight, nu: f64) -> f64 {
@@ -815,10 +813,10 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         };
         let switch = match n {
             Some(n) if on.specular => {
-                let cos = dot(n, r);
+                let cos = dot64(n, r);
                 let half = v.is_some_and(|v| {
                     let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-                    c.material.specular_model() == Specular::BlinnPhong && dot(h, h).sqrt() < 0.1
+                    c.material.specular_model() == Specular::BlinnPhong && dot64(h, h).sqrt() < 0.1
                 });
                 if cos.abs() <= grazing || half {
                     1.0
