@@ -899,7 +899,8 @@ fn at_cosine(cos: f64) -> [f64; 3] {
 }
 
 /// Hand-built cases for the branches the drawn ones reach rarely or never: each cosine
-/// against the grazing limit, a short half vector under either model, ν in `(0, 1)` in front
+/// against the grazing limit and one exactly at it, a short half vector under either model
+/// and one exactly at its limit, ν in `(0, 1)` in front
 /// and behind, ν beyond the last tabulated row, a light at the point, a dark scene (the
 /// tolerance is the subnormal spacing alone), and non-finite geometry.
 fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
@@ -1036,7 +1037,10 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
     let fast_k = <phong::FastInvSqrt as Normalizer<T>>::error()
         / (documented("`Vec3::normalize`")[usize::from(eps < 1e-10)] * eps);
     for k in [1.0, fast_k] {
-        for m in [0.5, 0.9, 1.2, 1.6, 2.5] {
+        for m in [0.5, 0.9, 1.0, 1.2, 1.6, 2.5] {
+            if m == 1.0 && k != 1.0 {
+                continue; // the tie is exact only for k = 1 (below)
+            }
             let cos = m * k * limit;
             cases.push((
                 format!("a light at cos {cos:e} ({m} × the grazing limit for k = {k})"),
@@ -1047,6 +1051,29 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
                 ),
             ));
         }
+    }
+    // At 1 × the limit for k = 1 the cosine *is* the limit (4ε, a power of two, and the
+    // direction (1, 0, 4ε) is unit as stored): "within" includes it.
+    let stored = |light: Light<T, 3>| match *light.source() {
+        Source::Directional { towards_light } => v64(towards_light),
+        Source::Point { .. } => unreachable!("a directional light"),
+    };
+    let tie = stored(sun(at_cosine(limit)));
+    assert_eq!(
+        dot64([0.0, 0.0, 1.0], tie),
+        limit,
+        "the grazing tie is exact"
+    );
+    // ‖r̂ + v̂‖ exactly at the half-vector limit 0.1 ("below" excludes it): a light and an eye
+    // found by stepping from the analytic solution by ulps (f64 only: f32 directions are too
+    // coarse for a sum whose length rounds to exactly 0.1).
+    if let Some((towards, eye)) = half_vector_tie::<T>(|r| stored(sun(r))) {
+        cases.push((
+            "Blinn–Phong with ‖r̂ + v̂‖ exactly at the limit".to_string(),
+            parts(vec![sun(towards)], material(40.0, true), eye),
+        ));
+    } else {
+        assert!(eps > 1e-10, "an f64 eye at the half-vector limit exists");
     }
     // Non-finite geometry, one vector at a time.
     for (which, bad) in [("point", 0), ("normal", 1), ("eye", 2)] {
@@ -1066,6 +1093,31 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
         }
     }
     cases
+}
+
+/// A light direction and an eye (the point at the origin) whose directions `r̂` and `v̂`, as
+/// the crate stores and rounds them, put `‖r̂ + v̂‖` at exactly 0.1 in f64: for lights at
+/// cosines 0.60, 0.61, … to +z, eyes within 60 ulps per coordinate of `−r̂` turned by
+/// `2·asin(0.05)` about y. (One light's eyes give one crossing of 0.1, and the rounded lengths
+/// there skip some values; about two lights in three have an eye.) `stored` is the unit
+/// vector the crate stores for a light towards its argument.
+fn half_vector_tie<T: Real>(stored: impl Fn([f64; 3]) -> [f64; 3]) -> Option<([f64; 3], [f64; 3])> {
+    let turn = 2.0 * 0.05f64.asin();
+    let (sin, cos) = turn.sin_cos();
+    let step = |x: f64, ulps: i64| f64::from_bits((x.to_bits() as i64 + ulps) as u64);
+    let near = |i: i64| (-60..60).map(move |j| (i, j));
+    (0..10).find_map(|c| {
+        let towards = at_cosine(0.6 + 0.01 * f64::from(c));
+        let r = stored(towards);
+        let start = [-(r[0] * cos + r[2] * sin), 0.0, -(r[2] * cos - r[0] * sin)];
+        (-60..60).flat_map(near).find_map(|(i, j)| {
+            let eye = [step(start[0], i), 0.0, step(start[2], j)];
+            let e = Vec3::new(T::from_f64(eye[0]), T::ZERO, T::from_f64(eye[2]));
+            let v = v64(Vec3::ZERO.direction_to(e)?.0);
+            let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
+            (dot64(h, h).sqrt() == 0.1).then_some((towards, eye))
+        })
+    })
 }
 
 /// Drawn cases per scalar for the formula check (every region, a few hundred of each).
