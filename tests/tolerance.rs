@@ -816,7 +816,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
                 let cos = dot64(n, r);
                 let half = v.is_some_and(|v| {
                     let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-                    c.material.specular_model() == Specular::BlinnPhong && dot64(h, h).sqrt() < 0.1
+                    c.material.specular_model() == Specular::BlinnPhong && support::len64(h) < 0.1
                 });
                 if cos.abs() <= grazing || half {
                     1.0
@@ -1037,10 +1037,7 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
     let fast_k = <phong::FastInvSqrt as Normalizer<T>>::error()
         / (documented("`Vec3::normalize`")[usize::from(eps < 1e-10)] * eps);
     for k in [1.0, fast_k] {
-        for m in [0.5, 0.9, 1.0, 1.2, 1.6, 2.5] {
-            if m == 1.0 && k != 1.0 {
-                continue; // the tie is exact only for k = 1 (below)
-            }
+        for m in [0.5, 0.9, 1.2, 1.6, 2.5] {
             let cos = m * k * limit;
             cases.push((
                 format!("a light at cos {cos:e} ({m} × the grazing limit for k = {k})"),
@@ -1064,6 +1061,14 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
         limit,
         "the grazing tie is exact"
     );
+    cases.push((
+        format!("a light at cos {limit:e} (exactly the grazing limit for k = 1)"),
+        parts(
+            vec![sun(at_cosine(limit)), sun(at_cosine(-limit))],
+            material(40.0, false),
+            [0.0, 0.0, 1.0],
+        ),
+    ));
     // ‖r̂ + v̂‖ exactly at the half-vector limit 0.1 ("below" excludes it): a light and an eye
     // found by stepping from the analytic solution by ulps (f64 only: f32 directions are too
     // coarse for a sum whose length rounds to exactly 0.1).
@@ -1115,7 +1120,7 @@ fn half_vector_tie<T: Real>(stored: impl Fn([f64; 3]) -> [f64; 3]) -> Option<([f
             let e = Vec3::new(T::from_f64(eye[0]), T::ZERO, T::from_f64(eye[2]));
             let v = v64(Vec3::ZERO.direction_to(e)?.0);
             let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-            (dot64(h, h).sqrt() == 0.1).then_some((towards, eye))
+            (support::len64(h) == 0.1).then_some((towards, eye))
         })
     })
 }
