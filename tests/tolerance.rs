@@ -1036,8 +1036,22 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
     let limit = 2.0 * eps * documented("`lambert`")[usize::from(eps < 1e-10)];
     let fast_k = <phong::FastInvSqrt as Normalizer<T>>::error()
         / (documented("`Vec3::normalize`")[usize::from(eps < 1e-10)] * eps);
-    for k in [1.0, fast_k] {
-        for m in [0.5, 0.9, 1.2, 1.6, 2.5] {
+    // At 1 × the limit for k = 1 the cosine *is* the limit (4ε, a power of two, and the
+    // direction (1, 0, 4ε) is unit as stored): "within" includes it. For FastInvSqrt's k the
+    // product is not exact, so no tie there.
+    let stored = |light: Light<T, 3>| match *light.source() {
+        Source::Directional { towards_light } => v64(towards_light),
+        Source::Point { .. } => unreachable!("a directional light"),
+    };
+    let tie = stored(sun(at_cosine(limit)));
+    assert_eq!(
+        dot64([0.0, 0.0, 1.0], tie),
+        limit,
+        "the grazing tie is exact"
+    );
+    let around: &[f64] = &[0.5, 0.9, 1.2, 1.6, 2.5];
+    for (k, multiples) in [(1.0, &[0.5, 0.9, 1.0, 1.2, 1.6, 2.5][..]), (fast_k, around)] {
+        for &m in multiples {
             let cos = m * k * limit;
             cases.push((
                 format!("a light at cos {cos:e} ({m} × the grazing limit for k = {k})"),
@@ -1049,26 +1063,6 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
             ));
         }
     }
-    // At 1 × the limit for k = 1 the cosine *is* the limit (4ε, a power of two, and the
-    // direction (1, 0, 4ε) is unit as stored): "within" includes it.
-    let stored = |light: Light<T, 3>| match *light.source() {
-        Source::Directional { towards_light } => v64(towards_light),
-        Source::Point { .. } => unreachable!("a directional light"),
-    };
-    let tie = stored(sun(at_cosine(limit)));
-    assert_eq!(
-        dot64([0.0, 0.0, 1.0], tie),
-        limit,
-        "the grazing tie is exact"
-    );
-    cases.push((
-        format!("a light at cos {limit:e} (exactly the grazing limit for k = 1)"),
-        parts(
-            vec![sun(at_cosine(limit)), sun(at_cosine(-limit))],
-            material(40.0, false),
-            [0.0, 0.0, 1.0],
-        ),
-    ));
     // ‖r̂ + v̂‖ exactly at the half-vector limit 0.1 ("below" excludes it): a light and an eye
     // found by stepping from the analytic solution by ulps (f64 only: f32 directions are too
     // coarse for a sum whose length rounds to exactly 0.1).
