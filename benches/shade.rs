@@ -6,7 +6,7 @@
 //!   so that a good share faces away from the light (branches cannot predict it);
 //! - `box_sharp`: the same with ν = 1000.
 //!
-//! Peers: SPEC's formula written with glam as a user would — `normalize()`, an early
+//! Peers: the crate docs' formula written with glam as a user would — `normalize()`, an early
 //! `continue` when unlit, std's `powf` — called two ways: **per call** (inputs opaque to the
 //! optimiser per call, as a rasteriser's fragment shader calls it) and as a **plain loop** over
 //! the AoS slices (the compiler may vectorise it).
@@ -39,7 +39,7 @@ fn g3(a: &[[f32; 3]]) -> Vec<glam::Vec3> {
     a.iter().map(|&p| glam::Vec3::from(p)).collect()
 }
 
-/// The glam peer: SPEC's formula for the terms `A`, `D`, `S`, `F`, written as a user would,
+/// The glam peer: the crate docs' formula for the terms `A`, `D`, `S`, `F`, written as a user would,
 /// once for f32 (`Vec3`) and once for f64 (`DVec3`).
 mod peer {
     use glam::{DVec3, Vec3};

@@ -22,7 +22,7 @@
 //! | `n_P` | unit surface normal | `normal` (any length; normalised by the evaluator) |
 //! | `r_l` | unit vector from `P` towards light `l` | `to_light` |
 //! | `v` | unit vector from `P` towards the eye | `to_eye` (the evaluator takes the eye's position) |
-//! | `s_l` | mirror direction | [`reflect`]`(normal, to_light)` |
+//! | `s_l` | mirror direction | [`mirror`]`(normal, to_light)` |
 //! | `I_a`, `I_l` | ambient and light intensities | [`Scene::ambient`], [`Light::intensity`] |
 //! | `R_{k,a}`, `R_{k,d}`, `R_{k,w}` | reflection coefficients | [`Material::ambient`], [`Material::diffuse`], [`Material::specular`] |
 //! | `ν_k` | specular exponent | [`Material::shininess`] |
@@ -103,7 +103,7 @@
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
-//! non-finite geometry is treated as degenerate (decision 5), so `shade` is total.
+//! non-finite geometry is treated as degenerate ([decision 5](#decisions-where-the-lecture-is-silent)), so `shade` is total.
 //!
 //! ## Only the effects a scene calls for
 //!
@@ -120,7 +120,7 @@
 //! Every term function and the evaluator have a measured, enforced error bound in f32 and f64
 //! against a double-double reference: see [`precision`]. In short, for well-posed scenes the
 //! evaluator is within 32 ε (f32) and 16 ε (f64) of the exact model, per band, relative to
-//! decision 9's bound B. The highlight uses a cancellation-free form of `1 − cos` by default
+//! [decision 9](#decisions-where-the-lecture-is-silent)'s bound B. The highlight uses a cancellation-free form of `1 − cos` by default
 //! ([`Highlight::Stable`]), so its error grows like `√ν·ε`, not `ν·ε`; the textbook form is
 //! available as [`Naive`] and [`Powf`].
 //!
@@ -209,60 +209,46 @@
     reason = "`!(x > 0)` is deliberate throughout: unlike `x <= 0` it is also true for NaN"
 )]
 
-mod ambient;
-mod attenuation;
-#[cfg(any(feature = "proptest", feature = "arbitrary"))]
-pub mod case;
-mod elementary;
-mod error;
+// The layers, lowest first; each uses only the ones above it in this list (ARCHITECTURE.md).
+// `precision` is data (the measured-error page), read by every layer and using none.
 pub mod fixed;
-#[cfg(feature = "arbitrary")]
-mod fuzzing;
-mod illumination;
-#[cfg(any(feature = "mint", feature = "approx"))]
-mod interop;
-mod lambert;
-pub mod led;
-mod light;
-mod material;
-pub mod mtl;
-mod normalizer;
-mod power;
+mod formats;
+mod math;
+mod model;
+mod output;
 pub mod precision;
-mod reflect;
-mod scalar;
-mod scene;
-#[cfg(feature = "serde")]
-mod serialization;
-mod spectrum;
-mod specular;
-pub mod srgb;
-#[cfg(feature = "proptest")]
-pub mod strategy;
-mod tolerance;
-mod vec3;
+mod reference;
+mod shade;
 
-pub use ambient::ambient;
-pub use attenuation::{Attenuation, Falloff, attenuation};
-pub use error::{Error, Field, Problem, value_limit};
-pub use illumination::{
-    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, FromData, Full, Selection,
-    Shader, Terms,
-};
-pub use lambert::lambert;
-pub use light::{Light, Source};
-pub use material::Material;
-pub use normalizer::{ExactSqrt, FastInvSqrt, Normalizer};
-pub use power::{
+pub use formats::mtl;
+pub use math::normalizer::{ExactSqrt, FastInvSqrt, Normalizer};
+pub use math::power::{
     Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,
 };
-pub use reflect::reflect;
-pub use scalar::Real;
-pub use scene::Scene;
-pub use spectrum::{Mono, Rgb, Rgbw, Spectrum};
-pub use specular::{Specular, blinn_phong, phong};
-pub use tolerance::Mismatch;
-pub use vec3::{Vec3, Vec3d, Vec3f};
+pub use math::scalar::Real;
+pub use math::spectrum::{Mono, Rgb, Rgbw, Spectrum};
+pub use math::vec3::{Vec3, Vec3d, Vec3f};
+pub use model::ambient::ambient;
+pub use model::attenuation::{Attenuation, Falloff, attenuation};
+pub use model::effects::{
+    AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full, Terms,
+};
+pub use model::error::{Error, Field, Problem, value_limit};
+pub use model::lambert::lambert;
+pub use model::light::{Light, Source};
+pub use model::material::Material;
+pub use model::mirror::mirror;
+#[allow(deprecated)]
+pub use model::mirror::reflect;
+pub use model::scene::Scene;
+pub use model::specular::{Specular, blinn_phong, phong};
+pub use output::{led, srgb};
+#[cfg(any(feature = "proptest", feature = "arbitrary"))]
+pub use reference::case;
+#[cfg(feature = "proptest")]
+pub use reference::strategy;
+pub use reference::tolerance::Mismatch;
+pub use shade::{FromData, Selection, Shader};
 
 /// How far from 1 the length of a vector may be where a term function takes a unit vector
 /// (`|‖v‖ − 1| ≤ 10⁻⁴`, checked by `debug_assert!` only).

@@ -1,209 +1,24 @@
 //! The composed shader: every knob through the builder, and `shade_batch` bit-identical to
-//! per-point `shade` for every strategy, normaliser, effect set, band count and scalar.
+//! per-point `shade` for each strategy, normaliser, effect set, band count and scalar.
 //!
 //! The buffers mix ordinary points with the inputs that take the slow paths (zero, tiny, huge
 //! and non-finite normals, the eye and a light at the point, huge coordinates), at every
-//! position in a chunk and in the tail, so the per-lane redo is exercised too.
+//! position in a chunk and in the tail, so the per-lane redo is exercised too. Each knob's
+//! every value is run here with the others at their defaults; every combination of them (84
+//! shaders per band count and scalar) is `tests/batch_matrix.rs`, which runs when asked:
+//! `cargo test --test batch_matrix`.
 
 mod support;
 
 use phong::{
-    AmbientOnly, DiffuseOnly, DiffuseSpecular, Effects, Exact, ExactSqrt, FastInvSqrt, FastPow,
-    FromData, Full, IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Problem, Real,
-    Scene, Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3,
+    DiffuseOnly, DiffuseSpecular, Effects, FastInvSqrt, FastPow, FromData, Full, IntegerPower,
+    Light, Material, Normalizer, Power, Problem, Scene, Schlick, Selection, Shader, Spectrum, Vec3,
 };
-use proptest::prelude::*;
+use support::batch::same_bits;
 use support::*;
 
-/// One input of a batch, as drawn: which kind, and three raw numbers for it.
-#[derive(Clone, Debug)]
-struct Input {
-    kind: u8,
-    a: [f64; 3],
-    b: [f64; 3],
-}
-
-fn input() -> impl Strategy<Value = Input> {
-    // Kind 0–5 ordinary (most of the buffer), 6–13 one special case each.
-    (0u8..14, vec_in(5.0), vec_in(1.0)).prop_map(|(kind, a, b)| Input { kind, a, b })
-}
-
-/// `(point, normal)` for an input; the eye and the first light position are passed in so that
-/// an input can sit exactly on them.
-fn geometry<T: Real>(i: &Input, eye: [f64; 3], light: Option<[f64; 3]>) -> (Vec3<T>, Vec3<T>) {
-    let (p, n) = (v::<T>(i.a), v::<T>(i.b));
-    let scaled = |k: f64| v::<T>(i.b.map(|c| c * k));
-    match i.kind {
-        6 => (p, Vec3::ZERO),
-        7 => (p, scaled(1e-30)), // squares underflow in f32: the scaled path
-        8 => (p, scaled(1e200)), // overflow in f64, ∞ in f32: the scaled path or no normal
-        9 => (p, Vec3::new(T::from_f64(f64::NAN), n.y, n.z)),
-        10 => (v(eye), n),                   // the eye at the point
-        11 => (light.map_or(p, v), n),       // a light at the point
-        12 => (v(i.a.map(|c| c * 1e30)), n), // far away: huge distances
-        13 => (Vec3::new(T::from_f64(f64::INFINITY), p.y, p.z), n),
-        _ => (p, n),
-    }
-}
-
-fn same_bits<T: Real, const N: usize>(a: Spectrum<T, N>, b: Spectrum<T, N>) -> bool {
-    (0..N).all(|k| a[k].to_f64().to_bits() == b[k].to_f64().to_bits())
-}
-
-/// `shade_batch` against `shade`, bit for bit, for one shader.
-fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
-    what: &str,
-    shader: &Shader<'_, T, N, P, R, E>,
-    points: &[Vec3<T>],
-    normals: &[Vec3<T>],
-    eye: Vec3<T>,
-) -> Result<(), TestCaseError> {
-    let mut out = vec![Spectrum::splat(T::from_f64(-1.0)); points.len()];
-    shader
-        .shade_batch(points, normals, eye, &mut out)
-        .map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
-    for (i, ((&p, &n), &o)) in points.iter().zip(normals).zip(&out).enumerate() {
-        let one = shader.shade(p, n, eye);
-        prop_assert!(
-            same_bits(one, o),
-            "{what}: point {i} of {}: shade {one:?} but shade_batch {o:?} (p = {p:?}, n = {n:?})",
-            points.len()
-        );
-    }
-    Ok(())
-}
-
-/// Every power strategy and normaliser with the selection `E`.
-fn every_strategy<T: Real, const N: usize, E: Selection>(
-    base: Shader<'_, T, N, Exact, ExactSqrt, E>,
-    points: &[Vec3<T>],
-    normals: &[Vec3<T>],
-    eye: Vec3<T>,
-) -> Result<(), TestCaseError> {
-    macro_rules! each {
-        ($($name:literal: $p:ty),* $(,)?) => {$(
-            batch_matches(concat!($name, " + ExactSqrt"), &base.power::<$p>(), points, normals, eye)?;
-            batch_matches(
-                concat!($name, " + FastInvSqrt"),
-                &base.power::<$p>().normalizer::<FastInvSqrt>(),
-                points,
-                normals,
-                eye,
-            )?;
-        )*};
-    }
-    each!(
-        "Exact": Exact,
-        "Naive<Exact>": Naive<Exact>,
-        "FastPow": FastPow,
-        "Schlick": Schlick,
-        "IntegerPower": IntegerPower,
-        "Table<64>": Table<64>,
-        "Powf": Powf,
-    );
-    Ok(())
-}
-
-/// Every effect selection, each with every strategy.
-fn every_knob<T: Real, const N: usize>(
-    shader: Shader<'_, T, N>,
-    points: &[Vec3<T>],
-    normals: &[Vec3<T>],
-    eye: Vec3<T>,
-) -> Result<(), TestCaseError> {
-    every_strategy(shader, points, normals, eye)?; // FromData, the default
-    every_strategy(shader.effects::<Full>(), points, normals, eye)?;
-    every_strategy(shader.effects::<AmbientOnly>(), points, normals, eye)?;
-    every_strategy(shader.effects::<DiffuseOnly>(), points, normals, eye)?;
-    every_strategy(shader.effects::<DiffuseSpecular>(), points, normals, eye)?;
-    every_strategy(
-        shader.effects::<Terms<false, false, true, true>>(),
-        points,
-        normals,
-        eye,
-    )
-}
-
-/// The case's scene with `N` bands (band `k` takes the case's band `k mod 3`), shaded in a
-/// batch of the drawn inputs.
-fn batch_case<T: Real, const N: usize>(
-    case: &Case,
-    inputs: &[Input],
-    blinn: bool,
-) -> Result<(), TestCaseError> {
-    let widen =
-        |s: [f64; 3]| Spectrum::<T, N>::from(core::array::from_fn(|k| T::from_f64(s[k % 3])));
-    let lights: Vec<Light<T, N>> = case
-        .lights
-        .iter()
-        .map(|l| {
-            let three = l.build::<T>();
-            let i: [f64; 3] = sp64(three.intensity());
-            match *three.source() {
-                phong::Source::Point {
-                    position,
-                    attenuation,
-                } => Light::point(position, widen(i), attenuation),
-                phong::Source::Directional { towards_light } => {
-                    Light::directional(towards_light, widen(i))
-                }
-            }
-            .unwrap()
-        })
-        .collect();
-    let Ok(scene) = Scene::new(widen(case.ambient), &lights) else {
-        return Err(TestCaseError::reject("per-band light sum above the limit"));
-    };
-    let m3 = case.material.build::<T>();
-    let model = if blinn {
-        phong::Specular::BlinnPhong
-    } else {
-        m3.specular_model()
-    };
-    let m = Material::new(
-        widen(sp64(m3.ambient())),
-        widen(sp64(m3.diffuse())),
-        widen(sp64(m3.specular())),
-        m3.shininess(),
-    )
-    .unwrap()
-    .with_specular_model(model);
-    let first_light = case.lights.iter().find_map(|l| match l.source {
-        SourceSpec::Point { position, .. } => Some(position),
-        SourceSpec::Directional { .. } => None,
-    });
-    let (points, normals): (Vec<Vec3<T>>, Vec<Vec3<T>>) = inputs
-        .iter()
-        .map(|i| geometry::<T>(i, case.eye, first_light))
-        .unzip();
-    every_knob(scene.shader(&m), &points, &normals, v(case.eye))
-}
-
-macro_rules! batch_properties {
-    ($module:ident, $t:ty) => {
-        mod $module {
-            use super::*;
-
-            proptest! {
-                #![proptest_config(config(64))]
-
-                #[test]
-                fn batch_is_per_point_rgb(case in case(), inputs in proptest::collection::vec(input(), 0..200), blinn in any::<bool>()) {
-                    batch_case::<$t, 3>(&case, &inputs, blinn)?;
-                }
-
-                #[test]
-                fn batch_is_per_point_mono_and_spectral(case in case(), inputs in proptest::collection::vec(input(), 0..140)) {
-                    batch_case::<$t, 1>(&case, &inputs, false)?;
-                    batch_case::<$t, 7>(&case, &inputs, true)?;
-                }
-            }
-        }
-    };
-}
-
-batch_properties!(single, f32);
-batch_properties!(double, f64);
+batch_properties!(single, f32, EachKnob, Default);
+batch_properties!(double, f64, EachKnob, Default);
 
 // ---------------------------------------------------------------------------------------
 // The builder: each pair of knobs composes, in either order, and each knob is really used.

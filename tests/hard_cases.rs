@@ -1,11 +1,11 @@
-//! The hard-case catalogue: geometry and parameters at the edges of SPEC.md, each output
+//! The hard-case catalogue: geometry and parameters at the edges of the model as the crate docs state it (their numbered decisions), each output
 //! checked for NaN and against decision 9's bounds, and every construction error.
 
 mod support;
 
 use phong::{
     Attenuation, Error, Light, Material, Mono, Problem, Real, Rgb, Scene, Spectrum, Specular, Vec3,
-    attenuation, lambert, phong, reflect,
+    attenuation, lambert, mirror, phong,
 };
 use support::*;
 
@@ -188,7 +188,7 @@ fn mirror_cosine_rounding_above_one<T: Real>() {
         let a = f::<T>(f64::from(i) * 0.0123);
         let n = Vec3::new(a.sqrt(), f(0.3), T::ONE).normalize();
         let r = Vec3::new(f(0.2), a, f(0.9)).normalize();
-        let s = reflect(n, r);
+        let s = mirror(n, r);
         let v = s.normalize();
         if v.dot(s) > T::ONE && n.dot(r) > T::ZERO {
             found += 1;
@@ -1209,7 +1209,7 @@ fn a_far_eye_keeps_its_highlight_under_a_directional_light() {
 fn the_stable_highlight_divides_by_the_squared_lengths() {
     let n = Vec3::new(0.0_f64, 0.0, 1.0);
     let r = Vec3::new(1.0, 0.0, 1.0).normalize();
-    let s = reflect(n, r);
+    let s = mirror(n, r);
     let perp = Vec3::new(1.0, 0.0, 1.0).normalize();
     let v = (s + perp * 0.1421).normalize() * (1.0 + 5e-5);
     let d = v - s;

@@ -35,11 +35,11 @@ fn differing(values: &[f64], reference: &[f64]) -> usize {
 /// The count of differing outputs the `led` docs' table states for `strategy` (its row
 /// `//!   | `strategy` | N … |`).
 fn stated(strategy: &str) -> usize {
-    let docs = include_str!("../src/led.rs");
+    let docs = include_str!("../src/output/led.rs");
     let row = format!("| `{strategy}` | ");
     let at = docs
         .find(&row)
-        .unwrap_or_else(|| panic!("src/led.rs has no row for {strategy}"));
+        .unwrap_or_else(|| panic!("src/output/led.rs has no row for {strategy}"));
     let number: String = docs[at + row.len()..]
         .chars()
         .take_while(|c| c.is_ascii_digit() || *c == ' ')

@@ -1,4 +1,5 @@
-//! Property tests: every invariant of SPEC.md's list, written once and run for f32 and f64.
+//! Property tests: every invariant the crate docs state (the model and its decisions 1–10),
+//! written once and run for f32 and f64.
 //!
 //! Seeds are fixed ([`support::config`]); a failing case is written to
 //! `tests/properties.proptest-regressions` and committed.
@@ -7,7 +8,7 @@ mod support;
 
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Exact, Full, Light, Material, Power,
-    Real, Scene, Spectrum, Vec3, ambient, blinn_phong, lambert, phong, reflect,
+    Real, Scene, Spectrum, Vec3, ambient, blinn_phong, lambert, mirror, phong,
 };
 use proptest::prelude::*;
 use support::*;
@@ -36,7 +37,7 @@ fn turned(a: [f64; 3], t: [f64; 3], theta: f64) -> [f64; 3] {
 fn reflect_invariants<T: Real>(n: [f64; 3], r: [f64; 3]) -> Result<(), TestCaseError> {
     let (nt, rt) = (v::<T>(n).normalize(), v::<T>(r).normalize());
     let tol = REFLECT_ULPS * eps::<T>();
-    let s = reflect(nt, rt);
+    let s = mirror(nt, rt);
     prop_close("|s|", s.length().to_f64(), 1.0, tol)?;
     prop_close("n·s = n·r", nt.dot(s).to_f64(), nt.dot(rt).to_f64(), tol)?;
     let two_c = 2.0 * dot64(v64(nt), v64(rt));
@@ -49,10 +50,10 @@ fn reflect_invariants<T: Real>(n: [f64; 3], r: [f64; 3]) -> Result<(), TestCaseE
         )?;
     }
     // Reflecting twice gives r back, componentwise (phong's `approx` impls).
-    let (back, want) = (Vec3::from(v64(reflect(nt, s))), Vec3::from(v64(rt)));
+    let (back, want) = (Vec3::from(v64(mirror(nt, s))), Vec3::from(v64(rt)));
     prop_assert!(
         approx::abs_diff_eq!(back, want, epsilon = 2.0 * tol),
-        "reflect twice: {:?} vs {:?}",
+        "mirror twice: {:?} vs {:?}",
         back,
         want
     );
@@ -98,7 +99,7 @@ fn phong_invariants<T: Real>(
     let (nt, rt) = (v::<T>(n).normalize(), v::<T>(r).normalize());
     let nu_t = T::from_f64(nu);
     let factor = |eye: [f64; 3], nu: T| phong(nt, rt, v::<T>(eye).normalize(), nu).to_f64();
-    let s = v64(reflect(nt, rt));
+    let s = v64(mirror(nt, rt));
     let Some(t) = perpendicular(s, t) else {
         return Err(TestCaseError::reject("t parallel to s"));
     };

@@ -1,24 +1,27 @@
 //! The precision table of `src/precision.md`, measured against a double-double evaluation of
-//! SPEC's model on the exact binary inputs, and enforced: every documented bound must hold,
+//! the crate docs' model on the exact binary inputs, and enforced: every documented bound must hold,
 //! and must be tight (at most twice the measured maximum plus one ε), so the table cannot
 //! drift from the code in either direction.
 //!
-//! To refresh the table after a change: `PHONG_TABLE_REPORT=1 cargo test --test reference --
-//! --nocapture` prints every measured figure without enforcing any.
+//! `cargo test` measures a tenth of the samples and enforces that every figure holds;
+//! `PHONG_FULL=1 cargo test --test reference` measures them all and also enforces that none is
+//! loose (CI runs both). To refresh the table after a change: `PHONG_FULL=1
+//! PHONG_TABLE_REPORT=1 cargo test --test reference -- --nocapture` prints every measured figure
+//! without enforcing any.
 
 mod support;
 
 use phong::{
     Attenuation, Exact, FastInvSqrt, Light, Material, Naive, Power, Powf, Real, Rgb, Scene,
-    Spectrum, Vec3, ambient, blinn_phong, lambert, phong, reflect,
+    Spectrum, Vec3, ambient, blinn_phong, lambert, mirror, phong,
 };
 use support::dd::{self, Dd};
 use support::{
-    Case, LightSpec, Rng, STRATEGY_NUS, SourceSpec, documented, eps, err_eps, reference,
-    strategy_error, v, v64,
+    Case, LightSpec, Rng, STRATEGY_NUS, SourceSpec, documented, eps, err_eps, full, reference,
+    samples, strategy_error, v, v64,
 };
 
-/// Random samples per measured row (the table says 10⁶).
+/// Random samples per measured row (the table says 10⁶; a tenth without `PHONG_FULL`).
 const SAMPLES: usize = 1_000_000;
 
 // ---------------------------------------------------------------------------------------
@@ -166,7 +169,7 @@ fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst, Worst) {
     let (mut len, mut unit, mut fast) = (Worst::default(), Worst::default(), Worst::default());
     let lo = (T::MIN_POSITIVE * T::EPSILON).to_f64().log10();
     let hi = T::MAX.to_f64().log10() - 0.5;
-    for _ in 0..SAMPLES {
+    for _ in 0..samples(SAMPLES) {
         let scale = 10f64.powf(rng.range(lo, hi));
         let d = rng.unit_vec();
         let x = v::<T>([d[0] * scale, d[1] * scale, d[2] * scale]);
@@ -194,13 +197,13 @@ fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
     let (mut refl, mut lam, mut ph, mut bp) = Default::default();
     let (refl_w, lam_w, ph_w, bp_w): (&mut Worst, &mut Worst, &mut Worst, &mut Worst) =
         (&mut refl, &mut lam, &mut ph, &mut bp);
-    for _ in 0..SAMPLES {
+    for _ in 0..samples(SAMPLES) {
         let (n, r) = (unit_t::<T>(rng), unit_t::<T>(rng));
         let (nd, rd) = (reference::vec_dd(n), reference::vec_dd(r));
         let well_posed_light = support::dot64(v64(n), v64(r)).abs() >= support::GRAZING;
         let c = dd::dot(nd, rd);
         let s_ref = dd::vsub(dd::vscale(nd, c + c), rd);
-        let s = v64(reflect(n, r));
+        let s = v64(mirror(n, r));
         for i in 0..3 {
             refl_w.see(err_eps::<T>(s[i], s_ref[i], 1.0), || format!("{n:?} {r:?}"));
         }
@@ -244,7 +247,7 @@ fn highlight_eye<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64) -> Vec
     if rng.coin(0.5) {
         return unit_t::<T>(rng);
     }
-    let s = support::unit64(v64(reflect(n, r)));
+    let s = support::unit64(v64(mirror(n, r)));
     let t = loop {
         let t = rng.unit_vec();
         let k = support::dot64(t, s);
@@ -260,7 +263,7 @@ fn highlight_eye<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64) -> Vec
 
 fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
     let mut w = Worst::default();
-    for _ in 0..SAMPLES {
+    for _ in 0..samples(SAMPLES) {
         let c = rng.bands(10.0);
         let c = if opengl { [c[0] + 0.1, c[1], c[2]] } else { c };
         let [c0, c1, c2] = c.map(T::from_f64);
@@ -283,7 +286,7 @@ fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
 
 fn measure_ambient<T: Real>(rng: &mut Rng) -> Worst {
     let mut w = Worst::default();
-    for _ in 0..SAMPLES {
+    for _ in 0..samples(SAMPLES) {
         let (i, r): (Rgb<T>, Rgb<T>) = (support::sp(rng.bands(2.0)), support::sp(rng.bands(1.0)));
         let out = ambient(i, r);
         for b in 0..3 {
@@ -316,7 +319,7 @@ fn evaluator_error<T: Real>(case: &Case) -> f64 {
 fn measure_evaluator<T: Real>(rng: &mut Rng) -> Worst {
     let mut w = Worst::default();
     let mut seen = 0;
-    while seen < SAMPLES {
+    while seen < samples(SAMPLES) {
         let case = rng.case();
         if case.is_well_posed() {
             seen += 1;
@@ -357,7 +360,7 @@ fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
         w.at
     );
     assert!(
-        bound <= 2.0 * w.eps + 1.0,
+        !full() || bound <= 2.0 * w.eps + 1.0,
         "{key} [{name}]: documented {bound} ε is loose (measured {} ε); tighten the table",
         w.eps
     );
@@ -371,7 +374,7 @@ fn table<T: Real>(column: usize, name: &str) {
     enforce("`Vec3::normalize`", column, name, &unit);
     enforce("`FastInvSqrt` normalisation", column, name, &fast);
     let [refl, lam, ph, bp] = measure_terms::<T>(&mut rng);
-    enforce("`reflect`", column, name, &refl);
+    enforce("`mirror`", column, name, &refl);
     enforce("`lambert`", column, name, &lam);
     enforce("`phong`", column, name, &ph);
     enforce("`blinn_phong`", column, name, &bp);
@@ -429,7 +432,7 @@ fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
         T::from_f64(nu),
     )
     .unwrap();
-    for _ in 0..CURVE_SAMPLES {
+    for _ in 0..samples(CURVE_SAMPLES) {
         let (n, r) = (unit_t::<T>(&mut rng), unit_t::<T>(&mut rng));
         if n.dot(r).to_f64() < 0.05 {
             continue;
@@ -459,7 +462,7 @@ fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
 fn highlight_eye_always<T: Real>(rng: &mut Rng, n: Vec3<T>, r: Vec3<T>, nu: f64) -> Vec3<T> {
     loop {
         let e = highlight_eye::<T>(rng, n, r, nu);
-        let s = support::unit64(v64(reflect(n, r)));
+        let s = support::unit64(v64(mirror(n, r)));
         if support::dot64(s, v64(e)) > 0.0
             && (nu <= 1.0 || support::dot64(s, v64(e)) > 1.0 - 8.0 / nu)
         {
@@ -520,6 +523,7 @@ fn error_against_light_count() {
         } else {
             format!("{count} lights")
         };
+        let cases = samples(cases);
         enforce(&key, 0, "f32", &light_count_error::<f32>(count, cases));
         enforce(&key, 1, "f64", &light_count_error::<f64>(count, cases));
     }

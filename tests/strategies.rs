@@ -21,8 +21,8 @@ fn listed() -> Vec<&'static str> {
 fn implemented() -> Vec<String> {
     let mut out = Vec::new();
     for src in [
-        include_str!("../src/power.rs"),
-        include_str!("../src/normalizer.rs"),
+        include_str!("../src/math/power.rs"),
+        include_str!("../src/math/normalizer.rs"),
     ] {
         for line in src.lines().filter(|l| l.starts_with("impl<")) {
             for tr in ["> Power<T> for ", "> Normalizer<T> for "] {

@@ -653,7 +653,7 @@ fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
     }
 }
 
-/// Cases per scalar for the tolerance check (the 10⁵).
+/// Cases per scalar for the tolerance check (10⁵ with `PHONG_FULL`, a tenth without).
 const TOLERANCE_CASES: usize = 100_000;
 
 /// The tolerance for every power strategy with every normaliser of the one list
@@ -662,7 +662,7 @@ fn tolerance_holds<T: Real>() {
     let mut r = runner();
     let cases = strategy::case::<T, 3>();
     let mut seen: Vec<(&'static str, Tightness)> = Vec::new();
-    for _ in 0..TOLERANCE_CASES {
+    for _ in 0..support::samples(TOLERANCE_CASES) {
         let case = draw(&cases, &mut r);
         let d = descriptor(&case);
         let (exact, bound) = reference::shade::<T>(&d);

@@ -80,7 +80,7 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
     Some(m.with_specular_model(model))
 }
 
-/// SPEC decision 9 for one result: finite, ≥ 0 and at most `bound` (the crate's
+/// the crate docs' decision 9 for one result: finite, ≥ 0 and at most `bound` (the crate's
 /// `Shader::bound` at the point for the shader that produced `out`; `tests/tolerance.rs`
 /// checks that bound against the double-double reference), with a relative slack for rounding
 /// of 64 ε per light: far looser than the measured figures, and still tight enough to catch

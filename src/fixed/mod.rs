@@ -29,9 +29,9 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 //!
-//! # Formats and ranges (decision 10)
+//! # Formats and ranges ([decision 10](crate#decisions-where-the-lecture-is-silent))
 //!
-//! The fixed-point path is the same model (decisions 1–9 hold: clamps, back faces, ν = 0,
+//! The fixed-point path is the same model ([decisions 1–9](crate#decisions-where-the-lecture-is-silent) hold: clamps, back faces, ν = 0,
 //! degenerate geometry contributes nothing, never a panic) on validated integer data:
 //!
 //! | quantity | format | accepted range |
@@ -91,9 +91,9 @@ mod output;
 
 pub use output::Output;
 
-use crate::error::{Error, Field, Problem};
-use crate::illumination::{EffectSet, Full};
-use crate::light::Source;
+use crate::model::error::{Error, Field, Problem};
+use crate::model::light::Source;
+use crate::{EffectSet, Full};
 use crate::{Material, Real, Scene, Specular, Vec3};
 use arith::{
     Coefficient, dot, falloff, mul_ss, mul_su, mul_uu, normalise, normalise_inline, power,
@@ -220,7 +220,7 @@ impl Point {
 
 /// A direction (a surface normal) as an integer vector of any length: only its direction
 /// counts. The zero vector is accepted and is degenerate (no diffuse and no specular light,
-/// decision 5).
+/// [decision 5](crate#decisions-where-the-lecture-is-silent)).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Direction([i32; 3]);
 
@@ -324,7 +324,7 @@ pub struct Shader<const N: usize, const L: usize, E = Full> {
 }
 
 impl<const N: usize, const L: usize> Shader<N, L> {
-    /// Binds `scene` and `material` (decision 10's formats and ranges).
+    /// Binds `scene` and `material` ([decision 10](crate#decisions-where-the-lecture-is-silent)'s formats and ranges).
     ///
     /// # Errors
     /// More than `L` lights ([`Field::SceneLights`], [`Problem::TooLarge`] with the count); a
@@ -557,7 +557,7 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     /// eye at least 2⁻¹⁰ from the point, ν ≤ 1000, and for Blinn–Phong `‖r̂ + v̂‖ ≥ 0.1`: the
     /// conditions of the precision page), every band is within
     /// `B·(2⁻²⁰ + ν·2⁻²¹) + (6L + 1)·2⁻²⁴` of the exact model for the same integer inputs (`B`
-    /// decision 9's bound, `L` lights; the mirror cosine is within about 2⁻²²·³, which `t^ν`
+    /// [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound, `L` lights; the mirror cosine is within about 2⁻²²·³, which `t^ν`
     /// multiplies by up to ν; each light's two band products truncate by up to three units of
     /// the output's 2⁻²⁴), plus for each attenuated light the distance's resolution: `d` is
     /// rounded to Q8.24, which moves `f_l` by up to `f_l²·(c1 + 2c2·d)·2⁻²⁵`. The

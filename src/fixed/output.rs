@@ -3,8 +3,8 @@
 use super::ONE;
 use super::arith::{ONE_Q31, mul_uu};
 use crate::Real;
-use crate::error::{Error, Field, Problem};
 use crate::led::{GAMMA_2_8, Gamma, LedOutput};
+use crate::model::error::{Error, Field, Problem};
 
 /// [`LedOutput`] for the Q8.24 light of [`Shader::shade`](super::Shader::shade): clamp to
 /// `[0, 1]`, brightness, [`Gamma::Linear`] or [`Gamma::Table28`], `round(255·y)`, keep-lit —

@@ -5,6 +5,7 @@
     reason = "each test binary uses a different part of the support module"
 )]
 
+pub mod batch;
 pub mod dd;
 pub mod reference;
 
@@ -27,7 +28,7 @@ pub const DOT_ULPS: f64 = 3.0 + 2.0 * UNIT_ULPS + 1.0;
 /// component and the unit errors of n and r once more: 2·DOT + 2 + 2·UNIT = 34ε.
 pub const REFLECT_ULPS: f64 = 2.0 * DOT_ULPS + 2.0 + 2.0 * UNIT_ULPS;
 
-/// Slack on SPEC decision 9's upper bound B, per light plus a fixed part: each light adds one
+/// Slack on the crate docs' decision 9's upper bound B, per light plus a fixed part: each light adds one
 /// rounded product chain (attenuation ≤ 3 ulp, two products, one sum: ≤ 6ε relative to its
 /// share of B), the ambient product and the first sum 2ε.
 pub const BOUND_ULPS_PER_LIGHT: f64 = 6.0;
@@ -213,7 +214,7 @@ impl Case {
     }
 }
 
-/// SPEC decision 9's upper bound `I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` per band: the
+/// the crate docs' decision 9's upper bound `I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` per band: the
 /// crate's own `Shader::bound` (one formula, in f64 on the tested type's values), itself
 /// checked against the double-double reference's bound in `tests/tolerance.rs`.
 pub fn upper_bound<T: Real, const N: usize>(
@@ -231,7 +232,7 @@ pub fn factor64<T: Real>(a: &Attenuation<T>, d: f64) -> f64 {
     reference::attenuation(c, a.falloff() == Falloff::OpenGl, dd::Dd::from(d)).to_f64()
 }
 
-/// Checks SPEC decision 9 for one result: finite, ≥ 0, ≤ B (with the named rounding slack).
+/// Checks the crate docs' decision 9 for one result: finite, ≥ 0, ≤ B (with the named rounding slack).
 pub fn check_bounds<T: Real, const N: usize>(
     what: &str,
     out: Spectrum<T, N>,
@@ -807,4 +808,17 @@ pub fn strategy_error<T: Real, P: phong::Power<T>>(nu: f64, log2_n: u32) -> f64 
         worst = worst.max((dd::Dd::from(got) - want).to_f64().abs());
     }
     worst
+}
+
+/// `PHONG_FULL=1` asks for the long measurements at their documented sizes (10⁶ samples per
+/// precision row, 10⁵ tolerance cases), which also enforce that no documented figure is loose;
+/// without it `cargo test` measures a tenth of the samples and enforces only that every figure
+/// holds (a smaller sample can only find a smaller worst case). CI runs both.
+pub fn full() -> bool {
+    std::env::var_os("PHONG_FULL").is_some()
+}
+
+/// `n` samples with [`full`], a tenth of them without.
+pub fn samples(n: usize) -> usize {
+    if full() { n } else { n / 10 }
 }

@@ -1,4 +1,4 @@
-//! SPEC's model evaluated in double-double on the exact binary values of the inputs: the
+//! the crate docs' model evaluated in double-double on the exact binary values of the inputs: the
 //! yardstick for the f32 and f64 evaluators and term functions.
 
 use super::dd::{self, Dd, V};
@@ -67,7 +67,7 @@ pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
     power(cos, nu)
 }
 
-/// The model's output and SPEC decision 9's bound B per band, in dd, for `case` as `T` sees it.
+/// The model's output and the crate docs' decision 9's bound B per band, in dd, for `case` as `T` sees it.
 pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
     let ia = case.ambient.map(exact::<T>);
     let m = &case.material;

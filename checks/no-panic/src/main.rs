@@ -20,7 +20,7 @@ use core::panic::PanicInfo;
 use phong::{
     AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full, Light, Material,
     Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader, Spectrum, Specular, Vec3,
-    attenuation, blinn_phong, lambert, phong, reflect,
+    attenuation, blinn_phong, lambert, phong, mirror,
 };
 
 unsafe extern "C" {
@@ -108,7 +108,7 @@ fn exercise<T: Real, const N: usize>() -> T {
     for_each_effect_set!(with_effects);
     acc += led::<T, N>(outs[0]);
     acc += T::from_f64(f64::from(fixed_point(&scene, &m) + fixed_point(&scene, &blinn)));
-    acc += reflect(n, e).x
+    acc += mirror(n, e).x
         + lambert(n, e)
         + phong(n, e, p, black_box(T::TWO))
         + blinn_phong(n, e, p, T::ONE);

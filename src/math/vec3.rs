@@ -1,7 +1,7 @@
 //! [`Vec3`]: a point or direction in 3-space, with an overflow-safe length.
 
 use crate::Real;
-use crate::normalizer::{ExactSqrt, Normalizer};
+use crate::math::normalizer::{ExactSqrt, Normalizer};
 use core::ops::{Add, Mul, Neg, Sub};
 
 /// A 3-vector of [`Real`] components: a point (`P`, a light position, the eye) or a direction
@@ -271,74 +271,6 @@ pub(crate) fn debug_assert_unit<T: Real>(v: Vec3<T>, what: &str) {
     );
 }
 
-/// A direction as the evaluator's lane code finds it: the unit vector and the length, whether
-/// a direction exists, and whether the direct path could not decide (the robust path must).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Found<T> {
-    pub dir: Vec3<T>,
-    pub len: T,
-    pub found: bool,
-    pub slow: bool,
-}
-
-impl<T: Real> Vec3<T> {
-    /// The direction of `self` for the evaluator. `ROBUST = false`: the direct path only, as
-    /// straight-line code; a vector whose squared length is outside the direct range is
-    /// `slow` (unless it is exactly zero: no direction). `ROBUST = true`:
-    /// [`normalize_and_length_with`](Self::normalize_and_length_with), never `slow`. Where
-    /// both decide, they give the same bits.
-    #[inline]
-    pub(crate) fn unit_lane<R: Normalizer<T>, const ROBUST: bool>(self) -> Found<T> {
-        if ROBUST {
-            return Found::from_option(self.normalize_and_length_with::<R>());
-        }
-        let l2 = self.length_squared();
-        let (dir, len) = R::unit_and_length(self, l2);
-        let found = in_direct_range(l2);
-        let zero = (self.x == T::ZERO) & (self.y == T::ZERO) & (self.z == T::ZERO);
-        Found {
-            dir,
-            len,
-            found,
-            slow: !found & !zero,
-        }
-    }
-
-    /// The direction and distance from `self` to `target` for the evaluator, as
-    /// [`unit_lane`](Self::unit_lane) (robust: [`direction_to_with`](Self::direction_to_with)).
-    #[inline]
-    pub(crate) fn toward_lane<R: Normalizer<T>, const ROBUST: bool>(
-        self,
-        target: Self,
-    ) -> Found<T> {
-        if ROBUST {
-            Found::from_option(self.direction_to_with::<R>(target))
-        } else {
-            (target - self).unit_lane::<R, false>()
-        }
-    }
-}
-
-impl<T: Real> Found<T> {
-    #[inline]
-    fn from_option(o: Option<(Vec3<T>, T)>) -> Self {
-        match o {
-            Some((dir, len)) => Self {
-                dir,
-                len,
-                found: true,
-                slow: false,
-            },
-            None => Self {
-                dir: Vec3::ZERO,
-                len: T::ZERO,
-                found: false,
-                slow: false,
-            },
-        }
-    }
-}
-
 /// `Some((dir, len))` for a found direction (`len > 0`), else `None`.
 #[inline]
 fn found<T: Real>(dir: Vec3<T>, len: T) -> Option<(Vec3<T>, T)> {
@@ -353,7 +285,7 @@ fn found<T: Real>(dir: Vec3<T>, len: T) -> Option<(Vec3<T>, T)> {
 /// dominant square is a normal number (`l2 ≥ MIN_POSITIVE/ε`), so no significant bits were lost
 /// to underflow or overflow.
 #[inline]
-fn in_direct_range<T: Real>(l2: T) -> bool {
+pub(crate) fn in_direct_range<T: Real>(l2: T) -> bool {
     l2 >= T::MIN_POSITIVE / T::EPSILON && l2 <= T::MAX
 }
 

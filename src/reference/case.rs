@@ -408,7 +408,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
     }
     let to_eye = if region == Region::Highlight {
         // Mirror direction of the first light, tilted by θ ≈ √(x/ν), x in [0, 4): the flank.
-        let m = crate::reflect::mirror(n, first, n.dot(first));
+        let m = crate::model::mirror::mirror_with(n, first, n.dot(first));
         let theta = libm::sqrt(s.range(0.0, 4.0) / nu);
         unit(m + tangent(s, m) * theta)
     } else {

@@ -63,7 +63,7 @@ impl<T: Real> Normalizer<T> for ExactSqrt {
 /// no division, only multiplications.
 ///
 /// Accuracy: relative error ≤ 4.7·10⁻⁶ (f32, about 40 ε) and ≤ 3.3·10⁻¹¹ (f64); `√x = x·(1/√x)`
-/// as accurate. Directions are then unit vectors to that accuracy, and decision 9's bound
+/// as accurate. Directions are then unit vectors to that accuracy, and [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound
 /// holds within it: a distance short by that error makes an attenuation factor `1/(c2·d²)`
 /// larger by twice as much (the fuzzer found an OpenGL light 3·10⁻¹⁰ above `B` in f64).
 ///

@@ -1,7 +1,7 @@
 //! The reflection properties of an object `O_k`.
 
-use crate::error::{Error, Field, check_coefficient, check_spectrum};
-use crate::{Real, Spectrum, Specular};
+use crate::model::error::{Error, Field, check_coefficient, check_spectrum};
+use crate::{Effects, Real, Spectrum, Specular};
 
 /// The reflection coefficients `R_{k,a}`, `R_{k,d}`, `R_{k,w}` per band and the specular
 /// exponent `ν_k` of one object, validated at construction.
@@ -29,7 +29,8 @@ pub struct Material<T, const N: usize> {
     /// Which of the three coefficients have a non-zero band, settled in [`new`](Self::new) so
     /// that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a scan of
     /// the spectra per shaded point.
-    reflects: Reflects,
+    /// The terms its coefficients can make non-zero (never attenuation: that is the lights').
+    terms: Effects,
 }
 
 /// Widening, exact (valid: f64's limits are wider).
@@ -50,17 +51,9 @@ impl<const N: usize> From<Material<f32, N>> for Material<f64, N> {
             specular: m.specular.into(),
             shininess: f64::from(m.shininess),
             model: m.model,
-            reflects: m.reflects,
+            terms: m.terms,
         }
     }
-}
-
-/// Which reflection terms a material can contribute to (its coefficient is not all zero).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Reflects {
-    pub(crate) ambient: bool,
-    pub(crate) diffuse: bool,
-    pub(crate) specular: bool,
 }
 
 impl<T: Real, const N: usize> Material<T, N> {
@@ -85,10 +78,11 @@ impl<T: Real, const N: usize> Material<T, N> {
         let specular = check_spectrum(Field::MaterialSpecular, specular)?;
         let shininess = check_coefficient(Field::MaterialShininess, None, shininess)?;
         check_spectrum(Field::MaterialReflectance, diffuse + specular)?;
-        let reflects = Reflects {
+        let terms = Effects {
             ambient: !ambient.is_zero(),
             diffuse: !diffuse.is_zero(),
             specular: !specular.is_zero(),
+            attenuation: false,
         };
         Ok(Self {
             ambient,
@@ -96,7 +90,7 @@ impl<T: Real, const N: usize> Material<T, N> {
             specular,
             shininess,
             model: Specular::Phong,
-            reflects,
+            terms,
         })
     }
 
@@ -127,8 +121,8 @@ impl<T: Real, const N: usize> Material<T, N> {
         self.shininess
     }
     /// Which terms this material can contribute to.
-    pub(crate) const fn reflects(&self) -> Reflects {
-        self.reflects
+    pub(crate) const fn terms(&self) -> Effects {
+        self.terms
     }
 
     /// The specular lobe.

@@ -264,11 +264,11 @@ macro_rules! forward_to_libm {
 }
 
 forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, powf: libm::powf,
-    exp: crate::elementary::exp_f32, ln_1p: crate::elementary::ln_1p_f32,
-    one_minus_pow: crate::elementary::one_minus_pow_f32);
+    exp: crate::math::elementary::exp_f32, ln_1p: crate::math::elementary::ln_1p_f32,
+    one_minus_pow: crate::math::elementary::one_minus_pow_f32);
 forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, powf: libm::pow,
-    exp: crate::elementary::exp_f64, ln_1p: crate::elementary::ln_1p_f64,
-    one_minus_pow: crate::elementary::one_minus_pow_f64);
+    exp: crate::math::elementary::exp_f64, ln_1p: crate::math::elementary::ln_1p_f64,
+    one_minus_pow: crate::math::elementary::one_minus_pow_f64);
 
 #[cfg(test)]
 mod tests {

@@ -1,4 +1,4 @@
-//! The explicit output step for LEDs (decision 8): clamp to `[0, 1]`, global
+//! The explicit output step for LEDs ([decision 8](crate#decisions-where-the-lecture-is-silent)): clamp to `[0, 1]`, global
 //! brightness, gamma, quantisation to `[u8; N]`, an optional keep-lit rule, and RGB → RGBW.
 //!
 //! The evaluator returns *linear* light, possibly above 1. An LED's PWM duty is also linear in
@@ -8,25 +8,26 @@
 //!
 //! # For firmware authors
 //!
-//! Figures from `firmware/run` (QEMU with `-icount`; instructions counted through SysTick on
-//! the Cortex-M chips, calibrated on a loop of known length, and by `minstret` on RV32IMC; one
-//! point light, diffuse + specular, per LED):
+//! What to pick on a chip (the instruction counts and code sizes behind this advice are measured
+//! by the repository's `firmware/run` under QEMU and kept in one place, the README's *Cost on
+//! the chip* tables, so that no copy of them can drift):
 //!
-//! - **Without an FPU, use [`fixed`](crate::fixed).** On a Cortex-M0 a shaded LED costs 973
-//!   instructions in fixed point against 10 986 in f32 soft float (RV32IMC: 778 against
-//!   5 676); its 8-bit outputs are within ±1 of the exact f64 evaluation and equal in
-//!   99.997 % of bands. Bind the [`fixed::Shader`](crate::fixed::Shader) once per frame
-//!   (about 23 000 instructions on the M0), then shade every LED in integers.
-//! - **With an FPU, use f32.** On a Cortex-M4F an LED costs about 790 instructions in f32
-//!   with `FastPow` (fixed point: 765) and 9 400 in f64; f32's error after 8-bit
+//! - **Without an FPU, use [`fixed`](crate::fixed).** On the Cortex-M0 and RV32IMC a shaded
+//!   LED costs an order of magnitude fewer instructions in fixed point than in f32 soft float;
+//!   its 8-bit outputs are within ±1 of the exact f64 evaluation (the counts are enforced by
+//!   the repository's `tests/fixed.rs`). Bind the [`fixed::Shader`](crate::fixed::Shader) once
+//!   per frame (floating point), then shade every LED in integers.
+//! - **With an FPU, use f32.** On a Cortex-M4F f32 with [`FastPow`](crate::FastPow) costs
+//!   about what fixed point costs, and f64 an order of magnitude more; f32's error after 8-bit
 //!   quantisation is invisible (see below); f64 buys nothing an LED can show.
 //! - **On a chip, pick the power.** The default [`Exact`](crate::Exact) forms its f32 power in
 //!   f64 (half an ulp, and straight-line code that vectorises on a PC), which is software
-//!   arithmetic on these chips: on the M4F it costs 1 541 instructions per LED where
-//!   [`FastPow`](crate::FastPow) costs 793, [`IntegerPower`](crate::IntegerPower),
-//!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) about 605; on the M0 the
-//!   strategies cost 8 200–10 700. [`FastInvSqrt`](crate::FastInvSqrt) saves another 190 on
-//!   the M4F (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`).
+//!   arithmetic on these chips (the M4F's FPU is single precision): on the M4F
+//!   [`FastPow`](crate::FastPow), [`IntegerPower`](crate::IntegerPower),
+//!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) cost half as much or less;
+//!   on the soft-float chips, where every operation is a routine, they save less.
+//!   [`FastInvSqrt`](crate::FastInvSqrt) saves more on the M4F (libm's `sqrtf` is a software
+//!   routine there, not the FPU's `VSQRT`).
 //! - **8-bit outputs.** On the accuracy example's fixed scene set (512 scenes × 256 sphere
 //!   points × 3 bands = 393 216 outputs, seeded), the f32 outputs whose [`quantise`] differs
 //!   from that of the exact f64 evaluation (the repository's `tests/led_figures.rs` counts
@@ -46,8 +47,8 @@
 //! - **Fix the effect set at compile time** with
 //!   [`Shader::effects`](crate::Shader::effects), together with any power strategy
 //!   (`scene.shader(&m).effects::<DiffuseSpecular>().power::<FastPow>()`), so unused terms never
-//!   reach flash: the shading path is about 3.8 KB (ambient only), 6.1 KB (diffuse only) and
-//!   9.6 KB (every term) on the M0.
+//!   reach flash: `firmware/run` fails unless the smaller sets give smaller code (the sizes
+//!   are in the README's table).
 //!
 //! A strip, shaded and handed to a smart-leds driver (`SmartLedsWrite` is smart-leds' trait,
 //! mirrored here so the example runs without it; with the `rgb` feature,
@@ -90,7 +91,7 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 
-use crate::error::{Error, Field, Problem, check_coefficient};
+use crate::model::error::{Error, Field, Problem, check_coefficient};
 use crate::{Real, Rgb, Rgbw, Spectrum};
 
 /// smart-leds' (and Adafruit's `gamma8`) gamma-2.8 table: `round((i/255)^2.8 · 255)`,

@@ -1,4 +1,4 @@
-//! How close another implementation must come to phong: the bound `B` of decision 9, phong's
+//! How close another implementation must come to phong: the bound `B` of [decision 9](crate#decisions-where-the-lecture-is-silent), phong's
 //! own error bound at a point, and a comparison that explains a failure.
 //!
 //! A test suite that checks its lighting against phong asserts "my value is within my
@@ -6,7 +6,7 @@
 //! the unit of the crate's [`precision`](crate::precision) page, where
 //! `B = I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` is the largest value the band can take at that point.
 
-use crate::illumination::Selection;
+use crate::Selection;
 use crate::precision::{column, figures};
 use crate::{Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3};
 use core::fmt;

@@ -1,4 +1,4 @@
-//! The construction error (decision 7) and the checks behind it.
+//! The construction error ([decision 7](crate#decisions-where-the-lecture-is-silent)) and the checks behind it.
 
 use crate::{Real, Spectrum, Vec3};
 use core::fmt;
@@ -329,7 +329,7 @@ impl fmt::Display for Short {
 ///
 /// With every intensity sum and every coefficient sum at most this value, every product and
 /// sum the evaluator forms stays below about `MAX/16`, so validated data can never produce ∞ or NaN
-/// (decision 7).
+/// ([decision 7](crate#decisions-where-the-lecture-is-silent)).
 ///
 /// ```
 /// assert_eq!(phong::value_limit::<f32>(), 2.0_f32.powi(62));

@@ -1,9 +1,9 @@
 //! 7.2.3 angle-dependent (specular) reflection: Phong, and the Blinn–Phong variant.
 
-use crate::normalizer::{ExactSqrt, Normalizer};
-use crate::power::{Base, Exact, Highlight, Power};
-use crate::reflect::mirror;
-use crate::vec3::debug_assert_unit;
+use crate::math::normalizer::{ExactSqrt, Normalizer};
+use crate::math::power::{Base, Exact, Highlight, Power};
+use crate::math::vec3::debug_assert_unit;
+use crate::model::mirror::mirror_with;
 use crate::{Real, Vec3};
 
 /// Which specular lobe a [`Material`](crate::Material) uses.
@@ -24,9 +24,13 @@ pub enum Specular {
 }
 
 /// Phong's specular factor `S = clamp(v·s, 0, 1)^ν` with `s = 2(n·r)n − r`, and `S = 0` when
-/// the light is not in front of the surface (`n·r ≤ 0`) (7.2.3, decisions 1–3).
+/// the light is not in front of the surface (`n·r ≤ 0`) (7.2.3, [decisions 1–3](crate#decisions-where-the-lecture-is-silent)).
 ///
 /// The specular light of one source is `S · I_l · R_w`.
+///
+/// # Panics
+/// In debug builds only (a `debug_assert!`), when a vector that must have unit length does not
+/// (within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); release builds never panic.
 ///
 /// Preconditions: `normal`, `to_light` and `to_eye` have unit length (`debug_assert!` within
 /// [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); `shininess` ν finite and `≥ 0`.
@@ -59,6 +63,10 @@ pub fn phong<T: Real>(normal: Vec3<T>, to_light: Vec3<T>, to_eye: Vec3<T>, shini
 
 /// Blinn–Phong's specular factor `S = clamp(n·h, 0, 1)^ν` with `h = normalize(r + v)`, and
 /// `S = 0` when `n·r ≤ 0` (the optional variant).
+///
+/// # Panics
+/// In debug builds only (a `debug_assert!`), when a vector that must have unit length does not
+/// (within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); release builds never panic.
 ///
 /// Preconditions as for [`phong`].
 ///
@@ -149,7 +157,7 @@ impl Lobe for PhongLobe {
         n_dot_r: T,
         formula: Highlight,
     ) -> (Base<T>, bool) {
-        (cosine_base(v, mirror(n, r, n_dot_r), formula), false)
+        (cosine_base(v, mirror_with(n, r, n_dot_r), formula), false)
     }
 }
 
@@ -165,7 +173,7 @@ impl Lobe for BlinnPhongLobe {
         _n_dot_r: T,
         formula: Highlight,
     ) -> (Base<T>, bool) {
-        let h = (r + v).unit_lane::<R, ROBUST>();
+        let h = crate::math::lane::unit::<T, R, ROBUST>(r + v);
         let base = if h.found {
             cosine_base(n, h.dir, formula)
         } else {

@@ -1,13 +1,17 @@
 //! 7.2.2 diffuse reflection (Lambert's cosine law).
 
-use crate::vec3::debug_assert_unit;
+use crate::math::vec3::debug_assert_unit;
 use crate::{Real, Vec3};
 
 /// Lambert's cosine factor `max(0, n·r)`, limited to `[0, 1]` (7.2.2).
 ///
 /// The diffuse light of one source is `lambert(n, r) · I_l · R_d`; it does not depend on the
 /// eye. Lambert's law holds for φ ≤ 90°, so a light behind the surface gives 0 rather than
-/// negative light (decision 1), and rounding above 1 for unit inputs is cut back to 1.
+/// negative light ([decision 1](crate#decisions-where-the-lecture-is-silent)), and rounding above 1 for unit inputs is cut back to 1.
+///
+/// # Panics
+/// In debug builds only (a `debug_assert!`), when a vector that must have unit length does not
+/// (within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); release builds never panic.
 ///
 /// Preconditions: `normal` and `to_light` have unit length (`debug_assert!` within
 /// [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)).

@@ -1,8 +1,7 @@
 //! A scene: its ambient light `I_a` and its light sources.
 
-use crate::error::{Error, Field, Problem, check_spectrum, value_limit};
-use crate::illumination::{Effects, Shader};
-use crate::{Light, Material, Real, Spectrum, Vec3};
+use crate::model::error::{Error, Field, Problem, check_spectrum, value_limit};
+use crate::{Effects, Light, Material, Real, Spectrum};
 
 /// The ambient light `I_a` of a scene and its lights, borrowed (no allocation), validated
 /// once at construction.
@@ -25,12 +24,10 @@ use crate::{Light, Material, Real, Spectrum, Vec3};
 pub struct Scene<'a, T, const N: usize> {
     ambient: Spectrum<T, N>,
     lights: &'a [Light<T, N>],
-    /// Some ambient band is non-zero.
-    has_ambient: bool,
-    /// Some light has a non-zero intensity band.
-    emits: bool,
-    /// Some emitting point light has an attenuation that is not identically 1.
-    attenuates: bool,
+    /// The terms the scene's light can make non-zero: `ambient` where some ambient band is
+    /// non-zero, `diffuse` and `specular` where some light has a non-zero band, `attenuation`
+    /// where some emitting point light has an attenuation that is not identically 1.
+    terms: Effects,
 }
 
 impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
@@ -73,9 +70,15 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         Ok(Self {
             ambient,
             lights,
-            has_ambient: !ambient.is_zero(),
-            emits: emitting().next().is_some(),
-            attenuates: emitting().any(Light::attenuates),
+            terms: {
+                let emits = emitting().next().is_some();
+                Effects {
+                    ambient: !ambient.is_zero(),
+                    diffuse: emits,
+                    specular: emits,
+                    attenuation: emitting().any(Light::attenuates),
+                }
+            },
         })
     }
 
@@ -95,49 +98,13 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        let m = material.reflects();
-        let (diffuse, specular) = (self.emits && m.diffuse, self.emits && m.specular);
+        let (s, m) = (self.terms, material.terms());
+        let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
         Effects {
-            ambient: self.has_ambient && m.ambient,
+            ambient: s.ambient && m.ambient,
             diffuse,
             specular,
-            attenuation: self.attenuates && (diffuse || specular),
+            attenuation: s.attenuation && (diffuse || specular),
         }
-    }
-
-    /// The light leaving `point` towards `eye`, per band (the model's total).
-    ///
-    /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
-    /// terms of [`effects`](Self::effects), with the default knobs; the result is identical to
-    /// evaluating every term, and to `self.shader(material).shade(point, normal, eye)`. To
-    /// shade many points with one material, bind it once with [`shader`](Self::shader) and
-    /// use [`Shader::shade_batch`].
-    ///
-    /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
-    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry (decision 5): a
-    /// zero or non-finite normal leaves only the ambient part; a light at the point
-    /// contributes nothing; an eye at the point, or a non-finite one, removes the specular
-    /// part; a non-finite point keeps only the ambient part and directional lights' diffuse
-    /// light.
-    #[inline]
-    #[must_use]
-    pub fn shade(
-        &self,
-        material: &Material<T, N>,
-        point: Vec3<T>,
-        normal: Vec3<T>,
-        eye: Vec3<T>,
-    ) -> Spectrum<T, N> {
-        self.shader(material).shade(point, normal, eye)
-    }
-
-    /// `material` bound to this scene with the default knobs ([`Exact`](crate::Exact) power,
-    /// [`ExactSqrt`](crate::ExactSqrt) normalisation, terms [`FromData`](crate::FromData)): the
-    /// effect set, the ambient product and the kernel are settled once, here. Choose other
-    /// knobs with the [`Shader`]'s builder methods; shade a buffer with
-    /// [`Shader::shade_batch`].
-    #[must_use]
-    pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {
-        Shader::new(self, material)
     }
 }

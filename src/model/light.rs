@@ -1,6 +1,6 @@
 //! Light sources `L_l`: positional (with distance attenuation) and directional.
 
-use crate::error::{Error, Field, Problem, check_point, check_spectrum};
+use crate::model::error::{Error, Field, Problem, check_point, check_spectrum};
 use crate::{Attenuation, Real, Spectrum, Vec3};
 
 /// Where the light of a [`Light`] comes from.
@@ -14,7 +14,7 @@ pub enum Source<T> {
         attenuation: Attenuation<T>,
     },
     /// A light at infinity (OpenGL's `w = 0`, direct sunlight): fixed `r_l`, `f_l = 1`
-    /// (decision 4).
+    /// ([decision 4](crate#decisions-where-the-lecture-is-silent)).
     Directional {
         /// The unit vector towards the light, `r_l`.
         towards_light: Vec3<T>,

@@ -1,0 +1,95 @@
+//! Which terms of the model run: the run-time set [`Effects`] and the compile-time sets
+//! ([`EffectSet`], [`Terms`] and its aliases).
+
+/// Which terms of the model an evaluation runs.
+///
+/// ```
+/// use phong::{DiffuseOnly, EffectSet, Effects, Full};
+/// assert_eq!(DiffuseOnly::EFFECTS, Effects { ambient: false, diffuse: true, specular: false, attenuation: false });
+/// assert!(Full::EFFECTS.contains(DiffuseOnly::EFFECTS));
+/// assert!(!DiffuseOnly::EFFECTS.contains(Effects::ALL));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Effects {
+    /// 7.2.1: `I_a·R_a`.
+    pub ambient: bool,
+    /// 7.2.2: `max(0, n·r_l)·I_l·R_d`.
+    pub diffuse: bool,
+    /// 7.2.3: `S_l·I_l·R_w` (needs the eye vector, the mirror or half vector and the power).
+    pub specular: bool,
+    /// 7.2.4: `f_l(P)` for positional lights (needs the distance polynomial and a division).
+    pub attenuation: bool,
+}
+
+impl Effects {
+    /// Every term.
+    pub const ALL: Self = Self {
+        ambient: true,
+        diffuse: true,
+        specular: true,
+        attenuation: true,
+    };
+    /// No term: the result is 0.
+    pub const NONE: Self = Self {
+        ambient: false,
+        diffuse: false,
+        specular: false,
+        attenuation: false,
+    };
+
+    /// `true` when every term of `other` is also in `self`.
+    #[must_use]
+    pub const fn contains(self, other: Self) -> bool {
+        (self.ambient || !other.ambient)
+            && (self.diffuse || !other.diffuse)
+            && (self.specular || !other.specular)
+            && (self.attenuation || !other.attenuation)
+    }
+}
+
+/// A set of terms fixed at compile time (see [`Terms`] and the aliases [`AmbientOnly`],
+/// [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`]), for [`Shader::effects`](crate::Shader::effects).
+pub trait EffectSet {
+    /// The terms.
+    const EFFECTS: Effects;
+}
+
+/// The compile-time effect set with the given terms on.
+///
+/// ```
+/// use phong::{EffectSet, Light, Material, Rgb, Scene, Spectrum, Terms, Vec3};
+/// type AmbientDiffuse = Terms<true, true, false, false>;
+/// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0)).unwrap()];
+/// let scene = Scene::new(Rgb::splat(0.25), &lights).unwrap();
+/// let m = Material::new(Rgb::splat(1.0), Rgb::splat(0.5), Spectrum::ZERO, 1.0).unwrap();
+/// assert!(AmbientDiffuse::EFFECTS.contains(scene.effects(&m)));
+/// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, 1.0));
+/// let fixed = scene.shader(&m).effects::<AmbientDiffuse>();
+/// assert_eq!(fixed.shade(p, n, eye), scene.shade(&m, p, n, eye));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Terms<
+    const AMBIENT: bool,
+    const DIFFUSE: bool,
+    const SPECULAR: bool,
+    const ATTENUATION: bool,
+>;
+
+impl<const A: bool, const D: bool, const S: bool, const F: bool> EffectSet for Terms<A, D, S, F> {
+    const EFFECTS: Effects = Effects {
+        ambient: A,
+        diffuse: D,
+        specular: S,
+        attenuation: F,
+    };
+}
+
+/// Ambient light only (7.2.1).
+pub type AmbientOnly = Terms<true, false, false, false>;
+/// Diffuse reflection only (7.2.2), unattenuated.
+pub type DiffuseOnly = Terms<false, true, false, false>;
+/// Diffuse and specular reflection (7.2.2, 7.2.3), unattenuated.
+pub type DiffuseSpecular = Terms<false, true, true, false>;
+/// Every term (7.2.1–7.2.4).
+pub type Full = Terms<true, true, true, true>;

@@ -1,0 +1,379 @@
+//! The lane kernel: one straight-line evaluation of the model for `L` points at once.
+
+use super::Bound;
+use super::selection::Call;
+use crate::math::lane;
+use crate::math::normalizer::Normalizer;
+use crate::math::power::Power;
+use crate::model::lambert::cosine_factor;
+use crate::model::light::Source;
+use crate::model::specular::Lobe;
+use crate::{EffectSet, Real, Spectrum, Vec3};
+use core::marker::PhantomData;
+
+/// How many points the batch kernel shades at once. At 8, LLVM fully unrolls each lane loop
+/// before its loop vectoriser runs, and then vectorises nothing (measured); at 64 the loops
+/// stay loops and vectorise at the target's width (4 f32 lanes with SSE2, 8 with AVX2).
+const LANES: usize = 64;
+
+/// One point: the lane kernel for `L = 1`, redone by its robust form where needed.
+pub(super) struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+    pub(super) bound: &'s Bound<'a, T, N, P>,
+    pub(super) point: Vec3<T>,
+    pub(super) normal: Vec3<T>,
+    pub(super) eye: Vec3<T>,
+    pub(super) knob: PhantomData<R>,
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_, T, N, P, R> {
+    type Output = Spectrum<T, N>;
+
+    #[inline(always)]
+    fn call<E: EffectSet, L: Lobe>(self) -> Spectrum<T, N> {
+        shade_one::<T, N, E, L, P, R>(self.bound, self.point, self.normal, self.eye)
+    }
+}
+
+#[inline(always)]
+fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
+    b: &Bound<'_, T, N, P>,
+    point: Vec3<T>,
+    normal: Vec3<T>,
+    eye: Vec3<T>,
+) -> Spectrum<T, N> {
+    let mut out = [Spectrum::ZERO; 1];
+    let slow =
+        lanes::<T, N, 1, false, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
+    if slow[0] {
+        shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(point, normal, eye))
+    } else {
+        out[0]
+    }
+}
+
+/// The inputs of one point as nine scalars, for the out-of-line robust form: a `Vec3` passed
+/// by value is copied through the stack as an 8- and a 4-byte integer, and the fast path then
+/// read its components back from that copy at other offsets, with a store-forwarding stall
+/// on every call. Stored and loaded as scalars, nothing is re-split.
+struct Inputs<T>([T; 9]);
+
+impl<T: Real> Inputs<T> {
+    #[inline(always)]
+    fn new(p: Vec3<T>, n: Vec3<T>, e: Vec3<T>) -> Self {
+        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z])
+    }
+
+    #[inline(always)]
+    fn get(&self, k: usize) -> Vec3<T> {
+        Vec3::new(self.0[3 * k], self.0[3 * k + 1], self.0[3 * k + 2])
+    }
+}
+
+/// The robust form for one point, out of line: the rare case.
+#[cold]
+#[inline(never)]
+fn shade_robust<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
+    b: &Bound<'_, T, N, P>,
+    inputs: &Inputs<T>,
+) -> Spectrum<T, N> {
+    let mut out = [Spectrum::ZERO; 1];
+    let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
+    lanes::<T, N, 1, true, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
+    out[0]
+}
+
+/// A buffer of points.
+pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+    pub(super) bound: &'s Bound<'a, T, N, P>,
+    pub(super) points: &'s [Vec3<T>],
+    pub(super) normals: &'s [Vec3<T>],
+    pub(super) eye: Vec3<T>,
+    pub(super) out: &'s mut [Spectrum<T, N>],
+    pub(super) knob: PhantomData<R>,
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, '_, T, N, P, R> {
+    type Output = ();
+
+    fn call<E: EffectSet, L: Lobe>(self) {
+        let (b, eye) = (self.bound, self.eye);
+        let (points, normals, out) = (self.points, self.normals, self.out);
+        let mut start = 0;
+        while start < points.len() {
+            // A full block, or the tail padded with copies of its last point (each lane is
+            // independent of the others, so padding changes no bit of the real ones).
+            let count = (points.len() - start).min(LANES);
+            let last = start + count - 1;
+            let at = |i: usize| (start + i).min(last);
+            let (Some(p), Some(n), Some(o)) = (
+                points.get(start..=last),
+                normals.get(start..=last),
+                out.get_mut(start..=last),
+            ) else {
+                return; // never: the lengths were checked equal
+            };
+            let mut block = [Spectrum::ZERO; LANES];
+            let slow = lanes::<T, N, LANES, false, E, L, P, R>(
+                b,
+                |i| points[at(i)],
+                |i| normals[at(i)],
+                eye,
+                &mut block,
+            );
+            // The block's real lanes; those that need it are redone by the robust form.
+            let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
+            for (((o, r), slow), (&p, &n)) in lanes {
+                *o = if slow {
+                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p, n, eye))
+                } else {
+                    r
+                };
+            }
+            start += count;
+        }
+    }
+}
+
+/// The model's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
+/// returns which lanes need the robust form (always none when `ROBUST`).
+///
+/// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
+/// exactly what the full formula gives for data that makes it zero (`x + 0·y = x`, `1·x = x`),
+/// so results are bit-identical to evaluating every term; a light that gives a lane nothing
+/// (behind it, or at the point) adds `+0` there, which changes no bit either.
+///
+/// Every per-lane step is a loop over `0..L` of straight-line code on that lane's values, so
+/// each lane's arithmetic is the same whatever `L` is.
+#[inline(always)]
+#[allow(
+    clippy::needless_range_loop,
+    reason = "lane loops index several arrays in step"
+)]
+fn lanes<
+    T: Real,
+    const N: usize,
+    const L: usize,
+    const ROBUST: bool,
+    E: EffectSet,
+    Lb: Lobe,
+    P: Power<T>,
+    R: Normalizer<T>,
+>(
+    b: &Bound<'_, T, N, P>,
+    points: impl Fn(usize) -> Vec3<T>,
+    normals: impl Fn(usize) -> Vec3<T>,
+    eye: Vec3<T>,
+    out: &mut [Spectrum<T, N>; L],
+) -> [bool; L] {
+    let fx = E::EFFECTS;
+    let ambient = if fx.ambient {
+        b.ambient
+    } else {
+        Spectrum::ZERO
+    };
+    let mut slow = [false; L];
+    if !(fx.diffuse || fx.specular) {
+        *out = [ambient; L];
+        return slow;
+    }
+    // The point, the unit normal and, with a specular term, the unit vector towards the eye,
+    // per lane, as three arrays each (contiguous per component: packed loads, no shuffles).
+    let mut p = Soa::<T, L>::ZERO;
+    let mut n = Soa::<T, L>::ZERO;
+    let mut n_ok = [false; L];
+    let mut n_slow = [false; L];
+    let mut v = Soa::<T, L>::ZERO;
+    let mut v_ok = [false; L];
+    for i in 0..L {
+        let point = points(i);
+        p.set(i, point);
+        let u = lane::unit::<T, R, ROBUST>(normals(i));
+        n.set(i, u.dir);
+        (n_ok[i], n_slow[i]) = (u.found, u.slow);
+        if fx.specular {
+            let e = lane::toward::<T, R, ROBUST>(point, eye);
+            v.set(i, e.dir);
+            (v_ok[i], slow[i]) = (e.found, e.slow);
+        }
+    }
+    let mut total = [[T::ZERO; L]; N];
+    for band in 0..N {
+        total[band] = [ambient[band]; L];
+    }
+    for light in b.lights {
+        let intensity = light.intensity();
+        // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could round an
+        // intermediate into the subnormal range, where it has lost relative accuracy, and a
+        // large R would then carry that loss into a normal result (a fuzzer finding).
+        let id: [T; N] = core::array::from_fn(|band| intensity[band] * b.diffuse[band]);
+        let is: [T; N] = core::array::from_fn(|band| intensity[band] * b.specular[band]);
+        match *light.source() {
+            Source::Directional { towards_light } => {
+                for i in 0..L {
+                    let to = Reach {
+                        r: towards_light,
+                        f: T::ONE,
+                        found: true,
+                    };
+                    slow[i] |= add::<T, N, L, ROBUST, E, Lb, P, R>(
+                        b,
+                        &mut total,
+                        i,
+                        n.get(i),
+                        v.get(i),
+                        v_ok[i],
+                        to,
+                        &id,
+                        &is,
+                    );
+                }
+            }
+            Source::Point {
+                position,
+                attenuation,
+            } => {
+                for i in 0..L {
+                    let d = lane::toward::<T, R, ROBUST>(p.get(i), position);
+                    let (f, f_slow) = if fx.attenuation {
+                        attenuation.factor_lane::<ROBUST>(d.len)
+                    } else {
+                        (T::ONE, false)
+                    };
+                    let to = Reach {
+                        r: d.dir,
+                        f,
+                        found: d.found,
+                    };
+                    slow[i] |= d.slow
+                        | (f_slow & d.found)
+                        | add::<T, N, L, ROBUST, E, Lb, P, R>(
+                            b,
+                            &mut total,
+                            i,
+                            n.get(i),
+                            v.get(i),
+                            v_ok[i],
+                            to,
+                            &id,
+                            &is,
+                        );
+                }
+            }
+        }
+    }
+    for i in 0..L {
+        for band in 0..N {
+            // decision 5: no normal, no diffuse, no specular.
+            out[i][band] = if n_ok[i] {
+                total[band][i]
+            } else {
+                ambient[band]
+            };
+        }
+        // Without a normal nothing else matters; with one that needs the slow path, all does.
+        slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
+    }
+    slow
+}
+
+/// `L` vectors as three arrays, one per component.
+struct Soa<T, const L: usize> {
+    x: [T; L],
+    y: [T; L],
+    z: [T; L],
+}
+
+impl<T: Real, const L: usize> Soa<T, L> {
+    const ZERO: Self = Self {
+        x: [T::ZERO; L],
+        y: [T::ZERO; L],
+        z: [T::ZERO; L],
+    };
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> Vec3<T> {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    #[inline(always)]
+    fn set(&mut self, i: usize, v: Vec3<T>) {
+        (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
+    }
+}
+
+/// The light `l` as lane `i` sees it: the unit vector towards it, its attenuation factor, and
+/// whether the direction exists ([decision 5](crate#decisions-where-the-lecture-is-silent): a light at the point contributes nothing).
+#[derive(Clone, Copy)]
+struct Reach<T> {
+    r: Vec3<T>,
+    f: T,
+    found: bool,
+}
+
+/// Adds light `l`'s contribution to lane `i`'s total; returns whether the lane needs the
+/// robust form for it.
+#[inline(always)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the lane's state, passed apart so the lane loop stays flat"
+)]
+fn add<
+    T: Real,
+    const N: usize,
+    const L: usize,
+    const ROBUST: bool,
+    E: EffectSet,
+    Lb: Lobe,
+    P: Power<T>,
+    R: Normalizer<T>,
+>(
+    b: &Bound<'_, T, N, P>,
+    total: &mut [[T; L]; N],
+    i: usize,
+    n: Vec3<T>,
+    v: Vec3<T>,
+    v_ok: bool,
+    to: Reach<T>,
+    id: &[T; N],
+    is: &[T; N],
+) -> bool {
+    let fx = E::EFFECTS;
+    let n_dot_r = n.dot(to.r);
+    // decision 1: a light behind or grazing gives neither diffuse nor specular light.
+    let front = to.found & (n_dot_r > T::ZERO);
+    // One point at a time, a light that gives nothing is skipped (it would add +0); in a
+    // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
+    // (about half the lights of a curved surface are behind it, at random).
+    if L == 1 && !(if fx.specular { front } else { to.found }) {
+        return false;
+    }
+    let lambert = cosine_factor(n_dot_r);
+    let (spec, lobe_slow) = if fx.specular {
+        let (base, s) = Lb::base::<T, R, ROBUST>(n, to.r, v, n_dot_r, P::HIGHLIGHT);
+        let lit = front & v_ok;
+        let p = P::pow(&b.nu, base);
+        (if lit { p } else { T::ZERO }, s & lit)
+    } else {
+        (T::ZERO, false)
+    };
+    // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
+    // without the light gets 0 by a select (its f may be NaN).
+    let (w_diffuse, w_specular) = if fx.attenuation {
+        (to.f * lambert, to.f * spec)
+    } else {
+        (lambert, spec)
+    };
+    let (w_diffuse, w_specular) = if to.found {
+        (w_diffuse, w_specular)
+    } else {
+        (T::ZERO, T::ZERO)
+    };
+    for band in 0..N {
+        total[band][i] += match (fx.diffuse, fx.specular) {
+            (true, true) => id[band] * w_diffuse + is[band] * w_specular,
+            (true, false) => id[band] * w_diffuse,
+            (false, _) => is[band] * w_specular,
+        };
+    }
+    lobe_slow
+}

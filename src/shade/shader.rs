@@ -1,0 +1,304 @@
+//! [`Shader`]: a material bound to a scene, with every knob chosen by type.
+
+use super::kernel::{Batch, One};
+use super::selection::{FromData, Plan, Selection};
+use crate::math::normalizer::{ExactSqrt, Normalizer};
+use crate::math::power::{Exact, Power};
+use crate::model::error::{Error, Field, Problem};
+use crate::{Effects, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+use core::marker::PhantomData;
+
+/// What a kernel reads: the scene and material data it needs, settled once per binding.
+#[derive(Debug)]
+pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
+    pub(crate) lights: &'a [Light<T, N>],
+    /// `I_a·R_a` (0 where the data has no ambient term).
+    pub(crate) ambient: Spectrum<T, N>,
+    pub(crate) diffuse: Spectrum<T, N>,
+    pub(crate) specular: Spectrum<T, N>,
+    pub(crate) shininess: T,
+    pub(crate) model: Specular,
+    /// The terms the data can make non-zero.
+    data: Effects,
+    pub(crate) nu: P::Prepared,
+}
+
+impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Real, const N: usize, P: Power<T>> Copy for Bound<'_, T, N, P> {}
+
+impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
+    /// The same binding with the power strategy `Q` (prepared anew).
+    fn with_power<Q: Power<T>>(&self) -> Bound<'a, T, N, Q> {
+        Bound {
+            lights: self.lights,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            shininess: self.shininess,
+            model: self.model,
+            data: self.data,
+            nu: Q::prepare(self.shininess),
+        }
+    }
+}
+
+/// A [`Material`] bound to a [`Scene`], with every knob of the evaluation chosen by type:
+/// [`shade`](Self::shade) shades one point, [`shade_batch`](Self::shade_batch) a buffer of
+/// them with the same bits.
+///
+/// [`Scene::shader`] binds with the defaults, and type-changing builder methods choose each
+/// knob independently, in any order:
+///
+/// - [`power::<P>()`](Self::power): how `t^ν` is computed ([`Exact`] by default; [`FastPow`](crate::FastPow),
+///   [`IntegerPower`](crate::IntegerPower), [`Table`](crate::Table), [`Schlick`](crate::Schlick),
+///   [`Powf`](crate::Powf), [`Naive`](crate::Naive));
+/// - [`normalizer::<R>()`](Self::normalizer): how directions are normalised ([`ExactSqrt`] by
+///   default, [`FastInvSqrt`](crate::FastInvSqrt));
+/// - [`effects::<E>()`](Self::effects): which terms run — [`FromData`] by default (settled from
+///   the data, bit-identical to every term), or a compile-time [`EffectSet`](crate::EffectSet) such as
+///   [`DiffuseOnly`](crate::DiffuseOnly): then the kernel is called directly (no dispatch) and the terms outside
+///   `E` are not compiled in, which is what firmware wants.
+///
+/// The effect set, the ambient product, the prepared power and the kernel are settled once,
+/// here, so shading does per-point work only. A `Shader` is `Copy` and borrows the scene's
+/// lights.
+///
+/// ```
+/// use phong::{Attenuation, DiffuseOnly, Effects, FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Spectrum, Vec3};
+/// let lights = [Light::point(Vec3::new(0.0_f64, 0.0, 2.0), Rgb::splat(1.0), Attenuation::NONE).unwrap()];
+/// let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
+/// let m = Material::new(Spectrum::ZERO, Rgb::splat(0.8), Spectrum::ZERO, 1.0).unwrap();
+/// let shader = scene.shader(&m);
+/// assert_eq!(shader.terms(), Effects { diffuse: true, ..Effects::NONE });
+/// assert_eq!(shader.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0], 0.8);
+/// // Every knob, in any order; the result here is the same.
+/// let tuned = shader.effects::<DiffuseOnly>().power::<FastPow>().normalizer::<FastInvSqrt>();
+/// assert!((tuned.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0] - 0.8).abs() < 1e-9);
+/// ```
+#[derive(Debug)]
+pub struct Shader<
+    'a,
+    T: Real,
+    const N: usize,
+    P: Power<T> = Exact,
+    R: Normalizer<T> = ExactSqrt,
+    E: Selection = FromData,
+> {
+    pub(crate) bound: Bound<'a, T, N, P>,
+    plan: Plan,
+    knobs: PhantomData<(R, E)>,
+}
+
+// `Copy` whatever the knobs: they are types only (`PhantomData`).
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Clone
+    for Shader<'_, T, N, P, R, E>
+{
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
+    for Shader<'_, T, N, P, R, E>
+{
+}
+
+impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
+    pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
+        let data = scene.effects(material);
+        let model = material.specular_model();
+        Self {
+            bound: Bound {
+                lights: scene.lights(),
+                ambient: crate::ambient(scene.ambient(), material.ambient()),
+                diffuse: material.diffuse(),
+                specular: material.specular(),
+                shininess: material.shininess(),
+                model,
+                data,
+                nu: Exact::prepare(material.shininess()),
+            },
+            plan: FromData::plan(data, model),
+            knobs: PhantomData,
+        }
+    }
+}
+
+impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
+    Shader<'a, T, N, P, R, E>
+{
+    /// The same binding with the power strategy `Q` for `t^ν` (the exponent is prepared for
+    /// `Q` here, once).
+    #[must_use]
+    pub fn power<Q: Power<T>>(self) -> Shader<'a, T, N, Q, R, E> {
+        Shader {
+            bound: self.bound.with_power::<Q>(),
+            plan: self.plan,
+            knobs: PhantomData,
+        }
+    }
+
+    /// The same binding with the normalisation strategy `Q` (for example
+    /// [`FastInvSqrt`](crate::FastInvSqrt)).
+    #[must_use]
+    pub fn normalizer<Q: Normalizer<T>>(self) -> Shader<'a, T, N, P, Q, E> {
+        Shader {
+            bound: self.bound,
+            plan: self.plan,
+            knobs: PhantomData,
+        }
+    }
+
+    /// The same binding evaluating the terms chosen by `F`: a compile-time [`EffectSet`](crate::EffectSet)
+    /// (for example [`DiffuseOnly`](crate::DiffuseOnly)) or [`FromData`] again.
+    ///
+    /// With a compile-time set, the terms outside it are left out even where the data would
+    /// make them non-zero, and their code is never compiled in; the result equals the
+    /// run-time selection whenever the set contains [`Scene::effects`]. Leaving out
+    /// *attenuation* means `f_l = 1` for every light: the result is then the unattenuated
+    /// light and can exceed [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound for the scene's own attenuation (it stays
+    /// within the bound with `f_l = 1`). Leaving out the other terms only removes light.
+    #[must_use]
+    pub fn effects<F: Selection>(self) -> Shader<'a, T, N, P, R, F> {
+        Shader {
+            plan: F::plan(self.bound.data, self.bound.model),
+            bound: self.bound,
+            knobs: PhantomData,
+        }
+    }
+
+    /// The terms this shader evaluates.
+    #[must_use]
+    pub fn terms(&self) -> Effects {
+        E::terms(self.bound.data)
+    }
+
+    /// The light leaving `point` towards `eye`, per band; see [`Scene::shade`] for the
+    /// contract (it holds for every knob).
+    #[inline]
+    #[must_use]
+    pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
+        E::run(
+            self.plan,
+            One::<'_, 'a, T, N, P, R> {
+                bound: &self.bound,
+                point,
+                normal,
+                eye,
+                knob: PhantomData,
+            },
+        )
+    }
+
+    /// Shades a buffer: `out[i] = self.shade(points[i], normals[i], eye)` for every `i`, with
+    /// exactly those bits, at SIMD speed.
+    ///
+    /// The slices are what a renderer holds (arrays of structs, a G-buffer's positions and
+    /// normals). Points are shaded 64 at a time by the same straight-line kernel as
+    /// [`shade`](Self::shade), which the compiler vectorises for the target (SSE2 by default
+    /// on x86-64, wider with `-C target-cpu`); a point that needs a slow path (huge or tiny
+    /// lengths, non-finite geometry) is redone alone. Any length works; the tail is shaded
+    /// point by point. No allocation, no panic, no validation per point.
+    ///
+    /// For the default knobs and the straight-line strategies ([`Exact`], [`FastPow`](crate::FastPow),
+    /// [`Schlick`](crate::Schlick)) the whole kernel vectorises; [`IntegerPower`](crate::IntegerPower)
+    /// (a loop), [`Table`](crate::Table) (a gather) and [`Powf`](crate::Powf) (libm) keep their
+    /// power scalar, with the same bits.
+    ///
+    /// # Errors
+    /// The three slices differ in length: [`Problem::LengthMismatch`] with all three lengths;
+    /// `out` is then left untouched.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Spectrum, Vec3};
+    /// let lights = [Light::directional(Vec3::new(1.0_f32, 1.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.05), &lights)?;
+    /// let m = Material::new(Rgb::splat(1.0), Rgb::from([0.8, 0.2, 0.2]), Rgb::splat(0.4), 20.0)?;
+    /// let shader = scene.shader(&m);
+    /// let points: Vec<Vec3<f32>> = (0..100).map(|i| Vec3::new(i as f32 * 0.01, 0.0, 0.0)).collect();
+    /// let normals = vec![Vec3::new(0.0, 0.3, 1.0); 100];
+    /// let eye = Vec3::new(0.0, 0.0, 4.0);
+    /// let mut out = vec![Spectrum::ZERO; 100];
+    /// shader.shade_batch(&points, &normals, eye, &mut out)?;
+    /// assert!(out.iter().zip(&points).all(|(o, &p)| *o == shader.shade(p, normals[0], eye)));
+    /// assert!(shader.shade_batch(&points, &normals[..99], eye, &mut out).is_err());
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_batch(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: Vec3<T>,
+        out: &mut [Spectrum<T, N>],
+    ) -> Result<(), Error> {
+        if points.len() != normals.len() || points.len() != out.len() {
+            return Err(Error::new(
+                Field::ShadeBatch,
+                None,
+                f64::NAN,
+                Problem::LengthMismatch {
+                    points: points.len(),
+                    normals: normals.len(),
+                    out: out.len(),
+                },
+            ));
+        }
+        E::run(
+            self.plan,
+            Batch::<'_, 'a, T, N, P, R> {
+                bound: &self.bound,
+                points,
+                normals,
+                eye,
+                out,
+                knob: PhantomData,
+            },
+        );
+        Ok(())
+    }
+}
+
+/// Shading: binding a material to the scene ([`Scene::shader`]), and one point with the
+/// default knobs ([`Scene::shade`]).
+impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
+    /// The light leaving `point` towards `eye`, per band (the model's total).
+    ///
+    /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
+    /// terms of [`effects`](Self::effects), with the default knobs; the result is identical to
+    /// evaluating every term, and to `self.shader(material).shade(point, normal, eye)`. To
+    /// shade many points with one material, bind it once with [`shader`](Self::shader) and
+    /// use [`Shader::shade_batch`].
+    ///
+    /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
+    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry ([decision 5](crate#decisions-where-the-lecture-is-silent)): a
+    /// zero or non-finite normal leaves only the ambient part; a light at the point
+    /// contributes nothing; an eye at the point, or a non-finite one, removes the specular
+    /// part; a non-finite point keeps only the ambient part and directional lights' diffuse
+    /// light.
+    #[inline]
+    #[must_use]
+    pub fn shade(
+        &self,
+        material: &Material<T, N>,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+    ) -> Spectrum<T, N> {
+        self.shader(material).shade(point, normal, eye)
+    }
+
+    /// `material` bound to this scene with the default knobs ([`Exact`](crate::Exact) power,
+    /// [`ExactSqrt`](crate::ExactSqrt) normalisation, terms [`FromData`](crate::FromData)): the
+    /// effect set, the ambient product and the kernel are settled once, here. Choose other
+    /// knobs with the [`Shader`]'s builder methods; shade a buffer with
+    /// [`Shader::shade_batch`].
+    #[must_use]
+    pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {
+        Shader::new(self, material)
+    }
+}
