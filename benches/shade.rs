@@ -375,7 +375,7 @@ fn bench_effects(c: &mut Criterion) {
             phong::Source::Point { position, .. } => {
                 Light::point(position, l.intensity(), Attenuation::NONE).unwrap()
             }
-            phong::Source::Directional { .. } => *l,
+            _ => *l, // directional: no attenuation to remove
         })
         .collect();
     let none: [Light<f32, 3>; 0] = [];

@@ -140,6 +140,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
                 (position - pf).normalize()
             }
             phong::Source::Directional { towards_light } => towards_light,
+            _ => unimplemented!("a light kind this code does not know"),
         };
         well_posed &= nf.length() == 0.0 || nf.normalize().dot(r).abs() >= 1e-3;
         // Blinn–Phong's half vector is ill-conditioned where light and eye are nearly opposite.

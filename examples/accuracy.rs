@@ -196,6 +196,7 @@ fn power_step<P: Power<f32>>(name: &str, repeats: usize, quick: bool) -> Row {
             let x = match P::HIGHLIGHT {
                 phong::Highlight::Stable => 1.0 - f64::from(b.one_minus_cos),
                 phong::Highlight::Naive => f64::from(b.cos),
+                _ => unimplemented!("a highlight form this code does not know"),
             };
             let exact = x.powf(f64::from(nu));
             let got = f64::from(P::pow(&prepared, *b));

@@ -235,7 +235,7 @@ pub use model::effects::{
 };
 pub use model::error::{Error, Field, Problem, value_limit};
 pub use model::lambert::lambert;
-pub use model::light::{Light, Source};
+pub use model::light::{Light, Reach, Source};
 pub use model::material::Material;
 pub use model::mirror::mirror;
 #[allow(deprecated)]

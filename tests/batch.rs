@@ -167,10 +167,7 @@ fn terms_report_the_selection() {
     assert_eq!(s.terms(), Effects::ALL);
     assert_eq!(
         s.effects::<DiffuseOnly>().terms(),
-        Effects {
-            diffuse: true,
-            ..Effects::NONE
-        }
+        Effects::NONE.with_diffuse(true)
     );
     let dark = Scene::new(Spectrum::ZERO, &l.lights[..0]).unwrap();
     assert_eq!(dark.shader(&l.material).terms(), Effects::NONE);

@@ -57,6 +57,7 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
                 let clamp = a.falloff() == Falloff::Clamped && flaw != Flaw::NoMin;
                 (to / d, if clamp { f.min(1.0) } else { f })
             }
+            _ => unimplemented!("a light kind this code does not know"),
         };
         let ndr = n.dot(r);
         if ndr <= 0.0 && flaw != Flaw::BackFaceSpecular {
@@ -95,6 +96,7 @@ fn peer_error(case: &Case<f32, 3>) -> f64 {
         let r = match *l.source() {
             Source::Directional { towards_light } => g(towards_light),
             Source::Point { position, .. } => (g(position) - g(case.point())).normalize_or_zero(),
+            _ => unimplemented!("a light kind this code does not know"),
         };
         n.dot(r).abs() < 1e-5
     });

@@ -982,12 +982,11 @@ fn effects_are_the_conjunction_of_scene_and_material() {
                 let m = Material::new(s(ra), s(rd), s(rw), 4.0).unwrap();
                 let e = scene.effects(&m);
                 let emits = intensity > 0.0;
-                let want = phong::Effects {
-                    ambient: ambient > 0.0 && ra > 0.0,
-                    diffuse: emits && rd > 0.0,
-                    specular: emits && rw > 0.0,
-                    attenuation: emits && (rd > 0.0 || rw > 0.0),
-                };
+                let want = phong::Effects::NONE
+                    .with_ambient(ambient > 0.0 && ra > 0.0)
+                    .with_diffuse(emits && rd > 0.0)
+                    .with_specular(emits && rw > 0.0)
+                    .with_attenuation(emits && (rd > 0.0 || rw > 0.0));
                 assert_eq!(
                     e, want,
                     "I_a {ambient}, I {intensity}, R ({ra}, {rd}, {rw})"
@@ -1062,11 +1061,12 @@ fn messages_switch_to_exponent_form_below_one_ten_thousandth() {
 fn effects_containment_and_compile_time_terms() {
     use phong::{AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full};
     let all: Vec<Effects> = (0..16u8)
-        .map(|b| Effects {
-            ambient: b & 1 != 0,
-            diffuse: b & 2 != 0,
-            specular: b & 4 != 0,
-            attenuation: b & 8 != 0,
+        .map(|b| {
+            Effects::NONE
+                .with_ambient(b & 1 != 0)
+                .with_diffuse(b & 2 != 0)
+                .with_specular(b & 4 != 0)
+                .with_attenuation(b & 8 != 0)
         })
         .collect();
     for a in &all {

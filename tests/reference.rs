@@ -444,7 +444,7 @@ fn highlight_error<T: Real, P: Power<T>>(nu: f64) -> Worst {
         // The light stores normalize(r); the reference takes that stored direction.
         let stored = match *lights[0].source() {
             phong::Source::Directional { towards_light } => towards_light,
-            phong::Source::Point { .. } => unreachable!(),
+            _ => unreachable!("a directional light"),
         };
         let want = reference::phong(
             reference::vec_dd(n),

@@ -39,10 +39,7 @@ fn every_type_round_trips() {
     round_trip(Light::directional(Vec3::new(0.0_f64, 3.0, 4.0), Spectrum::<f64, 1>::ONE).unwrap());
     round_trip(Specular::BlinnPhong);
     round_trip(phong::Falloff::OpenGl);
-    round_trip(phong::Effects {
-        diffuse: true,
-        ..phong::Effects::NONE
-    });
+    round_trip(phong::Effects::NONE.with_diffuse(true));
     assert_eq!(
         serde_json::to_string(&phong::Falloff::OpenGl).unwrap(),
         "\"opengl\""

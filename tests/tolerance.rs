@@ -37,6 +37,7 @@ fn reconstruct<T: Real, const N: usize>(light: &Light<T, N>) {
             let a = match attenuation.falloff() {
                 Falloff::Clamped => phong::Attenuation::clamped(c0, c1, c2),
                 Falloff::OpenGl => phong::Attenuation::opengl(c0, c1, c2),
+                _ => unimplemented!("a falloff this code does not know"),
             }
             .expect("drawn attenuation is valid");
             Light::point(position, light.intensity(), a)
@@ -44,6 +45,7 @@ fn reconstruct<T: Real, const N: usize>(light: &Light<T, N>) {
         Source::Directional { towards_light } => {
             Light::directional(towards_light, light.intensity())
         }
+        _ => unimplemented!("a light kind this code does not know"),
     }
     .expect("drawn light is valid");
     assert_eq!(again.intensity(), light.intensity());
@@ -140,6 +142,7 @@ fn cases_reach_their_regions_with_the_documented_weights() {
             Source::Point { position, .. } => {
                 case.point().direction_to(position).map(|(r, _)| v64(r))
             }
+            _ => unimplemented!("a light kind this code does not know"),
         };
         let cos = match (n, r0) {
             (Some(n), Some(r)) => n[0] * r[0] + n[1] * r[1] + n[2] * r[2],
@@ -404,6 +407,7 @@ fn cases_draw_the_documented_distributions() {
                     }
                     to.map(|x| x / d)
                 }
+                _ => unimplemented!("a light kind this code does not know"),
             };
             if i > 0 {
                 continue;
@@ -575,6 +579,7 @@ fn descriptor<T: Real>(case: &Case<T, 3>) -> support::Case {
                     Source::Directional { towards_light } => SourceSpec::Directional {
                         towards: v64(towards_light),
                     },
+                    _ => unimplemented!("a light kind this code does not know"),
                 },
                 intensity: sp(l.intensity()),
             })
@@ -755,6 +760,7 @@ fn highlight_figure(form: Highlight, nu: f64) -> f64 {
         match form {
             Highlight::Stable => row[0],
             Highlight::Naive => row[1].max(row[2]),
+            _ => unimplemented!("a highlight form this code does not know"),
         }
     };
     match at.iter().position(|&a| nu <= a) {
@@ -763,6 +769,7 @@ fn highlight_figure(form: Highlight, nu: f64) -> f64 {
             let grown = match form {
                 Highlight::Stable => (nu / 1e5).sqrt(),
                 Highlight::Naive => nu / 1e5,
+                _ => unimplemented!("a highlight form this code does not know"),
             };
             figure(rows[5]) * grown
         }
@@ -810,6 +817,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
                 Some((r, d)) if on.attenuation => (v64(r), attenuation.factor(d).to_f64()),
                 Some((r, _)) => (v64(r), 1.0),
             },
+            _ => unimplemented!("a light kind this code does not know"),
         };
         let switch = match n {
             Some(n) if on.specular => {
@@ -1041,7 +1049,7 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
     // product is not exact, so no tie there.
     let stored = |light: Light<T, 3>| match *light.source() {
         Source::Directional { towards_light } => v64(towards_light),
-        Source::Point { .. } => unreachable!("a directional light"),
+        _ => unreachable!("a directional light"),
     };
     let tie = stored(sun(at_cosine(limit)));
     assert_eq!(

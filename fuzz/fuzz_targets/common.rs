@@ -103,10 +103,7 @@ pub fn check_within<T: Real>(
     let f_max = scene
         .lights()
         .iter()
-        .map(|l| match l.source() {
-            phong::Source::Point { attenuation, .. } => attenuation.max_factor().to_f64(),
-            phong::Source::Directional { .. } => 1.0,
-        })
+        .map(|l| l.max_factor().to_f64())
         .fold(1.0, f64::max);
     let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
     for band in 0..3 {
@@ -228,6 +225,7 @@ pub fn led_all<T: FromBits>(b: &mut Bytes<'_>) {
                 "power: {x} → {qx}, want {want}"
             );
         }
+        _ => unimplemented!("a gamma this fuzz oracle does not know"),
     }
     if x == x && y == y {
         let (lo, hi) = if x <= y { (qx, qy) } else { (qy, qx) };

@@ -104,6 +104,7 @@ impl core::error::Error for MtlError<'_> {}
 
 /// What a block said that this model does not use.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct Ignored {
     /// Texture statements (`map_*`, `bump`, `disp`, `decal`, `refl`, `norm`).
     pub textures: usize,
@@ -115,6 +116,7 @@ pub struct Ignored {
 
 /// One `newmtl` block.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Entry<'a, T> {
     /// The name after `newmtl` (may contain spaces).
     pub name: &'a str,

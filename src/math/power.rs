@@ -65,6 +65,7 @@ impl<T: Real> Base<T> {
 
 /// How `1 − cos` of the highlight is formed: a property of a power strategy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Highlight {
     /// `h = |a − b|²/(|a|² + |b|²)` for the lobe's directions `a`, `b` (`v`, `s` for Phong;
     /// `n`, `normalize(r + v)` for Blinn–Phong). Equal to `1 − cos∠(a, b)` up to `O(ε²)`, with

@@ -8,6 +8,7 @@ use crate::model::error::{Error, Field, Problem, check_coefficient, value_limit}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum Falloff {
     /// The lecture's heuristic `min(1/(c0 + c1·d + c2·d²), 1)`: never amplifies.
     Clamped,

@@ -5,12 +5,14 @@
 ///
 /// ```
 /// use phong::{DiffuseOnly, EffectSet, Effects, Full};
-/// assert_eq!(DiffuseOnly::EFFECTS, Effects { ambient: false, diffuse: true, specular: false, attenuation: false });
+/// assert_eq!(DiffuseOnly::EFFECTS, Effects::NONE.with_diffuse(true));
+/// assert!(DiffuseOnly::EFFECTS.diffuse && !DiffuseOnly::EFFECTS.ambient);
 /// assert!(Full::EFFECTS.contains(DiffuseOnly::EFFECTS));
 /// assert!(!DiffuseOnly::EFFECTS.contains(Effects::ALL));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct Effects {
     /// 7.2.1: `I_a·R_a`.
     pub ambient: bool,
@@ -37,6 +39,50 @@ impl Effects {
         specular: false,
         attenuation: false,
     };
+
+    /// `self` with the ambient term on or off (the struct is `#[non_exhaustive]`, so that a new
+    /// term is not a breaking change: build a set from [`NONE`](Self::NONE) or
+    /// [`ALL`](Self::ALL) with these).
+    ///
+    /// ```
+    /// use phong::{DiffuseOnly, EffectSet, Effects};
+    /// assert_eq!(Effects::NONE.with_diffuse(true), DiffuseOnly::EFFECTS);
+    /// assert!(!Effects::ALL.with_specular(false).specular);
+    /// ```
+    #[must_use]
+    pub const fn with_ambient(self, on: bool) -> Self {
+        Self {
+            ambient: on,
+            ..self
+        }
+    }
+
+    /// `self` with the diffuse term on or off.
+    #[must_use]
+    pub const fn with_diffuse(self, on: bool) -> Self {
+        Self {
+            diffuse: on,
+            ..self
+        }
+    }
+
+    /// `self` with the specular term on or off.
+    #[must_use]
+    pub const fn with_specular(self, on: bool) -> Self {
+        Self {
+            specular: on,
+            ..self
+        }
+    }
+
+    /// `self` with distance attenuation on or off.
+    #[must_use]
+    pub const fn with_attenuation(self, on: bool) -> Self {
+        Self {
+            attenuation: on,
+            ..self
+        }
+    }
 
     /// `true` when every term of `other` is also in `self`.
     #[must_use]

@@ -5,6 +5,7 @@ use crate::{Attenuation, Real, Spectrum, Vec3};
 
 /// Where the light of a [`Light`] comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Source<T> {
     /// A light at a point (OpenGL's `w = 1`): `r_l = (L − P)/‖L − P‖`, attenuated with distance.
     Point {
@@ -47,6 +48,20 @@ impl<const N: usize> From<Light<f32, N>> for Light<f64, N> {
             intensity: l.intensity.into(),
         }
     }
+}
+
+/// A light as a point sees it ([`Light::reach`]): the values every term of the model reads
+/// from a light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Reach<T> {
+    /// `r_l`: the unit vector from the point towards the light.
+    pub direction: Vec3<T>,
+    /// `d_l = ‖L_l − P‖`, the distance to a positional light; `None` for a directional one
+    /// (at infinity).
+    pub distance: Option<T>,
+    /// `f_l(P)`: the attenuation factor (1 for a directional light).
+    pub factor: T,
 }
 
 /// A light source `L_l` with its intensity `I_l` per band, validated at construction.
@@ -106,6 +121,30 @@ impl<T: Real, const N: usize> Light<T, N> {
         })
     }
 
+    /// A light of any kind: [`point`](Self::point) or [`directional`](Self::directional) as
+    /// `source` says, with that constructor's validation. (A directional light's direction is
+    /// normalised again, as [`directional`](Self::directional) does.)
+    ///
+    /// # Errors
+    /// As the constructor for the kind.
+    ///
+    /// ```
+    /// use phong::{Light, Mono, Rgb, Vec3};
+    /// let rgb = Light::directional(Vec3::new(0.0_f32, 0.6, 0.8), Rgb::splat(1.0))?;
+    /// let mono = Light::from_source(*rgb.source(), Mono::splat(0.5))?;
+    /// assert_eq!(mono.source(), rgb.source());
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn from_source(source: Source<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
+        match source {
+            Source::Point {
+                position,
+                attenuation,
+            } => Self::point(position, intensity, attenuation),
+            Source::Directional { towards_light } => Self::directional(towards_light, intensity),
+        }
+    }
+
     /// Where the light comes from.
     #[must_use]
     pub const fn source(&self) -> &Source<T> {
@@ -130,8 +169,68 @@ impl<T: Real, const N: usize> Light<T, N> {
         })
     }
 
-    /// The largest attenuation factor this light can have (1 for directional lights).
-    pub(crate) fn max_factor(&self) -> T {
+    /// The light as the point `point` sees it: the unit vector `r_l` towards it, the distance
+    /// `d_l` and the attenuation factor `f_l(P)` (7.2.4) — exactly the values the evaluator
+    /// uses with its default normaliser ([`ExactSqrt`](crate::ExactSqrt)), for every light
+    /// kind, so that a test or a port can take the light geometry from here instead of
+    /// deriving it again.
+    ///
+    /// `None` where the light gives the point nothing for want of a direction
+    /// ([decision 5](crate#decisions-where-the-lecture-is-silent)): a positional light exactly
+    /// at `point`, or any positional light seen from a non-finite `point`. A directional light
+    /// reaches every point ([decision 4](crate#decisions-where-the-lecture-is-silent)), with
+    /// no distance and `f_l = 1`.
+    ///
+    /// Accuracy: the direction and distance are [`Vec3::direction_to`]'s, the factor
+    /// [`Attenuation::factor`]'s at that distance (the crate's precision table has both).
+    ///
+    /// ```
+    /// use phong::{Attenuation, Light, Rgb, Vec3};
+    /// let a = Attenuation::clamped(0.0_f64, 0.0, 1.0)?; // inverse square
+    /// let lamp = Light::point(Vec3::new(0.0, 0.0, 4.0), Rgb::splat(1.0), a)?;
+    /// let seen = lamp.reach(Vec3::ZERO).unwrap();
+    /// assert_eq!((seen.direction, seen.distance, seen.factor), (Vec3::Z, Some(4.0), 1.0 / 16.0));
+    /// assert!(lamp.reach(Vec3::new(0.0, 0.0, 4.0)).is_none()); // at the point
+    /// let sun = Light::directional(Vec3::new(0.0, 3.0, 4.0), Rgb::splat(1.0))?;
+    /// let seen = sun.reach(Vec3::splat(f64::NAN)).unwrap();
+    /// assert_eq!((seen.direction, seen.distance, seen.factor), (Vec3::new(0.0, 0.6, 0.8), None, 1.0));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn reach(&self, point: Vec3<T>) -> Option<Reach<T>> {
+        match self.source {
+            Source::Directional { towards_light } => Some(Reach {
+                direction: towards_light,
+                distance: None,
+                factor: T::ONE,
+            }),
+            Source::Point {
+                position,
+                attenuation,
+            } => point
+                .direction_to(position)
+                .map(|(direction, distance)| Reach {
+                    direction,
+                    distance: Some(distance),
+                    factor: attenuation.factor(distance),
+                }),
+        }
+    }
+
+    /// The largest attenuation factor this light can have: 1 for a directional light, the
+    /// attenuation's [`max_factor`](Attenuation::max_factor) for a positional one. It is the
+    /// `max(f_l)` of [decision 10](crate#decisions-where-the-lecture-is-silent)'s ranges and
+    /// bounds [`reach`](Self::reach)'s factor everywhere.
+    ///
+    /// ```
+    /// use phong::{Attenuation, Light, Rgb, Vec3};
+    /// let gl = Light::point(Vec3::Z, Rgb::splat(1.0_f32), Attenuation::opengl(0.5, 0.0, 1.0)?)?;
+    /// assert_eq!(gl.max_factor(), 2.0);
+    /// assert_eq!(Light::directional(Vec3::Z, Rgb::splat(1.0_f32))?.max_factor(), 1.0);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn max_factor(&self) -> T {
         match &self.source {
             Source::Point { attenuation, .. } => attenuation.max_factor(),
             Source::Directional { .. } => T::ONE,

@@ -15,6 +15,7 @@ use crate::{Real, Vec3};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum Specular {
     /// The lecture's model, around the mirror direction.
     #[default]

@@ -112,6 +112,7 @@ pub const GAMMA_2_8: [u8; 256] = [
 
 /// How a clamped linear value in `[0, 1]` becomes a PWM duty.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Gamma<T> {
     /// Identity: the duty is the linear light (right for shaded intensities).
     Linear,

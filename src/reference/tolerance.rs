@@ -8,7 +8,7 @@
 
 use crate::Selection;
 use crate::precision::{column, figures};
-use crate::{Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3};
+use crate::{Normalizer, Power, Real, Shader, Spectrum, Specular, Vec3};
 use core::fmt;
 
 /// Where Blinn–Phong's half vector `normalize(r̂ + v̂)` is ill-conditioned: `‖r̂ + v̂‖` below
@@ -247,16 +247,13 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             0.0
         };
         for light in b.lights {
-            let (r, f) = match *light.source() {
-                Source::Directional { towards_light } => (towards_light, 1.0),
-                Source::Point {
-                    position,
-                    attenuation,
-                } => match point.direction_to(position) {
-                    Some((r, d)) if on.attenuation => (r, attenuation.factor(d).to_f64()),
-                    Some((r, _)) => (r, 1.0),
-                    None => continue, // a light at P adds nothing
-                },
+            let Some(seen) = light.reach(point) else {
+                continue; // a light at P adds nothing
+            };
+            let (r, f) = if on.attenuation {
+                (seen.direction, seen.factor.to_f64())
+            } else {
+                (seen.direction, 1.0)
             };
             let r = r.to_f64();
             // How much of this light's highlight the rounding may switch, as a fraction (of an

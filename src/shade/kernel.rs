@@ -8,7 +8,7 @@ use crate::math::power::Power;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
-use crate::{EffectSet, Real, Spectrum, Vec3};
+use crate::{Attenuation, EffectSet, Real, Spectrum, Vec3};
 use core::marker::PhantomData;
 
 /// How many points the batch kernel shades at once. At 8, LLVM fully unrolls each lane loop
@@ -29,25 +29,31 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_
     type Output = Spectrum<T, N>;
 
     #[inline(always)]
-    fn call<E: EffectSet, L: Lobe>(self) -> Spectrum<T, N> {
-        shade_one::<T, N, E, L, P, R>(self.bound, self.point, self.normal, self.eye)
+    fn call<E: EffectSet, Lb: Lobe>(self) -> Spectrum<T, N> {
+        Kernel::<T, N, P, R, E, Lb>::new(self.bound).one(self.point, self.normal, self.eye)
     }
 }
 
-#[inline(always)]
-fn shade_one<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
-    b: &Bound<'_, T, N, P>,
-    point: Vec3<T>,
-    normal: Vec3<T>,
-    eye: Vec3<T>,
-) -> Spectrum<T, N> {
-    let mut out = [Spectrum::ZERO; 1];
-    let slow =
-        lanes::<T, N, 1, false, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
-    if slow[0] {
-        shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(point, normal, eye))
-    } else {
-        out[0]
+/// A buffer of points.
+pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+    pub(super) bound: &'s Bound<'a, T, N, P>,
+    pub(super) points: &'s [Vec3<T>],
+    pub(super) normals: &'s [Vec3<T>],
+    pub(super) eye: Vec3<T>,
+    pub(super) out: &'s mut [Spectrum<T, N>],
+    pub(super) knob: PhantomData<R>,
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, '_, T, N, P, R> {
+    type Output = ();
+
+    fn call<E: EffectSet, Lb: Lobe>(self) {
+        Kernel::<T, N, P, R, E, Lb>::new(self.bound).batch(
+            self.points,
+            self.normals,
+            self.eye,
+            self.out,
+        );
     }
 }
 
@@ -69,35 +75,75 @@ impl<T: Real> Inputs<T> {
     }
 }
 
-/// The robust form for one point, out of line: the rare case.
-#[cold]
-#[inline(never)]
-fn shade_robust<T: Real, const N: usize, E: EffectSet, L: Lobe, P: Power<T>, R: Normalizer<T>>(
-    b: &Bound<'_, T, N, P>,
-    inputs: &Inputs<T>,
-) -> Spectrum<T, N> {
-    let mut out = [Spectrum::ZERO; 1];
-    let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
-    lanes::<T, N, 1, true, E, L, P, R>(b, move |_| point, move |_| normal, eye, &mut out);
-    out[0]
+/// The kernel of one binding: the bound data, and every knob once, as a type — the scalar
+/// `T`, the `N` bands, the power `P`, the normaliser `R`, the terms `E` and the lobe `Lb`.
+/// Its methods add only the lane count `L` and `ROBUST` (the lane protocol of
+/// `crate::math::lane`).
+struct Kernel<'s, 'a, T: Real, const N: usize, P: Power<T>, R, E, Lb> {
+    b: &'s Bound<'a, T, N, P>,
+    knobs: PhantomData<(R, E, Lb)>,
 }
 
-/// A buffer of points.
-pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
-    pub(super) bound: &'s Bound<'a, T, N, P>,
-    pub(super) points: &'s [Vec3<T>],
-    pub(super) normals: &'s [Vec3<T>],
-    pub(super) eye: Vec3<T>,
-    pub(super) out: &'s mut [Spectrum<T, N>],
-    pub(super) knob: PhantomData<R>,
+// `Copy` whatever the knobs: they are types only.
+impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Clone for Kernel<'_, '_, T, N, P, R, E, Lb> {
+    fn clone(&self) -> Self {
+        *self
+    }
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, '_, T, N, P, R> {
-    type Output = ();
+impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Copy for Kernel<'_, '_, T, N, P, R, E, Lb> {}
 
-    fn call<E: EffectSet, L: Lobe>(self) {
-        let (b, eye) = (self.bound, self.eye);
-        let (points, normals, out) = (self.points, self.normals, self.out);
+/// The per-lane state of one evaluation: the unit normal and, with a specular term, the unit
+/// vector towards the eye (three arrays each, contiguous per component: packed loads, no
+/// shuffles), and the running total per band.
+struct State<T, const N: usize, const L: usize> {
+    n: Soa<T, L>,
+    v: Soa<T, L>,
+    v_ok: [bool; L],
+    total: [[T; L]; N],
+}
+
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
+    Kernel<'_, '_, T, N, P, R, E, Lb>
+{
+    #[inline(always)]
+    fn new<'s, 'a>(b: &'s Bound<'a, T, N, P>) -> Kernel<'s, 'a, T, N, P, R, E, Lb> {
+        Kernel {
+            b,
+            knobs: PhantomData,
+        }
+    }
+
+    /// One point: the direct form, redone by the robust form where needed.
+    #[inline(always)]
+    fn one(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
+        let mut out = [Spectrum::ZERO; 1];
+        let slow = self.lanes::<1, false>(move |_| point, move |_| normal, eye, &mut out);
+        if slow[0] {
+            self.robust(&Inputs::new(point, normal, eye))
+        } else {
+            out[0]
+        }
+    }
+
+    /// The robust form for one point, out of line: the rare case.
+    #[cold]
+    #[inline(never)]
+    fn robust(self, inputs: &Inputs<T>) -> Spectrum<T, N> {
+        let mut out = [Spectrum::ZERO; 1];
+        let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
+        self.lanes::<1, true>(move |_| point, move |_| normal, eye, &mut out);
+        out[0]
+    }
+
+    /// A buffer, in blocks of [`LANES`] points; lanes that need it are redone one by one.
+    fn batch(
+        self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: Vec3<T>,
+        out: &mut [Spectrum<T, N>],
+    ) {
         let mut start = 0;
         while start < points.len() {
             // A full block, or the tail padded with copies of its last point (each lane is
@@ -113,18 +159,13 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
                 return; // never: the lengths were checked equal
             };
             let mut block = [Spectrum::ZERO; LANES];
-            let slow = lanes::<T, N, LANES, false, E, L, P, R>(
-                b,
-                |i| points[at(i)],
-                |i| normals[at(i)],
-                eye,
-                &mut block,
-            );
+            let slow =
+                self.lanes::<LANES, false>(|i| points[at(i)], |i| normals[at(i)], eye, &mut block);
             // The block's real lanes; those that need it are redone by the robust form.
             let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
             for (((o, r), slow), (&p, &n)) in lanes {
                 *o = if slow {
-                    shade_robust::<T, N, E, L, P, R>(b, &Inputs::new(p, n, eye))
+                    self.robust(&Inputs::new(p, n, eye))
                 } else {
                     r
                 };
@@ -132,148 +173,201 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
             start += count;
         }
     }
-}
 
-/// The model's total for the terms of `E`, with lobe `Lb` and power `P`, for `L` points at once;
-/// returns which lanes need the robust form (always none when `ROBUST`).
-///
-/// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off contributes
-/// exactly what the full formula gives for data that makes it zero (`x + 0·y = x`, `1·x = x`),
-/// so results are bit-identical to evaluating every term; a light that gives a lane nothing
-/// (behind it, or at the point) adds `+0` there, which changes no bit either.
-///
-/// Every per-lane step is a loop over `0..L` of straight-line code on that lane's values, so
-/// each lane's arithmetic is the same whatever `L` is.
-#[inline(always)]
-#[allow(
-    clippy::needless_range_loop,
-    reason = "lane loops index several arrays in step"
-)]
-fn lanes<
-    T: Real,
-    const N: usize,
-    const L: usize,
-    const ROBUST: bool,
-    E: EffectSet,
-    Lb: Lobe,
-    P: Power<T>,
-    R: Normalizer<T>,
->(
-    b: &Bound<'_, T, N, P>,
-    points: impl Fn(usize) -> Vec3<T>,
-    normals: impl Fn(usize) -> Vec3<T>,
-    eye: Vec3<T>,
-    out: &mut [Spectrum<T, N>; L],
-) -> [bool; L] {
-    let fx = E::EFFECTS;
-    let ambient = if fx.ambient {
-        b.ambient
-    } else {
-        Spectrum::ZERO
-    };
-    let mut slow = [false; L];
-    if !(fx.diffuse || fx.specular) {
-        *out = [ambient; L];
-        return slow;
-    }
-    // The point, the unit normal and, with a specular term, the unit vector towards the eye,
-    // per lane, as three arrays each (contiguous per component: packed loads, no shuffles).
-    let mut p = Soa::<T, L>::ZERO;
-    let mut n = Soa::<T, L>::ZERO;
-    let mut n_ok = [false; L];
-    let mut n_slow = [false; L];
-    let mut v = Soa::<T, L>::ZERO;
-    let mut v_ok = [false; L];
-    for i in 0..L {
-        let point = points(i);
-        p.set(i, point);
-        let u = lane::unit::<T, R, ROBUST>(normals(i));
-        n.set(i, u.dir);
-        (n_ok[i], n_slow[i]) = (u.found, u.slow);
-        if fx.specular {
-            let e = lane::toward::<T, R, ROBUST>(point, eye);
-            v.set(i, e.dir);
-            (v_ok[i], slow[i]) = (e.found, e.slow);
+    /// The model's total for the terms of `E`, for `L` points at once; returns which lanes need
+    /// the robust form (always none when `ROBUST`).
+    ///
+    /// Per band and light it adds `(I·R_d)·(f·λ) + (I·R_w)·(f·S)`. A term that is off
+    /// contributes exactly what the full formula gives for data that makes it zero
+    /// (`x + 0·y = x`, `1·x = x`), so results are bit-identical to evaluating every term; a
+    /// light that gives a lane nothing (behind it, or at the point) adds `+0` there, which
+    /// changes no bit either.
+    ///
+    /// Every per-lane step is a loop over `0..L` of straight-line code on that lane's values,
+    /// so each lane's arithmetic is the same whatever `L` is.
+    #[inline(always)]
+    #[allow(
+        clippy::needless_range_loop,
+        reason = "lane loops index several arrays in step"
+    )]
+    fn lanes<const L: usize, const ROBUST: bool>(
+        self,
+        points: impl Fn(usize) -> Vec3<T>,
+        normals: impl Fn(usize) -> Vec3<T>,
+        eye: Vec3<T>,
+        out: &mut [Spectrum<T, N>; L],
+    ) -> [bool; L] {
+        let (b, fx) = (self.b, E::EFFECTS);
+        let ambient = if fx.ambient {
+            b.ambient
+        } else {
+            Spectrum::ZERO
+        };
+        let mut slow = [false; L];
+        if !(fx.diffuse || fx.specular) {
+            *out = [ambient; L];
+            return slow;
         }
-    }
-    let mut total = [[T::ZERO; L]; N];
-    for band in 0..N {
-        total[band] = [ambient[band]; L];
-    }
-    for light in b.lights {
-        let intensity = light.intensity();
-        // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could round an
-        // intermediate into the subnormal range, where it has lost relative accuracy, and a
-        // large R would then carry that loss into a normal result (a fuzzer finding).
-        let id: [T; N] = core::array::from_fn(|band| intensity[band] * b.diffuse[band]);
-        let is: [T; N] = core::array::from_fn(|band| intensity[band] * b.specular[band]);
-        match *light.source() {
-            Source::Directional { towards_light } => {
-                for i in 0..L {
-                    let to = Reach {
+        // The point, the unit normal and, with a specular term, the unit vector towards the
+        // eye, per lane.
+        let mut p = Soa::<T, L>::ZERO;
+        let mut st = State::<T, N, L> {
+            n: Soa::ZERO,
+            v: Soa::ZERO,
+            v_ok: [false; L],
+            total: [[T::ZERO; L]; N],
+        };
+        let mut n_ok = [false; L];
+        let mut n_slow = [false; L];
+        for i in 0..L {
+            let point = points(i);
+            p.set(i, point);
+            let u = lane::unit::<T, R, ROBUST>(normals(i));
+            st.n.set(i, u.dir);
+            (n_ok[i], n_slow[i]) = (u.found, u.slow);
+            if fx.specular {
+                let e = lane::toward::<T, R, ROBUST>(point, eye);
+                st.v.set(i, e.dir);
+                (st.v_ok[i], slow[i]) = (e.found, e.slow);
+            }
+        }
+        for band in 0..N {
+            st.total[band] = [ambient[band]; L];
+        }
+        for light in b.lights {
+            let intensity = light.intensity();
+            // I·R first: the two free-range values. Multiplying a factor ≤ 1 first could round
+            // an intermediate into the subnormal range, where it has lost relative accuracy,
+            // and a large R would then carry that loss into a normal result (a fuzzer finding).
+            let id: [T; N] = core::array::from_fn(|band| intensity[band] * b.diffuse[band]);
+            let is: [T; N] = core::array::from_fn(|band| intensity[band] * b.specular[band]);
+            // The light kind is settled outside the lane loop, so that each loop is straight
+            // line; the loop itself is written once.
+            match *light.source() {
+                Source::Directional { towards_light } => {
+                    let to = Toward {
                         r: towards_light,
                         f: T::ONE,
                         found: true,
                     };
-                    slow[i] |= add::<T, N, L, ROBUST, E, Lb, P, R>(
-                        b,
-                        &mut total,
-                        i,
-                        n.get(i),
-                        v.get(i),
-                        v_ok[i],
-                        to,
-                        &id,
-                        &is,
-                    );
+                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |_| (to, false));
                 }
-            }
-            Source::Point {
-                position,
-                attenuation,
-            } => {
-                for i in 0..L {
-                    let d = lane::toward::<T, R, ROBUST>(p.get(i), position);
-                    let (f, f_slow) = if fx.attenuation {
-                        attenuation.factor_lane::<ROBUST>(d.len)
-                    } else {
-                        (T::ONE, false)
-                    };
-                    let to = Reach {
-                        r: d.dir,
-                        f,
-                        found: d.found,
-                    };
-                    slow[i] |= d.slow
-                        | (f_slow & d.found)
-                        | add::<T, N, L, ROBUST, E, Lb, P, R>(
-                            b,
-                            &mut total,
-                            i,
-                            n.get(i),
-                            v.get(i),
-                            v_ok[i],
-                            to,
-                            &id,
-                            &is,
-                        );
-                }
+                Source::Point {
+                    position,
+                    attenuation,
+                } => self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |i| {
+                    self.toward_point::<ROBUST>(p.get(i), position, &attenuation)
+                }),
             }
         }
+        for i in 0..L {
+            for band in 0..N {
+                // decision 5: no normal, no diffuse, no specular.
+                out[i][band] = if n_ok[i] {
+                    st.total[band][i]
+                } else {
+                    ambient[band]
+                };
+            }
+            // Without a normal nothing else matters; with one that needs the slow path, all
+            // does.
+            slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
+        }
+        slow
     }
-    for i in 0..L {
+
+    /// A positional light as a lane at `p` sees it, and whether the lane needs the robust form
+    /// for it: the direction and distance (`crate::math::lane::toward`) and, with attenuation
+    /// on, the factor at that distance.
+    #[inline(always)]
+    fn toward_point<const ROBUST: bool>(
+        self,
+        p: Vec3<T>,
+        position: Vec3<T>,
+        attenuation: &Attenuation<T>,
+    ) -> (Toward<T>, bool) {
+        let d = lane::toward::<T, R, ROBUST>(p, position);
+        let (f, f_slow) = if E::EFFECTS.attenuation {
+            attenuation.factor_lane::<ROBUST>(d.len)
+        } else {
+            (T::ONE, false)
+        };
+        let to = Toward {
+            r: d.dir,
+            f,
+            found: d.found,
+        };
+        (to, d.slow | (f_slow & d.found))
+    }
+
+    /// Adds one light to every lane, as `toward` says each lane sees it.
+    #[inline(always)]
+    fn light<const L: usize, const ROBUST: bool>(
+        self,
+        st: &mut State<T, N, L>,
+        slow: &mut [bool; L],
+        id: &[T; N],
+        is: &[T; N],
+        toward: impl Fn(usize) -> (Toward<T>, bool),
+    ) {
+        for (i, slow) in slow.iter_mut().enumerate() {
+            let (to, to_slow) = toward(i);
+            *slow |= to_slow | self.add::<L, ROBUST>(st, i, to, id, is);
+        }
+    }
+
+    /// Adds a light's contribution to lane `i`'s total; returns whether the lane needs the
+    /// robust form for it.
+    #[inline(always)]
+    fn add<const L: usize, const ROBUST: bool>(
+        self,
+        st: &mut State<T, N, L>,
+        i: usize,
+        to: Toward<T>,
+        id: &[T; N],
+        is: &[T; N],
+    ) -> bool {
+        let fx = E::EFFECTS;
+        let (n, v, v_ok) = (st.n.get(i), st.v.get(i), st.v_ok[i]);
+        let n_dot_r = n.dot(to.r);
+        // decision 1: a light behind or grazing gives neither diffuse nor specular light.
+        let front = to.found & (n_dot_r > T::ZERO);
+        // One point at a time, a light that gives nothing is skipped (it would add +0); in a
+        // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
+        // (about half the lights of a curved surface are behind it, at random).
+        if L == 1 && !(if fx.specular { front } else { to.found }) {
+            return false;
+        }
+        let lambert = cosine_factor(n_dot_r);
+        let (spec, lobe_slow) = if fx.specular {
+            let (base, s) = Lb::base::<T, R, ROBUST>(n, to.r, v, n_dot_r, P::HIGHLIGHT);
+            let lit = front & v_ok;
+            let p = P::pow(&self.b.nu, base);
+            (if lit { p } else { T::ZERO }, s & lit)
+        } else {
+            (T::ZERO, false)
+        };
+        // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
+        // without the light gets 0 by a select (its f may be NaN).
+        let (w_diffuse, w_specular) = if fx.attenuation {
+            (to.f * lambert, to.f * spec)
+        } else {
+            (lambert, spec)
+        };
+        let (w_diffuse, w_specular) = if to.found {
+            (w_diffuse, w_specular)
+        } else {
+            (T::ZERO, T::ZERO)
+        };
         for band in 0..N {
-            // decision 5: no normal, no diffuse, no specular.
-            out[i][band] = if n_ok[i] {
-                total[band][i]
-            } else {
-                ambient[band]
+            st.total[band][i] += match (fx.diffuse, fx.specular) {
+                (true, true) => id[band] * w_diffuse + is[band] * w_specular,
+                (true, false) => id[band] * w_diffuse,
+                (false, _) => is[band] * w_specular,
             };
         }
-        // Without a normal nothing else matters; with one that needs the slow path, all does.
-        slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
+        lobe_slow
     }
-    slow
 }
 
 /// `L` vectors as three arrays, one per component.
@@ -301,79 +395,12 @@ impl<T: Real, const L: usize> Soa<T, L> {
     }
 }
 
-/// The light `l` as lane `i` sees it: the unit vector towards it, its attenuation factor, and
-/// whether the direction exists ([decision 5](crate#decisions-where-the-lecture-is-silent): a light at the point contributes nothing).
+/// A light as one lane sees it: the unit vector towards it, its attenuation factor, and
+/// whether the direction exists ([decision 5](crate#decisions-where-the-lecture-is-silent): a
+/// light at the point contributes nothing).
 #[derive(Clone, Copy)]
-struct Reach<T> {
+struct Toward<T> {
     r: Vec3<T>,
     f: T,
     found: bool,
-}
-
-/// Adds light `l`'s contribution to lane `i`'s total; returns whether the lane needs the
-/// robust form for it.
-#[inline(always)]
-#[allow(
-    clippy::too_many_arguments,
-    reason = "the lane's state, passed apart so the lane loop stays flat"
-)]
-fn add<
-    T: Real,
-    const N: usize,
-    const L: usize,
-    const ROBUST: bool,
-    E: EffectSet,
-    Lb: Lobe,
-    P: Power<T>,
-    R: Normalizer<T>,
->(
-    b: &Bound<'_, T, N, P>,
-    total: &mut [[T; L]; N],
-    i: usize,
-    n: Vec3<T>,
-    v: Vec3<T>,
-    v_ok: bool,
-    to: Reach<T>,
-    id: &[T; N],
-    is: &[T; N],
-) -> bool {
-    let fx = E::EFFECTS;
-    let n_dot_r = n.dot(to.r);
-    // decision 1: a light behind or grazing gives neither diffuse nor specular light.
-    let front = to.found & (n_dot_r > T::ZERO);
-    // One point at a time, a light that gives nothing is skipped (it would add +0); in a
-    // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
-    // (about half the lights of a curved surface are behind it, at random).
-    if L == 1 && !(if fx.specular { front } else { to.found }) {
-        return false;
-    }
-    let lambert = cosine_factor(n_dot_r);
-    let (spec, lobe_slow) = if fx.specular {
-        let (base, s) = Lb::base::<T, R, ROBUST>(n, to.r, v, n_dot_r, P::HIGHLIGHT);
-        let lit = front & v_ok;
-        let p = P::pow(&b.nu, base);
-        (if lit { p } else { T::ZERO }, s & lit)
-    } else {
-        (T::ZERO, false)
-    };
-    // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
-    // without the light gets 0 by a select (its f may be NaN).
-    let (w_diffuse, w_specular) = if fx.attenuation {
-        (to.f * lambert, to.f * spec)
-    } else {
-        (lambert, spec)
-    };
-    let (w_diffuse, w_specular) = if to.found {
-        (w_diffuse, w_specular)
-    } else {
-        (T::ZERO, T::ZERO)
-    };
-    for band in 0..N {
-        total[band][i] += match (fx.diffuse, fx.specular) {
-            (true, true) => id[band] * w_diffuse + is[band] * w_specular,
-            (true, false) => id[band] * w_diffuse,
-            (false, _) => is[band] * w_specular,
-        };
-    }
-    lobe_slow
 }

@@ -74,7 +74,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 /// let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
 /// let m = Material::new(Spectrum::ZERO, Rgb::splat(0.8), Spectrum::ZERO, 1.0).unwrap();
 /// let shader = scene.shader(&m);
-/// assert_eq!(shader.terms(), Effects { diffuse: true, ..Effects::NONE });
+/// assert_eq!(shader.terms(), Effects::NONE.with_diffuse(true));
 /// assert_eq!(shader.shade(Vec3::ZERO, Vec3::Z, Vec3::Z)[0], 0.8);
 /// // Every knob, in any order; the result here is the same.
 /// let tuned = shader.effects::<DiffuseOnly>().power::<FastPow>().normalizer::<FastInvSqrt>();

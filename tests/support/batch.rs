@@ -135,16 +135,7 @@ pub fn batch_case<T: Real, const N: usize, K: Knobs>(
         .map(|l| {
             let three = l.build::<T>();
             let i: [f64; 3] = sp64(three.intensity());
-            match *three.source() {
-                phong::Source::Point {
-                    position,
-                    attenuation,
-                } => Light::point(position, widen(i), attenuation),
-                phong::Source::Directional { towards_light } => {
-                    Light::directional(towards_light, widen(i))
-                }
-            }
-            .unwrap()
+            Light::from_source(*three.source(), widen(i)).unwrap()
         })
         .collect();
     let Ok(scene) = Scene::new(widen(case.ambient), &lights) else {

@@ -780,6 +780,7 @@ fn bases<T: Real>(nu: f64, log2_n: u32, form: phong::Highlight) -> Vec<phong::Ba
         match form {
             phong::Highlight::Stable => phong::Base::from_one_minus_cos(T::from_f64(h)),
             phong::Highlight::Naive => phong::Base::from_cos(T::from_f64(1.0 - h)),
+            _ => unimplemented!("a highlight form this code does not know"),
         }
     });
     uniform.chain(highlight).collect()
@@ -803,6 +804,7 @@ pub fn strategy_error<T: Real, P: phong::Power<T>>(nu: f64, log2_n: u32) -> f64 
         let x = match P::HIGHLIGHT {
             phong::Highlight::Stable => dd::Dd::ONE - dd::Dd::from(b.one_minus_cos.to_f64()),
             phong::Highlight::Naive => dd::Dd::from(b.cos.to_f64()),
+            _ => unimplemented!("a highlight form this code does not know"),
         };
         let want = x.powf(nu_dd);
         worst = worst.max((dd::Dd::from(got) - want).to_f64().abs());
