@@ -34,7 +34,7 @@
 use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 
 /// A stream of random 32-bit words.
-pub(crate) trait Source {
+pub(crate) trait Draw {
     /// The next word (0 once the stream is exhausted).
     fn word(&mut self) -> u32;
 
@@ -93,7 +93,7 @@ impl<'a> Words<'a> {
 }
 
 #[cfg(any(feature = "proptest", test))]
-impl Source for Words<'_> {
+impl Draw for Words<'_> {
     fn word(&mut self) -> u32 {
         match self.words.split_first() {
             Some((&w, rest)) => {
@@ -208,7 +208,7 @@ impl<T: Real, const N: usize> Case<T, N> {
     }
 
     /// Draws a case; every value is within the constructors' limits.
-    pub(crate) fn draw(s: &mut impl Source) -> Self {
+    pub(crate) fn draw(s: &mut impl Draw) -> Self {
         // Scene::new accepts every drawn set: per-band sums stay below 64 lights · 2 · 20 (the
         // largest OpenGL factor, c0 ≥ 0.05), far under the limit; `scene` relies on it, and
         // tests/tolerance.rs draws 10⁵ cases and builds every scene.
@@ -226,12 +226,12 @@ fn unit(v: Vec3<f64>) -> Vec3<f64> {
 }
 
 /// A vector with components uniform in `[−scale, scale)`.
-pub(crate) fn vector(s: &mut impl Source, scale: f64) -> Vec3<f64> {
+pub(crate) fn vector(s: &mut impl Draw, scale: f64) -> Vec3<f64> {
     Vec3::new(s.signed() * scale, s.signed() * scale, s.signed() * scale)
 }
 
 /// A unit vector (f64); `+z` when the draw is too short to normalise well.
-pub(crate) fn direction(s: &mut impl Source) -> Vec3<f64> {
+pub(crate) fn direction(s: &mut impl Draw) -> Vec3<f64> {
     let v = vector(s, 1.0);
     if libm::sqrt(v.dot(v)) > 1e-3 {
         unit(v)
@@ -241,7 +241,7 @@ pub(crate) fn direction(s: &mut impl Source) -> Vec3<f64> {
 }
 
 /// A unit vector orthogonal to the unit vector `n`.
-fn tangent(s: &mut impl Source, n: Vec3<f64>) -> Vec3<f64> {
+fn tangent(s: &mut impl Draw, n: Vec3<f64>) -> Vec3<f64> {
     let d = direction(s);
     let t = d + n * -d.dot(n);
     if libm::sqrt(t.dot(t)) > 1e-3 {
@@ -255,7 +255,7 @@ fn tangent(s: &mut impl Source, n: Vec3<f64>) -> Vec3<f64> {
 
 /// A vector of any scale: `10^k` times a direction, `k` uniform in `[−30, 30]` for f32 and
 /// `[−300, 300]` for f64 (20 %), or in `[−1, 1]` (80 %).
-pub(crate) fn any_vector<T: Real>(s: &mut impl Source) -> Vec3<T> {
+pub(crate) fn any_vector<T: Real>(s: &mut impl Draw) -> Vec3<T> {
     let decades = if s.chance(20) { max_decade::<T>() } else { 1.0 };
     let k = s.signed() * decades;
     to_t(direction(s) * libm::pow(10.0, k))
@@ -267,7 +267,7 @@ fn max_decade<T: Real>() -> f64 {
 }
 
 /// Bands uniform in `[0, max)`, all zero with 10 % probability.
-pub(crate) fn spectrum<T: Real, const N: usize>(s: &mut impl Source, max: f64) -> Spectrum<T, N> {
+pub(crate) fn spectrum<T: Real, const N: usize>(s: &mut impl Draw, max: f64) -> Spectrum<T, N> {
     if s.chance(10) {
         return Spectrum::ZERO;
     }
@@ -275,7 +275,7 @@ pub(crate) fn spectrum<T: Real, const N: usize>(s: &mut impl Source, max: f64) -
 }
 
 /// No attenuation (30 %), clamped (40 %) or OpenGL (30 %, `c0 ≥ 0.05`).
-pub(crate) fn attenuation<T: Real>(s: &mut impl Source) -> Attenuation<T> {
+pub(crate) fn attenuation<T: Real>(s: &mut impl Draw) -> Attenuation<T> {
     let kind = s.pick(&[40, 30, 30]);
     let mut c = [s.range(0.0, 2.0), s.range(0.0, 1.0), s.range(0.0, 1.0)].map(T::from_f64);
     for x in &mut c {
@@ -297,12 +297,12 @@ pub(crate) fn attenuation<T: Real>(s: &mut impl Source) -> Attenuation<T> {
 }
 
 /// A material: coefficients in `[0, 1)`, ν as the module says, Phong (70 %) or Blinn–Phong.
-pub(crate) fn material<T: Real, const N: usize>(s: &mut impl Source) -> Material<T, N> {
+pub(crate) fn material<T: Real, const N: usize>(s: &mut impl Draw) -> Material<T, N> {
     let nu = shininess(s);
     material_with(s, nu)
 }
 
-fn shininess(s: &mut impl Source) -> f64 {
+fn shininess(s: &mut impl Draw) -> f64 {
     match s.pick(&[60, 10, 15, 5, 10]) {
         0 => s.range(1.0, 200.0),
         1 => libm::floor(s.range(1.0, 65.0)),
@@ -312,7 +312,7 @@ fn shininess(s: &mut impl Source) -> f64 {
     }
 }
 
-fn material_with<T: Real, const N: usize>(s: &mut impl Source, nu: f64) -> Material<T, N> {
+fn material_with<T: Real, const N: usize>(s: &mut impl Draw, nu: f64) -> Material<T, N> {
     let model = if s.chance(30) {
         Specular::BlinnPhong
     } else {
@@ -328,7 +328,7 @@ fn material_with<T: Real, const N: usize>(s: &mut impl Source, nu: f64) -> Mater
 /// A light: positional (70 %) at `position`, or directional towards `direction` (its
 /// direction from the point when positional), with intensities in `[0, 2)`.
 fn light_at<T: Real, const N: usize>(
-    s: &mut impl Source,
+    s: &mut impl Draw,
     position: Vec3<f64>,
     direction: Vec3<f64>,
 ) -> Light<T, N> {
@@ -345,13 +345,13 @@ fn light_at<T: Real, const N: usize>(
 }
 
 /// A light anywhere near the origin.
-pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Source) -> Light<T, N> {
+pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Draw) -> Light<T, N> {
     let d = direction(s);
     let position = d * s.range(0.5, 20.0);
     light_at(s, position, d)
 }
 
-fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
+fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     let weights = REGIONS.map(|(_, w)| w);
     let region = REGIONS[s.pick(&weights)].0;
     let scale = if region == Region::Scale {
@@ -428,7 +428,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Source) -> Case<T, N> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Source, Vec3, Words, tangent};
+    use super::{Draw, Vec3, Words, tangent};
 
     const HALF: u32 = 1 << 31;
 

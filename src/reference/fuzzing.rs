@@ -3,11 +3,11 @@
 //! strategies ([`phong::case`](mod@crate::case) has the table). The fuzzer's bytes are read as 32-bit
 //! words; missing bytes read as 0, which draws the simplest choices.
 
-use crate::case::{self, Case, Source};
+use crate::case::{self, Case, Draw};
 use crate::{Attenuation, Light, Material, Real, Spectrum, Vec3};
 use arbitrary::{Arbitrary, Result, Unstructured};
 
-impl Source for Unstructured<'_> {
+impl Draw for Unstructured<'_> {
     fn word(&mut self) -> u32 {
         u32::arbitrary(self).unwrap_or(0)
     }

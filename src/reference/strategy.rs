@@ -25,7 +25,7 @@
 //! });
 //! ```
 
-use crate::case::{self, CASE_WORDS, Case, Source, Words};
+use crate::case::{self, CASE_WORDS, Case, Draw, Words};
 use crate::{Attenuation, Light, Material, Real, Spectrum, Vec3};
 use proptest::collection::vec;
 use proptest::prelude::{Strategy, any};
