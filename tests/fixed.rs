@@ -3,6 +3,13 @@
 //! output within ±1, and the counts of equal and off-by-one outputs exactly those that
 //! `src/precision.md` states ("Fixed point"), so the page cannot drift from the code in either
 //! direction.
+#![allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
+)]
 
 #[macro_use]
 #[path = "../checks/strategies.rs"]

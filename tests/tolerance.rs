@@ -2,6 +2,13 @@
 //! documented regions with the documented weights, and `Shader::tolerance` holds against the
 //! double-double reference on 10⁵ drawn cases per scalar, for every strategy and normaliser
 //! of the one list (`checks/strategies.rs`).
+#![allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
+)]
 
 mod support;
 

@@ -9,7 +9,11 @@
 /// middle terms' low halves. `a` signed, `b` unsigned; the result lies in
 /// `(a·b/2³² − 3, a·b/2³²]`. Three 16×16 multiplies (a Cortex-M0 has no 32×32→64 multiply).
 #[inline(always)]
-#[allow(clippy::cast_possible_wrap, reason = "b's halves are below 2¹⁶")]
+#[expect(
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    reason = "b's halves are below 2¹⁶; a's low half is masked to 16 bits, and a0·b1 >> 16 is below 2¹⁶"
+)]
 pub(crate) const fn mul_su(a: i32, b: u32) -> i32 {
     let (a1, a0) = (a >> 16, (a & 0xffff) as u32);
     let (b1, b0) = ((b >> 16) as i32, (b & 0xffff) as i32);
@@ -49,7 +53,7 @@ const KNOTS: [u32; 98] = {
     let mut t = [0u32; 98];
     let mut i = 0;
     while i < 98 {
-        #[allow(clippy::cast_possible_truncation, reason = "√(2⁶⁷/31) < 2³²")]
+        #[expect(clippy::cast_possible_truncation, reason = "√(2⁶⁷/31) < 2³²")]
         {
             t[i] = ((1u128 << 67) / (i as u128 + 31)).isqrt() as u32;
         }
@@ -88,7 +92,7 @@ pub(crate) const fn inv_sqrt(x: u32) -> u32 {
     let g = t0 - ((((t0 - t1) >> 10) * f) >> 4);
     let y = mul_uu(x, g); // X·g = √X·(1 + error), Q30
     let p = mul_uu(y << 1, g); // X·g², Q29, close to 1
-    #[allow(clippy::cast_possible_wrap, reason = "p < 2³⁰")]
+    #[expect(clippy::cast_possible_wrap, reason = "p < 2³⁰")]
     let e = (1 << 29) - p as i32;
     let delta = mul_uu(g, e.unsigned_abs() << 2); // g·|e|/2 in Q30
     if e >= 0 { g + delta } else { g - delta }
@@ -212,7 +216,7 @@ impl Coefficient {
 /// The attenuation `min(1, 1/x)` in Q31 for `x = c0 + c1·d + c2·d²` (`d` in Q24, below 2³²;
 /// every coefficient below 256).
 #[inline]
-#[allow(
+#[expect(
     clippy::cast_possible_truncation,
     reason = "shifted into 32 bits first"
 )]
@@ -246,6 +250,13 @@ pub(crate) fn falloff(d: u32, [c0, c1, c2]: [Coefficient; 3]) -> u32 {
 }
 
 #[cfg(test)]
+#[allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
+)]
 mod tests {
     use super::*;
 

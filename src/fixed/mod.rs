@@ -111,11 +111,7 @@ pub const SHININESS_LIMIT: u32 = 65_535;
 
 /// `x` in Q`bits`, rounded to nearest (halves away from 0); `|x|·2^bits < 2³²` by the
 /// caller's check.
-#[allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    reason = "the callers bound x"
-)]
+#[expect(clippy::cast_possible_truncation, reason = "the callers bound x")]
 #[inline(never)]
 fn to_q(x: f64, bits: i32) -> i64 {
     let scaled = x * f64::from(1u32 << bits); // exact: a power of two
@@ -267,7 +263,7 @@ impl Direction {
             s *= 2.0;
             scale *= 2.0;
         }
-        #[allow(clippy::cast_possible_truncation, reason = "below 2³⁰ by the scale")]
+        #[expect(clippy::cast_possible_truncation, reason = "below 2³⁰ by the scale")]
         let raw = f.map(|x| {
             let y = x * scale;
             (if y < 0.0 { y - 0.5 } else { y + 0.5 }) as i32
@@ -353,7 +349,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     pub fn new<T: Real>(scene: &Scene<'_, T, N>, material: &Material<T, N>) -> Result<Self, Error> {
         let lights = scene.lights();
         if lights.len() > L {
-            #[allow(
+            #[expect(
                 clippy::cast_precision_loss,
                 reason = "a slice length, shown in an error"
             )]
@@ -456,13 +452,12 @@ impl<const N: usize, const L: usize> Shader<N, L> {
 fn coefficient(v: f64) -> Coefficient {
     let max = Coefficient::MAX_EXPONENT;
     // v in [2^k, 2^(k+1)): m = v·2^(24+e) < 2³² for e ≤ 7 − k.
-    #[allow(
-        clippy::cast_possible_truncation,
-        clippy::cast_possible_wrap,
-        reason = "11 bits"
-    )]
     let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    #[allow(clippy::cast_sign_loss, reason = "clamped to 0..=24")]
+    #[expect(
+        clippy::cast_sign_loss,
+        clippy::cast_possible_wrap,
+        reason = "max is 24, and the value is clamped to 0..=24"
+    )]
     let mut e = (7 - k).clamp(0, max as i32) as u32;
     let scaled = |e: u32| v * f64::from(1u32 << 24) * f64::from(1u32 << e);
     // m = round(scaled(e)) reaches 2³² (one past u32) only within half a unit of it.
@@ -487,7 +482,7 @@ fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
             limit: f64::from(SHININESS_LIMIT),
         });
     }
-    #[allow(
+    #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
         reason = "validated ν ≥ 0 and ≤ 65 535"
@@ -513,7 +508,7 @@ fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32
         );
         return Err(light.map_or(e, |l| e.of_light(l)));
     }
-    #[allow(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q25")]
+    #[expect(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q25")]
     Ok(to_q(x, bits) as i32)
 }
 
@@ -614,7 +609,7 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
             if n_dot_r <= 0 {
                 continue; // behind or grazing: no light at all (decision 1)
             }
-            #[allow(clippy::cast_sign_loss, reason = "positive")]
+            #[expect(clippy::cast_sign_loss, reason = "positive")]
             let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31
             // (`eye` is `None` unless the specular term is on.)
             let mut highlight = match eye {
@@ -625,7 +620,7 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
                         // v·s = 2(n·r)(n·v) − r·v, s = 2(n·r)n − r
                         (mul_ss(n_dot_r << 2, n_dot_v << 2) << 1) - dot(r, v)
                     };
-                    #[allow(clippy::cast_sign_loss, reason = "clamped to [0, 2²⁸]")]
+                    #[expect(clippy::cast_sign_loss, reason = "clamped to [0, 2²⁸]")]
                     let t = (t.clamp(0, 1 << 28) as u32) << 2; // Q30
                     power(t, self.nu) << 1 // Q31
                 }

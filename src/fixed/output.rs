@@ -51,7 +51,7 @@ impl Output {
                 ));
             }
         };
-        #[allow(
+        #[expect(
             clippy::cast_possible_truncation,
             clippy::cast_sign_loss,
             reason = "brightness in [0, 1]"
@@ -71,7 +71,6 @@ impl Output {
     pub fn encode_band(&self, x: u32) -> u8 {
         let clamped = x.min(ONE); // Q24, ≤ 2²⁴
         let lit = mul_uu(clamped << 7, self.brightness) >> 6; // Q24
-        #[allow(clippy::cast_possible_truncation, reason = "≤ 255")]
         let q = ((255 * lit + (1 << 23)) >> 24) as u8;
         let q = if self.table {
             GAMMA_2_8[usize::from(q)]

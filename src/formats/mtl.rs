@@ -241,7 +241,7 @@ impl Block {
                 if !(0.0..=10.0).contains(&x) || x != libm::floor(x) {
                     return Err(MtlProblem::BadIllum);
                 }
-                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
                 let n = x as u8; // an integer in [0, 10]
                 self.illum = Some(n);
                 self.ignored.illum_extras = n > 2;

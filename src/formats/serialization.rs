@@ -44,7 +44,7 @@ struct Num<T>(T);
 
 impl<T: Real> Serialize for Num<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        #[allow(
+        #[expect(
             clippy::cast_possible_truncation,
             reason = "exact: the value is an f32"
         )]
@@ -67,14 +67,14 @@ impl<'de, T: Real> Deserialize<'de> for Num<T> {
             fn visit_f64<E: de::Error>(self, x: f64) -> Result<Num<T>, E> {
                 Ok(Num(T::from_f64(x)))
             }
-            #[allow(
+            #[expect(
                 clippy::cast_precision_loss,
                 reason = "as a config file's integer means it"
             )]
             fn visit_i64<E: de::Error>(self, x: i64) -> Result<Num<T>, E> {
                 Ok(Num(T::from_f64(x as f64)))
             }
-            #[allow(
+            #[expect(
                 clippy::cast_precision_loss,
                 reason = "as a config file's integer means it"
             )]

@@ -127,7 +127,7 @@ fn exp2_wide(y: f64) -> f64 {
 /// `e^x` for f32: [`exp2_wide`]`(x·log₂e)` (the product in f64, off by `2⁻⁵³` relative)
 /// rounded once. Below `−126·ln 2` and NaN: 0; above `ln(MAX)`: `+∞`.
 #[inline]
-#[allow(
+#[expect(
     clippy::cast_possible_truncation,
     reason = "rounding the f64 result to f32 once is the method"
 )]
@@ -219,7 +219,7 @@ fn ln_1p_wide(x: f64) -> f64 {
 
 /// `ln(1 + x)` for f32, `x` in `[−1, 0]`: [`ln_1p_wide`] rounded once. `x ≤ −1` gives `−∞`.
 #[inline]
-#[allow(
+#[expect(
     clippy::cast_possible_truncation,
     reason = "rounding the f64 result to f32 once is the method"
 )]
@@ -249,7 +249,7 @@ pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
 /// An error `δ` relative in the logarithm moves the result by `|y|·e^y·δ ≤ δ/e` absolute, so
 /// the result is within half an ulp (the rounding to f32) plus `4·10⁻¹⁰` absolute.
 #[inline]
-#[allow(
+#[expect(
     clippy::cast_possible_truncation,
     reason = "rounding the f64 result to f32 once is the method"
 )]
@@ -333,7 +333,7 @@ mod tests {
                 (got - want).abs() <= 2.0 * f64::EPSILON * want.abs(),
                 "ln_1p(-{h}) = {got}, want {want}"
             );
-            #[allow(clippy::cast_possible_truncation, reason = "the f32 input")]
+            #[expect(clippy::cast_possible_truncation, reason = "the f32 input")]
             let xf = (x / 8.0) as f32;
             let want = f64::from(xf).exp();
             let got = f64::from(exp_f32(xf));

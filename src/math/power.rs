@@ -252,7 +252,7 @@ impl<T: Real> Power<T> for IntegerPower {
     const HIGHLIGHT: Highlight = Highlight::Naive;
 
     #[inline]
-    #[allow(
+    #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
         reason = "`as` saturates: documented"
@@ -328,6 +328,10 @@ pub struct TableValues<T, const SIZE: usize> {
 impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
     type Prepared = TableValues<T, SIZE>;
 
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "table indices and sizes, far below 2⁵³"
+    )]
     fn prepare(exponent: T) -> Self::Prepared {
         const { assert!(SIZE >= 2, "a Table needs at least 2 entries") };
         let h_max = if exponent > T::ZERO {
@@ -349,10 +353,14 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
     }
 
     #[inline]
-    #[allow(
+    #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
         reason = "x is in [0, SIZE − 1] here"
+    )]
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "table indices and sizes, far below 2⁵³"
     )]
     fn pow(t: &Self::Prepared, base: Base<T>) -> T {
         let x = base.one_minus_cos * t.scale;
@@ -376,6 +384,10 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
     /// The table's `Table<256>` (f32) or `Table<1024>` row, scaled for other sizes by
     /// `(1023/(SIZE − 1))²` (the interpolation's `Δu²/8`), plus twice [`Exact`]'s error (the
     /// stored values and the interpolation's rounding). Flat in ν: `Δu` stops growing at ν = 20.
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "table indices and sizes, far below 2⁵³"
+    )]
     fn error(exponent: T) -> f64 {
         let nu = exponent.to_f64();
         let interpolation = if SIZE == 256 && column::<T>() == 0 {
@@ -505,7 +517,7 @@ impl<T: Real> Power<T> for FastPow {
     }
 
     #[inline]
-    #[allow(
+    #[expect(
         clippy::cast_possible_truncation,
         reason = "y is limited to the exponent range first"
     )]

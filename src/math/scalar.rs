@@ -181,7 +181,7 @@ macro_rules! forward_to_libm {
             #[inline]
             #[allow(
                 clippy::cast_possible_truncation,
-                reason = "rounding to the type is the documented behaviour"
+                reason = "rounding to the type is the documented behaviour (f32; the f64 instance of this macro has no cast to silence, so not an expect)"
             )]
             fn from_f64(x: f64) -> Self {
                 x as $t
@@ -234,7 +234,7 @@ macro_rules! forward_to_libm {
             #[allow(
                 clippy::cast_possible_wrap,
                 clippy::cast_possible_truncation,
-                reason = "exponent field fits i32"
+                reason = "exponent field fits i32 (f64's u64 bits; the f32 instance of this macro has no such cast, so not an expect)"
             )]
             fn split_exponent(self) -> (Self, i32) {
                 const FRACTION: u32 = $mantissa - 1;
@@ -252,7 +252,7 @@ macro_rules! forward_to_libm {
                 (m, e)
             }
             #[inline]
-            #[allow(
+            #[expect(
                 clippy::cast_sign_loss,
                 reason = "k + bias is positive for k in the documented range"
             )]
@@ -271,6 +271,13 @@ forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, po
     one_minus_pow: crate::math::elementary::one_minus_pow_f64);
 
 #[cfg(test)]
+#[allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
+)]
 mod tests {
     use super::Real;
 

@@ -310,7 +310,7 @@ struct Short(f64);
 
 impl fmt::Display for Short {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        #[allow(clippy::cast_possible_truncation, reason = "compared back exactly")]
+        #[expect(clippy::cast_possible_truncation, reason = "compared back exactly")]
         let single = self.0 as f32;
         let v = self.0.abs();
         let exponent = v.is_finite() && (v >= 1e6 || (v < 1e-4 && v > 0.0));

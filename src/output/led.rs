@@ -299,7 +299,13 @@ pub fn clamp01<T: Real>(x: T) -> T {
 pub fn quantise<T: Real>(x: T) -> u8 {
     let scaled = clamp01(x) * T::from_f64(255.0) + T::HALF;
     // In [0.5, 255.5]: the conversion truncates to 0..=255.
-    scaled.to_f64() as u8
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "in [0.5, 255.5]: truncates to 0..=255"
+    )]
+    let q = scaled.to_f64() as u8;
+    q
 }
 
 /// RGB → RGBW by moving the common part `min(R, G, B)` into the white channel:
@@ -374,6 +380,13 @@ pub mod rgb_pixels {
 }
 
 #[cfg(test)]
+#[allow(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
+)]
 mod tests {
     use super::*;
 

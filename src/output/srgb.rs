@@ -78,7 +78,7 @@ mod tests {
             let (below, above) = (b * (1.0 - SIDE), b * (1.0 + SIDE));
             assert_eq!(encode_u8(below), k - 1, "f64 just below code {k}");
             assert_eq!(encode_u8(above), k, "f64 just above code {k}");
-            #[allow(clippy::cast_possible_truncation)]
+            #[expect(clippy::cast_possible_truncation)]
             let (lo, hi) = (below as f32, above as f32);
             assert_eq!(encode_u8(lo), k - 1, "f32 just below code {k}");
             assert_eq!(encode_u8(hi), k, "f32 just above code {k}");

@@ -55,7 +55,12 @@ pub(crate) trait Draw {
 
     /// Uniform in `[−1, 1)`; 0 for a word of 0.
     fn signed(&mut self) -> f64 {
-        f64::from(self.word() as i32) / 2_147_483_648.0
+        #[expect(
+            clippy::cast_possible_wrap,
+            reason = "the word read as two's complement: uniform in [−2³¹, 2³¹)"
+        )]
+        let signed = self.word() as i32;
+        f64::from(signed) / 2_147_483_648.0
     }
 
     /// An index drawn with the given weights; smaller words pick earlier entries.

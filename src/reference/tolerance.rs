@@ -201,6 +201,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     fn errors(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> ([f64; N], [f64; N]) {
         let eps = T::EPSILON.to_f64();
         // The spacing of subnormals, once per operation of a band's sum.
+        #[expect(clippy::cast_precision_loss, reason = "a light count, far below 2⁵³")]
         let lights = self.bound.lights.len() as f64;
         let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * lights);
         let finite = point.is_finite() && normal.is_finite() && eye.is_finite();
