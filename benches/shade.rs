@@ -22,21 +22,16 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
-
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use phong::{
     AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, EffectSet, Full, Light, Material,
     Normalizer, Power, Rgb, Scene, Spectrum, Vec3,
 };
+use phong_testkit::{for_each_power, for_each_power_and_normalizer};
 use std::hint::black_box;
 
-#[path = "support/workloads.rs"]
-#[macro_use]
-mod workloads;
-use workloads::*;
+use phong_testkit::per_point_form;
+use phong_testkit::workloads::*;
 
 fn v3(a: &[[f32; 3]]) -> Vec<Vec3<f32>> {
     a.iter().map(|&p| Vec3::from(p)).collect()
@@ -272,10 +267,10 @@ fn bench_strategies(c: &mut Criterion) {
     group.throughput(Throughput::Elements(POINTS as u64));
     let base = scene.shader(&s.material);
     let forms = ["shade per call", "shade_batch"];
-    // Every power strategy with every normaliser: the one list (`checks/strategies.rs`).
+    // Every power strategy with every normaliser: the one list (`testkit/src/knobs.rs`).
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
-            let name = strategies::knob_name($pname, $rname);
+            let name = phong_testkit::knobs::knob_name($pname, $rname);
             let shader = base.power::<$p>().normalizer::<$r>();
             phong_benches(&mut group, &name, &shader, &w, &forms);
         };
@@ -489,7 +484,7 @@ fn bench_power_step(c: &mut Criterion) {
     // 4096 highlight bases t = 1 − h, h in [0, 0.5): where t^40 is not negligible.
     let mut rng = Lcg(0x9a);
     let bases: Vec<phong::Base<f32>> = (0..POINTS)
-        .map(|_| phong::Base::from_one_minus_cos((rng.next() + 1.0) * 0.25))
+        .map(|_| phong::Base::from_one_minus_cos((rng.signed() + 1.0) * 0.25))
         .collect();
     let mut group = c.benchmark_group("power_step");
     group.throughput(Throughput::Elements(POINTS as u64));

@@ -17,15 +17,11 @@
 
 #[path = "support/plot.rs"]
 mod plot;
-#[path = "support/scene_set.rs"]
-mod scene_set;
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
 
 use phong::led::quantise;
 use phong::{Exact, ExactSqrt, Full, Normalizer, Power, Real, Selection};
-use scene_set::{Built, EYE, scenes, sphere_points, v};
+use phong_testkit::scene_set::{Built, EYE, scenes, sphere_points, v};
+use phong_testkit::{for_each_effect_set, for_each_power, for_each_power_and_normalizer};
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::Instant;
@@ -261,10 +257,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let r = &reference.0;
     let mut rows = vec![row("Exact (reference)", "f64", reference.clone(), r)];
     // Every power strategy with every normaliser in f32, and every power in f64: the one list
-    // (`checks/strategies.rs`), so a new strategy cannot be left out of these tables.
+    // (`testkit/src/knobs.rs`), so a new strategy cannot be left out of these tables.
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
-            let name = strategies::knob_name($pname, $rname);
+            let name = phong_testkit::knobs::knob_name($pname, $rname);
             rows.push(row(&name, "f32", strategy::<f32, $p, $r>(&b32, repeats), r));
         };
     }

@@ -11,10 +11,8 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
-mod support;
+use phong_testkit as support;
+use phong_testkit::for_each_power;
 
 use phong::{Problem, Real, Rgb, Spectrum, Vec3, phong};
 use support::*;

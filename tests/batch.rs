@@ -15,7 +15,7 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
+use phong_testkit as support;
 
 use phong::{
     DiffuseOnly, DiffuseSpecular, Effects, FastInvSqrt, FastPow, FromData, Full, IntegerPower,

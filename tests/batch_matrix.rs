@@ -13,7 +13,7 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
+use phong_testkit as support;
 
 batch_properties!(single, f32, EveryKnob, EveryKnob);
 batch_properties!(double, f64, EveryKnob, EveryKnob);

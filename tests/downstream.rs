@@ -11,7 +11,7 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
+use phong_testkit as support;
 
 use glam::Vec3 as G;
 use phong::case::{Case, Region};

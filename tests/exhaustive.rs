@@ -17,11 +17,8 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
-
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
+use phong_testkit as support;
+use phong_testkit::for_each_power;
 
 use phong::{Attenuation, Base, Power, Real};
 use std::time::Instant;
@@ -199,7 +196,7 @@ fn power_half<P: Power<f32>>(name: &str, nu: f32, lo: u32, hi: u32, step: u32) -
     }
 }
 
-/// Every power strategy of the one list (`checks/strategies.rs`) over every f32 base in
+/// Every power strategy of the one list (`testkit/src/knobs.rs`) over every f32 base in
 /// [0, 1] for the strategies table's ν: in [0, 1], non-decreasing in the base, `1^ν = 1`, and
 /// within the strategy's documented error.
 #[test]

@@ -11,21 +11,15 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
-#[path = "../checks/fixed_oracle.rs"]
-mod fixed_oracle;
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the host test does not")]
 mod ring;
-#[path = "../examples/support/scene_set.rs"]
-mod scene_set;
 
 use phong::fixed::{self, Direction, Point};
 use phong::led::LedOutput;
 use phong::{Light, Material, Scene, Spectrum, Vec3};
-use scene_set::{Built, EYE, scenes, sphere_points, v};
+use phong_testkit::for_each_compile_time_effect_set;
+use phong_testkit::scene_set::{Built, EYE, scenes, sphere_points, v};
 
 /// How the fixed-point outputs compare with the reference's.
 #[derive(Debug, Default, PartialEq, Eq)]
@@ -220,7 +214,7 @@ fn attenuation_keeps_its_precision_for_small_coefficients_and_near_lights() {
     }
 }
 
-/// The fuzz target's oracle (`checks/fixed_oracle.rs`: no panic or overflow on any input,
+/// The fuzz target's oracle (`testkit/src/fixed_oracle.rs`: no panic or overflow on any input,
 /// every band within the documented bound of the f64 evaluation where well-posed, the output
 /// step within one step) on 4 096 seeded random byte strings, so that `cargo test` runs it too.
 #[test]
@@ -235,8 +229,9 @@ fn the_fuzz_oracle_holds_on_random_bytes() {
                 .wrapping_add(1_442_695_040_888_963_407);
             *b = (state >> 56) as u8;
         }
-        checked +=
-            usize::from(fixed_oracle::run(&mut arbitrary::Unstructured::new(&bytes)) == Ok(true));
+        checked += usize::from(
+            phong_testkit::fixed_oracle::run(&mut arbitrary::Unstructured::new(&bytes)) == Ok(true),
+        );
     }
     println!("{checked} of 4096 byte strings bound and checked");
     // Most random scenes bind: a test where few did would check little.

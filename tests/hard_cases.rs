@@ -8,7 +8,7 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
+use phong_testkit as support;
 
 use phong::{
     Attenuation, Error, Light, Material, Mono, Problem, Real, Rgb, Scene, Spectrum, Specular, Vec3,

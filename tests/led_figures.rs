@@ -1,5 +1,5 @@
 //! The `led` module's 8-bit figures, measured: on the accuracy example's fixed scene set
-//! (`examples/support/scene_set.rs`, 512 scenes × 256 sphere points × 3 bands, seeded), the
+//! (`testkit/src/scene_set.rs`, 512 scenes × 256 sphere points × 3 bands, seeded), the
 //! share of 8-bit outputs (`led::quantise`) of each f32 power strategy that differ from the
 //! exact f64 evaluation must be the share the module's docs state.
 #![allow(
@@ -10,12 +10,9 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-#[path = "../examples/support/scene_set.rs"]
-mod scene_set;
-
 use phong::led::quantise;
 use phong::{Exact, FastPow, IntegerPower, Power, Real, Schlick, Table};
-use scene_set::{Built, EYE, scenes, sphere_points, v};
+use phong_testkit::scene_set::{Built, EYE, scenes, sphere_points, v};
 
 /// Every band of every point of every scene, shaded with power `P` in `T`.
 fn shade_all<T: Real, P: Power<T>>(b: &Built<T>) -> Vec<f64> {

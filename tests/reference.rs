@@ -16,7 +16,7 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
+use phong_testkit as support;
 
 use phong::{
     Attenuation, Exact, FastInvSqrt, Light, Material, Naive, Power, Powf, Real, Rgb, Scene,

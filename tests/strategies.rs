@@ -1,4 +1,4 @@
-//! The one list (`checks/strategies.rs`) is complete: every `Power` and `Normalizer` impl in
+//! The one list (`testkit/src/knobs.rs`) is complete: every `Power` and `Normalizer` impl in
 //! `src/` is in it, so no check that iterates it can leave a strategy out.
 #![allow(
     clippy::cast_possible_truncation,
@@ -7,10 +7,7 @@
     clippy::cast_precision_loss,
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
-
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
+use phong_testkit::{for_each_normalizer, for_each_power};
 
 fn listed() -> Vec<&'static str> {
     let mut names = Vec::new();
@@ -53,7 +50,7 @@ fn every_strategy_is_listed() {
         let stem = ty.split('<').next().unwrap();
         assert!(
             listed.iter().any(|l| l.split('<').next() == Some(stem)),
-            "{ty} implements a strategy trait but is not in checks/strategies.rs"
+            "{ty} implements a strategy trait but is not in testkit/src/knobs.rs"
         );
     }
     println!("listed {listed:?}; implemented {implemented:?}");

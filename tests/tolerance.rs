@@ -1,7 +1,7 @@
 //! The test-reference kit: the proptest strategies draw only valid values and reach their
 //! documented regions with the documented weights, and `Shader::tolerance` holds against the
 //! double-double reference on 10⁵ drawn cases per scalar, for every strategy and normaliser
-//! of the one list (`checks/strategies.rs`).
+//! of the one list (`testkit/src/knobs.rs`).
 #![allow(
     clippy::cast_possible_truncation,
     clippy::cast_possible_wrap,
@@ -10,11 +10,8 @@
     reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
-mod support;
-
-#[macro_use]
-#[path = "../checks/strategies.rs"]
-mod strategies;
+use phong_testkit as support;
+use phong_testkit::{for_each_effect_set, for_each_power_and_normalizer};
 
 use phong::case::{Case, Region};
 use phong::{
@@ -669,7 +666,7 @@ fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
 const TOLERANCE_CASES: usize = 100_000;
 
 /// The tolerance for every power strategy with every normaliser of the one list
-/// (`checks/strategies.rs`), on the same drawn cases.
+/// (`testkit/src/knobs.rs`), on the same drawn cases.
 fn tolerance_holds<T: Real>() {
     let mut r = runner();
     let cases = strategy::case::<T, 3>();

@@ -2,9 +2,7 @@
 
 use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
 
-#[macro_use]
-#[path = "../../checks/strategies.rs"]
-mod strategies;
+use phong_testkit::{for_each_effect_set, for_each_power_and_normalizer};
 
 /// Reads scalars from raw bytes as bit patterns: NaN payloads, subnormals and infinities all
 /// occur. Missing bytes read as 0.
@@ -80,13 +78,10 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
     Some(m.with_specular_model(model))
 }
 
-/// the crate docs' decision 9 for one result: finite, ≥ 0 and at most `bound` (the crate's
-/// `Shader::bound` at the point for the shader that produced `out`; `tests/tolerance.rs`
-/// checks that bound against the double-double reference), with a relative slack for rounding
-/// of 64 ε per light: far looser than the measured figures, and still tight enough to catch
-/// any overflow, sign error or missing clamp. `relative` is an extra relative slack: an approximate normaliser's lengths are off by its
-/// error `e`, and a factor `1/(c2·d²)` by `2e` (the fuzzer found it: FastInvSqrt in f64, an
-/// OpenGL light, 3·10⁻¹⁰ above B); `8e` covers distance and directions.
+/// The crate docs' decision 9 for one result against `bound` (the crate's `Shader::bound` at
+/// the point for the shader that produced `out`; `tests/tolerance.rs` checks that bound
+/// against the double-double reference): the test kit's one rule,
+/// [`phong_testkit::check_bound`], with `relative` for an approximate normaliser.
 pub fn check_within<T: Real>(
     what: &str,
     out: Spectrum<T, 3>,
@@ -94,26 +89,7 @@ pub fn check_within<T: Real>(
     scene: &Scene<'_, T, 3>,
     relative: f64,
 ) {
-    // Relative slack for normal results, plus one subnormal spacing η per operation for
-    // results below MIN_POSITIVE (this target's first finding: a correctly rounded subnormal
-    // ambient product lies up to η/2 above the exact one). (Since the third finding the
-    // kernel forms I·R before any factor ≤ 1, so a subnormal intermediate can only be
-    // amplified afterwards by an OpenGL factor f > 1: η·f_max.)
-    let ops = 64.0 * (1 + scene.lights().len()) as f64;
-    let f_max = scene
-        .lights()
-        .iter()
-        .map(|l| l.max_factor().to_f64())
-        .fold(1.0, f64::max);
-    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * f_max;
-    for band in 0..3 {
-        let (o, b) = (out[band].to_f64(), bound[band].to_f64());
-        assert!(o.is_finite() && o >= 0.0, "band {band} = {o}");
-        assert!(
-            o <= b * (1.0 + relative) + ops * (T::EPSILON.to_f64() * b + eta),
-            "{what}: band {band} = {o:e} above the bound {b:e}"
-        );
-    }
+    phong_testkit::check_bound(what, out, bound.0.map(Real::to_f64), scene.lights(), relative);
 }
 
 /// Shades with every entry point and power strategy, checking each result.

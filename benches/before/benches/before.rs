@@ -6,7 +6,7 @@
     dead_code,
     reason = "shared with benches/shade.rs, which uses all of it"
 )]
-#[path = "../../support/workloads.rs"]
+#[path = "../../../testkit/src/workloads.rs"]
 #[macro_use]
 mod workloads;
 

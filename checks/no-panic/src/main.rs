@@ -12,7 +12,7 @@
 #![no_main]
 
 #[macro_use]
-#[path = "../../strategies.rs"]
+#[path = "../../../testkit/src/knobs.rs"]
 mod strategies;
 
 use core::hint::black_box;

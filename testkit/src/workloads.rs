@@ -10,12 +10,15 @@ pub const RD: [f32; 3] = [0.7, 0.2, 0.2];
 pub const RW: [f32; 3] = [0.5; 3];
 pub const INTENSITY: f32 = 0.8;
 
-/// A fixed-seed linear congruential generator: the same inputs in every run.
+/// A fixed-seed linear congruential generator: the same inputs in every run. It is the bench
+/// workloads' own (not the kit's [`Rng`](crate::Rng)) because `benches/before` includes this
+/// file alone, and so that the workloads stay the inputs every figure of `BENCHMARKS.md` was
+/// measured on.
 pub struct Lcg(pub u64);
 
 impl Lcg {
     /// Uniform in [−1, 1).
-    pub fn next(&mut self) -> f32 {
+    pub fn signed(&mut self) -> f32 {
         self.0 = self
             .0
             .wrapping_mul(6_364_136_223_846_793_005)
@@ -23,7 +26,7 @@ impl Lcg {
         ((self.0 >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
     }
     pub fn vec(&mut self) -> [f32; 3] {
-        [self.next(), self.next(), self.next()]
+        [self.signed(), self.signed(), self.signed()]
     }
 }
 
@@ -85,6 +88,7 @@ pub const PER_POINT_FORMS: [&str; 3] = ["shade per call", "shade per call, by re
 /// `$b`: per call with the inputs through `black_box` copies, per call by reference, or as a
 /// plain loop the compiler may vectorise. A macro because the two benches' shaders are types
 /// of two different crates (`phong` now and `phong_before`).
+#[macro_export]
 macro_rules! per_point_form {
     ($b:expr, $form:expr, $shader:expr, $pts:expr, $nrm:expr, $eye:expr, $out:expr) => {
         match $form {

@@ -1,7 +1,7 @@
 //! The accuracy example's fixed scene set (seeded, the same on every machine): used by the
 //! example and by the test that checks the `led` module's 8-bit figures against it.
-#![allow(dead_code, reason = "the example and the test use different parts")]
 
+use crate::Rng;
 use phong::{Attenuation, Light, Material, Real, Scene, Spectrum, Vec3};
 
 /// One scene: lights, a material, and the points (with normals) of a unit sphere seen by it.
@@ -14,28 +14,12 @@ pub struct SceneSpec {
 
 pub const EYE: [f64; 3] = [0.0, 0.0, 5.0];
 
-/// SplitMix64, so the scene set is the same on every run and machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
 pub fn scenes(count: usize) -> Vec<SceneSpec> {
     let mut rng = Rng(0x6163_6375_7261_6379);
     const NUS: [f64; 6] = [5.0, 10.0, 20.0, 40.0, 80.0, 128.0];
     (0..count)
         .map(|_| {
-            let lights = (0..1 + (rng.next() * 3.0) as usize)
+            let lights = (0..1 + (rng.unit() * 3.0) as usize)
                 .map(|_| {
                     let pos = [
                         rng.range(-4.0, 4.0),
@@ -54,7 +38,7 @@ pub fn scenes(count: usize) -> Vec<SceneSpec> {
                     [0; 3].map(|_| rng.range(0.2, 0.8)),
                     [0; 3].map(|_| rng.range(0.1, 0.6)),
                 ],
-                shininess: NUS[(rng.next() * NUS.len() as f64) as usize],
+                shininess: NUS[(rng.unit() * NUS.len() as f64) as usize],
             }
         })
         .collect()

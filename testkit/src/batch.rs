@@ -3,7 +3,7 @@
 //! tail) and the sets of shaders they run through, shared by `tests/batch.rs` (each knob once)
 //! and `tests/batch_matrix.rs` (every combination, run when asked).
 
-use super::{Case, SourceSpec, sp64, v, vec_in};
+use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
     IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Real, Scene, Schlick, Selection,
@@ -249,8 +249,8 @@ impl Knobs for Default {
 macro_rules! batch_properties {
     ($module:ident, $t:ty, $knobs:ty, $other_bands:ty) => {
         mod $module {
-            use super::support::batch::*;
-            use super::support::{case, config};
+            use $crate::batch::*;
+            use $crate::{case, config};
             use proptest::prelude::*;
 
             proptest! {

@@ -1,13 +1,27 @@
-//! Shared test support: named tolerances, an approx assertion that reports expected, actual
-//! and difference, proptest strategies, and scene descriptors that build for f32 or f64.
+//! phong's test kit (not published): what the repository's tests, benches, examples, fuzz
+//! targets and checks share, in one place each — named tolerances and the bound rule of the
+//! crate docs' decision 9 ([`BOUND_ULPS_PER_LIGHT`]), an approx assertion that reports expected,
+//! actual and difference, the seeded generator ([`Rng`]), scene descriptors that build for f32
+//! or f64 ([`Case`]) with their proptest strategies, the hard-case catalogue, the
+//! double-double reference ([`dd`], [`reference`]), the batch property ([`batch`]), the one
+//! list of knobs ([`knobs`]: `for_each_power!` and friends), the accuracy scene set
+//! ([`scene_set`]), the bench workloads ([`workloads`]) and the fixed-point oracle
+//! ([`fixed_oracle`]).
 #![allow(
-    dead_code,
-    reason = "each test binary uses a different part of the support module"
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    clippy::cast_precision_loss,
+    reason = "test code converts indices, counts and measured figures freely; the cast lints are for the library"
 )]
 
 pub mod batch;
 pub mod dd;
+pub mod fixed_oracle;
+pub mod knobs;
 pub mod reference;
+pub mod scene_set;
+pub mod workloads;
 
 use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};
 use proptest::prelude::*;
@@ -232,7 +246,8 @@ pub fn factor64<T: Real>(a: &Attenuation<T>, d: f64) -> f64 {
     reference::attenuation(c, a.falloff() == Falloff::OpenGl, dd::Dd::from(d)).to_f64()
 }
 
-/// Checks the crate docs' decision 9 for one result: finite, ≥ 0, ≤ B (with the named rounding slack).
+/// Checks the crate docs' decision 9 for one result against the crate's own bound at the
+/// point (`Shader::bound`, see [`upper_bound`]), with [`check_bound`]'s slack.
 pub fn check_bounds<T: Real, const N: usize>(
     what: &str,
     out: Spectrum<T, N>,
@@ -240,18 +255,53 @@ pub fn check_bounds<T: Real, const N: usize>(
     material: &Material<T, N>,
     point: Vec3<T>,
 ) {
-    let b = upper_bound(scene, material, point);
-    let ulps = BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * scene.lights().len() as f64;
-    for (i, (&o, &bi)) in out.bands().iter().zip(&b).enumerate() {
+    check_bound(
+        what,
+        out,
+        upper_bound(scene, material, point),
+        scene.lights(),
+        0.0,
+    );
+}
+
+/// The one bound rule of the repository's tests and fuzz targets (the crate docs' decision 9):
+/// every band of `out` is finite, `≥ 0` and at most
+///
+/// ```text
+/// B·(1 + relative) + (BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT·L)·(ε·B + η·f_max)
+/// ```
+///
+/// for `L` lights: [`BOUND_ULPS_FIXED`] and [`BOUND_ULPS_PER_LIGHT`] are the rounding of the
+/// products and sums (their docs say why); `η = MIN_POSITIVE·ε` is one subnormal spacing per
+/// operation for results below `MIN_POSITIVE` (a fuzzer finding: a correctly rounded
+/// subnormal ambient product lies up to η/2 above the exact one), times the largest factor
+/// `f_max` a light can have, since the kernel forms `I·R` before any factor, so a subnormal
+/// intermediate can only be amplified afterwards, by an OpenGL factor `f > 1`; `relative` is
+/// the caller's extra relative slack, for an approximate normaliser whose lengths are off by
+/// its error `e` (8e covers a factor `1/(c2·d²)`'s 2e, a fuzzer finding, and the directions).
+///
+/// # Panics
+/// Where `out` breaks the rule: the message names `what`, the band and both values.
+pub fn check_bound<T: Real, const N: usize>(
+    what: &str,
+    out: Spectrum<T, N>,
+    bound: [f64; N],
+    lights: &[Light<T, N>],
+    relative: f64,
+) {
+    let ulps = BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * lights.len() as f64;
+    let f_max = lights
+        .iter()
+        .map(|l| l.max_factor().to_f64())
+        .fold(1.0, f64::max);
+    for (i, (&o, &b)) in out.bands().iter().zip(&bound).enumerate() {
         let o = o.to_f64();
         assert!(o.is_finite(), "{what}: band {i} is {o}");
         assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
-        // Relative slack for normal results, plus η per operation for subnormal ones (a case
-        // the fuzzer found: an ambient product below MIN_POSITIVE).
-        let tol = ulps * (eps::<T>() * bi + eta::<T>());
+        let tol = relative * b + ulps * (eps::<T>() * b + eta::<T>() * f_max);
         assert!(
-            o <= bi + tol,
-            "{what}: band {i} = {o:e} exceeds the bound {bi:e}"
+            o <= b + tol,
+            "{what}: band {i} = {o:e} exceeds the bound {b:e}"
         );
     }
 }

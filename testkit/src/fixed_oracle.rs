@@ -1,7 +1,7 @@
 //! The fixed-point path's oracle, shared by the fuzz target `fixed` (`fuzz/fuzz_targets/fixed.rs`)
 //! and the property test in `tests/fixed.rs`: one scene drawn from raw bytes, bound, shaded
 //! and checked. Include with `#[path = ".../checks/fixed_oracle.rs"] mod fixed_oracle;` (it
-//! uses `checks/strategies.rs`'s effect-set list, which the includer must have in scope).
+//! uses `testkit/src/knobs.rs`'s effect-set list, which the includer must have in scope).
 //!
 //! Scenes drawn from raw bytes within and beyond the
 //! path's ranges (positions as raw Q8.24 integers, normals as any `i32` vector, integer ν,
@@ -109,7 +109,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
             let _ = shader.effects::<$e>().shade(p, n, e);
         };
     }
-    for_each_compile_time_effect_set!(every_set);
+    crate::for_each_compile_time_effect_set!(every_set);
     let got = shader.shade(p, n, e);
     let (pf, ef) = (v(p.raw()), v(e.raw()));
     let nf = Vec3::new(

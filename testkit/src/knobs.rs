@@ -3,62 +3,67 @@
 //! `tests/strategies.rs` fails when a `Power` or `Normalizer` impl of `src/` is missing here,
 //! so a new strategy cannot be left out of any of them.
 //!
-//! Each macro calls `$m!(Type, "name" $(, extra)*)` once per entry; include this file with
-//! `#[macro_use] #[path = ".../checks/strategies.rs"] mod strategies;`.
-#![allow(unused_macros, reason = "each consumer uses the lists it needs")]
+//! Each macro calls `$m!(Type, "name" $(, extra)*)` once per entry; use them as
+//! `phong_testkit::for_each_power!(…)` (they are exported at the kit's root). The `no_std`
+//! no-panic check cannot link the kit and includes this one file with `#[path]`.
 
 /// Every power strategy (the `Table` sizes the docs measure, and `Naive` over the default).
+#[macro_export]
 macro_rules! for_each_power {
     ($m:ident $(, $extra:tt)*) => {
-        $m!(phong::Exact, "Exact" $(, $extra)*);
-        $m!(phong::FastPow, "FastPow" $(, $extra)*);
-        $m!(phong::IntegerPower, "IntegerPower" $(, $extra)*);
-        $m!(phong::Table<256>, "Table<256>" $(, $extra)*);
-        $m!(phong::Table<1024>, "Table<1024>" $(, $extra)*);
-        $m!(phong::Schlick, "Schlick" $(, $extra)*);
-        $m!(phong::Powf, "Powf" $(, $extra)*);
-        $m!(phong::Naive<phong::Exact>, "Naive<Exact>" $(, $extra)*);
+        $m!(::phong::Exact, "Exact" $(, $extra)*);
+        $m!(::phong::FastPow, "FastPow" $(, $extra)*);
+        $m!(::phong::IntegerPower, "IntegerPower" $(, $extra)*);
+        $m!(::phong::Table<256>, "Table<256>" $(, $extra)*);
+        $m!(::phong::Table<1024>, "Table<1024>" $(, $extra)*);
+        $m!(::phong::Schlick, "Schlick" $(, $extra)*);
+        $m!(::phong::Powf, "Powf" $(, $extra)*);
+        $m!(::phong::Naive<::phong::Exact>, "Naive<Exact>" $(, $extra)*);
     };
 }
 
 /// Every normaliser.
+#[macro_export]
 macro_rules! for_each_normalizer {
     ($m:ident $(, $extra:tt)*) => {
-        $m!(phong::ExactSqrt, "ExactSqrt" $(, $extra)*);
-        $m!(phong::FastInvSqrt, "FastInvSqrt" $(, $extra)*);
+        $m!(::phong::ExactSqrt, "ExactSqrt" $(, $extra)*);
+        $m!(::phong::FastInvSqrt, "FastInvSqrt" $(, $extra)*);
     };
 }
 
 /// Every effect selection: the run-time one and the named compile-time sets.
+#[macro_export]
 macro_rules! for_each_effect_set {
     ($m:ident $(, $extra:tt)*) => {
-        $m!(phong::FromData, "FromData" $(, $extra)*);
-        for_each_compile_time_effect_set!($m $(, $extra)*);
+        $m!(::phong::FromData, "FromData" $(, $extra)*);
+        $crate::for_each_compile_time_effect_set!($m $(, $extra)*);
     };
 }
 
 /// The named compile-time effect sets (the `EffectSet`s: what `fixed::Shader::effects` takes).
+#[macro_export]
 macro_rules! for_each_compile_time_effect_set {
     ($m:ident $(, $extra:tt)*) => {
-        $m!(phong::AmbientOnly, "AmbientOnly" $(, $extra)*);
-        $m!(phong::DiffuseOnly, "DiffuseOnly" $(, $extra)*);
-        $m!(phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);
-        $m!(phong::Full, "Full" $(, $extra)*);
+        $m!(::phong::AmbientOnly, "AmbientOnly" $(, $extra)*);
+        $m!(::phong::DiffuseOnly, "DiffuseOnly" $(, $extra)*);
+        $m!(::phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);
+        $m!(::phong::Full, "Full" $(, $extra)*);
     };
 }
 
 /// Every power strategy with every normaliser: `$m!(P, "P", R, "R" $(, extra)*)`.
+#[macro_export]
 macro_rules! for_each_power_and_normalizer {
     ($r:ty, $rname:expr, [normalizer], ($p:ty, $pname:expr), $m:ident $(, $extra:tt)*) => {
         $m!($p, $pname, $r, $rname $(, $extra)*);
     };
     ($p:ty, $pname:expr, [power], $m:ident $(, $extra:tt)*) => {
-        for_each_normalizer!(
+        $crate::for_each_normalizer!(
             for_each_power_and_normalizer, [normalizer], ($p, $pname), $m $(, $extra)*
         );
     };
     ($m:ident $(, $extra:tt)*) => {
-        for_each_power!(for_each_power_and_normalizer, [power], $m $(, $extra)*);
+        $crate::for_each_power!(for_each_power_and_normalizer, [power], $m $(, $extra)*);
     };
 }
 

@@ -1,8 +1,8 @@
 //! the crate docs' model evaluated in double-double on the exact binary values of the inputs: the
 //! yardstick for the f32 and f64 evaluators and term functions.
 
-use super::dd::{self, Dd, V};
-use super::{Case, SourceSpec, v, v64};
+use crate::dd::{self, Dd, V};
+use crate::{Case, SourceSpec, v, v64};
 use phong::{Real, Vec3};
 
 /// The exact `T` value of an f64 descriptor coordinate, in dd.
