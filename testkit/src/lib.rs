@@ -21,6 +21,7 @@ pub mod fixed_oracle;
 pub mod knobs;
 pub mod reference;
 pub mod scene_set;
+pub mod tolerance_formula;
 pub mod workloads;
 
 use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};
