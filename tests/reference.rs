@@ -540,8 +540,8 @@ fn error_against_light_count() {
 // The power strategies: maximum absolute error over t in [0, 1] for each documented ν.
 // ---------------------------------------------------------------------------------------
 
-/// Enforces one strategy row (absolute errors): every figure holds, none is looser than twice
-/// the measurement plus one ε of the type.
+/// Enforces one strategy row (absolute errors): every figure holds and, with `PHONG_FULL`,
+/// none is looser than twice the measurement plus one ε of the type.
 fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
     let documented = documented(key);
     assert_eq!(
@@ -550,7 +550,9 @@ fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
         "{key}: one figure per ν"
     );
     for (nu, bound) in STRATEGY_NUS.into_iter().zip(documented) {
-        let measured = strategy_error::<T, P>(nu, 16);
+        // 2¹⁶ bases per ν at full size, 2¹⁴ in the quick run (which checks only that the
+        // figures hold).
+        let measured = strategy_error::<T, P>(nu, if full() { 16 } else { 14 });
         println!("{key} ν = {nu}: measured {measured:.2e}, documented {bound:.2e}");
         if std::env::var_os("PHONG_TABLE_REPORT").is_some() {
             continue;
@@ -560,25 +562,30 @@ fn enforce_strategy<T: Real, P: Power<T>>(key: &str) {
             "{key} ν = {nu}: measured {measured:e} exceeds the documented {bound:e}"
         );
         assert!(
-            bound <= 2.0 * measured + eps::<T>(),
+            !full() || bound <= 2.0 * measured + eps::<T>(),
             "{key} ν = {nu}: documented {bound:e} is loose (measured {measured:e})"
         );
     }
 }
 
 #[test]
-fn power_strategies() {
+fn power_strategies_f32() {
     use phong::{FastPow, IntegerPower, Schlick, Table};
     enforce_strategy::<f32, Exact>("`Exact` f32");
-    enforce_strategy::<f64, Exact>("`Exact` f64");
     enforce_strategy::<f32, Powf>("`Powf` f32");
-    enforce_strategy::<f64, Powf>("`Powf` f64");
     enforce_strategy::<f32, IntegerPower>("`IntegerPower` f32");
-    enforce_strategy::<f64, IntegerPower>("`IntegerPower` f64");
     enforce_strategy::<f32, Table<256>>("`Table<256>` f32");
     enforce_strategy::<f32, Table<1024>>("`Table<1024>` f32");
-    enforce_strategy::<f64, Table<1024>>("`Table<1024>` f64");
     enforce_strategy::<f32, Schlick>("`Schlick` f32");
     enforce_strategy::<f32, FastPow>("`FastPow` f32");
+}
+
+#[test]
+fn power_strategies_f64() {
+    use phong::{FastPow, IntegerPower, Table};
+    enforce_strategy::<f64, Exact>("`Exact` f64");
+    enforce_strategy::<f64, Powf>("`Powf` f64");
+    enforce_strategy::<f64, IntegerPower>("`IntegerPower` f64");
+    enforce_strategy::<f64, Table<1024>>("`Table<1024>` f64");
     enforce_strategy::<f64, FastPow>("`FastPow` f64");
 }
