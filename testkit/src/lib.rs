@@ -22,6 +22,7 @@ pub mod knobs;
 pub mod reference;
 pub mod scene_set;
 pub mod tolerance_formula;
+pub mod tolerance_reference;
 pub mod workloads;
 
 use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};

@@ -1,0 +1,171 @@
+//! `Shader::tolerance` against the double-double reference on drawn cases (10⁵ per scalar
+//! with `PHONG_FULL`, a tenth without), and `Shader::bound` against the reference's `B`:
+//! shared by `tests/tolerance.rs` (each knob's every value) and `tests/tolerance_matrix.rs`
+//! (every knob pair).
+
+use crate::dd::Dd;
+use crate::for_each_power_and_normalizer;
+use crate::{LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
+use phong::case::Case;
+use phong::{Falloff, Normalizer, Power, Real, Source, strategy};
+
+/// The f64 descriptor of a drawn case, for the double-double reference (every value of `T`
+/// converts to f64 exactly).
+pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
+    let sp = |s: phong::Spectrum<T, 3>| s.0.map(Real::to_f64);
+    let m = case.material();
+    crate::Case {
+        ambient: sp(case.ambient()),
+        lights: case
+            .lights()
+            .iter()
+            .map(|l| LightSpec {
+                source: match *l.source() {
+                    Source::Point {
+                        position,
+                        attenuation: a,
+                    } => SourceSpec::Point {
+                        position: v64(position),
+                        c: [a.constant(), a.linear(), a.quadratic()].map(Real::to_f64),
+                        opengl: a.falloff() == Falloff::OpenGl,
+                    },
+                    Source::Directional { towards_light } => SourceSpec::Directional {
+                        towards: v64(towards_light),
+                    },
+                    _ => unimplemented!("a light kind this code does not know"),
+                },
+                intensity: sp(l.intensity()),
+            })
+            .collect(),
+        material: MaterialSpec {
+            ambient: sp(m.ambient()),
+            diffuse: sp(m.diffuse()),
+            specular: sp(m.specular()),
+            shininess: m.shininess().to_f64(),
+            blinn: m.specular_model() == phong::Specular::BlinnPhong,
+        },
+        point: v64(case.point()),
+        normal: v64(case.normal()),
+        eye: v64(case.eye()),
+    }
+}
+
+/// The largest `|phong − exact| / tolerance` seen for one knob set, and where; and the
+/// largest over well-posed cases only (no light within 10⁻³ of grazing, no short half vector:
+/// where the tolerance is `ε·B` figures alone, not a whole switchable highlight), which says
+/// how tight those figures are.
+#[derive(Default)]
+pub struct Tightness {
+    worst: f64,
+    at: String,
+    well_posed: f64,
+    checked: usize,
+}
+
+pub fn measure<T: Real, P: Power<T>, R: Normalizer<T>>(
+    case: &Case<T, 3>,
+    exact: &[Dd; 3],
+    well_posed: bool,
+    t: &mut Tightness,
+) {
+    let scene = case.scene();
+    let shader = scene.shader(case.material()).power::<P>().normalizer::<R>();
+    let (p, n, e) = (case.point(), case.normal(), case.eye());
+    let out = shader.shade(p, n, e);
+    let tol = shader.tolerance(p, n, e);
+    for i in 0..3 {
+        let diff = (Dd::from(out[i].to_f64()) - exact[i]).to_f64().abs();
+        let ratio = if diff == 0.0 {
+            0.0
+        } else {
+            diff / tol[i].to_f64()
+        };
+        t.checked += 1;
+        if well_posed {
+            t.well_posed = t.well_posed.max(ratio);
+        }
+        if ratio > t.worst {
+            t.worst = ratio;
+            t.at = format!(
+                "band {i}: phong {:e}, exact {:e}, {case:?}",
+                out[i].to_f64(),
+                exact[i].to_f64()
+            );
+        }
+    }
+}
+
+/// `Shader::bound` against the reference's `B`: the crate forms each light's distance in `T`
+/// (1.5 ε, the table's `Vec3::length`; a factor ∝ 1/d² doubles that to 3 ε), its attenuation
+/// factor in `T` (1.5 ε) and the rest in f64, and rounds `B` to `T` (½ ε): 5 ε, so 6 ε of `T`
+/// relative, plus the subnormal spacing for factors that underflow.
+pub fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
+    let b = case.scene().shader(case.material()).bound(case.point());
+    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * case.lights().len() as f64 * 4.0;
+    for i in 0..3 {
+        let (got, want) = (b[i].to_f64(), exact[i].to_f64());
+        assert!(
+            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * want + eta,
+            "band {i}: Shader::bound {got:e}, reference {want:e} in {case:?}"
+        );
+    }
+}
+
+/// Cases per scalar for the tolerance check (10⁵ with `PHONG_FULL`, a tenth without).
+const TOLERANCE_CASES: usize = 100_000;
+
+/// The tolerance on the same drawn cases for every power strategy with `ExactSqrt` and
+/// `Exact` with `FastInvSqrt` (`every_pair = false`, the quick suite's), or for every power
+/// strategy with every normaliser of the one list (`testkit/src/knobs.rs`).
+pub fn tolerance_holds<T: Real>(every_pair: bool) {
+    let mut r = runner();
+    let cases = strategy::case::<T, 3>();
+    let mut seen: Vec<(&'static str, Tightness)> = Vec::new();
+    for _ in 0..crate::samples(TOLERANCE_CASES) {
+        let case = draw(&cases, &mut r);
+        let d = descriptor(&case);
+        let (exact, bound) = reference::shade::<T>(&d);
+        bound_matches(&case, &bound);
+        let well_posed = d.is_well_posed() && case.material().shininess() >= T::ONE;
+        let mut k = 0;
+        macro_rules! with_both {
+            ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+                if seen.len() == k {
+                    seen.push((concat!($pname, " + ", $rname), Tightness::default()));
+                }
+                measure::<T, $p, $r>(&case, &exact, well_posed, &mut seen[k].1);
+                k += 1;
+            };
+        }
+        if every_pair {
+            for_each_power_and_normalizer!(with_both);
+        } else {
+            macro_rules! with_power {
+                ($p:ty, $pname:expr) => {
+                    with_both!($p, $pname, ::phong::ExactSqrt, "ExactSqrt");
+                };
+            }
+            crate::for_each_power!(with_power);
+            with_both!(::phong::Exact, "Exact", ::phong::FastInvSqrt, "FastInvSqrt");
+        }
+        let _ = k; // the last increment is not read
+    }
+    for (name, t) in &seen {
+        println!(
+            "{} {name}: worst |phong − exact| = {:.3} × tolerance over {} bands, \
+             {:.4} × where well-posed",
+            core::any::type_name::<T>(),
+            t.worst,
+            t.checked,
+            t.well_posed
+        );
+    }
+    for (name, t) in &seen {
+        assert!(
+            t.worst <= 1.0,
+            "{name}: tolerance exceeded ×{} at {}",
+            t.worst,
+            t.at
+        );
+    }
+}
