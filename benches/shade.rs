@@ -14,13 +14,6 @@
 //! Groups: `per_call` and `loop` on each workload; `lights` (1, 4, 16 lights); `strategies`
 //! (every power strategy and normaliser through `shade_batch` and per call); `f64`;
 //! `effects` (compile-time sets against their own peers); `power_step` (`t^40` alone).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use phong::{

@@ -7,13 +7,6 @@
 //! and `DIR/effects.svg` (error against time, log-log, Pareto front marked). `DIR` defaults to
 //! `target/`. Times are in-process: one warm-up pass, then the median of repeated passes.
 //! `--quick` (for CI) uses fewer scenes and repeats.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "support/plot.rs"]
 mod plot;

@@ -10,13 +10,6 @@
 //! It prints Mpixel/s for one thread and for all threads (best of `--runs` passes, default 7),
 //! and, for comparison, the same pass with `Shader::shade` per pixel on one thread. Every
 //! pass's pixels are checked to be bit-identical.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "support/mod.rs"]
 mod support;

@@ -5,13 +5,6 @@
 //! you see is what the LEDs get (converted from linear PWM duty to sRGB for the terminal).
 //!
 //! `cargo run --release --example led_ring [-- --frames N]` (default: 96 frames, about 4 s).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the example does not")]

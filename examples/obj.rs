@@ -5,13 +5,6 @@
 //!
 //! `cargo run --release --example obj [-- OUT.png] [--model PATH.obj]` (default:
 //! `examples/data/scene.obj`, CC0, and `target/obj.png`).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 mod support;
 

@@ -8,13 +8,6 @@
 //!
 //! `cargo run --release --example sphere [OUT.png]` writes the picture (by default
 //! `target/sphere.png`) and prints its path.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "support/mod.rs"]
 mod support;

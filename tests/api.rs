@@ -3,13 +3,6 @@
 //! of `Real::max`/`min`, the specular factors' values, and that the proptest strategies keep
 //! their documented distributions. These are the statements the doc examples make, checked
 //! where the quick mutation profile (`.cargo/mutants.toml`) sees them.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 use phong_testkit::for_each_power;

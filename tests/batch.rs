@@ -7,13 +7,6 @@
 //! every value is run here with the others at their defaults; every combination of them (84
 //! shaders per band count and scalar) is `tests/batch_matrix.rs`, which runs when asked:
 //! `cargo test --test batch_matrix`.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

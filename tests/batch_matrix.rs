@@ -5,13 +5,6 @@
 //!
 //! Its build takes minutes, so `cargo test` leaves it out (`test = false` in `Cargo.toml`);
 //! run it with `cargo test --test batch_matrix` (CI does).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

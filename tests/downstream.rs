@@ -3,13 +3,6 @@
 //! strategies draw) is property-tested against phong with `phong::strategy::case` and
 //! `Shader::check` — and the check is shown to fail, on a small shrunk case, for each of three
 //! deliberately wrong implementations.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

@@ -9,13 +9,6 @@
 //! - the crate's own `Real::exp` over every f32 in `[−126·ln 2, 0]` and `Real::ln_1p` over every
 //!   f32 in `[−1, 0]`: within the ulps their docs state, monotone; and the f64 versions on 10⁶
 //!   seeded samples against the double-double reference.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 use phong_testkit::for_each_power;

@@ -3,13 +3,6 @@
 //! output within ±1, and the counts of equal and off-by-one outputs exactly those that
 //! `src/precision.md` states ("Fixed point"), so the page cannot drift from the code in either
 //! direction.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the host test does not")]
@@ -219,15 +212,12 @@ fn attenuation_keeps_its_precision_for_small_coefficients_and_near_lights() {
 /// step within one step) on 4 096 seeded random byte strings, so that `cargo test` runs it too.
 #[test]
 fn the_fuzz_oracle_holds_on_random_bytes() {
-    let mut state = 0x5eed_f1c5_u64;
+    let mut rng = phong_testkit::Rng(0x5eed_f1c5);
     let mut bytes = vec![0u8; 512];
     let mut checked = 0;
     for _ in 0..4096 {
         for b in &mut bytes {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            *b = (state >> 56) as u8;
+            *b = rng.next_u64().to_le_bytes()[7];
         }
         checked += usize::from(
             phong_testkit::fixed_oracle::run(&mut arbitrary::Unstructured::new(&bytes)) == Ok(true),

@@ -1,12 +1,5 @@
 //! The hard-case catalogue: geometry and parameters at the edges of the model as the crate docs state it (their numbered decisions), each output
 //! checked for NaN and against decision 9's bounds, and every construction error.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

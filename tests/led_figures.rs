@@ -2,13 +2,6 @@
 //! (`testkit/src/scene_set.rs`, 512 scenes × 256 sphere points × 3 bands, seeded), the
 //! share of 8-bit outputs (`led::quantise`) of each f32 power strategy that differ from the
 //! exact f64 evaluation must be the share the module's docs state.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong::led::quantise;
 use phong::{Exact, FastPow, IntegerPower, Power, Real, Schlick, Table};

@@ -5,13 +5,6 @@
 //!
 //! The files are (re)written only with `PHONG_BLESS=1`; otherwise this test fails when a file
 //! is missing or no longer matches what the crate computes.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 #[path = "../firmware/src/scene.rs"]
 #[allow(dead_code, reason = "the firmware uses parts the host test does not")]

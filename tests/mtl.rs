@@ -1,13 +1,6 @@
 //! The MTL reader on the 24 real files of `tests/data/mtl/` (tinyobjloader's regression
 //! models, MIT licence beside them): every block's every value, in f32 and f64, against a
 //! transcription of the files and against tobj's own reader.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong::Real;
 use phong::mtl::{Entry, Materials};

@@ -3,13 +3,6 @@
 //!
 //! Seeds are fixed ([`support::config`]); a failing case is written to
 //! `tests/properties.proptest-regressions` and committed.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

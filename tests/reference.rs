@@ -8,13 +8,6 @@
 //! loose (CI runs both). To refresh the table after a change: `PHONG_FULL=1
 //! PHONG_TABLE_REPORT=1 cargo test --test reference -- --nocapture` prints every measured figure
 //! without enforcing any.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 

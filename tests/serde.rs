@@ -1,13 +1,6 @@
 //! Scenes in config files: every owned type round-trips through JSON, and every kind of
 //! invalid data is a serde error naming the field and the value (deserialising goes through
 //! the validating constructors).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong::{Attenuation, Light, Material, Rgb, Spectrum, Specular, Vec3};
 use serde::de::DeserializeOwned;

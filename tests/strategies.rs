@@ -1,12 +1,5 @@
 //! The one list (`testkit/src/knobs.rs`) is complete: every `Power` and `Normalizer` impl in
 //! `src/` is in it, so no check that iterates it can leave a strategy out.
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 use phong_testkit::{for_each_normalizer, for_each_power};
 
 fn listed() -> Vec<&'static str> {

@@ -4,13 +4,6 @@
 //! power strategy and normaliser, and `Shader::bound`, `tolerance` and `check` are the
 //! formulas their docs state for each knob. Every knob *pair* is `tests/tolerance_matrix.rs`
 //! (`cargo test --test tolerance_matrix`).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 use phong_testkit as support;
 use phong_testkit::{tolerance_formula, tolerance_reference};

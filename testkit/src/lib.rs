@@ -7,13 +7,6 @@
 //! list of knobs ([`knobs`]: `for_each_power!` and friends), the accuracy scene set
 //! ([`scene_set`]), the bench workloads ([`workloads`]) and the fixed-point oracle
 //! ([`fixed_oracle`]).
-#![allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 
 pub mod batch;
 pub mod dd;
