@@ -259,6 +259,21 @@ pub use reference::strategy;
 pub use reference::tolerance::Mismatch;
 pub use shade::{FromData, Selection, Shader};
 
+/// Unstable internals for the repository's own test kit (feature `unstable-internals`): the
+/// constants it shares with the crate, so that it keeps no second copy. Not for users, and
+/// outside every semver promise: it may change in any release.
+#[cfg(feature = "unstable-internals")]
+#[doc(hidden)]
+pub mod internals {
+    /// Below this `‖r̂ + v̂‖`, Blinn–Phong's half vector is ill-conditioned: [`Shader::tolerance`]
+    /// allows the whole specular term there, and the precision page's "well-posed" excludes it.
+    ///
+    /// [`Shader::tolerance`]: crate::Shader::tolerance
+    pub const HALF_VECTOR: f64 = crate::reference::tolerance::HALF_VECTOR;
+    /// The exponents ν of the precision page's strategies table, column by column.
+    pub const STRATEGY_NU: [f64; 6] = crate::precision::figures::STRATEGY_NU;
+}
+
 /// How far from 1 the length of a vector may be where a term function takes a unit vector
 /// (`|‖v‖ − 1| ≤ 10⁻⁴`, checked by `debug_assert!` only).
 ///

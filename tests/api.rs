@@ -606,3 +606,34 @@ fn fast_pow_keeps_the_smallest_normal_results() {
     );
     assert_eq!(p, 0.0);
 }
+
+/// The accuracy figures that README.md and the crate docs quote are the precision page's own:
+/// the evaluator's row (`Scene::shade`, random scenes) and the highlight curve at ν = 10⁵, so a
+/// change of the page that the prose does not follow fails here.
+#[test]
+fn quoted_accuracy_figures_are_the_pages() {
+    let evaluator = support::documented("`Scene::shade`, random scenes");
+    let within = format!(
+        "within {} ε (f32) and {} ε (f64)",
+        evaluator[0], evaluator[1]
+    );
+    let readme = include_str!("../README.md");
+    let crate_docs = include_str!("../src/lib.rs");
+    assert!(
+        readme.contains(&within),
+        "README.md does not say {within:?}"
+    );
+    assert!(
+        crate_docs.contains(&within),
+        "src/lib.rs does not say {within:?}"
+    );
+    let highlight = support::documented("ν = 100000");
+    let quoted = format!(
+        "(within {} ε at ν = 10⁵ in f32), where the textbook form grows like `ν·ε` (within\n  {} ε)",
+        highlight[0], highlight[1]
+    );
+    assert!(
+        readme.contains(&quoted),
+        "README.md does not say {quoted:?}"
+    );
+}

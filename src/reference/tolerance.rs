@@ -14,7 +14,7 @@ use core::fmt;
 /// Where Blinn–Phong's half vector `normalize(r̂ + v̂)` is ill-conditioned: `‖r̂ + v̂‖` below
 /// this amplifies the directions' rounding more than tenfold (the precision page's limit), and
 /// the tolerance then allows the whole specular term.
-const HALF_VECTOR: f64 = 0.1;
+pub(crate) const HALF_VECTOR: f64 = 0.1;
 
 /// A band where another implementation and phong differ by more than both tolerances
 /// together: what [`Shader::check`] reports, with the case, so that a shrunk property-test

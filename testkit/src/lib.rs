@@ -740,7 +740,7 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
 pub const GRAZING: f64 = 1e-3;
 /// - Blinn–Phong's half vector `normalize(r + v)` amplifies rounding in `r` and `v` by
 ///   `1/|r + v|`; keeping `|r̂ + v̂| ≥ HALF_VECTOR` caps that at 10.
-pub const HALF_VECTOR: f64 = 0.1;
+pub const HALF_VECTOR: f64 = phong::internals::HALF_VECTOR;
 
 impl Case {
     /// `true` when no light is within [`GRAZING`] of the tangent plane and, for Blinn–Phong,
@@ -794,7 +794,7 @@ impl Case {
 const PRECISION_PAGE: &str = include_str!("../../src/precision.md");
 
 /// The exponents of the page's strategies table, its columns in order.
-pub const STRATEGY_NUS: [f64; 6] = [1.0, 5.0, 10.0, 40.0, 128.0, 1000.0];
+pub const STRATEGY_NUS: [f64; 6] = phong::internals::STRATEGY_NU;
 
 /// The numeric cells of the page's table row whose first cell is `key`.
 pub fn documented(key: &str) -> Vec<f64> {
