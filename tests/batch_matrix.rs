@@ -6,7 +6,7 @@
 //! Its build takes minutes, so `cargo test` leaves it out (`test = false` in `Cargo.toml`);
 //! run it with `cargo test --test batch_matrix` (CI does).
 
-use phong_testkit as support;
+use phong_testkit::batch_properties;
 
 batch_properties!(single, f32, EveryKnob, EveryKnob);
 batch_properties!(double, f64, EveryKnob, EveryKnob);

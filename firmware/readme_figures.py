@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""The README's "Cost on the chip" tables against what `firmware/run` measured.
+
+Usage: firmware/run | tee LOG; firmware/readme_figures.py LOG README.md
+
+Every cell of the two tables must agree with the run: code sizes exactly (llvm-size is
+deterministic), instruction counts within COUNT_TOLERANCE. The counts are averages over 60
+LEDs timed by SysTick at the core clock (16 MHz on the M0, 25 MHz on the M4F, against QEMU's
+1 instruction per ns), so one tick is 62.5 or 40 instructions and a per-LED figure moves by a
+few instructions between runs (765 and 770 on the M4F, the bind figure by a tick); 1 % covers
+that and still catches any change of the code that a reader of the table would care about.
+So the table cannot drift from the firmware: CI runs this after `firmware/run`.
+"""
+import re
+import sys
+
+COUNT_TOLERANCE = 0.01
+CHIPS = ["thumbv6m-none-eabi", "thumbv7em-none-eabihf", "riscv32imc-unknown-none-elf"]
+
+# README row label -> the cost line's text after "instructions ..." (one per chip, in order).
+COST_ROWS = {
+    "**fixed point** (`phong::fixed`)": "per shaded LED (the same in fixed point)",
+    "f32, `Exact` (the default)": "per shaded LED (one point light, diffuse + specular, f32)",
+    "f32, `FastPow`": "per shaded LED with FastPow (Shader)",
+    "f32, `IntegerPower`": "per shaded LED with IntegerPower (Shader)",
+    "f32, `Table<256>`": "per shaded LED with Table<256> (Shader)",
+    "f32, `Schlick`": "per shaded LED with Schlick (Shader)",
+    "f32, `DiffuseSpecular` fixed set + `FastPow`": "per shaded LED with DiffuseSpecular + FastPow (fixed set) (Shader)",
+    "f32, `FastPow` + `FastInvSqrt`": "per shaded LED with FastPow + FastInvSqrt (Shader)",
+    "f64": "per shaded LED (the same in f64)",
+    "fixed point, the ring's own scene (two lights, attenuation, ambient, output step)": "per shaded LED (the ring: two lights, attenuation, ambient, output step; fixed point)",
+    "fixed point: binding the shader (once per frame, floating point)": "to bind the fixed-point shader (once per frame)",
+}
+SIZE_ROWS = {
+    "f32, ambient only (`AmbientOnly`)": "ambient-only",
+    "f32, diffuse only (`DiffuseOnly`)": "diffuse-only",
+    "f32, every term (`Full`)": "full",
+    "fixed point, ambient only": "fixed-ambient-only",
+    "fixed point, diffuse only": "fixed-diffuse-only",
+    "fixed point, every term": "fixed-full",
+}
+
+
+def number(cell):
+    return float(cell.replace("*", "").replace(" ", "").replace("\u202f", ""))
+
+
+def main(log_path, readme_path):
+    log = open(log_path, encoding="utf-8").read().splitlines()
+    readme = open(readme_path, encoding="utf-8").read().splitlines()
+    costs, sizes, chip = {}, {}, None
+    for line in log:
+        m = re.match(r"== (\S+) on qemu", line)
+        if m:
+            chip = m.group(1)
+        m = re.match(r"cost: ([\d.]+) instructions (.*)$", line)
+        if m and chip:
+            costs[(chip, m.group(2))] = float(m.group(1))
+        m = re.match(r"size: (\S+) (\S+): text \d+ B, shading path (\d+) B", line)
+        if m:
+            sizes[(m.group(1), m.group(2))] = int(m.group(3))
+    rows = {}
+    for line in readme:
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
+            rows[cells[0]] = cells[1:]
+    errors, checked = [], 0
+    for label, text in COST_ROWS.items():
+        for chip, cell in zip(CHIPS, rows.get(label, [])):
+            measured = costs.get((chip, text))
+            if measured is None:
+                errors.append(f"{chip}: no cost line '{text}' in the run")
+                continue
+            documented = number(cell)
+            checked += 1
+            if abs(documented - measured) > COUNT_TOLERANCE * measured:
+                errors.append(f"{label} on {chip}: README says {cell}, the run measured {measured}")
+    for label, probe in SIZE_ROWS.items():
+        for chip, cell in zip(CHIPS, rows.get(label, [])):
+            measured = sizes.get((chip, probe))
+            if measured is None:
+                errors.append(f"{chip}: no size line for {probe} in the run")
+                continue
+            checked += 1
+            if number(cell) != measured:
+                errors.append(f"{label} on {chip}: README says {cell} B, the run measured {measured} B")
+    missing = [l for l in list(COST_ROWS) + list(SIZE_ROWS) if l not in rows]
+    errors += [f"README has no row '{l}'" for l in missing]
+    for e in errors:
+        print(f"firmware/readme_figures: {e}", file=sys.stderr)
+    if errors:
+        sys.exit(1)
+    print(f"firmware/readme_figures: all {checked} cells of the README's chip tables agree with the run")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
