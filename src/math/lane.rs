@@ -2,7 +2,8 @@
 //! form that says where it could not decide (`slow`), and a robust form (`ROBUST = true`) that
 //! always decides. Where both decide they give the same bits, so the kernel runs the direct
 //! form on a whole block and redoes only the lanes that are `slow`, with the same result as
-//! running the robust form everywhere.
+//! running the robust form everywhere. (The attenuation factor's step in this protocol is
+//! `Attenuation::factor_lane`, beside the factor it shares its arithmetic with.)
 
 use crate::math::normalizer::Normalizer;
 use crate::math::vec3::in_direct_range;
@@ -70,22 +71,4 @@ pub(crate) fn toward<T: Real, R: Normalizer<T>, const ROBUST: bool>(
     } else {
         unit::<T, R, false>(target - from)
     }
-}
-
-/// `min(1/den, cap)`: `(f, slow)`. `ROBUST = false`: the direct division only; `slow` where
-/// `den` overflowed (the robust path must decide). `ROBUST = true`: `scaled()` replaces the
-/// direct quotient where `den` overflowed, never `slow`. (The attenuation factor.)
-#[inline]
-pub(crate) fn capped_reciprocal<T: Real, const ROBUST: bool>(
-    den: T,
-    cap: T,
-    scaled: impl FnOnce() -> T,
-) -> (T, bool) {
-    let direct = den <= T::MAX;
-    let f = if ROBUST && !direct {
-        scaled()
-    } else {
-        T::ONE / den
-    };
-    (f.min(cap), !ROBUST && !direct)
 }

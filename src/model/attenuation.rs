@@ -1,7 +1,6 @@
 //! 7.2.4 distance attenuation, in the lecture's clamped variant and OpenGL's.
 
 use crate::Real;
-use crate::math::lane::capped_reciprocal;
 use crate::model::error::{Error, Field, Problem, check_coefficient, value_limit};
 
 /// Which form of the attenuation factor a light uses (7.2.4).
@@ -190,22 +189,21 @@ impl<T: Real> Attenuation<T> {
         self.factor_lane::<true>(distance).0
     }
 
-    /// [`factor`](Self::factor) in the lane protocol (`crate::math::lane`): `(f, slow)`, the
-    /// direct form only for `ROBUST = false`, where `slow` says that the denominator
-    /// overflowed.
+    /// The factor in the lane protocol of `crate::math::lane`: `(f, slow)`. `ROBUST = false`:
+    /// the direct form only, straight-line; `slow` where its denominator overflowed (the robust
+    /// path must decide). `ROBUST = true`: [`factor`](Self::factor), never `slow`. Same bits
+    /// where both decide.
     #[inline]
     pub(crate) fn factor_lane<const ROBUST: bool>(&self, distance: T) -> (T, bool) {
-        let (den, d) = self.denominator(distance);
-        capped_reciprocal::<T, ROBUST>(den, self.cap, || self.factor_scaled(d))
-    }
-
-    /// The direct form's denominator `c0 + c1·d + c2·d²` at the distance `d` clamped to
-    /// `[0, MAX]` (a NaN distance is 0), and that `d`: the evaluator's straight-line step, which
-    /// [`factor`](Self::factor) and its lane form share.
-    #[inline]
-    fn denominator(&self, distance: T) -> (T, T) {
         let d = distance.max(T::ZERO).min(T::MAX);
-        (self.constant + d * (self.linear + self.quadratic * d), d)
+        let den = self.constant + d * (self.linear + self.quadratic * d);
+        let direct = den <= T::MAX;
+        let f = if ROBUST && !direct {
+            self.factor_scaled(d)
+        } else {
+            T::ONE / den
+        };
+        (f.min(self.cap), !ROBUST && !direct)
     }
 
     /// `s / (s·c0 + d·(s·c1 + s·c2·d))` with `s = ε²`: the same value as the direct form, where
