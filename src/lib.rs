@@ -205,13 +205,17 @@
 #![warn(missing_docs, rust_2018_idioms, unused_qualifications)]
 #![deny(unconditional_recursion)]
 // The pedantic cast lints that the library's `#[expect(…, reason = …)]` attributes name, turned
-// on here (for the library, not its tests), so that each such reason is checked: an
-// expectation that no longer fires is itself a warning, and a new lossy cast needs a reason.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss
+// on here for the library's own code (not its unit tests, which convert indices and measured
+// figures freely), so that each such reason is checked: an expectation that no longer fires is
+// itself a warning, and a new lossy cast needs a reason.
+#![cfg_attr(
+    not(test),
+    warn(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        clippy::cast_sign_loss,
+        clippy::cast_precision_loss
+    )
 )]
 #![allow(
     clippy::neg_cmp_op_on_partial_ord,

@@ -250,13 +250,6 @@ pub(crate) fn falloff(d: u32, [c0, c1, c2]: [Coefficient; 3]) -> u32 {
 }
 
 #[cfg(test)]
-#[allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 mod tests {
     use super::*;
 

@@ -325,13 +325,13 @@ pub struct TableValues<T, const SIZE: usize> {
     scale: T,
 }
 
+#[expect(
+    clippy::cast_precision_loss,
+    reason = "table indices and sizes, far below 2⁵³"
+)]
 impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
     type Prepared = TableValues<T, SIZE>;
 
-    #[expect(
-        clippy::cast_precision_loss,
-        reason = "table indices and sizes, far below 2⁵³"
-    )]
     fn prepare(exponent: T) -> Self::Prepared {
         const { assert!(SIZE >= 2, "a Table needs at least 2 entries") };
         let h_max = if exponent > T::ZERO {
@@ -358,10 +358,6 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
         clippy::cast_sign_loss,
         reason = "x is in [0, SIZE − 1] here"
     )]
-    #[expect(
-        clippy::cast_precision_loss,
-        reason = "table indices and sizes, far below 2⁵³"
-    )]
     fn pow(t: &Self::Prepared, base: Base<T>) -> T {
         let x = base.one_minus_cos * t.scale;
         if !(x < T::from_f64((SIZE - 1) as f64)) {
@@ -384,10 +380,6 @@ impl<T: Real, const SIZE: usize> Power<T> for Table<SIZE> {
     /// The table's `Table<256>` (f32) or `Table<1024>` row, scaled for other sizes by
     /// `(1023/(SIZE − 1))²` (the interpolation's `Δu²/8`), plus twice [`Exact`]'s error (the
     /// stored values and the interpolation's rounding). Flat in ν: `Δu` stops growing at ν = 20.
-    #[expect(
-        clippy::cast_precision_loss,
-        reason = "table indices and sizes, far below 2⁵³"
-    )]
     fn error(exponent: T) -> f64 {
         let nu = exponent.to_f64();
         let interpolation = if SIZE == 256 && column::<T>() == 0 {

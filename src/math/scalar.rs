@@ -271,13 +271,6 @@ forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, po
     one_minus_pow: crate::math::elementary::one_minus_pow_f64);
 
 #[cfg(test)]
-#[allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 mod tests {
     use super::Real;
 

@@ -296,16 +296,15 @@ pub fn clamp01<T: Real>(x: T) -> T {
 /// ```
 #[inline]
 #[must_use]
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "in [0.5, 255.5]: truncates to 0..=255"
+)]
 pub fn quantise<T: Real>(x: T) -> u8 {
     let scaled = clamp01(x) * T::from_f64(255.0) + T::HALF;
     // In [0.5, 255.5]: the conversion truncates to 0..=255.
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "in [0.5, 255.5]: truncates to 0..=255"
-    )]
-    let q = scaled.to_f64() as u8;
-    q
+    scaled.to_f64() as u8
 }
 
 /// RGB → RGBW by moving the common part `min(R, G, B)` into the white channel:
@@ -380,13 +379,6 @@ pub mod rgb_pixels {
 }
 
 #[cfg(test)]
-#[allow(
-    clippy::cast_possible_truncation,
-    clippy::cast_possible_wrap,
-    clippy::cast_sign_loss,
-    clippy::cast_precision_loss,
-    reason = "test, bench and example code converts indices, counts and measured figures freely; the cast lints are for the library"
-)]
 mod tests {
     use super::*;
 
