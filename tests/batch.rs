@@ -17,8 +17,8 @@ use phong::{
 use support::batch::same_bits;
 use support::*;
 
-batch_properties!(single, f32, EachKnob, Default);
-batch_properties!(double, f64, EachKnob, Default);
+batch_properties!(single, f32, each_knob, default_knobs);
+batch_properties!(double, f64, each_knob, default_knobs);
 
 // ---------------------------------------------------------------------------------------
 // The builder: each pair of knobs composes, in either order, and each knob is really used.

@@ -8,5 +8,5 @@
 
 use phong_testkit::batch_properties;
 
-batch_properties!(single, f32, EveryKnob, EveryKnob);
-batch_properties!(double, f64, EveryKnob, EveryKnob);
+batch_properties!(single, f32, every_knob, every_knob);
+batch_properties!(double, f64, every_knob, every_knob);

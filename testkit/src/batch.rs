@@ -100,32 +100,19 @@ pub fn every_strategy<T: Real, const N: usize, E: Selection>(
     Ok(())
 }
 
-/// Every effect selection, each with every strategy.
-fn every_knob<T: Real, const N: usize>(
-    shader: Shader<'_, T, N>,
-    points: &[Vec3<T>],
-    normals: &[Vec3<T>],
-    eye: Vec3<T>,
-) -> Result<(), TestCaseError> {
-    every_strategy(shader, points, normals, eye)?; // FromData, the default
-    every_strategy(shader.effects::<Full>(), points, normals, eye)?;
-    every_strategy(shader.effects::<AmbientOnly>(), points, normals, eye)?;
-    every_strategy(shader.effects::<DiffuseOnly>(), points, normals, eye)?;
-    every_strategy(shader.effects::<DiffuseSpecular>(), points, normals, eye)?;
-    every_strategy(
-        shader.effects::<Terms<false, false, true, true>>(),
-        points,
-        normals,
-        eye,
-    )
-}
+/// Which shaders a batch case is run through: [`every_knob`], [`each_knob`] or
+/// [`default_knobs`] (each a set of kernel instantiations, and instantiations are what a test
+/// binary's build time is made of).
+pub type Knobs<T, const N: usize> =
+    fn(Shader<'_, T, N>, &[Vec3<T>], &[Vec3<T>], Vec3<T>) -> Result<(), TestCaseError>;
 
 /// The case's scene with `N` bands (band `k` takes the case's band `k mod 3`), shaded in a
-/// batch of the drawn inputs.
-pub fn batch_case<T: Real, const N: usize, K: Knobs>(
+/// batch of the drawn inputs through the shaders of `knobs`.
+pub fn batch_case<T: Real, const N: usize>(
     case: &Case,
     inputs: &[Input],
     blinn: bool,
+    knobs: Knobs<T, N>,
 ) -> Result<(), TestCaseError> {
     let widen =
         |s: [f64; 3]| Spectrum::<T, N>::from(core::array::from_fn(|k| T::from_f64(s[k % 3])));
@@ -163,91 +150,78 @@ pub fn batch_case<T: Real, const N: usize, K: Knobs>(
         .iter()
         .map(|i| geometry::<T>(i, case.eye, first_light))
         .unzip();
-    K::run(scene.shader(&m), &points, &normals, v(case.eye))
-}
-
-/// Which shaders a batch case is run through (each is a set of kernel instantiations, and
-/// instantiations are what a test binary's build time is made of).
-pub trait Knobs {
-    /// Runs `shade_batch` against `shade` for each shader of the set built from `shader`.
-    fn run<T: Real, const N: usize>(
-        shader: Shader<'_, T, N>,
-        points: &[Vec3<T>],
-        normals: &[Vec3<T>],
-        eye: Vec3<T>,
-    ) -> Result<(), TestCaseError>;
+    knobs(scene.shader(&m), &points, &normals, v(case.eye))
 }
 
 /// Every effect selection × every power strategy × both normalisers (84 shaders): the matrix
 /// of `tests/batch_matrix.rs`, which runs when asked.
-pub struct EveryKnob;
-
-impl Knobs for EveryKnob {
-    fn run<T: Real, const N: usize>(
-        shader: Shader<'_, T, N>,
-        points: &[Vec3<T>],
-        normals: &[Vec3<T>],
-        eye: Vec3<T>,
-    ) -> Result<(), TestCaseError> {
-        every_knob(shader, points, normals, eye)
-    }
+pub fn every_knob<T: Real, const N: usize>(
+    shader: Shader<'_, T, N>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: Vec3<T>,
+) -> Result<(), TestCaseError> {
+    every_strategy(shader, points, normals, eye)?; // FromData, the default
+    every_strategy(shader.effects::<Full>(), points, normals, eye)?;
+    every_strategy(shader.effects::<AmbientOnly>(), points, normals, eye)?;
+    every_strategy(shader.effects::<DiffuseOnly>(), points, normals, eye)?;
+    every_strategy(shader.effects::<DiffuseSpecular>(), points, normals, eye)?;
+    every_strategy(
+        shader.effects::<Terms<false, false, true, true>>(),
+        points,
+        normals,
+        eye,
+    )
 }
 
 /// Each knob's every value once, the others at their defaults (13 shaders): every power
 /// strategy with the run-time selection, the fast normaliser, and every compile-time effect
-/// set. `tests/batch.rs` runs it; the pairs of non-default knobs are `EveryKnob`'s.
-pub struct EachKnob;
-
-impl Knobs for EachKnob {
-    fn run<T: Real, const N: usize>(
-        shader: Shader<'_, T, N>,
-        points: &[Vec3<T>],
-        normals: &[Vec3<T>],
-        eye: Vec3<T>,
-    ) -> Result<(), TestCaseError> {
-        macro_rules! each {
-            ($($name:literal: $s:expr),* $(,)?) => {$(
-                batch_matches($name, &$s, points, normals, eye)?;
-            )*};
-        }
-        each!(
-            "Exact": shader,
-            "Naive<Exact>": shader.power::<Naive<Exact>>(),
-            "FastPow": shader.power::<FastPow>(),
-            "Schlick": shader.power::<Schlick>(),
-            "IntegerPower": shader.power::<IntegerPower>(),
-            "Table<64>": shader.power::<Table<64>>(),
-            "Powf": shader.power::<Powf>(),
-            "FastInvSqrt": shader.normalizer::<FastInvSqrt>(),
-            "Full": shader.effects::<Full>(),
-            "AmbientOnly": shader.effects::<AmbientOnly>(),
-            "DiffuseOnly": shader.effects::<DiffuseOnly>(),
-            "DiffuseSpecular": shader.effects::<DiffuseSpecular>(),
-            "Terms<false, false, true, true>": shader.effects::<Terms<false, false, true, true>>(),
-        );
-        Ok(())
+/// set. `tests/batch.rs` runs it; the pairs of non-default knobs are [`every_knob`]'s.
+pub fn each_knob<T: Real, const N: usize>(
+    shader: Shader<'_, T, N>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: Vec3<T>,
+) -> Result<(), TestCaseError> {
+    macro_rules! each {
+        ($($name:literal: $s:expr),* $(,)?) => {$(
+            batch_matches($name, &$s, points, normals, eye)?;
+        )*};
     }
+    each!(
+        "Exact": shader,
+        "Naive<Exact>": shader.power::<Naive<Exact>>(),
+        "FastPow": shader.power::<FastPow>(),
+        "Schlick": shader.power::<Schlick>(),
+        "IntegerPower": shader.power::<IntegerPower>(),
+        "Table<64>": shader.power::<Table<64>>(),
+        "Powf": shader.power::<Powf>(),
+        "FastInvSqrt": shader.normalizer::<FastInvSqrt>(),
+        "Full": shader.effects::<Full>(),
+        "AmbientOnly": shader.effects::<AmbientOnly>(),
+        "DiffuseOnly": shader.effects::<DiffuseOnly>(),
+        "DiffuseSpecular": shader.effects::<DiffuseSpecular>(),
+        "Terms<false, false, true, true>": shader.effects::<Terms<false, false, true, true>>(),
+    );
+    Ok(())
 }
 
 /// Only the default shader (the run-time selection, `Exact`, `ExactSqrt`).
-pub struct Default;
-
-impl Knobs for Default {
-    fn run<T: Real, const N: usize>(
-        shader: Shader<'_, T, N>,
-        points: &[Vec3<T>],
-        normals: &[Vec3<T>],
-        eye: Vec3<T>,
-    ) -> Result<(), TestCaseError> {
-        batch_matches("default", &shader, points, normals, eye)
-    }
+pub fn default_knobs<T: Real, const N: usize>(
+    shader: Shader<'_, T, N>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: Vec3<T>,
+) -> Result<(), TestCaseError> {
+    batch_matches("default", &shader, points, normals, eye)
 }
 
-/// The property tests of one scalar type for the knob set `$knobs`: RGB with Phong and
-/// Blinn–Phong, and one and seven bands.
+/// The property tests of one scalar type for the knob set `$knobs` (one of this module's
+/// [`Knobs`] functions): RGB with Phong and Blinn–Phong, and one and seven bands with
+/// `$other_bands`.
 #[macro_export]
 macro_rules! batch_properties {
-    ($module:ident, $t:ty, $knobs:ty, $other_bands:ty) => {
+    ($module:ident, $t:ty, $knobs:ident, $other_bands:ident) => {
         mod $module {
             use $crate::batch::*;
             use $crate::{case, config};
@@ -258,13 +232,13 @@ macro_rules! batch_properties {
 
                 #[test]
                 fn batch_is_per_point_rgb(case in case(), inputs in proptest::collection::vec(input(), 0..200), blinn in any::<bool>()) {
-                    batch_case::<$t, 3, $knobs>(&case, &inputs, blinn)?;
+                    batch_case::<$t, 3>(&case, &inputs, blinn, $knobs)?;
                 }
 
                 #[test]
                 fn batch_is_per_point_mono_and_spectral(case in case(), inputs in proptest::collection::vec(input(), 0..140)) {
-                    batch_case::<$t, 1, $other_bands>(&case, &inputs, false)?;
-                    batch_case::<$t, 7, $other_bands>(&case, &inputs, true)?;
+                    batch_case::<$t, 1>(&case, &inputs, false, $other_bands)?;
+                    batch_case::<$t, 7>(&case, &inputs, true, $other_bands)?;
                 }
             }
         }
