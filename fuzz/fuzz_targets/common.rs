@@ -2,7 +2,7 @@
 
 use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
 
-use phong_testkit::{for_each_effect_set, for_each_power_and_normalizer};
+use phong_testkit::{check_bound, for_each_effect_set, for_each_power_and_normalizer};
 
 /// Reads scalars from raw bytes as bit patterns: NaN payloads, subnormals and infinities all
 /// occur. Missing bytes read as 0.
@@ -78,20 +78,6 @@ pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
     Some(m.with_specular_model(model))
 }
 
-/// The crate docs' decision 9 for one result against `bound` (the crate's `Shader::bound` at
-/// the point for the shader that produced `out`; `tests/tolerance.rs` checks that bound
-/// against the double-double reference): the test kit's one rule,
-/// [`phong_testkit::check_bound`], with `relative` for an approximate normaliser.
-pub fn check_within<T: Real>(
-    what: &str,
-    out: Spectrum<T, 3>,
-    bound: Spectrum<T, 3>,
-    scene: &Scene<'_, T, 3>,
-    relative: f64,
-) {
-    phong_testkit::check_bound(what, out, bound.0.map(Real::to_f64), scene.lights(), relative);
-}
-
 /// Shades with every entry point and power strategy, checking each result.
 pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let lights = lights::<T>(b);
@@ -102,7 +88,7 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
     let bound = scene.shader(&m).bound(p);
-    check_within("default", full, bound, &scene, 0.0);
+    check_bound("default", full, bound, scene.lights(), 0.0);
     assert_eq!(
         full,
         scene.shader(&m).effects::<phong::Full>().shade(p, n, e),
@@ -124,7 +110,13 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
         .shader(&m)
         .effects::<phong::DiffuseSpecular>()
         .bound(p);
-    check_within("DiffuseSpecular", reduced, unattenuated, &scene, 0.0);
+    check_bound(
+        "DiffuseSpecular",
+        reduced,
+        unattenuated,
+        scene.lights(),
+        0.0,
+    );
     // Every power strategy with every normaliser (the one list), and every effect set.
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
@@ -135,14 +127,14 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
                 .shade(p, n, e);
             let what = concat!($pname, " with ", $rname);
             let slack = 8.0 * <$r as phong::Normalizer<T>>::error();
-            check_within(what, out, bound, &scene, slack);
+            check_bound(what, out, bound, scene.lights(), slack);
         };
     }
     for_each_power_and_normalizer!(with_both);
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
             let s = scene.shader(&m).effects::<$e>();
-            check_within($name, s.shade(p, n, e), s.bound(p), &scene, 0.0);
+            check_bound($name, s.shade(p, n, e), s.bound(p), scene.lights(), 0.0);
         };
     }
     for_each_effect_set!(with_effects);
@@ -276,7 +268,7 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .iter()
         .zip(&points)
     {
-        check_within("batch", *o, s.bound(p), &scene, 0.0);
+        check_bound("batch", *o, s.bound(p), scene.lights(), 0.0);
     }
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {

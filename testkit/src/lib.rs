@@ -250,17 +250,14 @@ pub fn check_bounds<T: Real, const N: usize>(
     material: &Material<T, N>,
     point: Vec3<T>,
 ) {
-    check_bound(
-        what,
-        out,
-        upper_bound(scene, material, point),
-        scene.lights(),
-        0.0,
-    );
+    let bound = scene.shader(material).bound(point);
+    check_bound(what, out, bound, scene.lights(), 0.0);
 }
 
 /// The one bound rule of the repository's tests and fuzz targets (the crate docs' decision 9):
-/// every band of `out` is finite, `≥ 0` and at most
+/// every band of `out` is finite, `≥ 0` and at most, against `B` = `bound` (the crate's
+/// `Shader::bound` at the point for the shader that produced `out`, which
+/// `tests/tolerance.rs` checks against the double-double reference),
 ///
 /// ```text
 /// B·(1 + relative) + (BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT·L)·(ε·B + η·f_max)
@@ -280,7 +277,7 @@ pub fn check_bounds<T: Real, const N: usize>(
 pub fn check_bound<T: Real, const N: usize>(
     what: &str,
     out: Spectrum<T, N>,
-    bound: [f64; N],
+    bound: Spectrum<T, N>,
     lights: &[Light<T, N>],
     relative: f64,
 ) {
@@ -289,8 +286,8 @@ pub fn check_bound<T: Real, const N: usize>(
         .iter()
         .map(|l| l.max_factor().to_f64())
         .fold(1.0, f64::max);
-    for (i, (&o, &b)) in out.bands().iter().zip(&bound).enumerate() {
-        let o = o.to_f64();
+    for (i, (&o, &b)) in out.bands().iter().zip(bound.bands()).enumerate() {
+        let (o, b) = (o.to_f64(), b.to_f64());
         assert!(o.is_finite(), "{what}: band {i} is {o}");
         assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
         let tol = relative * b + ulps * (eps::<T>() * b + eta::<T>() * f_max);
