@@ -65,25 +65,21 @@ def main(log_path, readme_path):
         if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
             rows[cells[0]] = cells[1:]
     errors, checked = [], 0
-    for label, text in COST_ROWS.items():
-        for chip, cell in zip(CHIPS, rows.get(label, [])):
-            measured = costs.get((chip, text))
-            if measured is None:
-                errors.append(f"{chip}: no cost line '{text}' in the run")
-                continue
-            documented = number(cell)
-            checked += 1
-            if abs(documented - measured) > COUNT_TOLERANCE * measured:
-                errors.append(f"{label} on {chip}: README says {cell}, the run measured {measured}")
-    for label, probe in SIZE_ROWS.items():
-        for chip, cell in zip(CHIPS, rows.get(label, [])):
-            measured = sizes.get((chip, probe))
-            if measured is None:
-                errors.append(f"{chip}: no size line for {probe} in the run")
-                continue
-            checked += 1
-            if number(cell) != measured:
-                errors.append(f"{label} on {chip}: README says {cell} B, the run measured {measured} B")
+    # (row labels → what the run calls them, measured values, whether a cell agrees, unit)
+    tables = [
+        (COST_ROWS, costs, lambda doc, run: abs(doc - run) <= COUNT_TOLERANCE * run, ""),
+        (SIZE_ROWS, sizes, lambda doc, run: doc == run, " B"),
+    ]
+    for labels, measured, agrees, unit in tables:
+        for label, key in labels.items():
+            for chip, cell in zip(CHIPS, rows.get(label, [])):
+                run = measured.get((chip, key))
+                if run is None:
+                    errors.append(f"{chip}: the run has no figure '{key}'")
+                    continue
+                checked += 1
+                if not agrees(number(cell), run):
+                    errors.append(f"{label} on {chip}: README says {cell}{unit}, the run measured {run}{unit}")
     missing = [l for l in list(COST_ROWS) + list(SIZE_ROWS) if l not in rows]
     errors += [f"README has no row '{l}'" for l in missing]
     for e in errors:
