@@ -66,8 +66,7 @@ pub fn phong<T: Real>(normal: Vec3<T>, to_light: Vec3<T>, to_eye: Vec3<T>, shini
 /// `S = 0` when `n·r ≤ 0` (the optional variant).
 ///
 /// # Panics
-/// In debug builds only (a `debug_assert!`), when a vector that must have unit length does not
-/// (within [`UNIT_TOLERANCE`](crate::UNIT_TOLERANCE)); release builds never panic.
+/// As [`phong`]: in debug builds only, for a vector that is not of unit length.
 ///
 /// Preconditions as for [`phong`].
 ///
