@@ -222,8 +222,9 @@
     reason = "`!(x > 0)` is deliberate throughout: unlike `x <= 0` it is also true for NaN"
 )]
 
-// The layers, lowest first; each uses only the ones above it in this list (ARCHITECTURE.md).
-// `precision` is data (the measured-error page), read by every layer and using none.
+// The layers (ARCHITECTURE.md), lowest first: `precision` (data: the measured-error page,
+// read by every layer and using none), `math`, `model`, `shade`, then `reference`, `output`,
+// `formats` and `fixed` on top. Each uses only layers below it; rustfmt sorts the list.
 pub mod fixed;
 mod formats;
 mod math;
