@@ -30,7 +30,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_
 
     #[inline(always)]
     fn call<E: EffectSet, Lb: Lobe>(self) -> Spectrum<T, N> {
-        Kernel::<T, N, P, R, E, Lb>::new(self.bound).one(self.point, self.normal, self.eye)
+        let kernel = Kernel::<T, N, P, R, E, Lb> {
+            b: self.bound,
+            knobs: PhantomData,
+        };
+        kernel.one(self.point, self.normal, self.eye)
     }
 }
 
@@ -48,12 +52,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, 
     type Output = ();
 
     fn call<E: EffectSet, Lb: Lobe>(self) {
-        Kernel::<T, N, P, R, E, Lb>::new(self.bound).batch(
-            self.points,
-            self.normals,
-            self.eye,
-            self.out,
-        );
+        let kernel = Kernel::<T, N, P, R, E, Lb> {
+            b: self.bound,
+            knobs: PhantomData,
+        };
+        kernel.batch(self.points, self.normals, self.eye, self.out);
     }
 }
 
@@ -106,14 +109,6 @@ struct State<T, const N: usize, const L: usize> {
 impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
     Kernel<'_, '_, T, N, P, R, E, Lb>
 {
-    #[inline(always)]
-    fn new<'s, 'a>(b: &'s Bound<'a, T, N, P>) -> Kernel<'s, 'a, T, N, P, R, E, Lb> {
-        Kernel {
-            b,
-            knobs: PhantomData,
-        }
-    }
-
     /// One point: the direct form, redone by the robust form where needed.
     #[inline(always)]
     fn one(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {

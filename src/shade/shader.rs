@@ -20,7 +20,7 @@ pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     pub(crate) model: Specular,
     /// The terms the data can make non-zero.
     data: Effects,
-    pub(crate) nu: P::Prepared,
+    pub(super) nu: P::Prepared,
 }
 
 impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
