@@ -26,122 +26,12 @@ use std::hint::black_box;
 use phong_testkit::per_point_form;
 use phong_testkit::workloads::*;
 
-fn v3(a: &[[f32; 3]]) -> Vec<Vec3<f32>> {
-    a.iter().map(|&p| Vec3::from(p)).collect()
-}
+#[path = "common/setup.rs"]
+mod setup;
+use setup::{Setup, g3, setup, v3};
 
-fn g3(a: &[[f32; 3]]) -> Vec<glam::Vec3> {
-    a.iter().map(|&p| glam::Vec3::from(p)).collect()
-}
-
-/// The glam peer: the crate docs' formula for the terms `A`, `D`, `S`, `F`, written as a user would,
-/// once for f32 (`Vec3`) and once for f64 (`DVec3`).
-mod peer {
-    use glam::{DVec3, Vec3};
-
-    pub struct Material<V, S> {
-        pub ambient: V,
-        pub diffuse: V,
-        pub specular: V,
-        pub shininess: S,
-    }
-
-    macro_rules! peer {
-        ($name:ident, $v:ty, $s:ty) => {
-            #[inline]
-            #[allow(
-                clippy::too_many_arguments,
-                reason = "the formula's inputs, as a user would pass them"
-            )]
-            pub fn $name<const A: bool, const D: bool, const S: bool, const F: bool>(
-                ia: $v,
-                lights: &[($v, $v)],
-                m: &Material<$v, $s>,
-                c: [$s; 3],
-                p: $v,
-                n: $v,
-                eye: $v,
-            ) -> $v {
-                let mut out = if A { ia * m.ambient } else { <$v>::ZERO };
-                if !(D || S) {
-                    return out;
-                }
-                let n = n.normalize();
-                let v = if S { (eye - p).normalize() } else { <$v>::ZERO };
-                for &(position, intensity) in lights {
-                    let to = position - p;
-                    let d = to.length();
-                    let r = to / d;
-                    let ndr = n.dot(r);
-                    if ndr <= 0.0 {
-                        continue;
-                    }
-                    let mut reflected = if D {
-                        m.diffuse * ndr.min(1.0)
-                    } else {
-                        <$v>::ZERO
-                    };
-                    if S {
-                        let s = 2.0 * ndr * n - r;
-                        reflected += m.specular * v.dot(s).clamp(0.0, 1.0).powf(m.shininess);
-                    }
-                    let f = if F {
-                        (1.0 / (c[0] + c[1] * d + c[2] * d * d)).min(1.0)
-                    } else {
-                        1.0
-                    };
-                    out += f * intensity * reflected;
-                }
-                out
-            }
-        };
-    }
-
-    peer!(shade, Vec3, f32);
-    peer!(shade64, DVec3, f64);
-}
-
-/// One scene as phong and the peer see it: `count` attenuated point lights.
-struct Setup {
-    lights: Vec<Light<f32, 3>>,
-    peer_lights: Vec<(glam::Vec3, glam::Vec3)>,
-    material: Material<f32, 3>,
-    peer_material: peer::Material<glam::Vec3, f32>,
-}
-
-fn setup(count: usize, nu: f32) -> Setup {
-    let positions = light_positions(count);
-    Setup {
-        lights: positions
-            .iter()
-            .map(|&p| {
-                Light::point(
-                    Vec3::from(p),
-                    Spectrum::splat(INTENSITY),
-                    Attenuation::clamped(C[0], C[1], C[2]).unwrap(),
-                )
-                .unwrap()
-            })
-            .collect(),
-        peer_lights: positions
-            .iter()
-            .map(|&p| (glam::Vec3::from(p), glam::Vec3::splat(INTENSITY)))
-            .collect(),
-        material: Material::new(
-            Spectrum::from(RA),
-            Spectrum::from(RD),
-            Spectrum::from(RW),
-            nu,
-        )
-        .unwrap(),
-        peer_material: peer::Material {
-            ambient: glam::Vec3::from(RA),
-            diffuse: glam::Vec3::from(RD),
-            specular: glam::Vec3::from(RW),
-            shininess: nu,
-        },
-    }
-}
+#[path = "common/peer.rs"]
+mod peer;
 
 type Group<'a> = criterion::BenchmarkGroup<'a, criterion::measurement::WallTime>;
 

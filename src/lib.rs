@@ -235,7 +235,7 @@ mod reference;
 mod shade;
 
 pub use formats::mtl;
-pub use math::normalizer::{ExactSqrt, FastInvSqrt, Normalizer};
+pub use math::normalizer::{ExactSqrt, FastInvSqrt, Normalizer, Reciprocal};
 pub use math::power::{
     Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,
 };
@@ -262,7 +262,7 @@ pub use reference::case;
 #[cfg(feature = "proptest")]
 pub use reference::strategy;
 pub use reference::tolerance::Mismatch;
-pub use shade::{FromData, Selection, Shader};
+pub use shade::{FromData, Reference, Selection, Shader};
 
 /// Unstable internals for the repository's own test kit (feature `unstable-internals`): the
 /// constants it shares with the crate, so that it keeps no second copy. Not for users, and

@@ -125,17 +125,22 @@ pub(crate) mod figures {
     pub(crate) const NORMALIZE: [f64; 2] = row("`Vec3::normalize`");
     /// `FastInvSqrt`: each component of a unit vector, in ε.
     pub(crate) const FAST_INV_SQRT: [f64; 2] = row("`FastInvSqrt` normalisation");
+    /// `Reciprocal`: each component of a unit vector, in ε.
+    pub(crate) const RECIPROCAL: [f64; 2] = row("`Reciprocal` normalisation");
     /// `lambert`: the cosine, in ε.
     pub(crate) const LAMBERT: [f64; 2] = row("`lambert`");
-    /// The evaluator on well-posed random scenes, per band relative to B, in ε.
-    pub(crate) const SHADE_RANDOM: [f64; 2] = row("`Scene::shade`, random scenes");
-    /// The evaluator on the hard-case catalogue, per band relative to B, in ε.
-    pub(crate) const SHADE_HARD: [f64; 2] = row("`Scene::shade`, hard cases");
+    /// The evaluator at the reference grade on well-posed random scenes, per band relative to
+    /// B, in ε.
+    pub(crate) const REFERENCE_RANDOM: [f64; 2] = row("`Shader::reference`, random scenes");
+    /// The evaluator at the reference grade on the hard-case catalogue, per band relative to B,
+    /// in ε.
+    pub(crate) const REFERENCE_HARD: [f64; 2] = row("`Shader::reference`, hard cases");
 
     /// The exponents of the highlight table's rows.
     pub(crate) const HIGHLIGHT_NU: [f64; 6] = [1.0, 10.0, 100.0, 1e3, 1e4, 1e5];
-    /// The highlight table (f32, in ε): stable, naive (`Naive<Exact>`), naive (`Powf`).
-    pub(crate) const HIGHLIGHT: [[f64; 3]; 6] = [
+    /// The highlight table (f32, in ε): stable (`Exact`), naive (`Naive<Exact>`), naive
+    /// (`Powf`), stable (`FastPow`).
+    pub(crate) const HIGHLIGHT: [[f64; 4]; 6] = [
         row("ν = 1"),
         row("ν = 10"),
         row("ν = 100"),
@@ -209,8 +214,8 @@ mod tests {
     /// The parser reads the page's cells as written (these are the page's own numbers).
     #[test]
     fn reads_the_page() {
-        assert_eq!(figures::SHADE_RANDOM, [32.0, 16.0]);
-        assert_eq!(figures::HIGHLIGHT[5], [480.0, 450_000.0, 450_000.0]);
+        assert_eq!(figures::REFERENCE_RANDOM, [32.0, 16.0]);
+        assert_eq!(figures::HIGHLIGHT[5][..3], [480.0, 450_000.0, 450_000.0]);
         assert_eq!(figures::FAST_INV_SQRT, [40.0, 1.5e5]);
         close(figures::EXACT[0][1], 3.1e-8);
         close(figures::EXACT[0][0], 1.0e-29);

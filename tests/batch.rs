@@ -11,8 +11,8 @@
 use phong_testkit as support;
 
 use phong::{
-    DiffuseOnly, DiffuseSpecular, Effects, FastInvSqrt, FastPow, FromData, Full, IntegerPower,
-    Light, Material, Normalizer, Power, Problem, Scene, Schlick, Selection, Shader, Spectrum, Vec3,
+    DiffuseOnly, DiffuseSpecular, Effects, Exact, FastInvSqrt, FromData, Full, IntegerPower, Light,
+    Material, Normalizer, Power, Problem, Scene, Schlick, Selection, Shader, Spectrum, Vec3,
 };
 use support::batch::same_bits;
 use support::*;
@@ -84,12 +84,12 @@ fn power_and_normalizer_compose_in_either_order() {
     let l = lit();
     let scene = Scene::new(Spectrum::splat(0.1), &l.lights).unwrap();
     let s = scene.shader(&l.material);
-    let a = shade_all(&s.power::<FastPow>().normalizer::<FastInvSqrt>(), &l);
-    let b = shade_all(&s.normalizer::<FastInvSqrt>().power::<FastPow>(), &l);
+    let a = shade_all(&s.power::<Exact>().normalizer::<FastInvSqrt>(), &l);
+    let b = shade_all(&s.normalizer::<FastInvSqrt>().power::<Exact>(), &l);
     assert_eq!(a, b);
     // Each knob is used: either alone differs from the default and from the pair.
     let default = shade_all(&s, &l);
-    let power_only = shade_all(&s.power::<FastPow>(), &l);
+    let power_only = shade_all(&s.power::<Exact>(), &l);
     let normalizer_only = shade_all(&s.normalizer::<FastInvSqrt>(), &l);
     assert_ne!(power_only, default);
     assert_ne!(normalizer_only, default);

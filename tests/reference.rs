@@ -12,8 +12,8 @@
 use phong_testkit as support;
 
 use phong::{
-    Attenuation, Exact, FastInvSqrt, Light, Material, Naive, Power, Powf, Real, Rgb, Scene,
-    Spectrum, Vec3, ambient, blinn_phong, lambert, mirror, phong,
+    Attenuation, Exact, FastInvSqrt, Light, Material, Naive, Power, Powf, Real, Reciprocal, Rgb,
+    Scene, Spectrum, Vec3, ambient, blinn_phong, lambert, mirror, phong,
 };
 use support::dd::{self, Dd};
 use support::{
@@ -165,8 +165,8 @@ fn unit_t<T: Real>(rng: &mut Rng) -> Vec3<T> {
     v::<T>(rng.unit_vec()).normalize()
 }
 
-fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst, Worst) {
-    let (mut len, mut unit, mut fast) = (Worst::default(), Worst::default(), Worst::default());
+fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst, Worst, Worst) {
+    let (mut len, mut unit, mut fast, mut recip): (Worst, Worst, Worst, Worst) = Default::default();
     let lo = (T::MIN_POSITIVE * T::EPSILON).to_f64().log10();
     let hi = T::MAX.to_f64().log10() - 0.5;
     for _ in 0..samples(SAMPLES) {
@@ -185,12 +185,16 @@ fn measure_length<T: Real>(rng: &mut Rng) -> (Worst, Worst, Worst) {
         let f = x
             .normalize_and_length_with::<FastInvSqrt>()
             .map_or([f64::NAN; 3], |(f, _)| v64(f));
+        let r = x
+            .normalize_and_length_with::<Reciprocal>()
+            .map_or([f64::NAN; 3], |(r, _)| v64(r));
         for i in 0..3 {
             unit.see(err_eps::<T>(u[i], u_ref[i], 1.0), || format!("{x:?}"));
             fast.see(err_eps::<T>(f[i], u_ref[i], 1.0), || format!("{x:?}"));
+            recip.see(err_eps::<T>(r[i], u_ref[i], 1.0), || format!("{x:?}"));
         }
     }
-    (len, unit, fast)
+    (len, unit, fast, recip)
 }
 
 fn measure_terms<T: Real>(rng: &mut Rng) -> [Worst; 4] {
@@ -299,9 +303,14 @@ fn measure_ambient<T: Real>(rng: &mut Rng) -> Worst {
     w
 }
 
-/// The evaluator's error on one case, per band relative to B, in ε.
-fn evaluator_error<T: Real>(case: &Case) -> f64 {
-    let got = case.shade::<T>();
+/// The evaluator's error on one case, per band relative to B, in ε: the default knobs, or the
+/// reference grade.
+fn evaluator_error<T: Real>(case: &Case, reference: bool) -> f64 {
+    let got = if reference {
+        case.shade_reference::<T>()
+    } else {
+        case.shade::<T>()
+    };
     let (want, bound) = reference::shade::<T>(case);
     (0..3)
         .map(|i| {
@@ -316,24 +325,32 @@ fn evaluator_error<T: Real>(case: &Case) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn measure_evaluator<T: Real>(rng: &mut Rng) -> Worst {
-    let mut w = Worst::default();
+/// The default's and the reference grade's worst error on the same random scenes.
+fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
+    let mut w = [Worst::default(), Worst::default()];
     let mut seen = 0;
     while seen < samples(SAMPLES) {
         let case = rng.case();
         if case.is_well_posed() {
             seen += 1;
-            w.see(evaluator_error::<T>(&case), || format!("{case:?}"));
+            for (w, reference) in w.iter_mut().zip([false, true]) {
+                w.see(evaluator_error::<T>(&case, reference), || {
+                    format!("{case:?}")
+                });
+            }
         }
     }
     w
 }
 
-fn measure_catalogue<T: Real>() -> Worst {
-    let mut w = Worst::default();
+/// The same on the hard-case catalogue.
+fn measure_catalogue<T: Real>() -> [Worst; 2] {
+    let mut w = [Worst::default(), Worst::default()];
     for (name, case) in support::hard_catalogue() {
         if case.fits::<T>() {
-            w.see(evaluator_error::<T>(&case), || name.to_owned());
+            for (w, reference) in w.iter_mut().zip([false, true]) {
+                w.see(evaluator_error::<T>(&case, reference), || name.to_owned());
+            }
         }
     }
     w
@@ -369,10 +386,11 @@ fn enforce(key: &str, column: usize, name: &str, w: &Worst) {
 /// Every row of the first table for `T` (column 0 is f32, 1 is f64).
 fn table<T: Real>(column: usize, name: &str) {
     let mut rng = Rng(0x7072_6563_6973_696f);
-    let (len, unit, fast) = measure_length::<T>(&mut rng);
+    let (len, unit, fast, recip) = measure_length::<T>(&mut rng);
     enforce("`Vec3::length`", column, name, &len);
     enforce("`Vec3::normalize`", column, name, &unit);
     enforce("`FastInvSqrt` normalisation", column, name, &fast);
+    enforce("`Reciprocal` normalisation", column, name, &recip);
     let [refl, lam, ph, bp] = measure_terms::<T>(&mut rng);
     enforce("`mirror`", column, name, &refl);
     enforce("`lambert`", column, name, &lam);
@@ -391,18 +409,17 @@ fn table<T: Real>(column: usize, name: &str) {
         &measure_attenuation::<T>(&mut rng, true),
     );
     enforce("`ambient`", column, name, &measure_ambient::<T>(&mut rng));
+    let [default, reference] = measure_evaluator::<T>(&mut rng);
+    enforce("`Scene::shade`, random scenes", column, name, &default);
     enforce(
-        "`Scene::shade`, random scenes",
+        "`Shader::reference`, random scenes",
         column,
         name,
-        &measure_evaluator::<T>(&mut rng),
+        &reference,
     );
-    enforce(
-        "`Scene::shade`, hard cases",
-        column,
-        name,
-        &measure_catalogue::<T>(),
-    );
+    let [default, reference] = measure_catalogue::<T>();
+    enforce("`Scene::shade`, hard cases", column, name, &default);
+    enforce("`Shader::reference`, hard cases", column, name, &reference);
 }
 
 #[test]
@@ -481,7 +498,9 @@ fn light_count_error<T: Real>(count: usize, cases: usize) -> Worst {
         case.lights = (0..count).map(|_| rng.light()).collect();
         if case.is_well_posed() {
             seen += 1;
-            w.see(evaluator_error::<T>(&case), || format!("{count} lights"));
+            w.see(evaluator_error::<T>(&case, false), || {
+                format!("{count} lights")
+            });
         }
     }
     w
@@ -490,6 +509,7 @@ fn light_count_error<T: Real>(count: usize, cases: usize) -> Worst {
 #[test]
 fn highlight_error_against_nu() {
     let mut stable = Vec::new();
+    let mut fast = Vec::new();
     let mut naive = Vec::new();
     for nu in NUS {
         let key = format!("ν = {nu}");
@@ -498,6 +518,9 @@ fn highlight_error_against_nu() {
         let n = highlight_error::<f32, Naive<Exact>>(nu);
         enforce(&key, 1, "Naive<Exact>", &n);
         enforce(&key, 2, "Powf", &highlight_error::<f32, Powf>(nu));
+        let f = highlight_error::<f32, phong::FastPow>(nu);
+        enforce(&key, 3, "FastPow", &f);
+        fast.push(f.eps);
         stable.push(s.eps);
         naive.push(n.eps);
     }
@@ -505,10 +528,14 @@ fn highlight_error_against_nu() {
     let stable_growth = stable[5] / stable[1];
     let naive_growth = naive[5] / naive[1];
     println!("growth from ν = 10 to 10⁵: stable ×{stable_growth:.1}, naive ×{naive_growth:.1}");
-    assert!(
-        stable_growth <= 1.5 * 100.0,
-        "the stable highlight grows faster than √ν: ×{stable_growth}"
-    );
+    let fast_growth = fast[5] / fast[1];
+    println!("growth from ν = 10 to 10⁵ with FastPow: ×{fast_growth:.1}");
+    for growth in [stable_growth, fast_growth] {
+        assert!(
+            growth <= 1.5 * 100.0,
+            "the stable highlight grows faster than √ν: ×{growth}"
+        );
+    }
     assert!(
         naive_growth >= 0.5 * 1e4,
         "the naive highlight no longer grows like ν (×{naive_growth}): update the docs"

@@ -279,6 +279,90 @@ pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
     }
 }
 
+/// `2^y` in f32 for `y ≤ 0` limited below to −126 (the caller selects 0 there): `2^y =
+/// 2^K·2^F`, `K = round(y)` by the `1.5·2²³` addition, `2^F` by a degree-6 polynomial in
+/// Horner's form (a serial chain: one point at a time, the compiler has no shuffles to add),
+/// `2^K` from the exponent bits.
+#[inline]
+fn exp2_f32(y: f32) -> f32 {
+    /// `1.5·2²³`: adding it to `|y| < 2²²` rounds `y` to an integer held in the low bits.
+    const ROUND_F32: f32 = 12_582_912.0;
+    // 2^F − 1 = F·P(F) on |F| ≤ ½: interpolation at the 7 Chebyshev nodes (exact rational
+    // arithmetic), relative error 2.5·10⁻⁹, far below f32's rounding.
+    const P: [f32; 6] = [
+        core::f32::consts::LN_2,
+        0.240_226_51,
+        0.055_503_272,
+        0.009_618_057,
+        0.001_340_042_8,
+        0.000_154_614_45,
+    ];
+    let yc = if y > -126.0 { y } else { -126.0 };
+    let t = yc + ROUND_F32;
+    let x = yc - (t - ROUND_F32); // |x| ≤ ½, exact
+    let p = P.iter().rev().fold(0.0, |acc, &c| acc * x + c);
+    let p = 1.0 + x * p;
+    // The low 9 bits of t's representation are K mod 512; K + 127 is in [1, 127].
+    p * f32::from_bits(t.to_bits().wrapping_add(127) << 23)
+}
+
+/// `(m, k)` with `u = m·2^k`, `m` in `[√½, √2)`, `k` an integer as an f32, for a positive
+/// normal f32 `u` (bit operations only, as [`split_sqrt2`]; 0 gives a finite garbage pair).
+#[inline]
+fn split_sqrt2_f32(u: f32) -> (f32, f32) {
+    /// `2²³`: `from_bits(bits(2²³) | e) − 2²³` is `e` as an f32, for `0 ≤ e < 2²³`.
+    const TWO_23: f32 = 8_388_608.0;
+    let b = u.to_bits().wrapping_add(0x3f80_0000 - 0x3f35_04f3);
+    let m = f32::from_bits((b & 0x007f_ffff).wrapping_add(0x3f35_04f3));
+    let k = f32::from_bits(TWO_23.to_bits() | (b >> 23)) - (TWO_23 + 127.0);
+    (m, k)
+}
+
+/// `t^ν` for f32 with `h = 1 − t` (both in `[0, 1]`, `t + h = 1` up to a rounding), `ν ≥ 0`,
+/// in f32 arithmetic only: `2^(ν·log₂ t)`. The core of [`FastPow`](crate::FastPow) for f32.
+///
+/// - Near the highlight's centre (`h ≤ 1 − √½`), `ln t = ln(1 − h) = 2·atanh(s)` with
+///   `s = −h/(2 − h)` formed from `h` itself, so a tiny `h` keeps its digits; below,
+///   `t = m·2^k` (`m` in `[√½, √2)`, a subnormal `t` scaled by `2²⁴` first) and
+///   `ln t = k·ln 2 + 2·atanh((m − 1)/(m + 1))`. Both have `|s| ≤ 0.172`, one division (the
+///   numerator and denominator are selected first), and `2·atanh(s) = 2s + s·z·Q(z)`,
+///   `z = s²`, with [`one_minus_pow_f32`]'s degree-2 fit.
+/// - `y = ν·k + ν·log₂e·ln m ≤ 0` and `2^y` by [`exp2_f32`]; below −126 the result is 0.
+///
+/// An error `δ` relative in `y` moves the result by `|y|·ln 2·2^y·δ ≤ δ/e` absolute, so the
+/// result's absolute error is a few ε (the strategies table measures it).
+#[inline]
+pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
+    const Q: [f32; 3] = [0.666_667_76, 0.399_775_42, 0.298_717_3];
+    /// `2²⁴`, and `1 − √½`: at and below it `ln(1 − h)` is formed from `h`.
+    const TWO_24: f32 = 16_777_216.0;
+    const NEAR: f32 = 0.292_893_23;
+    let tiny = t < f32::MIN_POSITIVE;
+    let (u, shift) = if tiny { (t * TWO_24, -24.0) } else { (t, 0.0) };
+    let (m, k) = split_sqrt2_f32(u);
+    let near = h <= NEAR;
+    let (num, den, k) = if near {
+        (-h, 2.0 - h, 0.0)
+    } else {
+        (m - 1.0, m + 1.0, k + shift)
+    };
+    let s = num / den;
+    let z = s * s;
+    let ln_m = (s + s) + s * z * ((Q[0] + z * Q[1]) + (z * z) * Q[2]);
+    let y = nu * k + (nu * core::f32::consts::LOG2_E) * ln_m;
+    let r = exp2_f32(y).min(1.0);
+    let r = if t > 0.0 && y >= -126.0 { r } else { 0.0 };
+    if nu == 0.0 { 1.0 } else { r }
+}
+
+/// `t^ν` for f64 with `h = 1 − t`: [`one_minus_pow_f64`] from `h` (the core of
+/// [`FastPow`](crate::FastPow) for f64 is [`Exact`](crate::Exact)'s: f64 has no wider type
+/// to drop, and msun's polynomials are already f64).
+#[inline]
+pub(crate) fn pow_f64(_t: f64, h: f64, nu: f64) -> f64 {
+    one_minus_pow_f64(h, nu)
+}
+
 /// `x` limited to `[lo, hi]` by two selects (NaN gives `lo`).
 #[inline]
 fn clamp(x: f64, lo: f64, hi: f64) -> f64 {

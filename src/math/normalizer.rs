@@ -58,6 +58,35 @@ impl<T: Real> Normalizer<T> for ExactSqrt {
     }
 }
 
+/// `s = √x` correctly rounded, then `1/s` once and every component multiplied by it: one
+/// square root, one division and three multiplications.
+///
+/// Accuracy: the length within ½ ulp (it is `s` itself), each component within 2 ε of the
+/// exact unit vector (the precision table: the reciprocal's rounding and the product's,
+/// against [`ExactSqrt`]'s one rounding per component). Two divisions fewer than
+/// [`ExactSqrt`] per vector: the default of [`Shader`](crate::Shader).
+///
+/// ```
+/// use phong::{Normalizer, Reciprocal, Vec3};
+/// let (u, s) = <Reciprocal as Normalizer<f32>>::unit_and_length(Vec3::new(3.0_f32, 0.0, 4.0), 25.0);
+/// assert_eq!(s, 5.0);
+/// assert!((u.x - 0.6).abs() <= 2.0 * f32::EPSILON && (u.z - 0.8).abs() <= 2.0 * f32::EPSILON);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Reciprocal;
+
+impl<T: Real> Normalizer<T> for Reciprocal {
+    #[inline]
+    fn unit_and_length(v: Vec3<T>, x: T) -> (Vec3<T>, T) {
+        let s = x.sqrt();
+        (v * (T::ONE / s), s)
+    }
+
+    fn error() -> f64 {
+        figures::RECIPROCAL[column::<T>()] * T::EPSILON.to_f64()
+    }
+}
+
 /// The bit-level first guess of `1/√x` (the "fast inverse square root", error ≤ 3.4 %) refined
 /// by Newton's iteration `y ← y·(3/2 − x·y²/2)`: 2 steps for f32, 3 for f64. No square root and
 /// no division, only multiplications.

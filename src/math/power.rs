@@ -443,22 +443,19 @@ impl<T: Real> Power<T> for Schlick {
     }
 }
 
-/// `t^ν = 2^(ν·log₂ t)` with polynomial `log₂` and `exp2` of this crate's own design: no libm
-/// call, one division, about 30 operations.
+/// `t^ν` by [`Real::fast_pow`]: for f32 in f32 arithmetic only, `2^(ν·log₂ t)` with the
+/// crate's own polynomials and one division; for f64 the same as [`Exact`]. The default of
+/// [`Shader`](crate::Shader).
 ///
-/// - `ln(1 − h)` for `h ≤ 1 − √½` as `2·atanh(s)`, `s = −h/(2 − h)`, from the stable `h` (so a
-///   sharp highlight keeps its digits); otherwise `t = m·2^e` (`m` in `[√½, √2)`) and
-///   `ln t = e·ln 2 + 2·atanh((m − 1)/(m + 1))`. Both series, `2s(1 + s²/3 + s⁴/5 + s⁶/7 + s⁸/9)`,
-///   have `|s| ≤ 0.172`: truncation below `2·10⁻⁹` relative.
-/// - `2^y` for `y = ν·log₂ t ≤ 0`: `y = k + f`, `k = round(y)`, `|f| ≤ ½`, `2^f` by its
-///   Taylor polynomial of degree 7 (error below `10⁻⁹`), times `2^k` built from the exponent
-///   bits. Results below the type's smallest normal are returned as 0.
-///
-/// Accuracy (measured, the strategies table in [`precision`](crate::precision)): below
-/// `1.1·10⁻⁷` absolute in f32 for every ν — as accurate as [`Exact`] — and `5.5·10⁻⁹` in f64,
-/// where the polynomials' truncation, chosen for f32, dominates. Monotone in `t` only up to
-/// that error: between neighbouring f32 bases the result may fall by an ulp (the exhaustive
-/// sweep finds it at ν = 1; every other strategy is exactly monotone there).
+/// - `ln t` near the highlight's centre (`h ≤ 1 − √½`) from the stable `h` itself, as
+///   `2·atanh(−h/(2 − h))`, so a sharp highlight keeps its digits; below, from the bits of
+///   `t = m·2^k`. `2^y` for `y = ν·log₂ t` by a degree-7 polynomial and the exponent bits.
+/// - Against [`Exact`] in f32: the logarithm, the product and the exponential are rounded in
+///   f32 instead of once in f64, a few ε absolute instead of half an ulp (the strategies
+///   table in [`precision`](crate::precision) has the figures), for about half of the work:
+///   f32 lanes are twice as many per register, and one point's chain is shorter.
+/// - Results that would be subnormal are returned as 0; a subnormal `t` (only the
+///   [`Naive`] cosine can be one) is scaled before its logarithm.
 ///
 /// ```
 /// use phong::{Base, FastPow, Power};
@@ -466,82 +463,23 @@ impl<T: Real> Power<T> for Schlick {
 /// assert!((FastPow::pow(&nu, Base::from_cos(0.95_f32)) - 0.95_f32.powf(40.0)).abs() < 1e-6);
 /// assert_eq!(FastPow::pow(&nu, Base::from_cos(1.0_f32)), 1.0);
 /// assert_eq!(FastPow::pow(&nu, Base::from_cos(0.0_f32)), 0.0);
+/// let zero = <FastPow as Power<f32>>::prepare(0.0);
+/// assert_eq!(FastPow::pow(&zero, Base::from_cos(0.0_f32)), 1.0);          // 0⁰ = 1
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FastPow;
-
-/// `2·atanh(s)/s − 2 = 2(s²/3 + s⁴/5 + s⁶/7 + s⁸/9)` as a polynomial in `z = s²`, so that
-/// `ln((1 + s)/(1 − s)) = 2s + s·atanh_tail(s²)`.
-#[inline]
-fn atanh_tail<T: Real>(z: T) -> T {
-    let c = |x: f64| T::from_f64(x);
-    z * (c(2.0 / 3.0) + z * (c(2.0 / 5.0) + z * (c(2.0 / 7.0) + z * c(2.0 / 9.0))))
-}
-
-/// `(ln 2)^k / k!` for `k = 1..=7`: the Taylor coefficients of `2^f = e^(f·ln 2)`.
-const EXP2_TAYLOR: [f64; 7] = [
-    core::f64::consts::LN_2,
-    0.240_226_506_959_100_7,
-    0.055_504_108_664_821_576,
-    0.009_618_129_107_628_477,
-    0.001_333_355_814_642_844_1,
-    0.000_154_035_303_933_816_06,
-    1.525_273_380_405_983_8e-5,
-];
-
-/// `2^f` for `|f| ≤ ½`: Taylor series of `e^(f·ln 2)` to degree 7 (truncation below `10⁻⁹`),
-/// in Horner form.
-#[inline]
-fn exp2_unit<T: Real>(f: T) -> T {
-    EXP2_TAYLOR
-        .iter()
-        .rev()
-        .fold(T::ZERO, |acc, &c| (acc + T::from_f64(c)) * f)
-        + T::ONE
-}
 
 impl<T: Real> Power<T> for FastPow {
     type Prepared = T;
 
     #[inline]
     fn prepare(exponent: T) -> T {
-        exponent * T::from_f64(core::f64::consts::LOG2_E)
+        exponent
     }
 
     #[inline]
-    #[expect(
-        clippy::cast_possible_truncation,
-        reason = "y is limited to the exponent range first"
-    )]
-    fn pow(nu_log2e: &T, base: Base<T>) -> T {
-        // Straight-line code: every case is a select, so a loop over lanes vectorises.
-        let h = base.one_minus_cos;
-        // Both arms of the logarithm are s = num/den; selecting num and den first keeps one
-        // division: near t = 1, s = −h/(2 − h) from the stable h; below, t = m·2^e and
-        // s = (m − 1)/(m + 1). (t = 0 splits into a finite garbage logarithm, selected away.)
-        let near = h <= T::from_f64(1.0 - core::f64::consts::FRAC_1_SQRT_2);
-        let (m, e) = base.cos.split_exponent();
-        let (num, den, e) = if near {
-            (h, h - T::TWO, 0)
-        } else {
-            (m - T::ONE, m + T::ONE, e)
-        };
-        let s = num / den; // |s| ≤ 0.172
-        let ln_t =
-            T::from_f64(f64::from(e) * core::f64::consts::LN_2) + s * (T::TWO + atanh_tail(s * s));
-        let y = *nu_log2e * ln_t; // log₂(t^ν) = ν·log₂e·ln t ≤ 0
-        let lowest = T::from_f64(f64::from(T::MIN_EXP - 1));
-        // k = round(y) for y in [MIN_EXP − 1, 0]: the cast truncates the non-negative −y + ½;
-        // y is limited to that range first so that 2^k is a normal number.
-        let yc = y.clamp(lowest, T::ZERO);
-        let k = -((T::HALF - yc).to_f64() as i32);
-        let p = (exp2_unit(yc - T::from_f64(f64::from(k))).times_pow2(k)).min(T::ONE);
-        let p = if y >= lowest && base.cos > T::ZERO {
-            p
-        } else {
-            T::ZERO // t = 0 (ln t = −∞), or a result below MIN_POSITIVE
-        };
-        if *nu_log2e == T::ZERO { T::ONE } else { p }
+    fn pow(nu: &T, base: Base<T>) -> T {
+        T::fast_pow(base.cos, base.one_minus_cos, *nu)
     }
 
     fn error(exponent: T) -> f64 {

@@ -102,6 +102,15 @@ pub trait Real:
     /// (also at `h = 1`), 0 where the result would be subnormal, never above 1. Branch-free.
     /// The core of [`Exact`](crate::Exact).
     fn one_minus_pow(self, nu: Self) -> Self;
+    /// `t^ν` for the base `t = cos` with `h = one_minus_cos` (both in `[0, 1]`, `t + h = 1`
+    /// up to one rounding) and `ν ≥ 0`, the fast form: for f32 in f32 arithmetic only
+    /// (polynomials of the crate's own, one division, no f64), for f64 the same as
+    /// [`one_minus_pow`](Self::one_minus_pow). 1 for `ν = 0`, 0 for `t = 0` with `ν > 0` and
+    /// where the result would be subnormal, never above 1. Branch-free. The core of
+    /// [`FastPow`](crate::FastPow).
+    ///
+    /// Accuracy: the strategies table of [`precision`](crate::precision) (`FastPow`).
+    fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self) -> Self;
     /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
     /// error ≤ 3.5 %): the exponent halved and negated by one integer subtraction
     /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
@@ -166,7 +175,7 @@ pub trait Real:
 /// for `exp`, `ln_1p` and `one_minus_pow`, to the crate's own branch-free [`elementary`](crate::elementary) code).
 macro_rules! forward_to_libm {
     ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, powf: $pow:path,
-     exp: $exp:path, ln_1p: $ln1p:path, one_minus_pow: $omp:path) => {
+     exp: $exp:path, ln_1p: $ln1p:path, one_minus_pow: $omp:path, fast_pow: $fast:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -227,6 +236,10 @@ macro_rules! forward_to_libm {
                 $omp(self, nu)
             }
             #[inline]
+            fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self) -> Self {
+                $fast(cos, one_minus_cos, nu)
+            }
+            #[inline]
             fn inv_sqrt_seed(self) -> Self {
                 <$t>::from_bits(($magic as $bits).wrapping_sub(self.to_bits() >> 1))
             }
@@ -265,10 +278,12 @@ macro_rules! forward_to_libm {
 
 forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, powf: libm::powf,
     exp: crate::math::elementary::exp_f32, ln_1p: crate::math::elementary::ln_1p_f32,
-    one_minus_pow: crate::math::elementary::one_minus_pow_f32);
+    one_minus_pow: crate::math::elementary::one_minus_pow_f32,
+    fast_pow: crate::math::elementary::pow_f32);
 forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, powf: libm::pow,
     exp: crate::math::elementary::exp_f64, ln_1p: crate::math::elementary::ln_1p_f64,
-    one_minus_pow: crate::math::elementary::one_minus_pow_f64);
+    one_minus_pow: crate::math::elementary::one_minus_pow_f64,
+    fast_pow: crate::math::elementary::pow_f64);
 
 #[cfg(test)]
 mod tests {

@@ -288,11 +288,12 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     }
 }
 
-/// `S`: the evaluator's figure for `T`, the larger of the page's random-scene and hard-case
-/// rows.
+/// `S`: the evaluator's figure for `T` with the exact knobs, the larger of the page's
+/// random-scene and hard-case rows for the reference grade (another normaliser enters through
+/// `k`, another power through its own error).
 fn evaluator_figure<T: Real>() -> f64 {
     let col = column::<T>();
-    figures::SHADE_RANDOM[col].max(figures::SHADE_HARD[col])
+    figures::REFERENCE_RANDOM[col].max(figures::REFERENCE_HARD[col])
 }
 
 /// `k`: how much larger the normaliser `R`'s direction error is than the exact one's (at
@@ -304,8 +305,8 @@ fn normaliser_factor<T: Real, R: Normalizer<T>>() -> f64 {
 /// The highlight table's figure (in ε) at the next tabulated ν; beyond the last row it grows
 /// like `√ν` (stable) or `ν` (naive), as the page derives.
 fn highlight(form: crate::Highlight, nu: f64) -> f64 {
-    let column = |row: &[f64; 3]| match form {
-        crate::Highlight::Stable => row[0],
+    let column = |row: &[f64; 4]| match form {
+        crate::Highlight::Stable => row[0].max(row[3]),
         crate::Highlight::Naive => row[1].max(row[2]),
     };
     let rows = &figures::HIGHLIGHT;

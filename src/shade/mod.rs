@@ -21,4 +21,4 @@ mod shader;
 
 pub use selection::{FromData, Selection};
 pub(crate) use shader::Bound;
-pub use shader::Shader;
+pub use shader::{Reference, Shader};

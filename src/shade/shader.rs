@@ -2,8 +2,8 @@
 
 use super::kernel::{Batch, One};
 use super::selection::{FromData, Plan, Selection};
-use crate::math::normalizer::{ExactSqrt, Normalizer};
-use crate::math::power::{Exact, Power};
+use crate::math::normalizer::{ExactSqrt, Normalizer, Reciprocal};
+use crate::math::power::{Exact, FastPow, Power};
 use crate::model::error::{Error, Field, Problem};
 use crate::{Effects, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 use core::marker::PhantomData;
@@ -47,6 +47,10 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
     }
 }
 
+/// A [`Shader`] at the reference grade ([`Shader::reference`]): [`Exact`] power, [`ExactSqrt`]
+/// normalisation, terms `E`.
+pub type Reference<'a, T, const N: usize, E = FromData> = Shader<'a, T, N, Exact, ExactSqrt, E>;
+
 /// A [`Material`] bound to a [`Scene`], with every knob of the evaluation chosen by type:
 /// [`shade`](Self::shade) shades one point, [`shade_batch`](Self::shade_batch) a buffer of
 /// them with the same bits.
@@ -85,8 +89,8 @@ pub struct Shader<
     'a,
     T: Real,
     const N: usize,
-    P: Power<T> = Exact,
-    R: Normalizer<T> = ExactSqrt,
+    P: Power<T> = FastPow,
+    R: Normalizer<T> = Reciprocal,
     E: Selection = FromData,
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
@@ -121,7 +125,7 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 shininess: material.shininess(),
                 model,
                 data,
-                nu: Exact::prepare(material.shininess()),
+                nu: FastPow::prepare(material.shininess()),
             },
             plan: FromData::plan(data, model),
             knobs: PhantomData,
@@ -141,6 +145,33 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             plan: self.plan,
             knobs: PhantomData,
         }
+    }
+
+    /// The same binding at the **reference grade**: [`Exact`] power and [`ExactSqrt`]
+    /// normalisation, the crate's most accurate knobs, for test suites that use phong as their
+    /// reference ([`Reference`]). The terms `E` are kept.
+    ///
+    /// It costs about a quarter more time than the default in a batch and per call (the
+    /// default's figures and the reference grade's are both rows of the precision table in
+    /// [`precision`](crate::precision); `BENCHMARKS.md` in the repository has the times).
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 1.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 40.0)?;
+    /// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, -1.0, 1.0));
+    /// let fast = scene.shader(&m).shade(p, n, eye)[0];
+    /// let reference = scene.shader(&m).reference().shade(p, n, eye)[0];
+    /// // Both within their precision-table rows of the exact 0.5·cos 45° + 0.5 = 0.853553…
+    /// let exact = 0.5 * core::f64::consts::FRAC_1_SQRT_2 + 0.5;
+    /// assert!((f64::from(reference) - exact).abs() < 2e-7);
+    /// assert!((f64::from(fast) - exact).abs() < 4e-7);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn reference(self) -> Reference<'a, T, N, E> {
+        self.power::<Exact>().normalizer::<ExactSqrt>()
     }
 
     /// The same binding with the normalisation strategy `Q` (for example

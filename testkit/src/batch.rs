@@ -6,8 +6,8 @@
 use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
-    IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Real, Scene, Schlick, Selection,
-    Shader, Spectrum, Table, Terms, Vec3,
+    IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal, Scene,
+    Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3,
 };
 use proptest::prelude::*;
 
@@ -70,27 +70,24 @@ pub fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: 
 }
 
 /// Every power strategy and normaliser with the selection `E`.
-pub fn every_strategy<T: Real, const N: usize, E: Selection>(
-    base: Shader<'_, T, N, Exact, ExactSqrt, E>,
+pub fn every_strategy<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
+    base: Shader<'_, T, N, P, R, E>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
     eye: Vec3<T>,
 ) -> Result<(), TestCaseError> {
     macro_rules! each {
         ($($name:literal: $p:ty),* $(,)?) => {$(
-            batch_matches(concat!($name, " + ExactSqrt"), &base.power::<$p>(), points, normals, eye)?;
-            batch_matches(
-                concat!($name, " + FastInvSqrt"),
-                &base.power::<$p>().normalizer::<FastInvSqrt>(),
-                points,
-                normals,
-                eye,
-            )?;
+            let p = base.power::<$p>();
+            batch_matches(concat!($name, " + Reciprocal"), &p.normalizer::<Reciprocal>(), points, normals, eye)?;
+            batch_matches(concat!($name, " + ExactSqrt"), &p.normalizer::<ExactSqrt>(), points, normals, eye)?;
+            batch_matches(concat!($name, " + FastInvSqrt"), &p.normalizer::<FastInvSqrt>(), points, normals, eye)?;
         )*};
     }
     each!(
         "Exact": Exact,
         "Naive<Exact>": Naive<Exact>,
+        "Naive<FastPow>": Naive<FastPow>,
         "FastPow": FastPow,
         "Schlick": Schlick,
         "IntegerPower": IntegerPower,

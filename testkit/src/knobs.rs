@@ -7,7 +7,8 @@
 //! `phong_testkit::for_each_power!(…)` (they are exported at the kit's root). The `no_std`
 //! no-panic check cannot link the kit and includes this one file with `#[path]`.
 
-/// Every power strategy (the `Table` sizes the docs measure, and `Naive` over the default).
+/// Every power strategy (the `Table` sizes the docs measure, and `Naive` over the default and
+/// over the reference grade's power).
 #[macro_export]
 macro_rules! for_each_power {
     ($m:ident $(, $extra:tt)*) => {
@@ -18,6 +19,7 @@ macro_rules! for_each_power {
         $m!(::phong::Table<1024>, "Table<1024>" $(, $extra)*);
         $m!(::phong::Schlick, "Schlick" $(, $extra)*);
         $m!(::phong::Powf, "Powf" $(, $extra)*);
+        $m!(::phong::Naive<::phong::FastPow>, "Naive<FastPow>" $(, $extra)*);
         $m!(::phong::Naive<::phong::Exact>, "Naive<Exact>" $(, $extra)*);
     };
 }
@@ -26,6 +28,7 @@ macro_rules! for_each_power {
 #[macro_export]
 macro_rules! for_each_normalizer {
     ($m:ident $(, $extra:tt)*) => {
+        $m!(::phong::Reciprocal, "Reciprocal" $(, $extra)*);
         $m!(::phong::ExactSqrt, "ExactSqrt" $(, $extra)*);
         $m!(::phong::FastInvSqrt, "FastInvSqrt" $(, $extra)*);
     };
@@ -74,7 +77,7 @@ macro_rules! for_each_power_and_normalizer {
     reason = "used by the benches and the accuracy example only"
 )]
 pub fn knob_name(power: &str, normalizer: &str) -> String {
-    if normalizer == "ExactSqrt" {
+    if normalizer == "Reciprocal" {
         power.to_owned()
     } else {
         format!("{power}+{normalizer}")

@@ -210,16 +210,26 @@ impl Case {
         self.lights.iter().map(LightSpec::build).collect()
     }
 
-    /// Shades the case in `T`.
+    /// Shades the case in `T` with the default knobs (`Scene::shade`).
     pub fn shade<T: Real>(&self) -> [f64; 3] {
+        self.shade_by::<T>(false)
+    }
+
+    /// Shades the case in `T` at the reference grade (`Shader::reference`).
+    pub fn shade_reference<T: Real>(&self) -> [f64; 3] {
+        self.shade_by::<T>(true)
+    }
+
+    fn shade_by<T: Real>(&self, reference: bool) -> [f64; 3] {
         let lights = self.lights::<T>();
         let scene = Scene::new(sp(self.ambient), &lights).unwrap();
-        sp64(scene.shade(
-            &self.material.build(),
-            v(self.point),
-            v(self.normal),
-            v(self.eye),
-        ))
+        let material = self.material.build();
+        let (p, n, e) = (v(self.point), v(self.normal), v(self.eye));
+        sp64(if reference {
+            scene.shader(&material).reference().shade(p, n, e)
+        } else {
+            scene.shade(&material, p, n, e)
+        })
     }
 }
 

@@ -1,0 +1,300 @@
+//! One-process ratios: phong and the glam peers alternating in one process, median of
+//! [`ROUNDS`] rounds, so every ratio compares figures taken milliseconds apart (`BENCHMARKS.md`,
+//! "One-process ratios"). criterion (`benches/shade.rs`) measures each benchmark for seconds
+//! on its own; on a shared machine the ratio of two such figures moves by ±30 %, the ratio of
+//! two alternating medians by a few per cent.
+//!
+//! `cargo bench --bench ratios` (all groups), `cargo bench --bench ratios -- box` (groups whose
+//! name contains `box`), `-- --strategies` adds every power strategy and normaliser on `box`.
+//! For AVX2: `RUSTFLAGS="-C target-cpu=x86-64-v3" cargo bench --bench ratios`.
+//!
+//! Workloads as in `benches/shade.rs` (`phong_testkit::workloads`): f32 RGB, one attenuated
+//! point light, ν = 40 unless the name says otherwise. Forms, for phong and each peer:
+//! - *per call*: each input through `black_box` (opaque to the optimiser, as a rasteriser's
+//!   fragment shader calls it);
+//! - *loop*: a plain loop over the slices into an output slice (the compiler may inline and
+//!   vectorise the body);
+//! - phong's `shade_batch`.
+//!
+//! Peers (`benches/common/peer.rs`): *slice*, over the scene's light slice; *single*, one fixed
+//! light with its body written out (only for one light).
+
+use phong::{Attenuation, Light, Material, Normalizer, Power, Scene, Spectrum, Vec3};
+use phong_testkit::workloads::*;
+use std::hint::black_box;
+use std::time::Instant;
+
+#[path = "common/peer.rs"]
+mod peer;
+#[path = "common/setup.rs"]
+mod setup;
+use setup::{g3, setup, v3};
+
+/// Rounds per group: each round runs every contender once, in turn.
+const ROUNDS: usize = 41;
+/// Passes over the workload per timed sample (a pass is 4096 points, 0.1–3 ms).
+const PASSES: usize = 4;
+
+/// A named pass over the workload.
+type Pass<'a> = (String, Box<dyn FnMut() + 'a>);
+
+/// The median ns per point of each pass, measured alternately.
+fn medians(passes: &mut [Pass<'_>]) -> Vec<f64> {
+    for (_, run) in passes.iter_mut() {
+        run(); // warm-up
+    }
+    let mut samples = vec![Vec::with_capacity(ROUNDS); passes.len()];
+    for _ in 0..ROUNDS {
+        for ((_, run), s) in passes.iter_mut().zip(&mut samples) {
+            let start = Instant::now();
+            for _ in 0..PASSES {
+                run();
+            }
+            s.push(start.elapsed().as_secs_f64() * 1e9 / (PASSES * POINTS) as f64);
+        }
+    }
+    samples
+        .into_iter()
+        .map(|mut s| {
+            s.sort_by(f64::total_cmp);
+            s[ROUNDS / 2]
+        })
+        .collect()
+}
+
+/// Measures `passes` and prints one table: ns per point and the ratio to each of the peers
+/// named in `against`.
+fn report(group: &str, passes: &mut [Pass<'_>], against: &[&str]) {
+    let ns = medians(passes);
+    let names: Vec<&str> = passes.iter().map(|(n, _)| n.as_str()).collect();
+    let at = |name: &str| names.iter().position(|n| *n == name).map(|i| ns[i]);
+    println!("\n#### {group}\n");
+    print!("| form | ns / point |");
+    for a in against {
+        print!(" / {a} |");
+    }
+    println!();
+    println!("|{}", " --- |".repeat(2 + against.len()));
+    for (name, t) in names.iter().zip(&ns) {
+        print!("| {name} | {t:.1} |");
+        for a in against {
+            match at(a) {
+                Some(base) => print!(" {:.2}× |", t / base),
+                None => print!(" |"),
+            }
+        }
+        println!();
+    }
+}
+
+/// `$body` (an expression in `$p`, `$n`) per call, each input through `black_box`, and as a
+/// plain loop over the slices into an output slice: the passes `{name}, per call` and
+/// `{name}, loop`. A macro, not a generic function over a closure: the body is then written
+/// out in each loop, as a user writes it, and LLVM inlines it into both (given one closure
+/// called from two places, it kept one out-of-line copy, and the loop no longer vectorised).
+macro_rules! two_forms {
+    ($name:expr, $pts:expr, $nrm:expr, $zero:expr, |$p:ident, $n:ident| $body:expr) => {{
+        let (p1, n1) = ($pts.to_vec(), $nrm.to_vec());
+        let (p2, n2) = ($pts.to_vec(), $nrm.to_vec());
+        let mut out = vec![$zero; p2.len()];
+        let per_call: Pass<'_> = (
+            format!("{}, per call", $name),
+            Box::new(move || {
+                for (&$p, &$n) in p1.iter().zip(&n1) {
+                    let ($p, $n) = (black_box($p), black_box($n));
+                    black_box($body);
+                }
+            }),
+        );
+        let looped: Pass<'_> = (
+            format!("{}, loop", $name),
+            Box::new(move || {
+                for ((o, &$p), &$n) in out.iter_mut().zip(black_box(&p2)).zip(black_box(&n2)) {
+                    *o = $body;
+                }
+                black_box(&mut out);
+            }),
+        );
+        [per_call, looped]
+    }};
+}
+
+/// The f32 peer passes: the light-slice peer and, for one light, the single-light peer, each
+/// per call and as a loop.
+fn peer_passes<'a>(
+    w: &'a Workload,
+    lights: &'a [(glam::Vec3, glam::Vec3)],
+    m: &'a peer::Material<glam::Vec3, f32>,
+) -> Vec<Pass<'a>> {
+    let (pts, nrm) = (g3(&w.points), g3(&w.normals));
+    let (ia, eye) = (glam::Vec3::from(IA), glam::Vec3::from(EYE));
+    let zero = glam::Vec3::ZERO;
+    let mut passes = Vec::from(two_forms!("peer slice", pts, nrm, zero, |p, n| {
+        peer::shade::<true, true, true, true>(ia, lights, m, C, p, n, eye)
+    }));
+    if let [light] = lights {
+        let light = *light;
+        passes.extend(two_forms!("peer single", pts, nrm, zero, |p, n| {
+            peer::single(ia, light, m, C, p, n, eye)
+        }));
+    }
+    passes
+}
+
+/// `shader` per call, in a plain loop and batched, named `{prefix}shade…`.
+fn shader_passes<'a, T: phong::Real, P: Power<T> + 'a, R: Normalizer<T> + 'a>(
+    prefix: &str,
+    shader: phong::Shader<'a, T, 3, P, R>,
+    pts: Vec<Vec3<T>>,
+    nrm: Vec<Vec3<T>>,
+    eye: Vec3<T>,
+) -> Vec<Pass<'a>> {
+    let mut passes = Vec::from(two_forms!(
+        format!("{prefix}shade"),
+        pts,
+        nrm,
+        Spectrum::ZERO,
+        |p, n| shader.shade(p, n, eye)
+    ));
+    let mut out = vec![Spectrum::ZERO; pts.len()];
+    passes.push((
+        format!("{prefix}shade_batch"),
+        Box::new(move || {
+            shader
+                .shade_batch(black_box(&pts), black_box(&nrm), eye, &mut out)
+                .unwrap();
+            black_box(&mut out);
+        }),
+    ));
+    passes
+}
+
+/// The peer passes every ratio is taken against (the single-light ones only for one light).
+const PEERS: [&str; 4] = [
+    "peer slice, per call",
+    "peer slice, loop",
+    "peer single, per call",
+    "peer single, loop",
+];
+
+fn group(name: &str, w: &Workload, count: usize, strategies: bool) {
+    let s = setup(count, w.nu);
+    let scene = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
+    let mut passes = peer_passes(w, &s.peer_lights, &s.peer_material);
+    let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
+    let (scene_ref, m) = (&scene, &s.material);
+    let [per_call, _] = two_forms!("scene.shade", pts, nrm, Spectrum::ZERO, |p, n| scene_ref
+        .shade(m, p, n, eye));
+    passes.push(per_call);
+    let shader = scene.shader(&s.material);
+    passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
+    let reference = shader.reference();
+    passes.extend(shader_passes(
+        "reference: ",
+        reference,
+        pts.clone(),
+        nrm.clone(),
+        eye,
+    ));
+    if strategies {
+        macro_rules! knob {
+            ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
+                let prefix = format!("{}: ", phong_testkit::knobs::knob_name($pname, $rname));
+                let knobbed = shader.power::<$p>().normalizer::<$r>();
+                passes.extend(shader_passes(
+                    &prefix,
+                    knobbed,
+                    pts.clone(),
+                    nrm.clone(),
+                    eye,
+                ));
+            };
+        }
+        use phong_testkit::for_each_power_and_normalizer;
+        for_each_power_and_normalizer!(knob);
+    }
+    let against: Vec<&str> = PEERS
+        .iter()
+        .copied()
+        .filter(|p| count == 1 || p.contains("slice"))
+        .collect();
+    report(name, &mut passes, &against);
+}
+
+/// f64 on `box`: the f64 peers against phong's default shader and the reference grade.
+fn group_f64(w: &Workload) {
+    let d3 = |a: [f32; 3]| Vec3::new(a[0].into(), a[1].into(), a[2].into());
+    let dv = |a: [f32; 3]| glam::DVec3::new(a[0].into(), a[1].into(), a[2].into());
+    let position = light_positions(1)[0];
+    let clamped = Attenuation::clamped(C[0].into(), C[1].into(), C[2].into()).unwrap();
+    let lights =
+        [Light::point(d3(position), Spectrum::splat(f64::from(INTENSITY)), clamped).unwrap()];
+    let scene = Scene::new(Spectrum::from(IA.map(f64::from)), &lights).unwrap();
+    let m = Material::new(
+        RA.map(f64::from).into(),
+        RD.map(f64::from).into(),
+        RW.map(f64::from).into(),
+        f64::from(w.nu),
+    )
+    .unwrap();
+    let shader = scene.shader(&m);
+    let pts: Vec<Vec3<f64>> = w.points.iter().map(|&p| d3(p)).collect();
+    let nrm: Vec<Vec3<f64>> = w.normals.iter().map(|&p| d3(p)).collect();
+    let gp: Vec<glam::DVec3> = w.points.iter().map(|&p| dv(p)).collect();
+    let gn: Vec<glam::DVec3> = w.normals.iter().map(|&p| dv(p)).collect();
+    let peer_light = (dv(position), glam::DVec3::splat(f64::from(INTENSITY)));
+    let pm = peer::Material {
+        ambient: dv(RA),
+        diffuse: dv(RD),
+        specular: dv(RW),
+        shininess: f64::from(w.nu),
+    };
+    let (pm, cc, gia, geye) = (&pm, C.map(f64::from), dv(IA), dv(EYE));
+    let slice_lights = [peer_light];
+    let lights_ref = &slice_lights;
+    let zero = glam::DVec3::ZERO;
+    let mut passes = Vec::from(two_forms!("peer slice", gp, gn, zero, |p, n| {
+        peer::shade64::<true, true, true, true>(gia, lights_ref, pm, cc, p, n, geye)
+    }));
+    passes.extend(two_forms!("peer single", gp, gn, zero, |p, n| {
+        peer::single64(gia, peer_light, pm, cc, p, n, geye)
+    }));
+    let eye = d3(EYE);
+    passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
+    passes.extend(shader_passes(
+        "reference: ",
+        shader.reference(),
+        pts,
+        nrm,
+        eye,
+    ));
+    report("f64, box, 1 light", &mut passes, &PEERS);
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    let strategies = args.iter().any(|a| a == "--strategies");
+    let filter: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
+    let wanted = |name: &str| filter.is_empty() || filter.iter().any(|f| name.contains(f.as_str()));
+    println!(
+        "One-process ratios: median of {ROUNDS} alternating rounds, {PASSES} passes of {POINTS} points each."
+    );
+    let boxed = random_box("box", 40.0);
+    for (name, w, count) in [
+        ("sphere, 1 light", sphere(), 1),
+        ("box, 1 light", random_box("box", 40.0), 1),
+        ("box_sharp, 1 light", random_box("box_sharp", 1000.0), 1),
+        ("box, 4 lights", random_box("box", 40.0), 4),
+        ("box, 16 lights", random_box("box", 40.0), 16),
+    ] {
+        if wanted(name) {
+            group(name, &w, count, strategies && name == "box, 1 light");
+        }
+    }
+    if wanted("f64, box, 1 light") {
+        group_f64(&boxed);
+    }
+}
