@@ -127,45 +127,53 @@ mod check {
             24.0,
         )
         .unwrap();
-        let leds: [_; LEDS] = core::array::from_fn(scene::led);
-        let mut sink = 0.0f32;
-        let empty = counter.tenths(|| {
-            for &(pt, n) in &leds {
-                sink += black_box((pt, n)).0.x;
-            }
-        });
-        let per_led = |tenths: u64| {
-            let x10 = tenths.saturating_sub(empty) / LEDS as u64;
-            (x10 / 10, x10 % 10)
+        // The LEDs that face the cost light (n·(light − p) > 0) first, then those that face
+        // away: the two cost apart (a light behind the surface is skipped after n·r). One
+        // array, partitioned, so that the M0's 16 KiB of RAM hold every copy.
+        let light_at = scene::moving_light(5);
+        let faces = |&(pt, n): &(phong::Vec3<f32>, phong::Vec3<f32>)| n.dot(light_at - pt) > 0.0;
+        let mut leds: [_; LEDS] = core::array::from_fn(scene::led);
+        leds.sort_unstable_by_key(|l| !faces(l));
+        let k = leds.iter().filter(|l| faces(l)).count();
+        let (facing, away) = leds.split_at(k);
+        let report = |what: &str, (tenths, count): (u64, usize)| {
+            let x10 = tenths / count.max(1) as u64;
+            say!(
+                "cost: {}.{} instructions per shaded LED {} [{} LEDs]",
+                x10 / 10,
+                x10 % 10,
+                what,
+                count
+            );
         };
-        let report = |what: &str, tenths: u64| {
-            let (i, f) = per_led(tenths);
-            say!("cost: {}.{} instructions per shaded LED {}", i, f, what);
+        let shade_f32 = |pt, n| {
+            cost_scene
+                .shader(&m)
+                .effects::<DiffuseSpecular>()
+                .shade(pt, n, scene::EYE)[0]
+                .to_bits()
         };
-        let t = counter.tenths(|| {
-            for &(pt, n) in &leds {
-                let (pt, n) = black_box((pt, n));
-                sink += cost_scene
-                    .shader(&m)
-                    .effects::<DiffuseSpecular>()
-                    .shade(pt, n, scene::EYE)[0];
-            }
-        });
-        report("(one point light, diffuse + specular, f32)", t);
+        report(
+            "(one point light, diffuse + specular, f32)",
+            net(&counter, &leds, shade_f32),
+        );
+        report("(f32, facing the light)", net(&counter, facing, shade_f32));
+        report("(f32, facing away)", net(&counter, away, shade_f32));
 
         // The same scene with each power strategy (through a bound Shader, run-time selection).
         macro_rules! strategy {
             ($name:literal, $shader:expr) => {{
                 let shader = $shader;
-                let t = counter.tenths(|| {
-                    for &(pt, n) in &leds {
-                        let (pt, n) = black_box((pt, n));
-                        sink += shader.shade(pt, n, scene::EYE)[0];
-                    }
+                let t = net(&counter, &leds, |pt, n| {
+                    shader.shade(pt, n, scene::EYE)[0].to_bits()
                 });
                 report(concat!("with ", $name, " (Shader)"), t);
             }};
         }
+        strategy!(
+            "the reference grade",
+            cost_scene.shader(&m).reference()
+        );
         strategy!("Exact", cost_scene.shader(&m).power::<phong::Exact>());
         strategy!("FastPow", cost_scene.shader(&m).power::<phong::FastPow>());
         strategy!(
@@ -179,20 +187,17 @@ mod check {
         strategy!("Schlick", cost_scene.shader(&m).power::<phong::Schlick>());
         strategy!("Powf", cost_scene.shader(&m).power::<phong::Powf>());
         strategy!(
-            "DiffuseSpecular + FastPow (fixed set)",
-            cost_scene
-                .shader(&m)
-                .effects::<DiffuseSpecular>()
-                .power::<phong::FastPow>()
+            "DiffuseSpecular (fixed set)",
+            cost_scene.shader(&m).effects::<DiffuseSpecular>()
         );
         strategy!(
-            "FastPow + FastInvSqrt",
-            cost_scene
-                .shader(&m)
-                .power::<phong::FastPow>()
-                .normalizer::<phong::FastInvSqrt>()
+            "ExactSqrt",
+            cost_scene.shader(&m).normalizer::<phong::ExactSqrt>()
         );
-        black_box(sink);
+        strategy!(
+            "FastInvSqrt",
+            cost_scene.shader(&m).normalizer::<phong::FastInvSqrt>()
+        );
 
         // The same scene in f64, for the docs' "what f64 costs" figure.
         let light64 = light.map(Light::<f64, 3>::from);
@@ -200,17 +205,14 @@ mod check {
         let m64 = Material::<f64, 3>::from(m);
         let leds64 = leds.map(|(pt, n)| (pt.into(), n.into()));
         let eye64 = scene::EYE.into();
-        let mut sink64 = 0.0f64;
-        let t = counter.tenths(|| {
-            for &(pt, n) in &leds64 {
-                let (pt, n) = black_box((pt, n));
-                sink64 += scene64
-                    .shader(&m64)
-                    .effects::<DiffuseSpecular>()
-                    .shade(pt, n, eye64)[0];
-            }
+        let t = net(&counter, &leds64, |pt, n| {
+            let out = scene64
+                .shader(&m64)
+                .effects::<DiffuseSpecular>()
+                .shade(pt, n, eye64)[0];
+            // The high word: an integer fold of the result, as every measured loop does.
+            (out.to_bits() >> 32) as u32
         });
-        black_box(sink64);
         report("(the same in f64)", t);
 
         // The same scene in fixed point: bound once (as per frame), then integers per LED.
@@ -222,16 +224,32 @@ mod check {
             ));
         });
         let shader = bound.unwrap().unwrap().effects::<DiffuseSpecular>();
-        let fixed_leds = scene::fixed_leds();
         let eye = fixed::Point::new(scene::EYE).unwrap();
-        let mut sink_fixed = 0u32;
-        let t = counter.tenths(|| {
-            for &(pt, n) in &fixed_leds {
-                let (pt, n) = black_box((pt, n));
-                sink_fixed = sink_fixed.wrapping_add(shader.shade(pt, n, eye)[0]);
-            }
+        // The same LEDs in the same order (facing first), in fixed point.
+        let fixed_leds: [_; LEDS] = core::array::from_fn(|i| {
+            let (p, n) = leds[i];
+            (fixed::Point::new(p).unwrap(), fixed::Direction::new(n).unwrap())
         });
-        report("(the same in fixed point)", t);
+        let (fixed_facing, fixed_away) = fixed_leds.split_at(k);
+        let shade_fixed = |pt, n| shader.shade(pt, n, eye)[0];
+        report(
+            "(the same in fixed point)",
+            net(&counter, &fixed_leds, shade_fixed),
+        );
+        report(
+            "(fixed point, facing the light)",
+            net(&counter, fixed_facing, shade_fixed),
+        );
+        report(
+            "(fixed point, facing away)",
+            net(&counter, fixed_away, shade_fixed),
+        );
+        let output = fixed::Output::new(&scene::output()).unwrap();
+        let encode = |pt, n| u32::from(output.encode(shader.shade(pt, n, eye))[0]);
+        report(
+            "(fixed point, facing the light, with the output step)",
+            net(&counter, fixed_facing, encode),
+        );
         say!(
             "cost: {} instructions to bind the fixed-point shader (once per frame)",
             t_bind / 10
@@ -241,22 +259,79 @@ mod check {
         let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
         let shader = fixed::Shader::<3, 2>::new(&ring, &scene::material()).unwrap();
         let out = fixed::Output::new(&scene::output()).unwrap();
-        let mut sink8 = 0u8;
-        let t = counter.tenths(|| {
-            for &(pt, n) in &fixed_leds {
-                let (pt, n) = black_box((pt, n));
-                sink8 = sink8.wrapping_add(out.encode(shader.shade(pt, n, eye))[0]);
-            }
+        let t = net(&counter, &fixed_leds, |pt, n| {
+            u32::from(out.encode(shader.shade(pt, n, eye))[0])
         });
         report(
             "(the ring: two lights, attenuation, ambient, output step; fixed point)",
             t,
         );
-        black_box((sink_fixed, sink8));
 
-        let ok = mismatches == 0;
+        let ok = mismatches == 0 && baseline_is_linear(&counter, &leds);
         say!("{}", if ok { "PASS" } else { "FAIL" });
         platform::exit(ok)
+    }
+
+    /// The loop every cost is measured in: each input through `black_box`, the result folded
+    /// into an integer (integer work only: an f32 addition is a software routine on the M0 and
+    /// RV32IMC, which would blur the figure).
+    #[inline(always)]
+    fn fold<P: Copy, N: Copy>(leds: &[(P, N)], shade: &impl Fn(P, N) -> u32) -> u32 {
+        let mut sink = 0u32;
+        // The length is opaque: no loop is specialised for a known LED count.
+        for &(pt, n) in black_box(leds) {
+            let (pt, n) = black_box((pt, n));
+            sink ^= shade(pt, n);
+        }
+        sink
+    }
+
+    /// Instructions (in tenths) spent by `shade` over `leds`, net of the same loop with an
+    /// integer-only body that returns a constant, and the LED count.
+    fn net<P: Copy, N: Copy>(
+        counter: &Counter,
+        leds: &[(P, N)],
+        shade: impl Fn(P, N) -> u32,
+    ) -> (u64, usize) {
+        let t = counter.tenths(|| {
+            black_box(fold(leds, &shade));
+        });
+        let empty = counter.tenths(|| {
+            black_box(fold(leds, &|_, _| black_box(0u32)));
+        });
+        (t.saturating_sub(empty), leds.len())
+    }
+
+    /// The baseline loop is what it should be: its cost is linear in the LED count (20 more
+    /// LEDs cost the same from 20 to 40 as from 40 to 60, within 2 instructions and twice the
+    /// counter's resolution: the loop is the same integer-only code whatever the count), so
+    /// that subtracting it removes the loop and nothing else; the per-LED slope is reported.
+    fn baseline_is_linear(counter: &Counter, leds: &[(phong::Vec3<f32>, phong::Vec3<f32>)]) -> bool {
+        let loop_cost = |l: &[(phong::Vec3<f32>, phong::Vec3<f32>)]| {
+            counter.tenths(|| {
+                black_box(fold(l, &|_, _| black_box(0u32)));
+            })
+        };
+        let third = leds.len() / 3;
+        let [c1, c2, c3] = [1, 2, 3].map(|k| loop_cost(&leds[..k * third]));
+        let (a, b) = (c2.saturating_sub(c1), c3.saturating_sub(c2));
+        let slope = b / third as u64;
+        say!(
+            "cost: {}.{} instructions per LED of the integer-only baseline loop ({}, {}, {} for {}, {}, {} LEDs)",
+            slope / 10,
+            slope % 10,
+            c1 / 10,
+            c2 / 10,
+            c3 / 10,
+            third,
+            2 * third,
+            3 * third
+        );
+        let ok = a.abs_diff(b) <= 20 + 2 * counter.resolution_tenths();
+        if !ok {
+            say!("the baseline loop is not linear in the LED count");
+        }
+        ok
     }
 }
 

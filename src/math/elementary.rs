@@ -337,10 +337,12 @@ pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
     /// `2²⁴`, and `1 − √½`: at and below it `ln(1 − h)` is formed from `h`.
     const TWO_24: f32 = 16_777_216.0;
     const NEAR: f32 = 0.292_893_23;
-    let tiny = t < f32::MIN_POSITIVE;
+    // The case splits on t, h and ν (all ≥ 0 or NaN) compare bit patterns as integers, which
+    // order as the values do: on a chip without an FPU a float comparison is a library call.
+    let tiny = t.to_bits() < f32::MIN_POSITIVE.to_bits();
     let (u, shift) = if tiny { (t * TWO_24, -24.0) } else { (t, 0.0) };
     let (m, k) = split_sqrt2_f32(u);
-    let near = h <= NEAR;
+    let near = h.to_bits() <= NEAR.to_bits();
     let (num, den, k) = if near {
         (-h, 2.0 - h, 0.0)
     } else {
@@ -351,8 +353,12 @@ pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
     let ln_m = (s + s) + s * z * ((Q[0] + z * Q[1]) + (z * z) * Q[2]);
     let y = nu * k + (nu * core::f32::consts::LOG2_E) * ln_m;
     let r = exp2_f32(y).min(1.0);
-    let r = if t > 0.0 && y >= -126.0 { r } else { 0.0 };
-    if nu == 0.0 { 1.0 } else { r }
+    let r = if (t.to_bits() << 1) != 0 && y >= -126.0 {
+        r
+    } else {
+        0.0
+    };
+    if (nu.to_bits() << 1) == 0 { 1.0 } else { r }
 }
 
 /// `t^ν` for f64 with `h = 1 − t`: [`one_minus_pow_f64`] from `h` (the core of

@@ -50,7 +50,7 @@ pub(crate) fn unit<T: Real, R: Normalizer<T>, const ROBUST: bool>(v: Vec3<T>) ->
     let l2 = v.length_squared();
     let (dir, len) = R::unit_and_length(v, l2);
     let found = in_direct_range(l2);
-    let zero = (v.x == T::ZERO) & (v.y == T::ZERO) & (v.z == T::ZERO);
+    let zero = T::all_zero(v.x, v.y, v.z);
     Found {
         dir,
         len,

@@ -163,6 +163,28 @@ pub trait Real:
         self.max(lo).min(hi)
     }
 
+    /// `lo ≤ self ≤ hi` for `0 < lo ≤ hi` finite; false for NaN. For f32 by one signed-integer
+    /// comparison of the bit patterns, each (non-negative floats order as their bits; NaN's
+    /// bits lie above every finite value's, a negative value's below, as signed integers): no
+    /// software float comparison on a chip without an FPU, one packed integer compare in a
+    /// vectorised loop. For f64 two float comparisons (SSE2 has no packed 64-bit integer
+    /// compare). The same result as the float comparisons for every input.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    fn within(self, lo: Self, hi: Self) -> bool {
+        self >= lo && self <= hi
+    }
+
+    /// `a = b = c = 0` (either sign); for f32 by integer operations on the bit patterns, as
+    /// [`within`](Self::within).
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    fn all_zero(a: Self, b: Self, c: Self) -> bool {
+        (a == Self::ZERO) & (b == Self::ZERO) & (c == Self::ZERO)
+    }
+
     /// `true` unless the value is infinite or NaN.
     #[inline]
     #[must_use]
@@ -174,7 +196,7 @@ pub trait Real:
 /// The forwarding table: one line per function, each to the libm routine for the type (or,
 /// for `exp`, `ln_1p` and `one_minus_pow`, to the crate's own branch-free [`elementary`](crate::elementary) code).
 macro_rules! forward_to_libm {
-    ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, powf: $pow:path,
+    ($t:ty, $bits:ty, $ibits:ty, $bit_compare:expr, $mantissa:expr, $bias:expr, $magic:expr, sqrt: $sqrt:path, powf: $pow:path,
      exp: $exp:path, ln_1p: $ln1p:path, one_minus_pow: $omp:path, fast_pow: $fast:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
@@ -236,6 +258,27 @@ macro_rules! forward_to_libm {
                 $omp(self, nu)
             }
             #[inline]
+            #[allow(
+                clippy::cast_possible_wrap,
+                reason = "the bits of a float reinterpreted as a signed integer: the method"
+            )]
+            fn within(self, lo: Self, hi: Self) -> bool {
+                if $bit_compare {
+                    let b = self.to_bits() as $ibits;
+                    b >= lo.to_bits() as $ibits && b <= hi.to_bits() as $ibits
+                } else {
+                    self >= lo && self <= hi
+                }
+            }
+            #[inline]
+            fn all_zero(a: Self, b: Self, c: Self) -> bool {
+                if $bit_compare {
+                    ((a.to_bits() | b.to_bits() | c.to_bits()) << 1) == 0
+                } else {
+                    (a == 0.0) & (b == 0.0) & (c == 0.0)
+                }
+            }
+            #[inline]
             fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self) -> Self {
                 $fast(cos, one_minus_cos, nu)
             }
@@ -276,11 +319,11 @@ macro_rules! forward_to_libm {
     };
 }
 
-forward_to_libm!(f32, u32, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, powf: libm::powf,
+forward_to_libm!(f32, u32, i32, true, 24, 127, 0x5f37_59df, sqrt: libm::sqrtf, powf: libm::powf,
     exp: crate::math::elementary::exp_f32, ln_1p: crate::math::elementary::ln_1p_f32,
     one_minus_pow: crate::math::elementary::one_minus_pow_f32,
     fast_pow: crate::math::elementary::pow_f32);
-forward_to_libm!(f64, u64, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, powf: libm::pow,
+forward_to_libm!(f64, u64, i64, false, 53, 1023, 0x5fe6_eb50_c7b5_37a9, sqrt: libm::sqrt, powf: libm::pow,
     exp: crate::math::elementary::exp_f64, ln_1p: crate::math::elementary::ln_1p_f64,
     one_minus_pow: crate::math::elementary::one_minus_pow_f64,
     fast_pow: crate::math::elementary::pow_f64);

@@ -286,7 +286,7 @@ fn found<T: Real>(dir: Vec3<T>, len: T) -> Option<(Vec3<T>, T)> {
 /// to underflow or overflow.
 #[inline]
 pub(crate) fn in_direct_range<T: Real>(l2: T) -> bool {
-    l2 >= T::MIN_POSITIVE / T::EPSILON && l2 <= T::MAX
+    l2.within(T::MIN_POSITIVE / T::EPSILON, T::MAX)
 }
 
 impl<T: Real> Add for Vec3<T> {

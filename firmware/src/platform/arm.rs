@@ -65,6 +65,12 @@ impl Counter {
         c
     }
 
+    /// The instructions one SysTick tick stands for, in tenths: the resolution of
+    /// [`tenths`](Self::tenths) (QEMU's SysTick on the mps2 boards ticks once per 40).
+    pub fn resolution_tenths(&self) -> u64 {
+        self.loop_instructions * 10 / self.ticks_per_loop
+    }
+
     /// Instructions spent in `f`, in tenths (intervals stay far below 2²⁴ ticks).
     pub fn tenths(&self, f: impl FnOnce()) -> u64 {
         u64::from(ticks(f)) * self.loop_instructions * 10 / self.ticks_per_loop

@@ -69,6 +69,12 @@ impl Counter {
         Counter
     }
 
+    /// The resolution of [`tenths`](Self::tenths), in tenths: `minstret` counts every
+    /// instruction.
+    pub fn resolution_tenths(&self) -> u64 {
+        10
+    }
+
     /// Instructions spent in `f`, in tenths.
     pub fn tenths(&self, f: impl FnOnce()) -> u64 {
         instret(f) * 10
