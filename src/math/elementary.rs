@@ -300,7 +300,10 @@ fn exp2_f32(y: f32) -> f32 {
     let yc = if y > -126.0 { y } else { -126.0 };
     let t = yc + ROUND_F32;
     let x = yc - (t - ROUND_F32); // |x| ≤ ½, exact
-    let p = P.iter().rev().fold(0.0, |acc, &c| acc * x + c);
+    // Estrin's scheme: the same operations as Horner's, a chain of about half the depth,
+    // which is what one point at a time waits for.
+    let (x2, x4) = (x * x, (x * x) * (x * x));
+    let p = ((P[0] + P[1] * x) + x2 * (P[2] + P[3] * x)) + x4 * (P[4] + P[5] * x);
     let p = 1.0 + x * p;
     // The low 9 bits of t's representation are K mod 512; K + 127 is in [1, 127].
     p * f32::from_bits(t.to_bits().wrapping_add(127) << 23)

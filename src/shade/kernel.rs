@@ -8,7 +8,7 @@ use crate::math::power::Power;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
-use crate::{Attenuation, EffectSet, Real, Spectrum, Vec3};
+use crate::{EffectSet, Real, Spectrum, Vec3};
 use core::marker::PhantomData;
 
 /// How many points the batch kernel shades at once. At 8, LLVM fully unrolls each lane loop
@@ -96,13 +96,20 @@ impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Clone for Kernel<'_, '_, T,
 
 impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Copy for Kernel<'_, '_, T, N, P, R, E, Lb> {}
 
-/// The per-lane state of one evaluation: the unit normal and, with a specular term, the unit
-/// vector towards the eye (three arrays each, contiguous per component: packed loads, no
-/// shuffles), and the running total per band.
+/// The per-lane state of one evaluation: the point, the unit normal and, with a specular
+/// term, the unit vector towards the eye (three arrays each, contiguous per component: packed
+/// loads, no shuffles), and the running total per band.
+///
+/// For `L = 1` the eye's direction is found only when a light first reaches the point from in
+/// front (`v_done`): a point that no light faces never needs it. Its arithmetic is the same
+/// whenever it runs, so the bits are those of the batch, which finds it for every lane first.
 struct State<T, const N: usize, const L: usize> {
+    p: Soa<T, L>,
+    eye: Vec3<T>,
     n: Soa<T, L>,
     v: Soa<T, L>,
     v_ok: [bool; L],
+    v_done: bool,
     total: [[T; L]; N],
 }
 
@@ -204,26 +211,26 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             return slow;
         }
         // The point, the unit normal and, with a specular term, the unit vector towards the
-        // eye, per lane.
-        let mut p = Soa::<T, L>::ZERO;
+        // eye, per lane (for one point, the eye's direction when a light first needs it).
         let mut st = State::<T, N, L> {
+            p: Soa::ZERO,
+            eye,
             n: Soa::ZERO,
             v: Soa::ZERO,
             v_ok: [false; L],
+            v_done: !fx.specular,
             total: [[T::ZERO; L]; N],
         };
         let mut n_ok = [false; L];
         let mut n_slow = [false; L];
         for i in 0..L {
             let point = points(i);
-            p.set(i, point);
+            st.p.set(i, point);
             let u = lane::unit::<T, R, ROBUST>(normals(i));
             st.n.set(i, u.dir);
             (n_ok[i], n_slow[i]) = (u.found, u.slow);
-            if fx.specular {
-                let e = lane::toward::<T, R, ROBUST>(point, eye);
-                st.v.set(i, e.dir);
-                (st.v_ok[i], slow[i]) = (e.found, e.slow);
+            if fx.specular && L > 1 {
+                slow[i] = st.eye_direction::<R, ROBUST>(i);
             }
         }
         for band in 0..N {
@@ -240,19 +247,29 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             // line; the loop itself is written once.
             match *light.source() {
                 Source::Directional { towards_light } => {
-                    let to = Toward {
-                        r: towards_light,
-                        f: T::ONE,
+                    let to = lane::Found {
+                        dir: towards_light,
+                        len: T::ONE,
                         found: true,
+                        slow: false,
                     };
-                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |_| (to, false));
+                    let one = |_| (T::ONE, false);
+                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |_| to, one);
                 }
                 Source::Point {
                     position,
                     attenuation,
-                } => self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |i| {
-                    self.toward_point::<ROBUST>(p.get(i), position, &attenuation)
-                }),
+                } => {
+                    let toward = |p: Vec3<T>| lane::toward::<T, R, ROBUST>(p, position);
+                    let factor = |d: T| {
+                        if E::EFFECTS.attenuation {
+                            attenuation.factor_lane::<ROBUST>(d)
+                        } else {
+                            (T::ONE, false)
+                        }
+                    };
+                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, toward, factor);
+                }
             }
         }
         for i in 0..L {
@@ -271,31 +288,8 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         slow
     }
 
-    /// A positional light as a lane at `p` sees it, and whether the lane needs the robust form
-    /// for it: the direction and distance (`crate::math::lane::toward`) and, with attenuation
-    /// on, the factor at that distance.
-    #[inline(always)]
-    fn toward_point<const ROBUST: bool>(
-        self,
-        p: Vec3<T>,
-        position: Vec3<T>,
-        attenuation: &Attenuation<T>,
-    ) -> (Toward<T>, bool) {
-        let d = lane::toward::<T, R, ROBUST>(p, position);
-        let (f, f_slow) = if E::EFFECTS.attenuation {
-            attenuation.factor_lane::<ROBUST>(d.len)
-        } else {
-            (T::ONE, false)
-        };
-        let to = Toward {
-            r: d.dir,
-            f,
-            found: d.found,
-        };
-        (to, d.slow | (f_slow & d.found))
-    }
-
-    /// Adds one light to every lane, as `toward` says each lane sees it.
+    /// Adds one light to every lane: `toward` finds the direction and distance from a lane's
+    /// point, `factor` the attenuation at that distance (and whether it needs the robust form).
     #[inline(always)]
     fn light<const L: usize, const ROBUST: bool>(
         self,
@@ -303,11 +297,12 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         slow: &mut [bool; L],
         id: &[T; N],
         is: &[T; N],
-        toward: impl Fn(usize) -> (Toward<T>, bool),
+        toward: impl Fn(Vec3<T>) -> lane::Found<T>,
+        factor: impl Fn(T) -> (T, bool),
     ) {
         for (i, slow) in slow.iter_mut().enumerate() {
-            let (to, to_slow) = toward(i);
-            *slow |= to_slow | self.add::<L, ROBUST>(st, i, to, id, is);
+            let to = toward(st.p.get(i));
+            *slow |= to.slow | self.add::<L, ROBUST>(st, i, to, &factor, id, is);
         }
     }
 
@@ -318,34 +313,45 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         self,
         st: &mut State<T, N, L>,
         i: usize,
-        to: Toward<T>,
+        to: lane::Found<T>,
+        factor: &impl Fn(T) -> (T, bool),
         id: &[T; N],
         is: &[T; N],
     ) -> bool {
         let fx = E::EFFECTS;
-        let (n, v, v_ok) = (st.n.get(i), st.v.get(i), st.v_ok[i]);
-        let n_dot_r = n.dot(to.r);
+        let n = st.n.get(i);
+        let n_dot_r = n.dot(to.dir);
         // decision 1: a light behind or grazing gives neither diffuse nor specular light.
         let front = to.found & (n_dot_r > T::ZERO);
-        // One point at a time, a light that gives nothing is skipped (it would add +0); in a
+        // One point at a time, a light that gives nothing is skipped (it would add +0) before
+        // its attenuation factor and, for the first light, before the eye's direction; in a
         // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
         // (about half the lights of a curved surface are behind it, at random).
         if L == 1 && !(if fx.specular { front } else { to.found }) {
             return false;
         }
+        let mut slow = false;
+        if L == 1 && !st.v_done {
+            st.v_done = true;
+            slow |= st.eye_direction::<R, ROBUST>(i);
+        }
+        let (f, f_slow) = factor(to.len);
+        slow |= f_slow & to.found;
+        let (v, v_ok) = (st.v.get(i), st.v_ok[i]);
         let lambert = cosine_factor(n_dot_r);
-        let (spec, lobe_slow) = if fx.specular {
-            let (base, s) = Lb::base::<T, R, ROBUST>(n, to.r, v, n_dot_r, P::HIGHLIGHT);
+        let spec = if fx.specular {
+            let (base, s) = Lb::base::<T, R, ROBUST>(n, to.dir, v, n_dot_r, P::HIGHLIGHT);
             let lit = front & v_ok;
             let p = P::pow(&self.b.nu, base);
-            (if lit { p } else { T::ZERO }, s & lit)
+            slow |= s & lit;
+            if lit { p } else { T::ZERO }
         } else {
-            (T::ZERO, false)
+            T::ZERO
         };
         // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
         // without the light gets 0 by a select (its f may be NaN).
         let (w_diffuse, w_specular) = if fx.attenuation {
-            (to.f * lambert, to.f * spec)
+            (f * lambert, f * spec)
         } else {
             (lambert, spec)
         };
@@ -361,7 +367,18 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                 (false, _) => is[band] * w_specular,
             };
         }
-        lobe_slow
+        slow
+    }
+}
+
+impl<T: Real, const N: usize, const L: usize> State<T, N, L> {
+    /// Finds lane `i`'s unit vector towards the eye; returns whether it needs the robust form.
+    #[inline(always)]
+    fn eye_direction<R: Normalizer<T>, const ROBUST: bool>(&mut self, i: usize) -> bool {
+        let e = lane::toward::<T, R, ROBUST>(self.p.get(i), self.eye);
+        self.v.set(i, e.dir);
+        self.v_ok[i] = e.found;
+        e.slow
     }
 }
 
@@ -388,14 +405,4 @@ impl<T: Real, const L: usize> Soa<T, L> {
     fn set(&mut self, i: usize, v: Vec3<T>) {
         (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
     }
-}
-
-/// A light as one lane sees it: the unit vector towards it, its attenuation factor, and
-/// whether the direction exists ([decision 5](crate#decisions-where-the-lecture-is-silent): a
-/// light at the point contributes nothing).
-#[derive(Clone, Copy)]
-struct Toward<T> {
-    r: Vec3<T>,
-    f: T,
-    found: bool,
 }
