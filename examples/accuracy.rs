@@ -1,7 +1,7 @@
 //! What accuracy costs in time: every power strategy and knob, and every effect set, measured
 //! on one fixed, seeded set of scenes against the exact f64 evaluation.
 //!
-//! `cargo run --release --example accuracy [-- --quick] [--out DIR]` prints two Markdown tables
+//! `cargo run --release --example accuracy [-- --quick] [--out DIR]` prints three Markdown tables
 //! (strategy, scalar, max abs error, mean abs error, share of 8-bit outputs that differ from
 //! the reference, ns per evaluation, speed-up against `Exact`) and writes `DIR/accuracy.svg`
 //! and `DIR/effects.svg` (error against time, log-log, Pareto front marked). `DIR` defaults to
@@ -45,12 +45,17 @@ fn time<T: Real>(
     )
 }
 
-/// Strategy `P` with inverse square root `R`; each scene is bound once, before timing, so a
-/// strategy's per-material set-up (a table) is not counted per point.
-fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
-    b: &Built<T>,
-    repeats: usize,
-) -> (Vec<f64>, f64) {
+/// The three paths a renderer calls a shader on, each timed (`Timed::ns`, in this order).
+const PATHS: [&str; 3] = ["per call", "plain loop", "shade_batch"];
+
+/// Every output band as f64, and the median ns per evaluation on each of [`PATHS`] (a row that
+/// has one path only repeats its figure).
+type Timed = (Vec<f64>, [f64; 3]);
+
+/// Strategy `P` with normaliser `R`, on each path; each scene is bound once, before timing, so
+/// a strategy's per-material set-up (a table) is not counted per point. The three paths give
+/// the same bits (`shade_batch` is bit-identical to `shade`); the values are the per-call ones.
+fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(b: &Built<T>, repeats: usize) -> Timed {
     let scenes = b.scenes();
     let shaders: Vec<_> = scenes
         .iter()
@@ -58,7 +63,8 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
         .map(|(s, m)| s.shader(m).power::<P>().normalizer::<R>())
         .collect();
     let eye = v(EYE);
-    time(b, repeats, |out| {
+    // Per call: each point an opaque value, as a rasteriser's fragment shader passes it.
+    let (values, per_call) = time(b, repeats, |out| {
         for sh in &shaders {
             out.extend(
                 b.points
@@ -66,7 +72,31 @@ fn strategy<T: Real, P: Power<T>, R: Normalizer<T>>(
                     .map(|&p| <[T; 3]>::from(sh.shade(black_box(p), p, eye))),
             );
         }
-    })
+    });
+    // A plain loop over the points, which the compiler may inline and vectorise.
+    let (_, plain) = time(b, repeats, |out| {
+        for sh in &shaders {
+            out.extend(
+                b.points
+                    .iter()
+                    .map(|&p| <[T; 3]>::from(sh.shade(p, p, eye))),
+            );
+        }
+    });
+    let mut buffer = vec![phong::Spectrum::ZERO; b.points.len()];
+    let (_, batch) = time(b, repeats, |out| {
+        for sh in &shaders {
+            sh.shade_batch(&b.points, &b.points, eye, &mut buffer)
+                .expect("equal lengths");
+            out.extend(buffer.iter().map(|&o| <[T; 3]>::from(o)));
+        }
+    });
+    (values, [per_call, plain, batch])
+}
+
+/// One path's figure only (a measurement of one kind of call), as a [`Timed`].
+fn one_path((values, ns): (Vec<f64>, f64)) -> Timed {
+    (values, [ns; 3])
 }
 
 /// The fixed-point path (`phong::fixed`): the scenes bound from their f64 values, the points
@@ -95,7 +125,7 @@ fn fixed_point(b: &Built<f64>, repeats: usize) -> (Vec<f64>, f64) {
     })
 }
 
-/// The compile-time effect set `E` with the exact power.
+/// The compile-time effect set `E` with the default knobs, per call.
 fn effect_set<T: Real, E: Selection>(b: &Built<T>, repeats: usize) -> (Vec<f64>, f64) {
     let scenes = b.scenes();
     let eye = v(EYE);
@@ -116,10 +146,11 @@ struct Row {
     max: f64,
     mean: f64,
     share: f64,
-    ns: f64,
+    /// ns per evaluation on each of [`PATHS`].
+    ns: [f64; 3],
 }
 
-fn row(name: &str, scalar: &'static str, (values, ns): (Vec<f64>, f64), reference: &[f64]) -> Row {
+fn row(name: &str, scalar: &'static str, (values, ns): Timed, reference: &[f64]) -> Row {
     let (mut max, mut sum, mut differ) = (0.0f64, 0.0, 0usize);
     for (&x, &r) in values.iter().zip(reference) {
         let e = (x - r).abs();
@@ -137,38 +168,46 @@ fn row(name: &str, scalar: &'static str, (values, ns): (Vec<f64>, f64), referenc
     }
 }
 
-fn table(title: &str, rows: &[Row], baseline: &str) -> String {
+/// The rows as a Markdown table; `paths` says which of [`PATHS`] were measured (all, or the
+/// first only).
+fn table(title: &str, rows: &[Row], baseline: &str, paths: usize) -> String {
     let base = rows
         .iter()
-        .find(|r| r.name == baseline && r.scalar == "f32")
-        .map_or(1.0, |r| r.ns);
+        .find(|r| r.name.starts_with(baseline) && r.scalar == "f32")
+        .map_or([1.0; 3], |r| r.ns);
     let mut s = format!(
-        "### {title}\n\n| strategy | scalar | max abs error | mean abs error | 8-bit outputs differing | ns / evaluation | speed-up vs {baseline} f32 |\n| --- | --- | --- | --- | --- | --- | --- |\n"
+        "### {title}\n\n| strategy | scalar | max abs error | mean abs error | 8-bit outputs differing |"
     );
+    for path in &PATHS[..paths] {
+        let _ = write!(s, " ns, {path} | speed-up vs {baseline} f32 |");
+    }
+    let _ = writeln!(s, "\n|{}", " --- |".repeat(5 + 2 * paths));
     for r in rows {
-        let _ = writeln!(
+        let _ = write!(
             s,
-            "| {} | {} | {:.1e} | {:.1e} | {:.4} % | {:.1} | {:.2}× |",
+            "| {} | {} | {:.1e} | {:.1e} | {:.4} % |",
             r.name,
             r.scalar,
             r.max,
             r.mean,
             100.0 * r.share,
-            r.ns,
-            base / r.ns
         );
+        for k in 0..paths {
+            let _ = write!(s, " {:.1} | {:.2}× |", r.ns[k], base[k] / r.ns[k]);
+        }
+        s.push('\n');
     }
     s
 }
 
-/// The rows as points of the error-against-time plot.
-fn svg(title: &str, rows: &[Row]) -> String {
+/// The rows as points of the error-against-time plot on path `k` of [`PATHS`].
+fn svg(title: &str, rows: &[Row], k: usize) -> String {
     let points: Vec<plot::Point<'_>> = rows
         .iter()
         .map(|r| plot::Point {
             label: &r.name,
             series: r.scalar,
-            time: r.ns,
+            time: r.ns[k],
             error: r.max,
         })
         .collect();
@@ -224,7 +263,7 @@ fn power_step<P: Power<f32>>(name: &str, repeats: usize, quick: bool) -> Row {
         max,
         mean: sum / count as f64,
         share: differ as f64 / count as f64,
-        ns: ns.iter().sum::<f64>() / ns.len() as f64,
+        ns: [ns.iter().sum::<f64>() / ns.len() as f64; 3],
     }
 }
 
@@ -248,47 +287,61 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let reference = strategy::<f64, Exact, ExactSqrt>(&b64, repeats);
     let r = &reference.0;
-    let mut rows = vec![row("Exact (reference)", "f64", reference.clone(), r)];
+    let mut rows = vec![row(
+        "Exact+ExactSqrt (the reference)",
+        "f64",
+        reference.clone(),
+        r,
+    )];
     // Every power strategy with every normaliser in f32, and every power in f64: the one list
-    // (`testkit/src/knobs.rs`), so a new strategy cannot be left out of these tables.
+    // (`testkit/src/knobs.rs`), so a new strategy cannot be left out of these tables. A name
+    // without a normaliser has the default one (`Reciprocal`).
+    let label = |name: String| match name.as_str() {
+        "FastPow" => "FastPow (the default)".to_owned(),
+        "Exact+ExactSqrt" => "Exact+ExactSqrt (reference grade)".to_owned(),
+        _ => name,
+    };
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
-            let name = phong_testkit::knobs::knob_name($pname, $rname);
+            let name = label(phong_testkit::knobs::knob_name($pname, $rname));
             rows.push(row(&name, "f32", strategy::<f32, $p, $r>(&b32, repeats), r));
         };
     }
     for_each_power_and_normalizer!(with_both);
     macro_rules! in_f64 {
         ($p:ty, $name:expr) => {
-            if $name != "Exact" {
-                rows.push(row(
-                    $name,
-                    "f64",
-                    strategy::<f64, $p, ExactSqrt>(&b64, repeats),
-                    r,
-                ));
-            }
+            rows.push(row(
+                &label($name.to_owned()),
+                "f64",
+                strategy::<f64, $p, phong::Reciprocal>(&b64, repeats),
+                r,
+            ));
         };
     }
     for_each_power!(in_f64);
     rows.push(row(
-        "fixed point (`phong::fixed`)",
+        "fixed point (`phong::fixed`, per call)",
         "Q8.24",
-        fixed_point(&b64, repeats),
+        one_path(fixed_point(&b64, repeats)),
         r,
     ));
 
     let mut effects = Vec::new();
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
-            effects.push(row($name, "f32", effect_set::<f32, $e>(&b32, repeats), r));
+            effects.push(row(
+                $name,
+                "f32",
+                one_path(effect_set::<f32, $e>(&b32, repeats)),
+                r,
+            ));
         };
     }
     for_each_effect_set!(with_effects);
     effects.push(row(
         "Full",
         "f64",
-        effect_set::<f64, Full>(&b64, repeats),
+        one_path(effect_set::<f64, Full>(&b64, repeats)),
         r,
     ));
 
@@ -304,20 +357,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "{n_scenes} scenes × {n_points} sphere points = {evaluations} evaluations, 3 bands each; median of {repeats} passes after one warm-up.\n"
     );
+    let target = if cfg!(target_feature = "avx2") {
+        "AVX2"
+    } else {
+        "default target"
+    };
     println!(
         "{}",
         table(
-            "Power strategies and knobs (every term, 1–3 point lights)",
+            &format!(
+                "Power strategies and knobs (every term, 1–3 point lights; {target}; the fixed-point row is per call on every path)"
+            ),
             &rows,
-            "Exact"
+            "FastPow",
+            PATHS.len()
         )
     );
     println!(
         "{}",
         table(
-            "Effect sets (exact power; error is what leaving terms out changes)",
+            "Effect sets (default knobs, per call; error is what leaving terms out changes)",
             &effects,
-            "Full"
+            "Full",
+            1
         )
     );
     println!(
@@ -325,20 +387,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         table(
             "The power step alone (t^ν for ν in {5, 10, 40, 128}; error against the exact power of the same input)",
             &steps,
-            "Exact"
+            "FastPow",
+            1
         )
     );
     std::fs::create_dir_all(&out)?;
-    std::fs::write(
-        format!("{out}/accuracy.svg"),
-        svg("phong: error against time per strategy", &rows),
-    )?;
+    let files = ["accuracy.svg", "accuracy-loop.svg", "accuracy-batch.svg"];
+    for (k, (file, path)) in files.iter().zip(PATHS).enumerate() {
+        let title = format!("phong: error against time per strategy, {path} ({target})");
+        std::fs::write(format!("{out}/{file}"), svg(&title, &rows, k))?;
+    }
     std::fs::write(
         format!("{out}/effects.svg"),
-        svg("phong: error against time per effect set", &effects),
+        svg(
+            "phong: error against time per effect set, per call",
+            &effects,
+            0,
+        ),
     )?;
     println!(
-        "wrote {out}/accuracy.svg and {out}/effects.svg in {:.1} s",
+        "wrote {out}/{} and {out}/effects.svg in {:.1} s",
+        files.join(", {out}/").replace("{out}", &out),
         started.elapsed().as_secs_f64()
     );
     Ok(())

@@ -326,7 +326,8 @@ fn split_sqrt2_f32(u: f32) -> (f32, f32) {
 ///
 /// - Near the highlight's centre (`h ≤ 1 − √½`), `ln t = ln(1 − h) = 2·atanh(s)` with
 ///   `s = −h/(2 − h)` formed from `h` itself, so a tiny `h` keeps its digits; below,
-///   `t = m·2^k` (`m` in `[√½, √2)`, a subnormal `t` scaled by `2²⁴` first) and
+///   `t = m·2^k` (`m` in `[√½, √2)`, from the bits of `t·2²⁴`, normal also for a subnormal
+///   `t`) and
 ///   `ln t = k·ln 2 + 2·atanh((m − 1)/(m + 1))`. Both have `|s| ≤ 0.172`, one division (the
 ///   numerator and denominator are selected first), and `2·atanh(s) = 2s + s·z·Q(z)`,
 ///   `z = s²`, with [`one_minus_pow_f32`]'s degree-2 fit.
@@ -340,16 +341,16 @@ pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
     /// `2²⁴`, and `1 − √½`: at and below it `ln(1 − h)` is formed from `h`.
     const TWO_24: f32 = 16_777_216.0;
     const NEAR: f32 = 0.292_893_23;
-    // The case splits on t, h and ν (all ≥ 0 or NaN) compare bit patterns as integers, which
-    // order as the values do: on a chip without an FPU a float comparison is a library call.
-    let tiny = t.to_bits() < f32::MIN_POSITIVE.to_bits();
-    let (u, shift) = if tiny { (t * TWO_24, -24.0) } else { (t, 0.0) };
-    let (m, k) = split_sqrt2_f32(u);
+    // The case splits on h, t and ν (all ≥ 0) compare bit patterns as integers, which order
+    // as the values do: on a chip without an FPU a float comparison is a library call.
+    // t·2²⁴ is exact for t ≤ 1 and normal for every t > 0, subnormal ones included: one
+    // multiplication instead of a test and two selects.
+    let (m, k) = split_sqrt2_f32(t * TWO_24);
     let near = h.to_bits() <= NEAR.to_bits();
     let (num, den, k) = if near {
         (-h, 2.0 - h, 0.0)
     } else {
-        (m - 1.0, m + 1.0, k + shift)
+        (m - 1.0, m + 1.0, k - 24.0)
     };
     let s = num / den;
     let z = s * s;
