@@ -192,8 +192,8 @@ fn table(title: &str, rows: &[Row], baseline: &str, paths: usize) -> String {
             r.mean,
             100.0 * r.share,
         );
-        for k in 0..paths {
-            let _ = write!(s, " {:.1} | {:.2}× |", r.ns[k], base[k] / r.ns[k]);
+        for (ns, base) in r.ns.iter().zip(base).take(paths) {
+            let _ = write!(s, " {ns:.1} | {:.2}× |", base / ns);
         }
         s.push('\n');
     }
