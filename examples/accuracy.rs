@@ -295,10 +295,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )];
     // Every power strategy with every normaliser in f32, and every power in f64: the one list
     // (`testkit/src/knobs.rs`), so a new strategy cannot be left out of these tables. A name
-    // without a normaliser has the default one (`Reciprocal`).
+    // without a normaliser has the default one (`ExactSqrt`).
     let label = |name: String| match name.as_str() {
         "FastPow" => "FastPow (the default)".to_owned(),
-        "Exact+ExactSqrt" => "Exact+ExactSqrt (reference grade)".to_owned(),
+        "Exact" => "Exact (reference grade, with ExactSqrt)".to_owned(),
         _ => name,
     };
     macro_rules! with_both {
@@ -313,7 +313,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             rows.push(row(
                 &label($name.to_owned()),
                 "f64",
-                strategy::<f64, $p, phong::Reciprocal>(&b64, repeats),
+                strategy::<f64, $p, ExactSqrt>(&b64, repeats),
                 r,
             ));
         };

@@ -20,13 +20,22 @@ CHIPS = ["thumbv6m-none-eabi", "thumbv7em-none-eabihf", "riscv32imc-unknown-none
 # README row label -> the cost line's text after "instructions ..." (one per chip, in order).
 COST_ROWS = {
     "**fixed point** (`phong::fixed`)": "per shaded LED (the same in fixed point)",
-    "f32, `Exact` (the default)": "per shaded LED (one point light, diffuse + specular, f32)",
-    "f32, `FastPow`": "per shaded LED with FastPow (Shader)",
+    "fixed point, the LEDs facing the light": "per shaded LED (fixed point, facing the light)",
+    "fixed point, the LEDs facing away": "per shaded LED (fixed point, facing away)",
+    "fixed point, facing, with the output step": "per shaded LED (fixed point, facing the light, with the output step)",
+    "f32, the default (`FastPow`, `ExactSqrt`), `scene.shade`": "per shaded LED (one point light, diffuse + specular, f32)",
+    "f32, the default, the LEDs facing the light": "per shaded LED (f32, facing the light)",
+    "f32, the default, the LEDs facing away": "per shaded LED (f32, facing away)",
+    "f32, the default, bound once (`Shader`)": "per shaded LED with FastPow (Shader)",
+    "f32, the reference grade (`Exact`, `ExactSqrt`)": "per shaded LED with the reference grade (Shader)",
+    "f32, `Exact`": "per shaded LED with Exact (Shader)",
     "f32, `IntegerPower`": "per shaded LED with IntegerPower (Shader)",
     "f32, `Table<256>`": "per shaded LED with Table<256> (Shader)",
     "f32, `Schlick`": "per shaded LED with Schlick (Shader)",
-    "f32, `DiffuseSpecular` fixed set + `FastPow`": "per shaded LED with DiffuseSpecular + FastPow (fixed set) (Shader)",
-    "f32, `FastPow` + `FastInvSqrt`": "per shaded LED with FastPow + FastInvSqrt (Shader)",
+    "f32, `Powf`": "per shaded LED with Powf (Shader)",
+    "f32, `DiffuseSpecular` fixed set": "per shaded LED with DiffuseSpecular (fixed set) (Shader)",
+    "f32, `Reciprocal`": "per shaded LED with Reciprocal (Shader)",
+    "f32, `FastInvSqrt`": "per shaded LED with FastInvSqrt (Shader)",
     "f64": "per shaded LED (the same in f64)",
     "fixed point, the ring's own scene (two lights, attenuation, ambient, output step)": "per shaded LED (the ring: two lights, attenuation, ambient, output step; fixed point)",
     "fixed point: binding the shader (once per frame, floating point)": "to bind the fixed-point shader (once per frame)",
@@ -53,7 +62,7 @@ def main(log_path, readme_path):
         m = re.match(r"== (\S+) on qemu", line)
         if m:
             chip = m.group(1)
-        m = re.match(r"cost: ([\d.]+) instructions (.*)$", line)
+        m = re.match(r"cost: ([\d.]+) instructions (.*?)(?: \[\d+ LEDs\])?$", line)
         if m and chip:
             costs[(chip, m.group(2))] = float(m.group(1))
         m = re.match(r"size: (\S+) (\S+): text \d+ B, shading path (\d+) B", line)

@@ -129,25 +129,42 @@
 //! Costs are types the user picks, each with its measured error in [`precision`] and its time
 //! in the repository's `BENCHMARKS.md`:
 //!
-//! - the power `t^ν` ([`Power`]): [`Exact`] (default: libm's `exp`/`log1p` on the stable
-//!   `1 − cos`), [`FastPow`] (own polynomials, as accurate in f32), [`IntegerPower`]
-//!   (repeated squaring), [`Table`] (lookup with linear interpolation), [`Schlick`]
-//!   (rational approximation), [`Powf`] (libm `powf`);
+//! - the power `t^ν` ([`Power`]): [`FastPow`] (the default: the crate's own logarithm and
+//!   `2^y` on the stable `1 − cos`, in f32 arithmetic for f32, below one ε), [`Exact`] (the
+//!   same formed in f64 for f32 and rounded once: half an ulp), [`IntegerPower`] (repeated
+//!   squaring), [`Table`] (lookup with linear interpolation), [`Schlick`] (rational
+//!   approximation), [`Powf`] (libm `powf`);
 //! - the highlight formula ([`Highlight`]): stable by default, [`Naive`] on request;
-//! - the normalisation ([`Normalizer`]): [`ExactSqrt`] or [`FastInvSqrt`];
+//! - the normalisation ([`Normalizer`]): [`ExactSqrt`] (the default: a correctly rounded
+//!   division per component), [`Reciprocal`] (one division per vector, then products: on a
+//!   chip without a divider a little faster, half an ulp less accurate) or [`FastInvSqrt`]
+//!   (no division, no square root);
 //! - the scalar: `f32` or `f64`; the effect set ([`Shader::effects`]); and one point at a
 //!   time ([`Shader::shade`]) or a buffer ([`Shader::shade_batch`], vectorised).
 //!
 //! Each is a builder method of [`Shader`] that changes one type parameter, in any order.
+//!
+//! **Which to pick.** The defaults are chosen for speed within the precision table's evaluator
+//! rows, which they meet as the most accurate knobs do: a renderer, a game or firmware keeps
+//! them. [`Shader::reference`] is the **reference grade** ([`Exact`] and [`ExactSqrt`], the
+//! [`Reference`] shader): the tightest figure of every intermediate (the power within half an
+//! ulp, every unit vector within 1.5 ε), for test suites that compare other implementations
+//! with phong; in f32 it costs about a quarter more time in a batch and about the same per
+//! call (`BENCHMARKS.md` in the repository has the figures per path). The faster knobs
+//! ([`IntegerPower`], [`Table`], [`Schlick`], [`FastInvSqrt`]) give up stated accuracy for
+//! speed on some paths and not on others: the benchmarks mark, per path (per call, a plain
+//! loop, [`Shader::shade_batch`], the firmware chips), which knobs no other beats on both.
 //!
 //! ```
 //! use phong::{FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Vec3};
 //! let lamp = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
 //! let scene = Scene::new(Rgb::splat(0.0), &lamp)?;
 //! let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 32.0)?;
-//! let exact = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! let default = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! let reference = scene.shader(&m).reference().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
 //! let fast = scene.shader(&m).normalizer::<FastInvSqrt>().power::<FastPow>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
-//! assert!((exact[0] - fast[0]).abs() < 1e-5);
+//! assert!((reference[0] - default[0]).abs() < 1e-6);
+//! assert!((reference[0] - fast[0]).abs() < 1e-5);
 //! # Ok::<(), phong::Error>(())
 //! ```
 //!

@@ -191,8 +191,8 @@ mod check {
             cost_scene.shader(&m).effects::<DiffuseSpecular>()
         );
         strategy!(
-            "ExactSqrt",
-            cost_scene.shader(&m).normalizer::<phong::ExactSqrt>()
+            "Reciprocal",
+            cost_scene.shader(&m).normalizer::<phong::Reciprocal>()
         );
         strategy!(
             "FastInvSqrt",

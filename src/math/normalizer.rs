@@ -35,8 +35,10 @@ pub trait Normalizer<T: Real> {
 /// divisions, each correctly rounded.
 ///
 /// Accuracy: the length within ½ ulp, each component within 1.5 ε of the exact unit vector
-/// (the precision table). The default. Measured no slower than multiplying by `1/s` on x86-64
-/// (the divisions overlap), and one ulp more accurate.
+/// (the precision table). The default, and the reference grade's
+/// ([`Shader::reference`](crate::Shader::reference)): on x86-64 as fast as [`Reciprocal`]
+/// (the divisions overlap), and half an ulp more accurate; on a chip without a hardware
+/// divider two software divisions more per vector.
 ///
 /// ```
 /// use phong::{ExactSqrt, Normalizer, Vec3};
@@ -64,7 +66,8 @@ impl<T: Real> Normalizer<T> for ExactSqrt {
 /// Accuracy: the length within ½ ulp (it is `s` itself), each component within 2 ε of the
 /// exact unit vector (the precision table: the reciprocal's rounding and the product's,
 /// against [`ExactSqrt`]'s one rounding per component). Two divisions fewer than
-/// [`ExactSqrt`] per vector: the default of [`Shader`](crate::Shader).
+/// [`ExactSqrt`] per vector, which buys 1–2 % per shaded LED on the soft-float chips (the
+/// README's chip table) and nothing measurable on x86-64, where the divisions overlap.
 ///
 /// ```
 /// use phong::{Normalizer, Reciprocal, Vec3};

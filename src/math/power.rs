@@ -79,7 +79,7 @@ pub enum Highlight {
 
 /// A way to compute the highlight power `t^ν` for `t ∈ [0, 1]`, `ν ≥ 0`.
 ///
-/// The evaluator is generic over it; [`Exact`] is the default. Per-exponent work (a table, an
+/// The evaluator is generic over it; [`FastPow`] is the default. Per-exponent work (a table, an
 /// integer split) is done once in [`prepare`](Self::prepare), when a material is bound to a
 /// scene, never per point.
 ///
@@ -121,7 +121,8 @@ pub trait Power<T: Real> {
 /// `t^ν = exp(ν·ln(1 − h))` from the stable `h`, through the crate's own branch-free
 /// logarithm and exponential ([`Real::one_minus_pow`]).
 ///
-/// The default. It is libm's own way of computing a power, without first rounding the base:
+/// The power of the reference grade ([`Shader::reference`](crate::Shader::reference)). It is
+/// libm's own way of computing a power, without first rounding the base:
 /// for `t = 1 − h` near 1 the rounded `t` has lost the digits of `h` that decide a sharp
 /// highlight, while `ln(1 − h)` formed from `h` keeps them. Straight-line code, so a batch of
 /// points vectorises ([`Shader::shade_batch`](crate::Shader::shade_batch)).

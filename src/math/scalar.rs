@@ -118,10 +118,10 @@ pub trait Real:
     /// on values it then discards) gives some value, never a panic.
     fn inv_sqrt_seed(self) -> Self;
     /// `(m, e)` with `self = m·2^e` and `m` in `[√½, √2)`, for positive normal `self` (a bit
-    /// split, exact). Used by [`FastPow`](crate::FastPow)'s logarithm.
+    /// split, exact).
     fn split_exponent(self) -> (Self, i32);
     /// `self·2^k` for `k` in `[-126, 127]` (f32) or `[-1022, 1023]` (f64): the exponent bits
-    /// of `2^k` built directly (exact). Used by [`FastPow`](crate::FastPow)'s `exp2`.
+    /// of `2^k` built directly (exact).
     fn times_pow2(self, k: i32) -> Self;
 
     /// The larger of two values (a select: returns `other` when `self` is NaN, and when the

@@ -17,17 +17,18 @@
 //!   its 8-bit outputs are within ±1 of the exact f64 evaluation (the counts are enforced by
 //!   the repository's `tests/fixed.rs`). Bind the [`fixed::Shader`](crate::fixed::Shader) once
 //!   per frame (floating point), then shade every LED in integers.
-//! - **With an FPU, use f32.** On a Cortex-M4F f32 with [`FastPow`](crate::FastPow) costs
-//!   about what fixed point costs, and f64 an order of magnitude more; f32's error after 8-bit
+//! - **With an FPU, use f32.** On a Cortex-M4F f32 with the default knobs costs about what
+//!   fixed point costs, and f64 an order of magnitude more; f32's error after 8-bit
 //!   quantisation is invisible (see below); f64 buys nothing an LED can show.
-//! - **On a chip, pick the power.** The default [`Exact`](crate::Exact) forms its f32 power in
-//!   f64 (half an ulp, and straight-line code that vectorises on a PC), which is software
-//!   arithmetic on these chips (the M4F's FPU is single precision): on the M4F
-//!   [`FastPow`](crate::FastPow), [`IntegerPower`](crate::IntegerPower),
-//!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) cost half as much or less;
-//!   on the soft-float chips, where every operation is a routine, they save less.
-//!   [`FastInvSqrt`](crate::FastInvSqrt) saves more on the M4F (libm's `sqrtf` is a software
-//!   routine there, not the FPU's `VSQRT`).
+//! - **On a chip, keep the default power.** The default [`FastPow`](crate::FastPow) is f32
+//!   arithmetic only; the reference grade's [`Exact`](crate::Exact) forms its f32 power in f64
+//!   (half an ulp), which is software arithmetic on these chips (the M4F's FPU is single
+//!   precision) and costs twice the default on the M4F. [`IntegerPower`](crate::IntegerPower),
+//!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) save a little more where
+//!   their error is acceptable. [`FastInvSqrt`](crate::FastInvSqrt) saves more on the M4F
+//!   (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`) and costs more on
+//!   the soft-float chips (its Newton steps are multiplications, each a routine there). The
+//!   README's table has the figures.
 //! - **8-bit outputs.** On the accuracy example's fixed scene set (512 scenes × 256 sphere
 //!   points × 3 bands = 393 216 outputs, seeded), the f32 outputs whose [`quantise`] differs
 //!   from that of the exact f64 evaluation (the repository's `tests/led_figures.rs` counts
@@ -42,11 +43,11 @@
 //!   | `Table<256>` | 53 (0.0135 %) |
 //!   | `Schlick` | 81 328 (20.7 %): it is a different curve |
 //!
-//!   `FastPow` is the general-purpose choice on a chip: exact to `1.1·10⁻⁷` for every ν, f32
-//!   arithmetic only, no libm call.
+//!   `FastPow`, the default, is the general-purpose choice on a chip: below one ε of f32 for
+//!   every ν, f32 arithmetic only, no libm call.
 //! - **Fix the effect set at compile time** with
-//!   [`Shader::effects`](crate::Shader::effects), together with any power strategy
-//!   (`scene.shader(&m).effects::<DiffuseSpecular>().power::<FastPow>()`), so unused terms never
+//!   [`Shader::effects`](crate::Shader::effects), together with any other knob
+//!   (`scene.shader(&m).effects::<DiffuseSpecular>()`), so unused terms never
 //!   reach flash: `firmware/run` fails unless the smaller sets give smaller code (the sizes
 //!   are in the README's table).
 //!

@@ -2,7 +2,7 @@
 
 use super::kernel::{Batch, One};
 use super::selection::{FromData, Plan, Selection};
-use crate::math::normalizer::{ExactSqrt, Normalizer, Reciprocal};
+use crate::math::normalizer::{ExactSqrt, Normalizer};
 use crate::math::power::{Exact, FastPow, Power};
 use crate::model::error::{Error, Field, Problem};
 use crate::{Effects, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
@@ -58,11 +58,13 @@ pub type Reference<'a, T, const N: usize, E = FromData> = Shader<'a, T, N, Exact
 /// [`Scene::shader`] binds with the defaults, and type-changing builder methods choose each
 /// knob independently, in any order:
 ///
-/// - [`power::<P>()`](Self::power): how `t^ν` is computed ([`Exact`] by default; [`FastPow`](crate::FastPow),
+/// - [`power::<P>()`](Self::power): how `t^ν` is computed ([`FastPow`] by default; [`Exact`],
 ///   [`IntegerPower`](crate::IntegerPower), [`Table`](crate::Table), [`Schlick`](crate::Schlick),
 ///   [`Powf`](crate::Powf), [`Naive`](crate::Naive));
 /// - [`normalizer::<R>()`](Self::normalizer): how directions are normalised ([`ExactSqrt`] by
-///   default, [`FastInvSqrt`](crate::FastInvSqrt));
+///   default, [`Reciprocal`](crate::Reciprocal), [`FastInvSqrt`](crate::FastInvSqrt));
+/// - [`reference()`](Self::reference): both at once, the reference grade ([`Exact`] and
+///   [`ExactSqrt`]);
 /// - [`effects::<E>()`](Self::effects): which terms run — [`FromData`] by default (settled from
 ///   the data, bit-identical to every term), or a compile-time [`EffectSet`](crate::EffectSet) such as
 ///   [`DiffuseOnly`](crate::DiffuseOnly): then the kernel is called directly (no dispatch) and the terms outside
@@ -90,7 +92,7 @@ pub struct Shader<
     T: Real,
     const N: usize,
     P: Power<T> = FastPow,
-    R: Normalizer<T> = Reciprocal,
+    R: Normalizer<T> = ExactSqrt,
     E: Selection = FromData,
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
@@ -151,7 +153,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// normalisation, the crate's most accurate knobs, for test suites that use phong as their
     /// reference ([`Reference`]). The terms `E` are kept.
     ///
-    /// It costs about a quarter more time than the default in a batch and per call (the
+    /// It costs about a quarter more time than the default in a batch, about the same per
+    /// call, and twice the default on a Cortex-M4F (the
     /// default's figures and the reference grade's are both rows of the precision table in
     /// [`precision`](crate::precision); `BENCHMARKS.md` in the repository has the times).
     ///
@@ -236,7 +239,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// lengths, non-finite geometry) is redone alone. Any length works; the tail is shaded
     /// point by point. No allocation, no panic, no validation per point.
     ///
-    /// For the default knobs and the straight-line strategies ([`Exact`], [`FastPow`](crate::FastPow),
+    /// For the default knobs and the straight-line strategies ([`FastPow`], [`Exact`],
     /// [`Schlick`](crate::Schlick)) the whole kernel vectorises; [`IntegerPower`](crate::IntegerPower)
     /// (a loop), [`Table`](crate::Table) (a gather) and [`Powf`](crate::Powf) (libm) keep their
     /// power scalar, with the same bits.
@@ -323,10 +326,11 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         self.shader(material).shade(point, normal, eye)
     }
 
-    /// `material` bound to this scene with the default knobs ([`Exact`](crate::Exact) power,
-    /// [`ExactSqrt`](crate::ExactSqrt) normalisation, terms [`FromData`](crate::FromData)): the
-    /// effect set, the ambient product and the kernel are settled once, here. Choose other
-    /// knobs with the [`Shader`]'s builder methods; shade a buffer with
+    /// `material` bound to this scene with the default knobs ([`FastPow`](crate::FastPow)
+    /// power, [`ExactSqrt`](crate::ExactSqrt) normalisation, terms
+    /// [`FromData`](crate::FromData)): the effect set, the ambient product and the kernel are
+    /// settled once, here. Choose other knobs with the [`Shader`]'s builder methods (the
+    /// reference grade with [`Shader::reference`]); shade a buffer with
     /// [`Shader::shade_batch`].
     #[must_use]
     pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {

@@ -203,7 +203,7 @@ pub fn each_knob<T: Real, const N: usize>(
     Ok(())
 }
 
-/// Only the default shader (the run-time selection, `Exact`, `ExactSqrt`).
+/// Only the default shader (the run-time selection, `FastPow`, `ExactSqrt`).
 pub fn default_knobs<T: Real, const N: usize>(
     shader: Shader<'_, T, N>,
     points: &[Vec3<T>],

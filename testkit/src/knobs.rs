@@ -28,8 +28,8 @@ macro_rules! for_each_power {
 #[macro_export]
 macro_rules! for_each_normalizer {
     ($m:ident $(, $extra:tt)*) => {
-        $m!(::phong::Reciprocal, "Reciprocal" $(, $extra)*);
         $m!(::phong::ExactSqrt, "ExactSqrt" $(, $extra)*);
+        $m!(::phong::Reciprocal, "Reciprocal" $(, $extra)*);
         $m!(::phong::FastInvSqrt, "FastInvSqrt" $(, $extra)*);
     };
 }
@@ -77,7 +77,7 @@ macro_rules! for_each_power_and_normalizer {
     reason = "used by the benches and the accuracy example only"
 )]
 pub fn knob_name(power: &str, normalizer: &str) -> String {
-    if normalizer == "Reciprocal" {
+    if normalizer == "ExactSqrt" {
         power.to_owned()
     } else {
         format!("{power}+{normalizer}")
