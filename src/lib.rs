@@ -156,14 +156,15 @@
 //! loop, [`Shader::shade_batch`], the firmware chips), which knobs no other beats on both.
 //!
 //! ```
-//! use phong::{FastInvSqrt, FastPow, Light, Material, Rgb, Scene, Vec3};
+//! use phong::{FastInvSqrt, Light, Material, Rgb, Scene, Table, Vec3};
 //! let lamp = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
 //! let scene = Scene::new(Rgb::splat(0.0), &lamp)?;
 //! let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.5), 32.0)?;
 //! let default = scene.shader(&m).shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
 //! let reference = scene.shader(&m).reference().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
-//! let fast = scene.shader(&m).normalizer::<FastInvSqrt>().power::<FastPow>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
-//! assert!((reference[0] - default[0]).abs() < 1e-6);
+//! let fast = scene.shader(&m).normalizer::<FastInvSqrt>().power::<Table<256>>().shade(Vec3::ZERO, Vec3::Z, Vec3::Z);
+//! // Both within the precision table's 32 ε·B of the exact value (B = 1 here):
+//! assert!((reference[0] - default[0]).abs() <= 2.0 * 32.0 * f32::EPSILON);
 //! assert!((reference[0] - fast[0]).abs() < 1e-5);
 //! # Ok::<(), phong::Error>(())
 //! ```

@@ -138,13 +138,13 @@ fn attenuation_over_every_distance() {
 }
 
 /// How far a strategy's `t^ν` may fall between neighbouring bases, relative to the value:
-/// 0 (exactly monotone) for all but two, found by this sweep. `FastPow`'s polynomials wobble
-/// within its error (at ν = 1 it falls from `1.685876e-7` to `1.6858739e-7`); `Schlick`'s
+/// 0 (exactly monotone) for all but two, found by this sweep. `FastPow`'s f32 polynomials
+/// may wobble within its error (each step is rounded in f32); `Schlick`'s
 /// division rounds non-monotonically by an ulp (ν = 5: `1.4305124e-7` then `1.4305122e-7`
 /// at t = 7.1525574e-7). Both are documented.
 fn allowed_fall<P: Power<f32>>(name: &str, nu: f32, value: f32) -> f32 {
     match name {
-        "FastPow" => P::error(nu) as f32,
+        "FastPow" | "Naive<FastPow>" => P::error(nu) as f32,
         "Schlick" => 2.0 * f32::EPSILON * value, // two ulps of the value
         _ => 0.0,
     }
@@ -224,42 +224,52 @@ fn every_power_strategy_over_every_base() {
     for_each_power!(sweep_power);
 }
 
-/// `FastInvSqrt` over every positive finite f32 `x`: inside its domain (`x` in
-/// `[MIN_POSITIVE/ε, MAX]`, where the evaluator uses it) `1/√x` within its documented error
-/// (`Normalizer::error`, the precision page's row) relative; outside it, finite and no panic.
+/// Every normaliser of the one list (`testkit/src/knobs.rs`) over every positive finite f32
+/// `x`: inside the direct domain (`x` in `[MIN_POSITIVE/ε, MAX]`, where the evaluator uses
+/// them) the unit vector of `(1, 0, 0)` at squared length `x`, `1/√x`, within the normaliser's
+/// documented error (`Normalizer::error`, the precision page's row) relative; outside it,
+/// finite and no panic.
 #[test]
-fn fast_inv_sqrt_over_every_positive_f32() {
-    use phong::{FastInvSqrt, Normalizer, Vec3};
-    let step = stride();
-    let bound = <FastInvSqrt as Normalizer<f32>>::error();
-    let lo_domain = f32::MIN_POSITIVE / f32::EPSILON;
-    let half = |lo: u32, hi: u32| {
-        let mut worst = 0.0f64;
-        for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
-            let x = f32::from_bits(bits);
-            let (u, _) =
-                <FastInvSqrt as Normalizer<f32>>::unit_and_length(Vec3::new(1.0, 0.0, 0.0), x);
-            if x >= lo_domain {
-                let err = (f64::from(u.x) * f64::from(x).sqrt() - 1.0).abs();
-                assert!(err <= bound, "x = {x:e}: 1/√x off by {err:e} > {bound:e}");
-                worst = worst.max(err);
-            } else {
-                assert!(!u.x.is_nan(), "x = {x:e}: NaN");
+fn every_normalizer_over_every_positive_f32() {
+    use phong::{Normalizer, Vec3};
+    use phong_testkit::for_each_normalizer;
+    fn one<R: Normalizer<f32>>(name: &str) {
+        let step = stride();
+        let bound = R::error();
+        let lo_domain = f32::MIN_POSITIVE / f32::EPSILON;
+        let half = |lo: u32, hi: u32| {
+            let mut worst = 0.0f64;
+            for bits in (lo..=hi).step_by(step as usize).chain([hi]) {
+                let x = f32::from_bits(bits);
+                let (u, _) = R::unit_and_length(Vec3::new(1.0, 0.0, 0.0), x);
+                if x >= lo_domain {
+                    let err = (f64::from(u.x) * f64::from(x).sqrt() - 1.0).abs();
+                    assert!(err <= bound, "{name}, x = {x:e}: 1/√x off by {err:e} > {bound:e}");
+                    worst = worst.max(err);
+                } else {
+                    assert!(!u.x.is_nan(), "{name}, x = {x:e}: NaN");
+                }
             }
-        }
-        Summary {
-            first: 0.0,
-            last: 0.0,
-            worst_eps: worst / f64::from(f32::EPSILON),
-        }
-    };
-    let (a, b) = sweep(1, MAX_BITS, step, half);
-    println!(
-        "FastInvSqrt: {} inputs, worst {:.3} ε (documented {:.1} ε)",
-        MAX_BITS / step + 1,
-        a.worst_eps.max(b.worst_eps),
-        bound / f64::from(f32::EPSILON)
-    );
+            Summary {
+                first: 0.0,
+                last: 0.0,
+                worst_eps: worst / f64::from(f32::EPSILON),
+            }
+        };
+        let (a, b) = sweep(1, MAX_BITS, step, half);
+        println!(
+            "{name}: {} inputs, worst {:.3} ε (documented {:.1} ε)",
+            MAX_BITS / step + 1,
+            a.worst_eps.max(b.worst_eps),
+            bound / f64::from(f32::EPSILON)
+        );
+    }
+    macro_rules! each {
+        ($r:ty, $name:expr) => {
+            one::<$r>($name);
+        };
+    }
+    for_each_normalizer!(each);
 }
 
 /// `Real::exp` and `Real::ln_1p` for f32: within this many ulps of the exact result over every

@@ -166,10 +166,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, -1.0, 1.0));
     /// let fast = scene.shader(&m).shade(p, n, eye)[0];
     /// let reference = scene.shader(&m).reference().shade(p, n, eye)[0];
-    /// // Both within their precision-table rows of the exact 0.5·cos 45° + 0.5 = 0.853553…
+    /// // Both within the precision table's 32 ε·B (B = 1 here) of the exact
+    /// // 0.5·cos 45° + 0.5·cos⁴⁰ 0° = 0.853553…
     /// let exact = 0.5 * core::f64::consts::FRAC_1_SQRT_2 + 0.5;
-    /// assert!((f64::from(reference) - exact).abs() < 2e-7);
-    /// assert!((f64::from(fast) - exact).abs() < 4e-7);
+    /// let figure = 32.0 * f64::from(f32::EPSILON);
+    /// assert!((f64::from(reference) - exact).abs() <= figure);
+    /// assert!((f64::from(fast) - exact).abs() <= figure);
     /// # Ok::<(), phong::Error>(())
     /// ```
     #[must_use]
