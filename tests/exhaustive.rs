@@ -244,7 +244,10 @@ fn every_normalizer_over_every_positive_f32() {
                 let (u, _) = R::unit_and_length(Vec3::new(1.0, 0.0, 0.0), x);
                 if x >= lo_domain {
                     let err = (f64::from(u.x) * f64::from(x).sqrt() - 1.0).abs();
-                    assert!(err <= bound, "{name}, x = {x:e}: 1/√x off by {err:e} > {bound:e}");
+                    assert!(
+                        err <= bound,
+                        "{name}, x = {x:e}: 1/√x off by {err:e} > {bound:e}"
+                    );
                     worst = worst.max(err);
                 } else {
                     assert!(!u.x.is_nan(), "{name}, x = {x:e}: NaN");
