@@ -457,6 +457,9 @@ impl<T: Real> Power<T> for Schlick {
 ///   f32 lanes are twice as many per register, and one point's chain is shorter.
 /// - Results that would be subnormal are returned as 0; a subnormal `t` (only the
 ///   [`Naive`] cosine can be one) is scaled before its logarithm.
+/// - Over every f32 base in `[0, 1]` (`PHONG_EXHAUSTIVE=1 cargo test --release --test
+///   exhaustive`, at ν = 1, 5, 40, 128 and 1000) within 1.0 ε of f32 absolute of the exact
+///   power of `t` (0.74–1.0 ε by ν), and non-decreasing in `t` up to that error.
 ///
 /// ```
 /// use phong::{Base, FastPow, Power};
