@@ -171,8 +171,8 @@ pub fn every_knob<T: Real, const N: usize>(
     )
 }
 
-/// Each knob's every value once, the others at their defaults (13 shaders): every power
-/// strategy with the run-time selection, the fast normaliser, and every compile-time effect
+/// Each knob's every value once, the others at their defaults (16 shaders): every power
+/// strategy with the run-time selection, the other normalisers, and every compile-time effect
 /// set. `tests/batch.rs` runs it; the pairs of non-default knobs are [`every_knob`]'s.
 pub fn each_knob<T: Real, const N: usize>(
     shader: Shader<'_, T, N>,
@@ -186,13 +186,16 @@ pub fn each_knob<T: Real, const N: usize>(
         )*};
     }
     each!(
-        "Exact": shader,
+        "FastPow (the default)": shader,
+        "Exact": shader.power::<Exact>(),
         "Naive<Exact>": shader.power::<Naive<Exact>>(),
-        "FastPow": shader.power::<FastPow>(),
+        "Naive<FastPow>": shader.power::<Naive<FastPow>>(),
+        "the reference grade": shader.reference(),
         "Schlick": shader.power::<Schlick>(),
         "IntegerPower": shader.power::<IntegerPower>(),
         "Table<64>": shader.power::<Table<64>>(),
         "Powf": shader.power::<Powf>(),
+        "Reciprocal": shader.normalizer::<Reciprocal>(),
         "FastInvSqrt": shader.normalizer::<FastInvSqrt>(),
         "Full": shader.effects::<Full>(),
         "AmbientOnly": shader.effects::<AmbientOnly>(),
