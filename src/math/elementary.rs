@@ -254,13 +254,7 @@ pub(crate) fn one_minus_pow_f64(h: f64, nu: f64) -> f64 {
     reason = "rounding the f64 result to f32 once is the method"
 )]
 pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
-    // Q(z) for (ln((1 + s)/(1 − s)) − 2s)/s³ on z = s² ≤ ((√2 − 1)/(√2 + 1))²; fitted by
-    // weighted least squares with Lawson's iteration, checked against 40-digit arithmetic.
-    const Q: [f64; 3] = [
-        0.666_667_763_821_915,
-        0.399_775_415_000_709_34,
-        0.298_717_299_230_052,
-    ];
+    const Q: [f64; 3] = ATANH_Q;
     let (nu, nu_log2e) = (f64::from(nu), f64::from(nu) * core::f64::consts::LOG2_E);
     let (m, k) = split_sqrt2(1.0 - f64::from(h));
     let f = m - 1.0;
@@ -279,10 +273,19 @@ pub(crate) fn one_minus_pow_f32(h: f32, nu: f32) -> f32 {
     }
 }
 
+/// `Q(z)` for `(ln((1 + s)/(1 − s)) − 2s)/s³` on `z = s² ≤ ((√2 − 1)/(√2 + 1))²`, the atanh
+/// tail of both f32 powers (in f64 for [`one_minus_pow_f32`], rounded to f32 for
+/// [`pow_f32`]); fitted by weighted least squares with Lawson's iteration, checked against
+/// 40-digit arithmetic.
+const ATANH_Q: [f64; 3] = [
+    0.666_667_763_821_915,
+    0.399_775_415_000_709_34,
+    0.298_717_299_230_052,
+];
+
 /// `2^y` in f32 for `y ≤ 0` limited below to −126 (the caller selects 0 there): `2^y =
 /// 2^K·2^F`, `K = round(y)` by the `1.5·2²³` addition, `2^F` by a degree-6 polynomial in
-/// Horner's form (a serial chain: one point at a time, the compiler has no shuffles to add),
-/// `2^K` from the exponent bits.
+/// Estrin's form, `2^K` from the exponent bits.
 #[inline]
 fn exp2_f32(y: f32) -> f32 {
     /// `1.5·2²³`: adding it to `|y| < 2²²` rounds `y` to an integer held in the low bits.
@@ -332,12 +335,18 @@ fn split_sqrt2_f32(u: f32) -> (f32, f32) {
 ///   numerator and denominator are selected first), and `2·atanh(s) = 2s + s·z·Q(z)`,
 ///   `z = s²`, with [`one_minus_pow_f32`]'s degree-2 fit.
 /// - `y = ν·k + ν·log₂e·ln m ≤ 0` and `2^y` by [`exp2_f32`]; below −126 the result is 0.
+///   `nu_log2e` is `ν·log₂e` rounded to f32, formed once per binding
+///   ([`FastPow::prepare`](crate::Power::prepare)), not per point.
 ///
 /// An error `δ` relative in `y` moves the result by `|y|·ln 2·2^y·δ ≤ δ/e` absolute, so the
 /// result's absolute error is a few ε (the strategies table measures it).
 #[inline]
-pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
-    const Q: [f32; 3] = [0.666_667_76, 0.399_775_42, 0.298_717_3];
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "the f64 fit rounded to f32 once, at compile time"
+)]
+pub(crate) fn pow_f32(t: f32, h: f32, nu: f32, nu_log2e: f32) -> f32 {
+    const Q: [f32; 3] = [ATANH_Q[0] as f32, ATANH_Q[1] as f32, ATANH_Q[2] as f32];
     /// `2²⁴`, and `1 − √½`: at and below it `ln(1 − h)` is formed from `h`.
     const TWO_24: f32 = 16_777_216.0;
     const NEAR: f32 = 0.292_893_23;
@@ -355,7 +364,7 @@ pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
     let s = num / den;
     let z = s * s;
     let ln_m = (s + s) + s * z * ((Q[0] + z * Q[1]) + (z * z) * Q[2]);
-    let y = nu * k + (nu * core::f32::consts::LOG2_E) * ln_m;
+    let y = nu * k + nu_log2e * ln_m;
     let r = exp2_f32(y).min(1.0);
     let r = if (t.to_bits() << 1) != 0 && y >= -126.0 {
         r
@@ -369,7 +378,7 @@ pub(crate) fn pow_f32(t: f32, h: f32, nu: f32) -> f32 {
 /// [`FastPow`](crate::FastPow) for f64 is [`Exact`](crate::Exact)'s: f64 has no wider type
 /// to drop, and msun's polynomials are already f64).
 #[inline]
-pub(crate) fn pow_f64(_t: f64, h: f64, nu: f64) -> f64 {
+pub(crate) fn pow_f64(_t: f64, h: f64, nu: f64, _nu_log2e: f64) -> f64 {
     one_minus_pow_f64(h, nu)
 }
 

@@ -474,16 +474,17 @@ impl<T: Real> Power<T> for Schlick {
 pub struct FastPow;
 
 impl<T: Real> Power<T> for FastPow {
-    type Prepared = T;
+    /// `[ν, ν·log₂e]`: the product is formed here, once per binding, not per point.
+    type Prepared = [T; 2];
 
     #[inline]
-    fn prepare(exponent: T) -> T {
-        exponent
+    fn prepare(exponent: T) -> [T; 2] {
+        [exponent, exponent * T::from_f64(core::f64::consts::LOG2_E)]
     }
 
     #[inline]
-    fn pow(nu: &T, base: Base<T>) -> T {
-        T::fast_pow(base.cos, base.one_minus_cos, *nu)
+    fn pow(&[nu, nu_log2e]: &[T; 2], base: Base<T>) -> T {
+        T::fast_pow(base.cos, base.one_minus_cos, nu, nu_log2e)
     }
 
     fn error(exponent: T) -> f64 {

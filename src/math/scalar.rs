@@ -103,14 +103,15 @@ pub trait Real:
     /// The core of [`Exact`](crate::Exact).
     fn one_minus_pow(self, nu: Self) -> Self;
     /// `t^ν` for the base `t = cos` with `h = one_minus_cos` (both in `[0, 1]`, `t + h = 1`
-    /// up to one rounding) and `ν ≥ 0`, the fast form: for f32 in f32 arithmetic only
-    /// (polynomials of the crate's own, one division, no f64), for f64 the same as
-    /// [`one_minus_pow`](Self::one_minus_pow). 1 for `ν = 0`, 0 for `t = 0` with `ν > 0` and
+    /// up to one rounding), `ν ≥ 0` and `nu_log2e = ν·log₂e` rounded to the type (formed once
+    /// per exponent, as [`FastPow`](crate::FastPow)'s `prepare` does), the fast form: for f32 in
+    /// f32 arithmetic only (polynomials of the crate's own, one division, no f64), for f64 the
+    /// same as [`one_minus_pow`](Self::one_minus_pow), which does not read `nu_log2e`. 1 for `ν = 0`, 0 for `t = 0` with `ν > 0` and
     /// where the result would be subnormal, never above 1. Branch-free. The core of
     /// [`FastPow`](crate::FastPow).
     ///
     /// Accuracy: the strategies table of [`precision`](crate::precision) (`FastPow`).
-    fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self) -> Self;
+    fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self, nu_log2e: Self) -> Self;
     /// The classic bit-level first guess of `1/√self` for positive normal `self` (relative
     /// error ≤ 3.5 %): the exponent halved and negated by one integer subtraction
     /// (`0x5f37_59df` for f32, `0x5fe6_eb50_c7b5_37a9` for f64). The seed of
@@ -279,8 +280,8 @@ macro_rules! forward_to_libm {
                 }
             }
             #[inline]
-            fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self) -> Self {
-                $fast(cos, one_minus_cos, nu)
+            fn fast_pow(cos: Self, one_minus_cos: Self, nu: Self, nu_log2e: Self) -> Self {
+                $fast(cos, one_minus_cos, nu, nu_log2e)
             }
             #[inline]
             fn inv_sqrt_seed(self) -> Self {
