@@ -171,20 +171,14 @@ pub trait Real:
     /// vectorised loop. For f64 two float comparisons (SSE2 has no packed 64-bit integer
     /// compare). The same result as the float comparisons for every input.
     #[doc(hidden)]
-    #[inline]
     #[must_use]
-    fn within(self, lo: Self, hi: Self) -> bool {
-        self >= lo && self <= hi
-    }
+    fn within(self, lo: Self, hi: Self) -> bool;
 
     /// `a = b = c = 0` (either sign); for f32 by integer operations on the bit patterns, as
     /// [`within`](Self::within).
     #[doc(hidden)]
-    #[inline]
     #[must_use]
-    fn all_zero(a: Self, b: Self, c: Self) -> bool {
-        (a == Self::ZERO) & (b == Self::ZERO) & (c == Self::ZERO)
-    }
+    fn all_zero(a: Self, b: Self, c: Self) -> bool;
 
     /// `true` unless the value is infinite or NaN.
     #[inline]
