@@ -310,12 +310,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for_each_power_and_normalizer!(with_both);
     macro_rules! in_f64 {
         ($p:ty, $name:expr) => {
-            rows.push(row(
-                &label($name.to_owned()),
-                "f64",
-                strategy::<f64, $p, ExactSqrt>(&b64, repeats),
-                r,
-            ));
+            // f64 `Exact` with `ExactSqrt` is the reference row itself: not measured twice.
+            if $name != "Exact" {
+                rows.push(row(
+                    &label($name.to_owned()),
+                    "f64",
+                    strategy::<f64, $p, ExactSqrt>(&b64, repeats),
+                    r,
+                ));
+            }
         };
     }
     for_each_power!(in_f64);
