@@ -100,6 +100,19 @@
 //!     integer up to 65 535, every band's `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
 //!     `c_i·max(f_l)` below 256 — so that no integer operation can overflow; outside them
 //!     [`fixed::Shader::new`] refuses with an [`Error`]. Decisions 1–5 and 9 hold.
+//! 11. **Numbers from files** ([`mtl`], `serde`) are checked as written, before they are
+//!     rounded to `T`: `-1e-50` is a negative coefficient in f32 too (not the 0 it rounds to),
+//!     `Ns 1e300` is "1e300, above the limit" in f32 (not "∞"), and a position that rounds to
+//!     ±∞ in f32 is [`Problem::OutOfRange`]. An input is therefore invalid in f32 and f64
+//!     alike, except a value between the two types' limits ([`value_limit`], `f32::MAX`),
+//!     which only f64 can hold. Every error names the field (and in a file the statement or
+//!     the key path) and the value.
+//! 12. **A direction is stored as given when it is already unit length**:
+//!     [`Light::directional`] keeps a `towards_light` whose squared length is within `4ε` of
+//!     1 (what [`Vec3::normalize`] itself returns: length within `2ε` of 1) and normalises any
+//!     other. So normalising is idempotent, a stored light rebuilt from its
+//!     [`source`](Light::source) is the same light, and a serialised light reads back
+//!     bit for bit.
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

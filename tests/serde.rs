@@ -1,8 +1,10 @@
-//! Scenes in config files: every owned type round-trips through JSON, and every kind of
-//! invalid data is a serde error naming the field and the value (deserialising goes through
-//! the validating constructors).
+//! Scenes in config files: every owned type round-trips through JSON bit for bit (a property
+//! test over `phong::strategy`'s values, f32 and f64), and every kind of invalid data is a
+//! serde error naming where it stands and what was found (deserialising goes through the
+//! validating constructors; numbers are checked as written, decision 11 of the crate docs).
 
-use phong::{Attenuation, Light, Material, Rgb, Spectrum, Specular, Vec3};
+use phong::{Attenuation, Light, Material, Real, Rgb, Spectrum, Specular, Vec3, strategy};
+use phong_testkit as support;
 use serde::de::DeserializeOwned;
 
 fn round_trip<T: serde::Serialize + DeserializeOwned + PartialEq + core::fmt::Debug>(value: T) {
@@ -94,13 +96,16 @@ fn error<T: DeserializeOwned + core::fmt::Debug>(json: &str) -> String {
     serde_json::from_str::<T>(json).unwrap_err().to_string()
 }
 
+/// A material's JSON with the diffuse list `d`, the shininess `nu` and `rest` after them.
+fn material_json(d: &str, nu: &str, rest: &str) -> String {
+    format!(
+        r#"{{"ambient": [0, 0, 0], "diffuse": {d}, "specular": [0, 0, 0], "shininess": {nu}{rest}}}"#
+    )
+}
+
 #[test]
 fn invalid_data_is_an_error_naming_the_field_and_the_value() {
-    let m = |d: &str, nu: &str| {
-        format!(
-            r#"{{"ambient": [0, 0, 0], "diffuse": {d}, "specular": [0, 0, 0], "shininess": {nu}}}"#
-        )
-    };
+    let m = |d: &str, nu: &str| material_json(d, nu, "");
     // Negative.
     let e = error::<Material<f32, 3>>(&m("[0.5, -0.25, 0.5]", "1"));
     assert!(
@@ -182,4 +187,183 @@ fn invalid_data_is_an_error_naming_the_field_and_the_value() {
     let e =
         error::<Attenuation<f32>>(r#"{"constant": 1, "linear": 0, "quadratic": 0, "qudratic": 1}"#);
     assert!(e.contains("unknown field `qudratic`"), "{e}");
+}
+
+/// The issue's cases: a directional light whose normalised direction is not exactly
+/// representable was written normalised and normalised again on reading, which moved its last
+/// bit (`(1, 1, 0)`: `0.70710677` read back as `0.7071068`; f64 `…475` as `…476`).
+#[test]
+fn a_normalised_direction_reads_back_bit_for_bit() {
+    round_trip(Light::directional(Vec3::new(1.0_f32, 1.0, 0.0), Rgb::ONE).unwrap());
+    round_trip(Light::directional(Vec3::new(1.0_f64, 1.0, 0.0), Rgb::ONE).unwrap());
+    round_trip(Light::directional(Vec3::new(1.0_f32, 2.0, 3.0), Rgb::ONE).unwrap());
+    round_trip(Light::directional(Vec3::new(-1e-30_f64, 7.0, 1e-3), Rgb::ONE).unwrap());
+}
+
+/// Every light, material, attenuation, vector and spectrum the strategies draw, and
+/// directional lights towards vectors of any length (so that the constructor normalises):
+/// written and read back, equal bit for bit (`PartialEq` on the floats; no value drawn is
+/// NaN or −0 where +0 is stored).
+fn round_trips<T: Real + serde::Serialize + DeserializeOwned>()
+-> impl Fn(&mut proptest::test_runner::TestRunner) {
+    |runner| {
+        let all = (
+            strategy::light::<T, 3>(),
+            strategy::material::<T, 3>(),
+            strategy::attenuation::<T>(),
+            strategy::vector::<T>(),
+            strategy::spectrum::<T, 4>(2.0),
+            strategy::material::<T, 1>(),
+        );
+        runner
+            .run(&all, |(light, material, attenuation, v, s, mono)| {
+                round_trip(light);
+                round_trip(material);
+                round_trip(attenuation);
+                round_trip(v);
+                round_trip(s);
+                round_trip(mono);
+                if let Ok(sun) = Light::directional(v, Rgb::splat(T::ONE)) {
+                    round_trip(sun);
+                }
+                Ok(())
+            })
+            .unwrap();
+    }
+}
+
+#[test]
+fn every_drawn_value_round_trips() {
+    let mut runner = proptest::test_runner::TestRunner::new(support::config(4096));
+    round_trips::<f32>()(&mut runner);
+    round_trips::<f64>()(&mut runner);
+}
+
+/// What the issue found unnamed: each error now says where it stands and what was found.
+#[test]
+fn every_invalid_value_says_where_it_stands() {
+    let m = material_json;
+    let starts = |e: String, want: &str| assert!(e.starts_with(want), "{e}\nwanted: {want}");
+    // Out of the format's range: serde_json's message after the key path.
+    starts(
+        error::<Material<f32, 3>>(&m("[0, 0, 0]", "1e400", "")),
+        "shininess: number out of range",
+    );
+    starts(
+        error::<Material<f64, 3>>(&m("[0, 1e400, 0]", "1", "")),
+        "diffuse[1]: number out of range",
+    );
+    starts(
+        error::<Light<f32, 3>>(
+            r#"{"point": {"position": [0, 0, -1e400], "intensity": [1, 1, 1]}}"#,
+        ),
+        "point.position[2]: number out of range",
+    );
+    starts(
+        error::<Light<f32, 3>>(
+            r#"{"point": {"position": [0, 0, 1], "intensity": [1, 1, 1],
+                "attenuation": {"constant": 1, "linear": 1e999, "quadratic": 0}}}"#,
+        ),
+        "point.attenuation.linear: number out of range",
+    );
+    // Wrong types and null.
+    starts(
+        error::<Material<f32, 3>>(&m("[0, 0, 0]", r#""abc""#, "")),
+        r#"shininess: invalid value: string "abc", expected a number"#,
+    );
+    starts(
+        error::<Material<f32, 3>>(&m(r#"[0.5, "x", 0.5]"#, "1", "")),
+        r#"diffuse[1]: invalid value: string "x", expected a number"#,
+    );
+    starts(
+        error::<Material<f32, 3>>(&m("[0, 0, 0]", "null", "")),
+        "shininess: invalid type: null, expected a number",
+    );
+    starts(
+        error::<Material<f32, 3>>(&m("null", "1", "")),
+        "diffuse: invalid type: null, expected a list of 3 numbers",
+    );
+    starts(
+        error::<Light<f64, 3>>(r#"{"directional": {"towards_light": [0, 0, 1], "intensity": 7}}"#),
+        "directional.intensity: invalid type: integer `7`, expected a list of 3 numbers",
+    );
+    // Unknown variants, keys; missing and repeated keys.
+    starts(
+        error::<Material<f32, 3>>(&m("[0, 0, 0]", "1", r#", "model": "blinn""#)),
+        "model: unknown variant `blinn`, expected `phong` or `blinn_phong`",
+    );
+    starts(
+        error::<Light<f32, 3>>(
+            r#"{"point": {"position": [0, 0, 1], "intensity": [1, 1, 1],
+                "attenuation": {"falloff": "gl", "constant": 1, "linear": 0, "quadratic": 0}}}"#,
+        ),
+        "point.attenuation.falloff: unknown variant `gl`, expected `clamped` or `opengl`",
+    );
+    starts(
+        error::<Light<f32, 3>>(r#"{"spot": {}}"#),
+        "unknown field `spot`, expected `point` or `directional`",
+    );
+    starts(
+        error::<Light<f32, 3>>(r#"{"point": {"position": [0, 0, 1], "colour": [1, 1, 1]}}"#),
+        "point: unknown field `colour`, expected one of `position`, `intensity`, `attenuation`",
+    );
+    starts(
+        error::<Light<f32, 3>>(r#"{"point": {"position": [0, 0, 1]}}"#),
+        "point: missing field `intensity`",
+    );
+    starts(
+        error::<Material<f32, 3>>(&m("[0, 0, 0]", "1", r#", "shininess": 2"#)),
+        "duplicate field `shininess`",
+    );
+}
+
+/// Numbers are checked as written (decision 11), so f32 and f64 reject the same inputs and
+/// name the value as the file wrote it — except a value between the two types' limits.
+#[test]
+fn numbers_are_checked_as_written_in_both_types() {
+    let m = |nu: &str, d: &str| material_json(&format!("[{d}, 0, 0]"), nu, "");
+    // 1e300: above both limits; f32 used to say "ν is inf".
+    let f32_says = error::<Material<f32, 3>>(&m("1e300", "0"));
+    assert!(
+        f32_says
+            .starts_with("the material's shininess ν is 1e300, but it must be at most 4.611686e18"),
+        "{f32_says}"
+    );
+    let f64_says = error::<Material<f64, 3>>(&m("1e300", "0"));
+    assert!(
+        f64_says.starts_with("the material's shininess ν is 1e300, but it must be at most 3.3"),
+        "{f64_says}"
+    );
+    // −1e-50 rounds to −0 in f32, which used to pass as 0: negative in both.
+    for e in [
+        error::<Material<f32, 3>>(&m("1", "-1e-50")),
+        error::<Material<f64, 3>>(&m("1", "-1e-50")),
+    ] {
+        assert!(
+            e.starts_with("the material's diffuse coefficient R_d in band 0 is -1e-50, but it must not be negative"),
+            "{e}"
+        );
+    }
+    // 1e-50 rounds to 0 in f32: valid in both (a tiny non-negative coefficient).
+    let tiny: Material<f32, 3> = serde_json::from_str(&m("1", "1e-50")).unwrap();
+    assert_eq!(tiny.diffuse().0, [0.0; 3]);
+    // A position beyond f32's range: out of range in f32, a valid position in f64 (the one
+    // documented difference).
+    let far = r#"{"point": {"position": [1e300, 0, 0], "intensity": [1, 1, 1]}}"#;
+    let e = error::<Light<f32, 3>>(far);
+    assert!(
+        e.starts_with("the light's position has x = 1e300, but it rounds to ±∞ in the scalar type, whose largest value is 3.4028235e38"),
+        "{e}"
+    );
+    assert!(serde_json::from_str::<Light<f64, 3>>(far).is_ok());
+    // Between the limits: 1e20 is above f32's value_limit (4.6e18) and below f64's.
+    let e = error::<Light<f32, 3>>(
+        r#"{"directional": {"towards_light": [0, 0, 1], "intensity": [1, 1e20, 1]}}"#,
+    );
+    assert!(
+        e.starts_with(
+            "the light's intensity in band 1 is 1e20, but it must be at most 4.611686e18"
+        ),
+        "{e}"
+    );
 }

@@ -11,10 +11,28 @@
 //!   optional: none) or `{"directional": {"towards_light": […], "intensity": […]}}`.
 //!
 //! **Deserialising goes through the validating constructors**, so invalid data is an error,
-//! never an invalid value: the message is the constructor's [`Error`](crate::Error) sentence,
-//! naming the field, the band and the value. A number may also be written as a string
-//! (`"NaN"`, `"inf"`, `"0.5"`): such a value reaches the constructor too, and `"NaN"` is then
-//! rejected by name like any other invalid value.
+//! never an invalid value, and **every error says where it stands**:
+//!
+//! - a value the constructors reject is the constructor's [`Error`](crate::Error) sentence,
+//!   naming the field, the band or component and the value; numbers are checked as written,
+//!   before they are rounded to `T` ([decision 11](crate#decisions-where-the-lecture-is-silent)),
+//!   so `1e300` in an f32 file is "1e300, above the limit", not "∞";
+//! - anything else — a number out of the format's range (`1e400`), a string or `null` where a
+//!   number belongs, an unknown `model` or `falloff`, an unknown, missing or repeated key — is
+//!   the format's own message after the key path in this crate's types, e.g.
+//!   `diffuse[1]: invalid value: string "x", expected a number` or
+//!   `point.attenuation.falloff: unknown variant `gl`, expected `clamped` or `opengl``.
+//!
+//! A number may also be written as a string (`"NaN"`, `"inf"`, `"0.5"`): such a value reaches
+//! the checks too, and `"NaN"` is then rejected by name like any other invalid value.
+//!
+//! **Round trips are exact** for every value the constructors accept, f32 and f64: numbers are
+//! written in their type (an f32 as the shortest decimal that reads back to it), and a
+//! directional light's stored unit direction is kept as read
+//! ([decision 12](crate#decisions-where-the-lecture-is-silent)). With `serde_json`, enable its
+//! `float_roundtrip` feature: its default float parser can be an ulp off (it reads `-1e-50` as
+//! `-9.999999999999999e-51`), the correctly rounded one cannot. No allocation: the path of a
+//! message is formatted from the stack.
 //!
 //! ```
 //! use phong::{Material, Rgb};
@@ -27,18 +45,32 @@
 //! ).unwrap_err();
 //! assert!(bad.to_string().starts_with(
 //!     "the material's diffuse coefficient R_d in band 1 is -0.25, but it must not be negative"));
+//! let typo = serde_json::from_str::<Material<f32, 3>>(
+//!     r#"{"ambient": [0, 0, 0], "diffuse": [0.5, "x", 0.5], "specular": [0, 0, 0], "shininess": 1}"#,
+//! ).unwrap_err();
+//! assert!(typo.to_string().starts_with(
+//!     r#"diffuse[1]: invalid value: string "x", expected a number"#), "{typo}");
 //! # Ok::<(), serde_json::Error>(())
 //! ```
 
-use crate::{Attenuation, Falloff, Light, Material, Real, Source, Spectrum, Specular, Vec3};
+use crate::model::error::narrow;
+use crate::{
+    Attenuation, Error, Falloff, Field, Light, Material, Real, Source, Spectrum, Specular, Vec3,
+};
+use core::cell::Cell;
 use core::fmt;
 use core::marker::PhantomData;
-use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::de::{
+    self, DeserializeSeed, Deserializer, EnumAccess, MapAccess, SeqAccess, VariantAccess, Visitor,
+};
 use serde::ser::{SerializeSeq, Serializer};
 use serde::{Deserialize, Serialize};
 
-/// One number of `T`: written as a float (f32 as f32), read from any JSON number or a string
-/// that parses as one (`"NaN"`, `"inf"`).
+// ---------------------------------------------------------------------------------------
+// Writing.
+// ---------------------------------------------------------------------------------------
+
+/// One number of `T`, written as a float of `T` (f32 as f32: its shortest decimal).
 #[derive(Clone, Copy)]
 struct Num<T>(T);
 
@@ -56,158 +88,51 @@ impl<T: Real> Serialize for Num<T> {
     }
 }
 
-impl<'de, T: Real> Deserialize<'de> for Num<T> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V<T>(PhantomData<T>);
-        impl<T: Real> Visitor<'_> for V<T> {
-            type Value = Num<T>;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a number")
-            }
-            fn visit_f64<E: de::Error>(self, x: f64) -> Result<Num<T>, E> {
-                Ok(Num(T::from_f64(x)))
-            }
-            #[expect(
-                clippy::cast_precision_loss,
-                reason = "as a config file's integer means it"
-            )]
-            fn visit_i64<E: de::Error>(self, x: i64) -> Result<Num<T>, E> {
-                Ok(Num(T::from_f64(x as f64)))
-            }
-            #[expect(
-                clippy::cast_precision_loss,
-                reason = "as a config file's integer means it"
-            )]
-            fn visit_u64<E: de::Error>(self, x: u64) -> Result<Num<T>, E> {
-                Ok(Num(T::from_f64(x as f64)))
-            }
-            fn visit_str<E: de::Error>(self, s: &str) -> Result<Num<T>, E> {
-                s.trim()
-                    .parse::<f64>()
-                    .map(|x| Num(T::from_f64(x)))
-                    .map_err(|_| E::invalid_value(de::Unexpected::Str(s), &self))
-            }
-        }
-        d.deserialize_any(V(PhantomData))
-    }
-}
+/// A list of numbers of `T`.
+struct List<'v, T>(&'v [T]);
 
-/// A sequence of numbers read leniently: the first `N` kept, all counted, so that the owner
-/// can say which field has the wrong count.
-struct Bands<T, const N: usize> {
-    values: [T; N],
-    count: usize,
-}
-
-impl<T: Real, const N: usize> Bands<T, N> {
-    /// The `N` values, or an error naming `what`.
-    fn exactly<E: de::Error>(self, what: impl fmt::Display) -> Result<[T; N], E> {
-        if self.count == N {
-            Ok(self.values)
-        } else {
-            Err(E::custom(format_args!(
-                "{what} has {} values, but it needs {N}",
-                self.count
-            )))
-        }
-    }
-}
-
-/// All `N` values (what the owned types write).
-impl<T, const N: usize> From<[T; N]> for Bands<T, N> {
-    fn from(values: [T; N]) -> Self {
-        Self { values, count: N }
-    }
-}
-
-impl<T: Real, const N: usize> Serialize for Bands<T, N> {
+impl<T: Real> Serialize for List<'_, T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        serialize_all(s, self.values.get(..self.count).unwrap_or(&self.values))
-    }
-}
-
-impl<'de, T: Real, const N: usize> Deserialize<'de> for Bands<T, N> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V<T, const N: usize>(PhantomData<T>);
-        impl<'de, T: Real, const N: usize> Visitor<'de> for V<T, N> {
-            type Value = Bands<T, N>;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                write!(f, "a list of {N} numbers")
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Bands<T, N>, A::Error> {
-                let mut out = Bands {
-                    values: [T::ZERO; N],
-                    count: 0,
-                };
-                while let Some(Num(x)) = seq.next_element::<Num<T>>()? {
-                    if let Some(slot) = out.values.get_mut(out.count) {
-                        *slot = x;
-                    }
-                    out.count += 1;
-                }
-                Ok(out)
-            }
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for &v in self.0 {
+            seq.serialize_element(&Num(v))?;
         }
-        d.deserialize_seq(V::<T, N>(PhantomData))
+        seq.end()
     }
-}
-
-fn serialize_all<S: Serializer, T: Real>(s: S, values: &[T]) -> Result<S::Ok, S::Error> {
-    let mut seq = s.serialize_seq(Some(values.len()))?;
-    for &v in values {
-        seq.serialize_element(&Num(v))?;
-    }
-    seq.end()
 }
 
 impl<T: Real> Serialize for Vec3<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        serialize_all(s, &[self.x, self.y, self.z])
-    }
-}
-
-/// ```
-/// let v: phong::Vec3<f64> = serde_json::from_str("[1, 2.5, -3]").unwrap();
-/// assert_eq!(v, phong::Vec3::new(1.0, 2.5, -3.0));
-/// assert!(serde_json::from_str::<phong::Vec3<f64>>("[1, 2]").is_err());
-/// ```
-impl<'de, T: Real> Deserialize<'de> for Vec3<T> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let [x, y, z] = Bands::<T, 3>::deserialize(d)?.exactly("a vector")?;
-        Ok(Self::new(x, y, z))
+        List(&[self.x, self.y, self.z]).serialize(s)
     }
 }
 
 impl<T: Real, const N: usize> Serialize for Spectrum<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        serialize_all(s, &self.0)
+        List(&self.0).serialize(s)
     }
 }
 
-impl<'de, T: Real, const N: usize> Deserialize<'de> for Spectrum<T, N> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        Ok(Self(Bands::deserialize(d)?.exactly("a spectrum")?))
-    }
-}
-
-/// A material as a file holds it (read leniently, so that the owner names a wrong count).
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields, bound = "")]
+/// A material as a file holds it.
+#[derive(Serialize)]
+#[serde(bound = "")]
 struct RawMaterial<T: Real, const N: usize> {
-    ambient: Bands<T, N>,
-    diffuse: Bands<T, N>,
-    specular: Bands<T, N>,
+    ambient: Spectrum<T, N>,
+    diffuse: Spectrum<T, N>,
+    specular: Spectrum<T, N>,
     shininess: Num<T>,
-    #[serde(default)]
     model: Specular,
 }
+
+/// The keys of a material, in [`RawMaterial`]'s order.
+const MATERIAL: &[&str] = &["ambient", "diffuse", "specular", "shininess", "model"];
 
 impl<T: Real, const N: usize> Serialize for Material<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         RawMaterial {
-            ambient: self.ambient().0.into(),
-            diffuse: self.diffuse().0.into(),
-            specular: self.specular().0.into(),
+            ambient: self.ambient(),
+            diffuse: self.diffuse(),
+            specular: self.specular(),
             shininess: Num(self.shininess()),
             model: self.specular_model(),
         }
@@ -215,34 +140,17 @@ impl<T: Real, const N: usize> Serialize for Material<T, N> {
     }
 }
 
-impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        use crate::Field;
-        let raw = RawMaterial::<T, N>::deserialize(d)?;
-        let ambient = raw.ambient.exactly(Field::MaterialAmbient)?;
-        let diffuse = raw.diffuse.exactly(Field::MaterialDiffuse)?;
-        let specular = raw.specular.exactly(Field::MaterialSpecular)?;
-        let model = raw.model;
-        Material::new(
-            Spectrum(ambient),
-            Spectrum(diffuse),
-            Spectrum(specular),
-            raw.shininess.0,
-        )
-        .map(|m| m.with_specular_model(model))
-        .map_err(de::Error::custom)
-    }
-}
-
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields, bound = "")]
+#[derive(Serialize)]
+#[serde(bound = "")]
 struct RawAttenuation<T: Real> {
-    #[serde(default = "clamped")]
     falloff: Falloff,
     constant: Num<T>,
     linear: Num<T>,
     quadratic: Num<T>,
 }
+
+/// The keys of an attenuation, in [`RawAttenuation`]'s order.
+const ATTENUATION: &[&str] = &["falloff", "constant", "linear", "quadratic"];
 
 impl<T: Real> Serialize for Attenuation<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -256,56 +164,40 @@ impl<T: Real> Serialize for Attenuation<T> {
     }
 }
 
-impl<'de, T: Real> Deserialize<'de> for Attenuation<T> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let raw = RawAttenuation::<T>::deserialize(d)?;
-        let (c0, c1, c2) = (raw.constant.0, raw.linear.0, raw.quadratic.0);
-        match raw.falloff {
-            Falloff::Clamped => Attenuation::clamped(c0, c1, c2),
-            Falloff::OpenGl => Attenuation::opengl(c0, c1, c2),
-        }
-        .map_err(de::Error::custom)
-    }
-}
-
 /// A light as a file holds it.
-#[derive(Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields, bound = "")]
+#[derive(Serialize)]
+#[serde(rename_all = "snake_case", bound = "")]
 enum RawLight<T: Real, const N: usize> {
     Point {
-        position: Bands<T, 3>,
-        intensity: Bands<T, N>,
-        #[serde(default = "no_attenuation")]
+        position: Vec3<T>,
+        intensity: Spectrum<T, N>,
         attenuation: Attenuation<T>,
     },
     Directional {
-        towards_light: Bands<T, 3>,
-        intensity: Bands<T, N>,
+        towards_light: Vec3<T>,
+        intensity: Spectrum<T, N>,
     },
 }
 
-const fn clamped() -> Falloff {
-    Falloff::Clamped
-}
-
-fn no_attenuation<T: Real>() -> Attenuation<T> {
-    Attenuation::NONE
-}
+/// The kinds of light and their keys, in [`RawLight`]'s order.
+const LIGHT: &[&str] = &["point", "directional"];
+const POINT: &[&str] = &["position", "intensity", "attenuation"];
+const DIRECTIONAL: &[&str] = &["towards_light", "intensity"];
 
 impl<T: Real, const N: usize> Serialize for Light<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let intensity = self.intensity().0.into();
+        let intensity = self.intensity();
         match *self.source() {
             Source::Point {
                 position,
                 attenuation,
             } => RawLight::Point {
-                position: <[T; 3]>::from(position).into(),
+                position,
                 intensity,
                 attenuation,
             },
             Source::Directional { towards_light } => RawLight::Directional {
-                towards_light: <[T; 3]>::from(towards_light).into(),
+                towards_light,
                 intensity,
             },
         }
@@ -313,28 +205,453 @@ impl<T: Real, const N: usize> Serialize for Light<T, N> {
     }
 }
 
+// ---------------------------------------------------------------------------------------
+// Reading: every value is read through a seed that knows its key path, so that an error
+// names where it stands.
+// ---------------------------------------------------------------------------------------
+
+/// Where a value stands, as this crate's keys spell it (`point.attenuation.constant`,
+/// `diffuse[1]`); the root is empty.
+#[derive(Clone, Copy)]
+struct At<'p> {
+    parent: Option<&'p At<'p>>,
+    key: Option<&'static str>,
+    index: Option<usize>,
+    /// Set once the error on its way out has said where it stands (or is a constructor's
+    /// sentence, which names its field), so that the levels above pass it on as it is.
+    named: &'p Cell<bool>,
+}
+
+impl<'p> At<'p> {
+    const fn root(named: &'p Cell<bool>) -> Self {
+        Self {
+            parent: None,
+            key: None,
+            index: None,
+            named,
+        }
+    }
+
+    const fn key(&'p self, key: &'static str) -> Self {
+        Self {
+            parent: Some(self),
+            key: Some(key),
+            index: None,
+            named: self.named,
+        }
+    }
+
+    const fn index(&'p self, index: usize) -> Self {
+        Self {
+            parent: Some(self),
+            key: None,
+            index: Some(index),
+            named: self.named,
+        }
+    }
+
+    /// `e` with this path in front, unless it already says where it stands.
+    fn name<E: de::Error>(&self, e: E) -> E {
+        if self.named.replace(true) || self.parent.is_none() {
+            e
+        } else {
+            E::custom(format_args!("{self}: {e}"))
+        }
+    }
+
+    /// A constructor's sentence (it names its field and value itself).
+    fn sentence<E: de::Error>(&self, e: impl fmt::Display) -> E {
+        self.named.set(true);
+        E::custom(e)
+    }
+}
+
+impl fmt::Display for At<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(parent) = self.parent {
+            write!(f, "{parent}")?;
+        }
+        match (self.key, self.index) {
+            (Some(key), _) if self.parent.is_some_and(|p| p.parent.is_some()) => {
+                write!(f, ".{key}")
+            }
+            (Some(key), _) => f.write_str(key),
+            (None, Some(i)) => write!(f, "[{i}]"),
+            (None, None) => Ok(()),
+        }
+    }
+}
+
+/// One number: any number of the format, or a string that parses as one (`"NaN"`, `"inf"`),
+/// checked as written for `field` ([`narrow`]) when there is one.
+struct NumAt<'p, T> {
+    at: At<'p>,
+    field: Option<(Field, Option<usize>)>,
+    scalar: PhantomData<T>,
+}
+
+impl<'p, T> NumAt<'p, T> {
+    const fn new(at: At<'p>, field: Option<(Field, Option<usize>)>) -> Self {
+        Self {
+            at,
+            field,
+            scalar: PhantomData,
+        }
+    }
+}
+
+/// The visitor of a number as `f64`.
+struct F64;
+
+impl Visitor<'_> for F64 {
+    type Value = f64;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a number")
+    }
+    fn visit_f64<E: de::Error>(self, x: f64) -> Result<f64, E> {
+        Ok(x)
+    }
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "as a config file's integer means it"
+    )]
+    fn visit_i64<E: de::Error>(self, x: i64) -> Result<f64, E> {
+        Ok(x as f64)
+    }
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "as a config file's integer means it"
+    )]
+    fn visit_u64<E: de::Error>(self, x: u64) -> Result<f64, E> {
+        Ok(x as f64)
+    }
+    fn visit_str<E: de::Error>(self, s: &str) -> Result<f64, E> {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| E::invalid_value(de::Unexpected::Str(s), &self))
+    }
+}
+
+impl<'de, T: Real> DeserializeSeed<'de> for NumAt<'_, T> {
+    type Value = T;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<T, D::Error> {
+        let x = d.deserialize_any(F64).map_err(|e| self.at.name(e))?;
+        match self.field {
+            Some((field, index)) => narrow(field, index, x).map_err(|e: Error| self.at.sentence(e)),
+            None => Ok(T::from_f64(x)),
+        }
+    }
+}
+
+/// Exactly `N` numbers; `field` names them in the count's error and in each value's check.
+struct BandsAt<'p, T, const N: usize> {
+    at: At<'p>,
+    field: Option<Field>,
+    scalar: PhantomData<T>,
+}
+
+impl<'p, T, const N: usize> BandsAt<'p, T, N> {
+    const fn new(at: At<'p>, field: Option<Field>) -> Self {
+        Self {
+            at,
+            field,
+            scalar: PhantomData,
+        }
+    }
+}
+
+impl<'de, T: Real, const N: usize> Visitor<'de> for BandsAt<'_, T, N> {
+    type Value = [T; N];
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "a list of {N} numbers")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[T; N], A::Error> {
+        let mut values = [T::ZERO; N];
+        let mut count = 0;
+        loop {
+            let at = self.at.index(count);
+            let field = self.field.filter(|_| count < N).map(|f| (f, Some(count)));
+            let Some(x) = seq.next_element_seed(NumAt::<T>::new(at, field))? else {
+                break;
+            };
+            if let Some(slot) = values.get_mut(count) {
+                *slot = x;
+            }
+            count += 1;
+        }
+        if count == N {
+            return Ok(values);
+        }
+        let what: &dyn fmt::Display = match &self.field {
+            Some(field) => field,
+            None if N == 3 => &"a vector",
+            None => &"a spectrum",
+        };
+        Err(self
+            .at
+            .sentence(format_args!("{what} has {count} values, but it needs {N}")))
+    }
+}
+
+impl<'de, T: Real, const N: usize> DeserializeSeed<'de> for BandsAt<'_, T, N> {
+    type Value = [T; N];
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<[T; N], D::Error> {
+        let at = self.at;
+        d.deserialize_seq(self).map_err(|e| at.name(e))
+    }
+}
+
+/// A value of a type with its own `Deserialize` (the `model` and `falloff` names).
+struct PlainAt<'p, V>(At<'p>, PhantomData<V>);
+
+impl<'de, V: Deserialize<'de>> DeserializeSeed<'de> for PlainAt<'_, V> {
+    type Value = V;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<V, D::Error> {
+        V::deserialize(d).map_err(|e| self.0.name(e))
+    }
+}
+
+/// A key of `self.0`, as its index; any other key is the format's "unknown field" error.
+struct Key(&'static [&'static str]);
+
+impl<'de> DeserializeSeed<'de> for Key {
+    type Value = usize;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<usize, D::Error> {
+        d.deserialize_identifier(self)
+    }
+}
+
+impl Visitor<'_> for Key {
+    type Value = usize;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a key")
+    }
+    fn visit_str<E: de::Error>(self, key: &str) -> Result<usize, E> {
+        self.0
+            .iter()
+            .position(|&k| k == key)
+            .ok_or_else(|| E::unknown_field(key, self.0))
+    }
+    fn visit_bytes<E: de::Error>(self, key: &[u8]) -> Result<usize, E> {
+        match core::str::from_utf8(key) {
+            Ok(key) => self.visit_str(key),
+            Err(_) => Err(E::invalid_value(de::Unexpected::Bytes(key), &self)),
+        }
+    }
+}
+
+/// Reads a map's entries: `value(index of the key, map)` for each, a repeated key refused.
+fn entries<'de, A: MapAccess<'de>>(
+    map: &mut A,
+    keys: &'static [&'static str],
+    mut value: impl FnMut(usize, &mut A) -> Result<(), A::Error>,
+) -> Result<(), A::Error> {
+    let mut seen = 0_u32;
+    while let Some(k) = map.next_key_seed(Key(keys))? {
+        if seen & (1 << k) != 0 {
+            return Err(de::Error::duplicate_field(keys[k]));
+        }
+        seen |= 1 << k;
+        value(k, map)?;
+    }
+    Ok(())
+}
+
+/// A required entry.
+fn required<V, E: de::Error>(v: Option<V>, key: &'static str) -> Result<V, E> {
+    v.ok_or_else(|| E::missing_field(key))
+}
+
+/// A struct of this crate, read at `at` by the visitor `visit`.
+fn read_struct<'de, D: Deserializer<'de>, V: Visitor<'de>>(
+    d: D,
+    at: At<'_>,
+    name: &'static str,
+    keys: &'static [&'static str],
+    visit: V,
+) -> Result<V::Value, D::Error> {
+    d.deserialize_struct(name, keys, visit)
+        .map_err(|e| at.name(e))
+}
+
+/// ```
+/// let v: phong::Vec3<f64> = serde_json::from_str("[1, 2.5, -3]").unwrap();
+/// assert_eq!(v, phong::Vec3::new(1.0, 2.5, -3.0));
+/// assert!(serde_json::from_str::<phong::Vec3<f64>>("[1, 2]").is_err());
+/// ```
+impl<'de, T: Real> Deserialize<'de> for Vec3<T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let named = Cell::new(false);
+        let [x, y, z] = BandsAt::<T, 3>::new(At::root(&named), None).deserialize(d)?;
+        Ok(Self::new(x, y, z))
+    }
+}
+
+impl<'de, T: Real, const N: usize> Deserialize<'de> for Spectrum<T, N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let named = Cell::new(false);
+        BandsAt::<T, N>::new(At::root(&named), None)
+            .deserialize(d)
+            .map(Self)
+    }
+}
+
+/// Declares a seed type `$seed` reading `$value` at a path, through the visitor body given.
+macro_rules! seed {
+    ($seed:ident[T $(, $n:ident)?] => $value:ty, $name:literal, $keys:expr,
+     |$at:ident, $map:ident| $body:block) => {
+        struct $seed<'p, T $(, const $n: usize)?>(At<'p>, PhantomData<T>);
+
+        impl<'de, T: Real $(, const $n: usize)?> Visitor<'de> for $seed<'_, T $(, $n)?> {
+            type Value = $value;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(concat!("a map of ", $name))
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut $map: A) -> Result<$value, A::Error> {
+                let $at = &self.0;
+                $body
+            }
+        }
+
+        impl<'de, T: Real $(, const $n: usize)?> DeserializeSeed<'de> for $seed<'_, T $(, $n)?> {
+            type Value = $value;
+            fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<$value, D::Error> {
+                let at = self.0;
+                read_struct(d, at, $name, $keys, self)
+            }
+        }
+    };
+}
+
+seed!(MaterialAt[T, N] => Material<T, N>, "Material", MATERIAL, |at, map| {
+    let (mut bands, mut shininess, mut model) = ([None; 3], None, None);
+    let fields = [Field::MaterialAmbient, Field::MaterialDiffuse, Field::MaterialSpecular];
+    entries(&mut map, MATERIAL, |k, map| {
+        match k {
+            0..=2 => {
+                let here = at.key(MATERIAL[k]);
+                bands[k] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(fields[k])))?);
+            }
+            3 => {
+                let here = at.key("shininess");
+                let field = Some((Field::MaterialShininess, None));
+                shininess = Some(map.next_value_seed(NumAt::<T>::new(here, field))?);
+            }
+            _ => model = Some(map.next_value_seed(PlainAt(at.key("model"), PhantomData))?),
+        }
+        Ok(())
+    })?;
+    let [a, d, s] = [0, 1, 2].map(|k| required(bands[k], MATERIAL[k]));
+    Material::new(Spectrum(a?), Spectrum(d?), Spectrum(s?), required(shininess, "shininess")?)
+        .map(|m| m.with_specular_model(model.unwrap_or_default()))
+        .map_err(|e| at.sentence(e))
+});
+
+seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| {
+    let (mut falloff, mut c) = (None, [None; 3]);
+    let fields = [
+        Field::AttenuationConstant,
+        Field::AttenuationLinear,
+        Field::AttenuationQuadratic,
+    ];
+    entries(&mut map, ATTENUATION, |k, map| {
+        if k == 0 {
+            falloff = Some(map.next_value_seed(PlainAt(at.key("falloff"), PhantomData))?);
+        } else {
+            let seed = NumAt::<T>::new(at.key(ATTENUATION[k]), Some((fields[k - 1], None)));
+            c[k - 1] = Some(map.next_value_seed(seed)?);
+        }
+        Ok(())
+    })?;
+    let [c0, c1, c2] = [1, 2, 3].map(|k| required(c[k - 1], ATTENUATION[k]));
+    let (c0, c1, c2) = (c0?, c1?, c2?);
+    match falloff.unwrap_or(Falloff::Clamped) {
+        Falloff::Clamped => Attenuation::clamped(c0, c1, c2),
+        Falloff::OpenGl => Attenuation::opengl(c0, c1, c2),
+    }
+    .map_err(|e| at.sentence(e))
+});
+
+seed!(PointAt[T, N] => Light<T, N>, "point", POINT, |at, map| {
+    let (mut position, mut intensity, mut attenuation) = (None, None, None);
+    entries(&mut map, POINT, |k, map| {
+        let here = at.key(POINT[k]);
+        match k {
+            0 => position = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Some(Field::LightPosition)))?),
+            1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(Field::LightIntensity)))?),
+            _ => attenuation = Some(map.next_value_seed(AttenuationAt::<T>(here, PhantomData))?),
+        }
+        Ok(())
+    })?;
+    let [x, y, z] = required(position, "position")?;
+    let intensity = Spectrum(required(intensity, "intensity")?);
+    Light::point(Vec3::new(x, y, z), intensity, attenuation.unwrap_or(Attenuation::NONE))
+        .map_err(|e| at.sentence(e))
+});
+
+seed!(DirectionalAt[T, N] => Light<T, N>, "directional", DIRECTIONAL, |at, map| {
+    let (mut towards, mut intensity) = (None, None);
+    entries(&mut map, DIRECTIONAL, |k, map| {
+        let here = at.key(DIRECTIONAL[k]);
+        if k == 0 {
+            towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Some(Field::LightDirection)))?);
+        } else {
+            intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(Field::LightIntensity)))?);
+        }
+        Ok(())
+    })?;
+    let [x, y, z] = required(towards, "towards_light")?;
+    let intensity = Spectrum(required(intensity, "intensity")?);
+    Light::directional(Vec3::new(x, y, z), intensity).map_err(|e| at.sentence(e))
+});
+
+impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let named = Cell::new(false);
+        MaterialAt::<T, N>(At::root(&named), PhantomData).deserialize(d)
+    }
+}
+
+impl<'de, T: Real> Deserialize<'de> for Attenuation<T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let named = Cell::new(false);
+        AttenuationAt::<T>(At::root(&named), PhantomData).deserialize(d)
+    }
+}
+
+/// A light: `{"point": {…}}` or `{"directional": {…}}`.
+struct LightAt<'p, T, const N: usize>(At<'p>, PhantomData<T>);
+
+impl<'de, T: Real, const N: usize> Visitor<'de> for LightAt<'_, T, N> {
+    type Value = Light<T, N>;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a light: {\"point\": {…}} or {\"directional\": {…}}")
+    }
+    fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Light<T, N>, A::Error> {
+        let at = &self.0;
+        let (kind, variant) = data.variant_seed(Key(LIGHT))?;
+        let here = at.key(LIGHT[kind]);
+        let read = if kind == 0 {
+            variant.struct_variant(POINT, PointAt::<T, N>(here, PhantomData))
+        } else {
+            variant.struct_variant(DIRECTIONAL, DirectionalAt::<T, N>(here, PhantomData))
+        };
+        read.map_err(|e| here.name(e))
+    }
+}
+
+impl<'de, T: Real, const N: usize> DeserializeSeed<'de> for LightAt<'_, T, N> {
+    type Value = Light<T, N>;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Light<T, N>, D::Error> {
+        let at = self.0;
+        d.deserialize_enum("Light", LIGHT, self)
+            .map_err(|e| at.name(e))
+    }
+}
+
 impl<'de, T: Real, const N: usize> Deserialize<'de> for Light<T, N> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        use crate::Field;
-        let v = |b: Bands<T, 3>, f: Field| b.exactly(f).map(|[x, y, z]| Vec3::new(x, y, z));
-        match RawLight::<T, N>::deserialize(d)? {
-            RawLight::Point {
-                position,
-                intensity,
-                attenuation,
-            } => Light::point(
-                v(position, Field::LightPosition)?,
-                Spectrum(intensity.exactly(Field::LightIntensity)?),
-                attenuation,
-            ),
-            RawLight::Directional {
-                towards_light,
-                intensity,
-            } => Light::directional(
-                v(towards_light, Field::LightDirection)?,
-                Spectrum(intensity.exactly(Field::LightIntensity)?),
-            ),
-        }
-        .map_err(de::Error::custom)
+        let named = Cell::new(false);
+        LightAt::<T, N>(At::root(&named), PhantomData).deserialize(d)
     }
 }

@@ -33,6 +33,12 @@ pub enum Problem {
     },
     /// Not an integer (the fixed-point path's ν, [`crate::fixed`]).
     NotInteger,
+    /// A number read from a file ([`mtl`](crate::mtl), `serde`) that rounds to ±∞ in the
+    /// scalar type: finite as written, and within an `f64`'s range, but not an `f32`'s.
+    OutOfRange {
+        /// The type's largest finite value.
+        max: f64,
+    },
     /// A setting the fixed-point path has no integer form for ([`crate::fixed::Output`]'s
     /// [`Gamma::Power`](crate::led::Gamma::Power)).
     Unsupported,
@@ -295,6 +301,11 @@ impl fmt::Display for Error {
                 write!(f, "its magnitude must be below {}", Short(limit))
             }
             Problem::NotInteger => f.write_str("it must be an integer"),
+            Problem::OutOfRange { max } => write!(
+                f,
+                "it rounds to ±∞ in the scalar type, whose largest value is {}",
+                Short(max)
+            ),
             Problem::Unsupported => f.write_str("the fixed-point path does not support it"),
             Problem::LengthMismatch { .. } => Ok(()), // written above
         }
@@ -358,6 +369,39 @@ pub(crate) fn check_coefficient<T: Real>(
     } else {
         Ok(value + T::ZERO) // −0 + 0 = +0 under round-to-nearest
     }
+}
+
+/// A number as a file wrote it (parsed to `f64`, so `1e400` is ∞ and `-1e-50` is negative),
+/// in `T`, checked **as written** before it is rounded to `T`
+/// ([decision 11](crate#decisions-where-the-lecture-is-silent)): NaN and ±∞ are
+/// [`Problem::NotFinite`]; for a field that must not be negative (every field but a light's
+/// position and direction) a negative value is [`Problem::Negative`] even where it would round
+/// to −0 in `T`, and a value above `value_limit::<T>()` is [`Problem::TooLarge`] with the value
+/// written (not the ∞ it rounds to); for a position or a direction, a value that rounds to ±∞
+/// in `T` is [`Problem::OutOfRange`]. The result then passes the constructor's own checks
+/// again. The same input is thus rejected in f32 and f64 alike, except for a value between
+/// the two types' limits.
+pub(crate) fn narrow<T: Real>(field: Field, index: Option<usize>, x: f64) -> Result<T, Error> {
+    let reject = |problem| Err(Error::new(field, index, x, problem));
+    let signed = matches!(field, Field::LightPosition | Field::LightDirection);
+    if !x.is_finite() {
+        return reject(Problem::NotFinite);
+    }
+    let t = T::from_f64(x);
+    if signed {
+        if !t.is_finite() {
+            return reject(Problem::OutOfRange {
+                max: T::MAX.to_f64(),
+            });
+        }
+    } else if x < 0.0 {
+        return reject(Problem::Negative);
+    } else if x > value_limit::<T>().to_f64() {
+        return reject(Problem::TooLarge {
+            limit: value_limit::<T>().to_f64(),
+        });
+    }
+    Ok(t)
 }
 
 /// Every band finite and in `[0, value_limit]`.

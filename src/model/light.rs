@@ -104,17 +104,38 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// A directional light: `towards_light` points from the scene to the light and need not
     /// have unit length (it is normalised here, once).
     ///
+    /// A `towards_light` that is already unit length — its squared length within `4ε` of 1,
+    /// which every result of [`Vec3::normalize`] is — is kept bit for bit
+    /// ([decision 12](crate#decisions-where-the-lecture-is-silent)): normalising it again
+    /// would only move its last bits. So `Light::directional(*dir, …)` of a stored direction
+    /// is the same light, and a serialised light reads back exactly.
+    ///
+    /// ```
+    /// use phong::{Light, Rgb, Source, Vec3};
+    /// let sun = Light::directional(Vec3::new(1.0_f32, 1.0, 0.0), Rgb::splat(1.0))?;
+    /// let Source::Directional { towards_light } = *sun.source() else { unreachable!() };
+    /// assert!(towards_light.is_normalized_within(2.0 * f32::EPSILON));
+    /// let again = Light::directional(towards_light, Rgb::splat(1.0))?;
+    /// assert_eq!(again, sun); // not normalised a second time
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// A non-finite or zero `towards_light`; an intensity band as for [`point`](Self::point).
     pub fn directional(towards_light: Vec3<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
-        let dir = check_point(Field::LightDirection, towards_light)?
-            .try_normalize()
-            .ok_or(Error::new(
-                Field::LightDirection,
-                None,
-                0.0,
-                Problem::ZeroLength,
-            ))?;
+        let given = check_point(Field::LightDirection, towards_light)?;
+        let unit = (given.length_squared() - T::ONE).abs() <= T::EPSILON * T::from_f64(4.0);
+        let dir = if unit {
+            Some(given)
+        } else {
+            given.try_normalize()
+        }
+        .ok_or(Error::new(
+            Field::LightDirection,
+            None,
+            0.0,
+            Problem::ZeroLength,
+        ))?;
         Ok(Self {
             source: Source::Directional { towards_light: dir },
             intensity: check_spectrum(Field::LightIntensity, intensity)?,
@@ -123,14 +144,15 @@ impl<T: Real, const N: usize> Light<T, N> {
 
     /// A light of any kind: [`point`](Self::point) or [`directional`](Self::directional) as
     /// `source` says, with that constructor's validation. (A directional light's direction is
-    /// normalised again, as [`directional`](Self::directional) does.)
+    /// normalised unless it is already unit length, as [`directional`](Self::directional)
+    /// says: a source taken from a light gives the same light.)
     ///
     /// # Errors
     /// As the constructor for the kind.
     ///
     /// ```
     /// use phong::{Light, Mono, Rgb, Vec3};
-    /// let rgb = Light::directional(Vec3::new(0.0_f32, 0.6, 0.8), Rgb::splat(1.0))?;
+    /// let rgb = Light::directional(Vec3::new(0.3_f32, 0.1, 0.7), Rgb::splat(1.0))?;
     /// let mono = Light::from_source(*rgb.source(), Mono::splat(0.5))?;
     /// assert_eq!(mono.source(), rgb.source());
     /// # Ok::<(), phong::Error>(())
