@@ -154,3 +154,174 @@ fn exporter_habits() {
         "illum 1: no specular term"
     );
 }
+
+/// The first error of `text` read as `T`.
+fn first_error<T: Real>(text: &str) -> phong::mtl::MtlError<'_> {
+    Materials::<T>::new(text)
+        .find_map(Result::err)
+        .expect("an error")
+}
+
+/// A rejected value stands at its own statement, quoted, with the word as written — in f32
+/// and f64 alike (the issue: `Ns -5`, `Kd -0.5 0 0`, `Kd 1e400 0 0`, `Kd nan 0 0` pointed at
+/// the `newmtl` line).
+#[test]
+fn a_rejected_value_stands_at_its_statement() {
+    use phong::{Field, Problem, mtl::MtlProblem};
+    let cases = [
+        (
+            "Ns -5",
+            "-5",
+            Field::MaterialShininess,
+            None,
+            Problem::Negative,
+        ),
+        (
+            "Kd -0.5 0 0",
+            "-0.5",
+            Field::MaterialDiffuse,
+            Some(0),
+            Problem::Negative,
+        ),
+        (
+            "Kd 0 1e400 0",
+            "1e400",
+            Field::MaterialDiffuse,
+            Some(1),
+            Problem::NotFinite,
+        ),
+        (
+            "Ks 0 0 nan",
+            "nan",
+            Field::MaterialSpecular,
+            Some(2),
+            Problem::NotFinite,
+        ),
+        (
+            "Ka -inf",
+            "-inf",
+            Field::MaterialAmbient,
+            Some(0),
+            Problem::NotFinite,
+        ),
+        (
+            "Kd -1e-50 0 0",
+            "-1e-50",
+            Field::MaterialDiffuse,
+            Some(0),
+            Problem::Negative,
+        ),
+    ];
+    for (statement, word, field, index, problem) in cases {
+        let text = format!("newmtl a\nKa 0.1 0.1 0.1\n  {statement}  # here\nillum 2\n");
+        for e in [first_error::<f32>(&text), first_error::<f64>(&text)] {
+            assert_eq!(
+                (e.line, e.statement, e.value),
+                (3, statement, Some(word)),
+                "{e}"
+            );
+            let MtlProblem::Invalid(inner) = e.problem else {
+                panic!("{e}")
+            };
+            assert_eq!(
+                (inner.field(), inner.index(), inner.problem()),
+                (field, index, problem),
+                "{e}"
+            );
+            let shown = e.to_string();
+            assert!(
+                shown.starts_with(&format!("line 3 (`{statement}`), `{word}`: the material's")),
+                "{shown}"
+            );
+        }
+    }
+}
+
+/// Values are checked as written (decision 11): `Ns 1e300` is 1e300 above the limit in f32
+/// (it used to say "ν is inf"); `Kd -1e-50` is negative in f32 too (it used to read as 0).
+#[test]
+fn values_are_checked_as_written_in_both_types() {
+    let text = "newmtl a\nNs 1e300\n";
+    let [e32, e64] = [
+        first_error::<f32>(text).to_string(),
+        first_error::<f64>(text).to_string(),
+    ];
+    assert_eq!(
+        e32,
+        "line 2 (`Ns 1e300`), `1e300`: the material's shininess ν is 1e300, but it must be at most 4.611686e18"
+    );
+    assert!(e64.starts_with("line 2 (`Ns 1e300`), `1e300`: the material's shininess ν is 1e300, but it must be at most 3.3"), "{e64}");
+    // A tiny positive value rounds to 0 in f32: valid in both.
+    let tiny = read::<f32>("newmtl a\nKd 1e-50 0 0\n");
+    assert_eq!(tiny[0].material.diffuse().0, [0.0; 3]);
+    assert_eq!(
+        read::<f64>("newmtl a\nKd 1e-50 0 0\n")[0]
+            .material
+            .diffuse()
+            .0,
+        [1e-50, 0.0, 0.0]
+    );
+}
+
+/// The same file with a byte-order mark, with CR LF, lone CR or mixed line ends, and with
+/// Unicode whitespace (no-break space, ideographic space, em space) in place of the ASCII
+/// separators: the same blocks with the same values and line numbers (decision 13). Over every
+/// real file of `tests/data/mtl/`.
+#[test]
+fn real_world_text_reads_as_written() {
+    type Edit = fn(&str) -> String;
+    let edits: [(&str, Edit); 6] = [
+        ("a byte-order mark", |t| format!("\u{feff}{t}")),
+        ("CR LF", |t| t.replace('\n', "\r\n")),
+        ("lone CR", |t| t.replace('\n', "\r")),
+        // A lone CR is never followed by an LF here (that would be one CR LF).
+        ("mixed line ends", |t| {
+            let mut out = String::new();
+            for (i, line) in t.split('\n').enumerate() {
+                if i > 0 {
+                    out.push_str(["\n", "\r", "\r\n"][i % 3]);
+                }
+                out.push_str(line);
+            }
+            out
+        }),
+        ("no-break spaces", |t| {
+            t.replace(' ', "\u{a0}").replace('\t', "\u{3000}")
+        }),
+        ("a BOM, CR and em spaces", |t| {
+            format!("\u{feff}{}", t.replace('\n', "\r").replace(' ', "\u{2003}"))
+        }),
+    ];
+    let files = files();
+    for (file, text) in &files {
+        let want = read::<f32>(text);
+        for (what, edit) in edits {
+            let edited = edit(text);
+            let got = read::<f32>(&edited);
+            assert_eq!(got.len(), want.len(), "{file} with {what}");
+            for (g, w) in got.iter().zip(&want) {
+                let same = (g.line, g.material, g.illum, g.ignored)
+                    == (w.line, w.material, w.illum, w.ignored);
+                // Names keep inner separators as written (a name may contain spaces).
+                let name = g.name.replace(['\u{a0}', '\u{2003}', '\u{3000}'], " ");
+                assert!(
+                    same && name == w.name.replace('\t', " "),
+                    "{file} with {what}: {g:?} vs {w:?}"
+                );
+            }
+        }
+    }
+    // Line numbers count a lone CR as a line end: the error stands on line 3.
+    let e = first_error::<f32>("newmtl a\rKd 1 1 1\rKs x\r");
+    assert_eq!((e.line, e.statement), (3, "Ks x"));
+    // tobj splits words on Unicode whitespace too: a no-break space after Kd is a separator
+    // (the issue: it made the statement unknown and the colour silently 0).
+    let nbsp = "newmtl a\nKd\u{a0}0.5 0.25 0.125\n";
+    let (theirs, _) = tobj::load_mtl_buf(&mut nbsp.as_bytes()).unwrap();
+    assert_eq!(theirs[0].diffuse, Some([0.5, 0.25, 0.125]));
+    let ours = read::<f32>(nbsp);
+    assert_eq!(
+        (ours[0].material.diffuse().0, ours[0].ignored.statements),
+        ([0.5, 0.25, 0.125], 0)
+    );
+}

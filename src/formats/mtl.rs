@@ -19,10 +19,24 @@
 //! | any other statement (`Ni`, `d`, `Tr`, `Tf`, `Ke`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
 //! | `#` | a comment, also after a statement; blank lines, leading and trailing whitespace are nothing |
 //!
-//! A statement that is not understood is an [`MtlError`] with its line number and text: a
-//! number that does not parse, a wrong count of numbers, a statement before the first
-//! `newmtl`, a `newmtl` without a name, or values that [`Material::new`] rejects (negative,
-//! NaN written as `nan`, above [`value_limit`](crate::value_limit)).
+//! The text as real tools write it ([decision 13](crate#decisions-where-the-lecture-is-silent)):
+//!
+//! | text | here |
+//! | --- | --- |
+//! | a UTF-8 byte-order mark (Windows editors) | skipped, as tinyobjloader does |
+//! | line ends `\n`, `\r\n`, and a lone `\r` (classic Mac OS) | each ends a line, as tinyobjloader's `safeGetline` does; mixed in one file too |
+//! | Unicode whitespace (no-break space U+00A0, ideographic space U+3000, …) | separates words like a space or a tab, as tobj's `split_whitespace` does |
+//!
+//! A statement that is not understood is an [`MtlError`] with **its own line number and
+//! text**: a number that does not parse, a wrong count of numbers, a statement before the
+//! first `newmtl`, a `newmtl` without a name, or a value that [`Material::new`] rejects
+//! (negative, NaN written as `nan`, ∞ written as `inf` or `1e400`, above
+//! [`value_limit`](crate::value_limit)). A value is checked as written, before it is rounded
+//! to `T` ([decision 11](crate#decisions-where-the-lecture-is-silent)): `Kd -1e-50 0 0` is
+//! negative in f32 as in f64, and `Ns 1e300` is "1e300, above the limit" in f32, not "∞".
+//! [`MtlError::value`] is the word at fault as written. Only `R_d + R_w` above the limit
+//! (each valid alone) is a property of two statements; the error then stands at the later of
+//! the block's `Kd` and `Ks`.
 //!
 //! ```
 //! use phong::mtl::Materials;
@@ -40,7 +54,8 @@
 //! # Ok::<(), phong::mtl::MtlError<'static>>(())
 //! ```
 
-use crate::{Error, Material, Real, Spectrum};
+use crate::model::error::narrow;
+use crate::{Error, Field, Material, Real, Spectrum};
 use core::fmt;
 
 /// What was not understood in a statement.
@@ -62,27 +77,48 @@ pub enum MtlProblem {
     OutsideMaterial,
     /// `newmtl` without a name.
     MissingName,
-    /// The block's values, rejected by [`Material::new`]; `line` is the `newmtl` line.
+    /// A value [`Material::new`] rejects, checked as written: the error names the field, the
+    /// band and the value ([decision 11](crate#decisions-where-the-lecture-is-silent)).
     Invalid(Error),
 }
 
 /// A statement of an `.mtl` text that could not be read: its line number (from 1), the line
-/// as written, and why.
+/// as written, the word at fault, and why.
+///
+/// ```
+/// use phong::mtl::{Materials, MtlProblem};
+/// let e = Materials::<f32>::new("newmtl a\nKd 0.5 0.5 0.5\nNs 1e300\n").next().unwrap().unwrap_err();
+/// assert_eq!((e.line, e.statement, e.value), (3, "Ns 1e300", Some("1e300")));
+/// assert!(matches!(e.problem, MtlProblem::Invalid(_)));
+/// assert_eq!(
+///     e.to_string(),
+///     "line 3 (`Ns 1e300`), `1e300`: the material's shininess ν is 1e300, but it must be at most 4.611686e18"
+/// );
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct MtlError<'a> {
     /// The line number, counting from 1.
     pub line: usize,
     /// The line, without its comment and surrounding whitespace.
     pub statement: &'a str,
+    /// The word at fault as written: the number that does not parse or the value that is
+    /// rejected; `None` where the statement as a whole is (a wrong count, a missing name,
+    /// `R_d + R_w` of two statements).
+    pub value: Option<&'a str>,
     /// What was wrong.
     pub problem: MtlProblem,
 }
 
 impl fmt::Display for MtlError<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "line {} (`{}`): ", self.line, self.statement)?;
+        write!(f, "line {} (`{}`)", self.line, self.statement)?;
+        if let Some(word) = self.value {
+            write!(f, ", `{word}`")?;
+        }
+        f.write_str(": ")?;
         match self.problem {
-            MtlProblem::BadNumber => f.write_str("a value is not a number"),
+            MtlProblem::BadNumber => f.write_str("not a number"),
             MtlProblem::WrongCount { found } => {
                 write!(
                     f,
@@ -95,7 +131,7 @@ impl fmt::Display for MtlError<'_> {
             }
             MtlProblem::OutsideMaterial => f.write_str("a statement before the first newmtl"),
             MtlProblem::MissingName => f.write_str("newmtl needs a name"),
-            MtlProblem::Invalid(e) => write!(f, "the material is invalid: {e}"),
+            MtlProblem::Invalid(e) => write!(f, "{e}"),
         }
     }
 }
@@ -158,10 +194,21 @@ impl<'a, T: Real> Materials<'a, T> {
     }
 
     /// The next line without comment and surrounding whitespace, with its number; blank
-    /// lines are skipped.
+    /// lines are skipped. A line ends at `\n`, `\r\n` or a lone `\r`; a byte-order mark
+    /// before the first line is skipped.
     fn statement(&mut self) -> Option<(usize, &'a str)> {
+        if self.line == 0 {
+            self.rest = self.rest.strip_prefix('\u{feff}').unwrap_or(self.rest);
+        }
         while !self.rest.is_empty() {
-            let (line, rest) = self.rest.split_once('\n').unwrap_or((self.rest, ""));
+            let (line, rest) = match self.rest.find(['\n', '\r']) {
+                Some(end) => {
+                    let (line, rest) = self.rest.split_at(end);
+                    let skip = if rest.starts_with("\r\n") { 2 } else { 1 };
+                    (line, rest.get(skip..).unwrap_or(""))
+                }
+                None => (self.rest, ""),
+            };
             self.rest = rest;
             self.line += 1;
             let code = line.split_once('#').map_or(line, |(code, _)| code).trim();
@@ -173,43 +220,66 @@ impl<'a, T: Real> Materials<'a, T> {
     }
 }
 
-/// The keyword and the rest of a statement.
+/// The keyword and the rest of a statement (any Unicode whitespace separates them).
 fn split(statement: &str) -> (&str, &str) {
     statement
-        .split_once(|c: char| c.is_ascii_whitespace())
+        .split_once(char::is_whitespace)
         .map_or((statement, ""), |(k, rest)| (k, rest.trim()))
 }
 
-/// The numbers of a statement's arguments (at most 4 are kept; `found` counts all).
-fn numbers(args: &str) -> Result<([f64; 4], usize), MtlProblem> {
-    let mut out = [0.0; 4];
+/// Why a statement failed, and the word at fault.
+type Failure<'a> = (MtlProblem, Option<&'a str>);
+
+/// A number with the word it was read from.
+type Word<'a> = (f64, &'a str);
+
+/// The numbers of a statement's arguments with their words (at most 4 are kept; `found`
+/// counts all).
+fn numbers(args: &str) -> Result<([Word<'_>; 4], usize), Failure<'_>> {
+    let mut out = [(0.0, ""); 4];
     let mut found = 0;
-    for word in args.split_ascii_whitespace() {
-        let x: f64 = word.parse().map_err(|_| MtlProblem::BadNumber)?;
+    for word in args.split_whitespace() {
+        let x: f64 = word
+            .parse()
+            .map_err(|_| (MtlProblem::BadNumber, Some(word)))?;
         if let Some(slot) = out.get_mut(found) {
-            *slot = x;
+            *slot = (x, word);
         }
         found += 1;
     }
     Ok((out, found))
 }
 
-/// `r g b`, or `r` for grey.
-fn colour(args: &str) -> Result<[f64; 3], MtlProblem> {
-    if matches!(split(args).0, "spectral" | "xyz") {
-        return Err(MtlProblem::Unsupported);
-    }
-    match numbers(args)? {
-        ([r, _, _, _], 1) => Ok([r; 3]),
-        ([r, g, b, _], 3) => Ok([r, g, b]),
-        (_, found) => Err(MtlProblem::WrongCount { found }),
-    }
+/// `value` as written for `field` in `T` ([`narrow`]).
+fn checked<T: Real>(
+    field: Field,
+    index: Option<usize>,
+    (x, word): Word<'_>,
+) -> Result<T, Failure<'_>> {
+    narrow(field, index, x).map_err(|e| (MtlProblem::Invalid(e), Some(word)))
 }
 
-fn one(args: &str) -> Result<f64, MtlProblem> {
+/// `r g b`, or `r` for grey, each checked for `field`.
+fn colour<T: Real>(field: Field, args: &str) -> Result<Spectrum<T, 3>, Failure<'_>> {
+    if matches!(split(args).0, "spectral" | "xyz") {
+        return Err((MtlProblem::Unsupported, None));
+    }
+    let rgb = match numbers(args)? {
+        ([r, _, _, _], 1) => [r; 3],
+        ([r, g, b, _], 3) => [r, g, b],
+        (_, found) => return Err((MtlProblem::WrongCount { found }, None)),
+    };
+    let mut out = Spectrum::ZERO;
+    for (band, value) in rgb.into_iter().enumerate() {
+        out[band] = checked(field, Some(band), value)?;
+    }
+    Ok(out)
+}
+
+fn one(args: &str) -> Result<Word<'_>, Failure<'_>> {
     match numbers(args)? {
         ([x, ..], 1) => Ok(x),
-        (_, found) => Err(MtlProblem::WrongCount { found }),
+        (_, found) => Err((MtlProblem::WrongCount { found }, None)),
     }
 }
 
@@ -217,29 +287,54 @@ fn is_texture(keyword: &str) -> bool {
     keyword.starts_with("map_") || matches!(keyword, "bump" | "disp" | "decal" | "refl" | "norm")
 }
 
-/// A block's values while it is read.
-#[derive(Default)]
-struct Block {
-    ka: [f64; 3],
-    kd: [f64; 3],
-    ks: [f64; 3],
-    ns: Option<f64>,
+/// A block's values while it is read, each checked at its statement.
+struct Block<'a, T> {
+    ka: Spectrum<T, 3>,
+    kd: Spectrum<T, 3>,
+    ks: Spectrum<T, 3>,
+    ns: Option<T>,
     illum: Option<u8>,
     ignored: Ignored,
+    /// The line and statement of the later of `Kd` and `Ks`, where `R_d + R_w` is refused.
+    sum_at: Option<(usize, &'a str)>,
 }
 
-impl Block {
+impl<'a, T: Real> Block<'a, T> {
+    fn new() -> Self {
+        Self {
+            ka: Spectrum::ZERO,
+            kd: Spectrum::ZERO,
+            ks: Spectrum::ZERO,
+            ns: None,
+            illum: None,
+            ignored: Ignored::default(),
+            sum_at: None,
+        }
+    }
+
     /// Takes one statement of the block.
-    fn take(&mut self, keyword: &str, args: &str) -> Result<(), MtlProblem> {
+    fn take(
+        &mut self,
+        line: usize,
+        statement: &'a str,
+        keyword: &str,
+        args: &'a str,
+    ) -> Result<(), Failure<'a>> {
         match keyword {
-            "Ka" => self.ka = colour(args)?,
-            "Kd" => self.kd = colour(args)?,
-            "Ks" => self.ks = colour(args)?,
-            "Ns" => self.ns = Some(one(args)?),
+            "Ka" => self.ka = colour(Field::MaterialAmbient, args)?,
+            "Kd" | "Ks" => {
+                if keyword == "Kd" {
+                    self.kd = colour(Field::MaterialDiffuse, args)?;
+                } else {
+                    self.ks = colour(Field::MaterialSpecular, args)?;
+                }
+                self.sum_at = Some((line, statement));
+            }
+            "Ns" => self.ns = Some(checked(Field::MaterialShininess, None, one(args)?)?),
             "illum" => {
-                let x = one(args)?;
+                let (x, word) = one(args)?;
                 if !(0.0..=10.0).contains(&x) || x != libm::floor(x) {
-                    return Err(MtlProblem::BadIllum);
+                    return Err((MtlProblem::BadIllum, Some(word)));
                 }
                 #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
                 let n = x as u8; // an integer in [0, 10]
@@ -252,25 +347,28 @@ impl Block {
         Ok(())
     }
 
-    fn finish<'a, T: Real>(
+    fn finish(
         self,
         name: &'a str,
         line: usize,
-        statement: &'a str,
+        header: &'a str,
     ) -> Result<Entry<'a, T>, MtlError<'a>> {
-        let s = |a: [f64; 3]| Spectrum(a.map(T::from_f64));
-        let zero = [0.0; 3];
+        let zero = Spectrum::ZERO;
         let (ka, kd, ks) = match self.illum {
             Some(0) => (self.kd, zero, zero),
             Some(1) => (self.ka, self.kd, zero),
             _ => (self.ka, self.kd, self.ks),
         };
-        let material = Material::new(s(ka), s(kd), s(ks), T::from_f64(self.ns.unwrap_or(1.0)))
-            .map_err(|e| MtlError {
+        // Every value passed its statement's check; only R_d + R_w can be refused here.
+        let material = Material::new(ka, kd, ks, self.ns.unwrap_or(T::ONE)).map_err(|e| {
+            let (line, statement) = self.sum_at.unwrap_or((line, header));
+            MtlError {
                 line,
                 statement,
+                value: None,
                 problem: MtlProblem::Invalid(e),
-            })?;
+            }
+        })?;
         Ok(Entry {
             name,
             line,
@@ -286,6 +384,12 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
     type Item = Result<Entry<'a, T>, MtlError<'a>>;
 
     fn next(&mut self) -> Option<Self::Item> {
+        let error = |line, statement, problem| MtlError {
+            line,
+            statement,
+            value: None,
+            problem,
+        };
         // Find the block's newmtl (statements before the first one are errors; the block of
         // a nameless newmtl is skipped up to the next newmtl).
         let (name, line, header) = loop {
@@ -298,26 +402,18 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
                         if self.started {
                             continue;
                         }
-                        return Some(Err(MtlError {
-                            line,
-                            statement,
-                            problem: MtlProblem::OutsideMaterial,
-                        }));
+                        return Some(Err(error(line, statement, MtlProblem::OutsideMaterial)));
                     }
                     (args, line, statement)
                 }
             };
             self.started = true;
             if next.0.is_empty() {
-                return Some(Err(MtlError {
-                    line: next.1,
-                    statement: next.2,
-                    problem: MtlProblem::MissingName,
-                }));
+                return Some(Err(error(next.1, next.2, MtlProblem::MissingName)));
             }
             break next;
         };
-        let mut block = Block::default();
+        let mut block = Block::new();
         let mut failed = None;
         while let Some((l, statement)) = self.statement() {
             let (keyword, args) = split(statement);
@@ -325,16 +421,17 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
                 self.next_name = Some((args, l, statement));
                 break;
             }
-            if let Err(problem) = block.take(keyword, args) {
-                failed = failed.or(Some((l, statement, problem)));
+            if let Err((problem, value)) = block.take(l, statement, keyword, args) {
+                failed = failed.or(Some(MtlError {
+                    line: l,
+                    statement,
+                    value,
+                    problem,
+                }));
             }
         }
         Some(match failed {
-            Some((line, statement, problem)) => Err(MtlError {
-                line,
-                statement,
-                problem,
-            }),
+            Some(e) => Err(e),
             None => block.finish(name, line, header),
         })
     }
@@ -374,23 +471,34 @@ mod tests {
             errors("newmtl a\nKa spectral x.rfl\n").problem,
             MtlProblem::Unsupported
         );
-        let e = errors("newmtl a\nKd -1 0 0\n");
-        assert_eq!(e.line, 1, "a rejected material points at its newmtl");
+        let e = errors("newmtl a\nKs 0 0 0\nKd 0.5 -1 0\n");
+        assert_eq!(
+            (e.line, e.statement, e.value),
+            (3, "Kd 0.5 -1 0", Some("-1")),
+            "a rejected value stands at its own statement"
+        );
         let MtlProblem::Invalid(inner) = e.problem else {
             panic!("{e}")
         };
         assert_eq!(
             (inner.field(), inner.index()),
-            (crate::Field::MaterialDiffuse, Some(0))
+            (Field::MaterialDiffuse, Some(1))
         );
         assert_eq!(
             e.to_string(),
-            "line 1 (`newmtl a`): the material is invalid: the material's diffuse coefficient \
-             R_d in band 0 is -1, but it must not be negative"
+            "line 3 (`Kd 0.5 -1 0`), `-1`: the material's diffuse coefficient R_d in band 1 is \
+             -1, but it must not be negative"
         );
         let e = errors("newmtl a\nNs nan\n");
         assert!(
-            matches!(e.problem, MtlProblem::Invalid(i) if i.field() == crate::Field::MaterialShininess)
+            matches!(e.problem, MtlProblem::Invalid(i) if i.field() == Field::MaterialShininess)
+        );
+        assert_eq!((e.line, e.value), (2, Some("nan")));
+        // R_d + R_w above the limit, each valid alone: at the later of Kd and Ks.
+        let e = errors("newmtl a\nKd 4e18\nNs 2\nKs 4e18 0 0\nillum 2\n");
+        assert_eq!((e.line, e.statement, e.value), (4, "Ks 4e18 0 0", None));
+        assert!(
+            matches!(e.problem, MtlProblem::Invalid(i) if i.field() == Field::MaterialReflectance)
         );
     }
 
