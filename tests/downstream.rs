@@ -2,7 +2,8 @@
 //! (the formula of the benches' peer, extended to every light, attenuation and lobe the
 //! strategies draw) is property-tested against phong with `phong::strategy::case` and
 //! `Shader::check` — and the check is shown to fail, on a small shrunk case, for each of three
-//! deliberately wrong implementations.
+//! deliberately wrong implementations; each failure's message carries the whole case as code,
+//! which reproduces it (read back from the message, and pasted into a test).
 
 use phong_testkit as support;
 
@@ -107,7 +108,9 @@ fn peer_error(case: &Case<f32, 3>) -> f64 {
 fn compare(case: &Case<f32, 3>, flaw: Flaw) -> Result<(), TestCaseError> {
     // glam's `normalize_or_zero` squares the vector: at 10⁻²⁰ or 10²⁰ that underflows or
     // overflows f32, which phong's scaled normalisation avoids. Such a peer states its range.
-    prop_assume!(case.region() != Region::Scale);
+    if case.region() == Region::Scale {
+        return Err(TestCaseError::reject("outside the peer's range"));
+    }
     let scene = case.scene();
     let shader = scene.shader(case.material());
     let theirs = peer(case, flaw);
@@ -154,6 +157,24 @@ fn caught(flaw: Flaw) {
                 "{flaw:?}: the shrunk case still has {emitting} emitting lights"
             );
             assert!(why.message().contains("differs"), "{why}");
+            let pasted = from_message(why.message());
+            let parts = |c: &Case<f32, 3>| {
+                let (p, n, e) = (c.point(), c.normal(), c.eye());
+                (c.ambient(), c.lights().to_vec(), *c.material(), p, n, e)
+            };
+            assert_eq!(
+                parts(&pasted),
+                parts(&minimal),
+                "the message holds the whole case, bit for bit"
+            );
+            let Err(TestCaseError::Fail(again)) = compare(&pasted, flaw) else {
+                panic!("{flaw:?}: the case read back from the message passes");
+            };
+            assert_eq!(
+                again.message(),
+                why.message(),
+                "the pasted case fails the same way"
+            );
         }
         Err(other) => panic!("{flaw:?}: the run ended otherwise: {other}"),
         Ok(()) => panic!("{flaw:?}: the wrong peer passed 256 cases"),
@@ -173,4 +194,100 @@ fn attenuation_without_its_min_is_caught() {
 #[test]
 fn specular_light_from_behind_is_caught() {
     caught(Flaw::BackFaceSpecular);
+}
+
+/// The numbers of `text` (Rust literals as the report prints them: `0.5`, `1e-9`,
+/// `f32::NAN`, `-f32::INFINITY`), in order.
+fn numbers(text: &str) -> Vec<f32> {
+    text.split(|c: char| "()[], ;=".contains(c))
+        .filter_map(|w| match w {
+            "f32::NAN" => Some(f32::NAN),
+            "f32::INFINITY" => Some(f32::INFINITY),
+            "-f32::INFINITY" => Some(f32::NEG_INFINITY),
+            _ => w.parse().ok(),
+        })
+        .collect()
+}
+
+/// The case of a `Mismatch` report, read back from its code lines as a user pasting it
+/// would: the same constructors with the same numbers.
+fn from_message(message: &str) -> Case<f32, 3> {
+    use phong::{Attenuation, Light, Material};
+    let s = |b: &[f32]| Spectrum([b[0], b[1], b[2]]);
+    let v = |b: &[f32]| Vec3::new(b[0], b[1], b[2]);
+    let line = |start: &str| {
+        message
+            .lines()
+            .find(|l| l.trim_start().starts_with(start))
+            .unwrap_or_else(|| panic!("no `{start}` line in {message}"))
+    };
+    let ambient = s(&numbers(line("let ambient")));
+    let mut lights = Vec::new();
+    for l in message.lines().map(str::trim_start) {
+        let x = numbers(l);
+        if l.starts_with("Light::directional(") {
+            lights.push(Light::directional(v(&x[0..3]), s(&x[3..6])).unwrap());
+        } else if l.starts_with("Light::point(") {
+            let a = if l.contains("Attenuation::NONE") {
+                Attenuation::NONE
+            } else if l.contains("Attenuation::opengl(") {
+                Attenuation::opengl(x[6], x[7], x[8]).unwrap()
+            } else {
+                Attenuation::clamped(x[6], x[7], x[8]).unwrap()
+            };
+            lights.push(Light::point(v(&x[0..3]), s(&x[3..6]), a).unwrap());
+        }
+    }
+    let m = line("let material");
+    let x = numbers(m);
+    let mut material = Material::new(s(&x[0..3]), s(&x[3..6]), s(&x[6..9]), x[9]).unwrap();
+    if m.contains("Specular::BlinnPhong") {
+        material = material.with_specular_model(Specular::BlinnPhong);
+    }
+    let x = numbers(line("let (point, normal, eye)"));
+    let case = Case::new(
+        ambient,
+        lights,
+        material,
+        v(&x[0..3]),
+        v(&x[3..6]),
+        v(&x[6..9]),
+    );
+    case.unwrap()
+}
+
+/// The first shrunk failure above (`Flaw::HalfVector`), pasted from its message as it
+/// printed it: the wrong peer fails on it in the same band, the right one passes.
+#[test]
+fn a_pasted_report_reproduces_its_failure() -> Result<(), phong::Error> {
+    use phong::{Attenuation, Light, Material};
+    // Pasted from the report (`cargo test --test downstream caught -- --nocapture`).
+    let ambient = Spectrum([0.0, 0.0, 0.0]);
+    let lights = [Light::point(
+        Vec3::new(0.0, 0.0, 0.5),
+        Spectrum([0.0, 0.0, 1.0]),
+        Attenuation::NONE,
+    )?];
+    let material = Material::new(
+        Spectrum([0.0, 0.0, 0.0]),
+        Spectrum([0.0, 0.0, 0.0]),
+        Spectrum([0.0, 0.0, 0.5]),
+        50.0,
+    )?;
+    let (point, normal, eye) = (
+        Vec3::new(0.0, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, 0.01),
+        Vec3::new(0.09805807, 0.0, 0.49029034),
+    );
+    let case = Case::new(ambient, lights.to_vec(), material, point, normal, eye)?;
+    let Err(TestCaseError::Fail(why)) = compare(&case, Flaw::HalfVector) else {
+        panic!("the pasted case no longer fails");
+    };
+    let e = why.message();
+    assert!(
+        e.starts_with("band 2 differs: phong 0.18755841, theirs 0.39177123"),
+        "{e}"
+    );
+    assert!(compare(&case, Flaw::None).is_ok());
+    Ok(())
 }

@@ -367,3 +367,19 @@ fn numbers_are_checked_as_written_in_both_types() {
         "{e}"
     );
 }
+
+/// A `Vec3` or `Spectrum` may hold NaN and ±∞ (a degenerate eye is valid input); JSON has no
+/// such numbers and serde_json would write `null`, which does not read back (found by the
+/// `json` fuzz target): they are written as the strings the reader takes.
+#[test]
+fn non_finite_vectors_round_trip_as_strings() {
+    let v = Vec3::new(f64::NEG_INFINITY, -0.0, f64::NAN);
+    let text = serde_json::to_string(&v).unwrap();
+    assert_eq!(text, r#"["-inf",-0.0,"NaN"]"#);
+    let back: Vec3<f64> = serde_json::from_str(&text).unwrap();
+    assert!(
+        back.x == f64::NEG_INFINITY && back.y.to_bits() == (-0.0_f64).to_bits() && back.z.is_nan()
+    );
+    let s = Spectrum::<f32, 2>::from([f32::INFINITY, 0.5]);
+    round_trip(s);
+}

@@ -27,7 +27,9 @@
 //! the checks too, and `"NaN"` is then rejected by name like any other invalid value.
 //!
 //! **Round trips are exact** for every value the constructors accept, f32 and f64: numbers are
-//! written in their type (an f32 as the shortest decimal that reads back to it), and a
+//! written in their type (an f32 as the shortest decimal that reads back to it; a `Vec3`'s or
+//! `Spectrum`'s NaN or ±∞, which JSON cannot hold as a number, as `"NaN"`, `"inf"`, `"-inf"`
+//! in a human-readable format, read back as NaN — any payload — and ±∞), and a
 //! directional light's stored unit direction is kept as read
 //! ([decision 12](crate#decisions-where-the-lecture-is-silent)). With `serde_json`, enable its
 //! `float_roundtrip` feature: its default float parser can be an ulp off (it reads `-1e-50` as
@@ -70,12 +72,23 @@ use serde::{Deserialize, Serialize};
 // Writing.
 // ---------------------------------------------------------------------------------------
 
-/// One number of `T`, written as a float of `T` (f32 as f32: its shortest decimal).
+/// One number of `T`, written as a float of `T` (f32 as f32: its shortest decimal); in a
+/// human-readable format a NaN or ±∞ (which a `Vec3` or `Spectrum` may hold) as the string
+/// `"NaN"`, `"inf"` or `"-inf"`, which reads back (JSON has no such numbers: `serde_json`
+/// would write `null`, which does not).
 #[derive(Clone, Copy)]
 struct Num<T>(T);
 
 impl<T: Real> Serialize for Num<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let x = self.0.to_f64();
+        if !x.is_finite() && s.is_human_readable() {
+            return s.serialize_str(match x {
+                f64::INFINITY => "inf",
+                f64::NEG_INFINITY => "-inf",
+                _ => "NaN",
+            });
+        }
         #[expect(
             clippy::cast_possible_truncation,
             reason = "exact: the value is an f32"
@@ -478,6 +491,10 @@ fn read_struct<'de, D: Deserializer<'de>, V: Visitor<'de>>(
 /// let v: phong::Vec3<f64> = serde_json::from_str("[1, 2.5, -3]").unwrap();
 /// assert_eq!(v, phong::Vec3::new(1.0, 2.5, -3.0));
 /// assert!(serde_json::from_str::<phong::Vec3<f64>>("[1, 2]").is_err());
+/// let eye = phong::Vec3::new(f32::INFINITY, 0.0, f32::NAN); // a valid, degenerate eye
+/// assert_eq!(serde_json::to_string(&eye).unwrap(), r#"["inf",0.0,"NaN"]"#);
+/// let back: phong::Vec3<f32> = serde_json::from_str(r#"["inf",0.0,"NaN"]"#).unwrap();
+/// assert!(back.x == f32::INFINITY && back.z.is_nan());
 /// ```
 impl<'de, T: Real> Deserialize<'de> for Vec3<T> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {

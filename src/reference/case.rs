@@ -5,7 +5,11 @@
 //! Every value is drawn inside the constructors' limits, so a draw is valid by construction
 //! (no filtering, nothing rejected). A word of 0 always draws the simplest choice — the first
 //! region, the first variant, the low end of a range — so that a shrinking fuzzer or property
-//! test, which drives words towards 0, ends at a small case.
+//! test, which drives words towards 0, ends at a small case. A number reads its word's bits
+//! in reverse (an even spread all the same, every word once), so that the small words a
+//! shrink ends on draw simple fractions of the range — word 1 its middle, 2 and 3 its
+//! quarters, then eighths — not its low end plus 2⁻³²: a shrunk intensity reads 1 or 0.5, not
+//! 4.656613e-10.
 //!
 //! ## What a [`Case`] covers, and how often
 //!
@@ -31,16 +35,17 @@
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
 //! `tan θ = √(x/ν)`, `x` uniform in `[0, 4)`, in any direction.
 
-use crate::{Attenuation, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+use crate::{Attenuation, Error, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
 
 /// A stream of random 32-bit words.
 pub(crate) trait Draw {
     /// The next word (0 once the stream is exhausted).
     fn word(&mut self) -> u32;
 
-    /// Uniform in `[0, 1)`; 0 for a word of 0.
+    /// Uniform in `[0, 1)`: the word's bits in reverse as a binary fraction, so 0 for a word
+    /// of 0, ½ for 1, ¼ and ¾ for 2 and 3 (the module docs say why).
     fn unit(&mut self) -> f64 {
-        f64::from(self.word()) / 4_294_967_296.0
+        f64::from(self.word().reverse_bits()) / 4_294_967_296.0
     }
 
     /// Uniform in `[lo, hi)`.
@@ -53,13 +58,14 @@ pub(crate) trait Draw {
         libm::exp(self.range(libm::log(lo), libm::log(hi)))
     }
 
-    /// Uniform in `[−1, 1)`; 0 for a word of 0.
+    /// Uniform in `[−1, 1)`: the word's bits in reverse as two's complement, so 0 for a word
+    /// of 0, −1 for 1, ½ and −½ for 2 and 3.
     fn signed(&mut self) -> f64 {
         #[expect(
             clippy::cast_possible_wrap,
             reason = "the word read as two's complement: uniform in [−2³¹, 2³¹)"
         )]
-        let signed = self.word() as i32;
+        let signed = self.word().reverse_bits() as i32;
         f64::from(signed) / 2_147_483_648.0
     }
 
@@ -133,6 +139,9 @@ pub enum Region {
     Scale,
     /// 16–64 lights.
     ManyLights,
+    /// Not drawn: built by [`Case::new`] (a case pasted from a [`Mismatch`](crate::Mismatch)
+    /// report, say).
+    Given,
 }
 
 const REGIONS: [(Region, u32); 7] = [
@@ -162,6 +171,47 @@ pub struct Case<T, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Case<T, N> {
+    /// A case from its parts, as a [`Mismatch`](crate::Mismatch) report prints them: the
+    /// scene's ambient light and lights, the material, and the point, normal and eye; its
+    /// [`region`](Self::region) is [`Region::Given`].
+    ///
+    /// # Errors
+    /// As [`Scene::new`] for the ambient light and the lights.
+    ///
+    /// ```
+    /// use phong::case::{Case, Region};
+    /// use phong::{Attenuation, Light, Material, Spectrum, Vec3};
+    /// let ambient = Spectrum([0.0, 0.0, 0.0]);
+    /// let lights = [
+    ///     Light::point(Vec3::new(0.0, 0.0, 0.5), Spectrum([0.0, 0.0, 1.0]), Attenuation::NONE)?,
+    /// ];
+    /// let material = Material::new(Spectrum([0.0; 3]), Spectrum([0.0; 3]), Spectrum([0.0, 0.0, 0.5]), 50.0)?;
+    /// let (point, normal, eye) = (Vec3::new(0.0_f32, 0.0, 0.0), Vec3::new(0.0, 0.0, 0.01), Vec3::new(0.1, 0.0, 0.5));
+    /// let case = Case::new(ambient, lights.to_vec(), material, point, normal, eye)?;
+    /// assert_eq!(case.region(), Region::Given);
+    /// assert_eq!(case.shade(), case.scene().shade(&material, point, normal, eye));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn new(
+        ambient: Spectrum<T, N>,
+        lights: Vec<Light<T, N>>,
+        material: Material<T, N>,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+    ) -> Result<Self, Error> {
+        Scene::new(ambient, &lights)?;
+        Ok(Self {
+            ambient,
+            lights,
+            material,
+            point,
+            normal,
+            eye,
+            region: Region::Given,
+        })
+    }
+
     /// The scene's ambient light `I_a`.
     #[must_use]
     pub const fn ambient(&self) -> Spectrum<T, N> {
@@ -201,7 +251,8 @@ impl<T: Real, const N: usize> Case<T, N> {
     /// The case's scene (borrowing its lights).
     #[must_use]
     pub fn scene(&self) -> Scene<'_, T, N> {
-        // Valid by construction: `draw` checked this very scene, and a Case is immutable.
+        // Valid by construction: `draw` and `new` checked this very scene, and a Case is
+        // immutable.
         Scene::new(self.ambient, &self.lights).unwrap_or_else(|_| unreachable!())
     }
 
@@ -439,24 +490,31 @@ mod tests {
 
     #[test]
     fn words_map_to_the_documented_values() {
-        let mut s = Words::new(&[0, HALF, u32::MAX, HALF, 3 << 30]);
+        let mut s = Words::new(&[0, 1, 2, 3, u32::MAX, 1, 1]);
         assert_eq!(s.unit(), 0.0);
         assert_eq!(s.unit(), 0.5);
+        assert_eq!(s.unit(), 0.25);
+        assert_eq!(s.unit(), 0.75);
         assert_eq!(s.unit(), 1.0 - 1.0 / 4_294_967_296.0);
         assert_eq!(s.range(2.0, 6.0), 4.0);
-        // e^(¾·ln 10⁴) through libm's log and exp: within a few ulps.
-        assert!((s.log_range(1.0, 1e4) - 1e3).abs() <= 1e3 * 8.0 * f64::EPSILON);
+        // e^(½·ln 10⁴) through libm's log and exp: within a few ulps of 100.
+        assert!((s.log_range(1.0, 1e4) - 1e2).abs() <= 1e2 * 8.0 * f64::EPSILON);
         // Exhausted: zeros, the low end.
         assert_eq!((s.word(), s.range(2.0, 6.0)), (0, 2.0));
+        // Every word is drawn once: reversal is a bijection, so the spread stays even.
+        assert_eq!(Words::new(&[HALF]).unit(), 1.0 / 4_294_967_296.0);
     }
 
     #[test]
     fn signed_words_cover_minus_one_to_one() {
-        let mut s = Words::new(&[0, 1 << 30, HALF, u32::MAX, HALF - 1]);
+        let r = u32::reverse_bits;
+        let words = [0, 1, 2, 3, r(1 << 30), r(HALF - 1)];
+        let mut s = Words::new(&words);
         assert_eq!(s.signed(), 0.0);
-        assert_eq!(s.signed(), 0.5);
         assert_eq!(s.signed(), -1.0);
-        assert_eq!(s.signed(), -1.0 / 2_147_483_648.0);
+        assert_eq!(s.signed(), 0.5);
+        assert_eq!(s.signed(), -0.5);
+        assert_eq!(s.signed(), 0.5);
         assert_eq!(s.signed(), 1.0 - 1.0 / 2_147_483_648.0);
     }
 
@@ -493,7 +551,8 @@ mod tests {
     /// that very axis (0 words draw `+z`).
     #[test]
     fn a_tangent_is_a_unit_vector_orthogonal_to_n() {
-        let most = i32::MAX as u32;
+        // Words as `signed` reads them: bit-reversed.
+        let most = (i32::MAX as u32).reverse_bits();
         let cases = [
             (Vec3::X, [most, 0, 0]),
             (-Vec3::X, [most, 0, 0]),
@@ -501,8 +560,22 @@ mod tests {
             (Vec3::Z, [0, 0, 0]),
             (Vec3::new(0.6, 0.8, 0.0), [0, 0, 0]),
             // A direction within 10⁻⁹ of n = (0.6, 0.8, 0): the x axis serves, less its part along n.
-            (Vec3::new(0.6, 0.8, 0.0), [1_288_490_189, 1_717_986_918, 0]),
-            (Vec3::new(0.0, 0.6, 0.8), [1 << 29, 3 << 28, 1 << 30]),
+            (
+                Vec3::new(0.6, 0.8, 0.0),
+                [
+                    1_288_490_189_u32.reverse_bits(),
+                    1_717_986_918_u32.reverse_bits(),
+                    0,
+                ],
+            ),
+            (
+                Vec3::new(0.0, 0.6, 0.8),
+                [
+                    (1_u32 << 29).reverse_bits(),
+                    (3_u32 << 28).reverse_bits(),
+                    (1_u32 << 30).reverse_bits(),
+                ],
+            ),
         ];
         for (n, words) in cases {
             let t = tangent(&mut Words::new(&words), n);

@@ -8,7 +8,10 @@
 
 use crate::Selection;
 use crate::precision::{column, figures};
-use crate::{Normalizer, Power, Real, Shader, Spectrum, Specular, Vec3};
+use crate::{
+    Attenuation, Falloff, Light, Material, Normalizer, Power, Real, Shader, Source, Spectrum,
+    Specular, Vec3,
+};
 use core::fmt;
 
 /// Where Blinn–Phong's half vector `normalize(r̂ + v̂)` is ill-conditioned: `‖r̂ + v̂‖` below
@@ -17,10 +20,35 @@ use core::fmt;
 pub(crate) const HALF_VECTOR: f64 = 0.1;
 
 /// A band where another implementation and phong differ by more than both tolerances
-/// together: what [`Shader::check`] reports, with the case, so that a shrunk property-test
-/// failure reads as a sentence.
+/// together: what [`Shader::check`] reports, with the whole case, so that a shrunk
+/// property-test failure can be pasted back into a test.
+///
+/// `Display` is a sentence — the band, both values, the difference and the allowance in `ε·B`
+/// with as many digits as it takes to show the difference above the allowance — followed by
+/// the case as Rust code: the scene's `ambient`, its `lights`, the `material` and the
+/// `(point, normal, eye)`, every number in its shortest form that reads back to the same bits
+/// (a directional light's stored unit direction is kept as given,
+/// [decision 12](crate#decisions-where-the-lecture-is-silent)), and the shader's power and
+/// normaliser.
+///
+/// ```
+/// use phong::{Light, Material, Mono, Scene, Spectrum, Vec3};
+/// let sun = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Mono::splat(1.0))?];
+/// let scene = Scene::new(Mono::splat(0.25), &sun)?;
+/// let m = Material::new(Mono::splat(0.5), Mono::splat(0.75), Mono::ZERO, 1.0)?;
+/// let wrong = scene.shader(&m).check(Vec3::ZERO, Vec3::Z, Vec3::Z, Spectrum::splat(1.0), 4.0)
+///     .unwrap_err();
+/// assert!(wrong.difference > wrong.allowed);
+/// let shown = wrong.to_string();
+/// assert!(shown.starts_with("band 0 differs: phong 0.875, theirs 1.0, by "), "{shown}");
+/// assert!(shown.contains("let ambient = Spectrum([0.25]);"), "{shown}");
+/// assert!(shown.contains("Light::directional(Vec3::new(0.0, 0.0, 1.0), Spectrum([1.0]))?,"), "{shown}");
+/// assert!(shown.contains("let material = Material::new(Spectrum([0.5]), Spectrum([0.75]), Spectrum([0.0]), 1.0)?"), "{shown}");
+/// # Ok::<(), phong::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Mismatch<T, const N: usize> {
+#[non_exhaustive]
+pub struct Mismatch<'a, T, const N: usize> {
     /// The band.
     pub band: usize,
     /// Phong's value.
@@ -29,13 +57,26 @@ pub struct Mismatch<T, const N: usize> {
     pub theirs: T,
     /// Decision 9's bound `B` for this band at this point.
     pub bound: T,
-    /// `|theirs − phong|` in units of `ε·B`.
+    /// `|theirs − phong|` in units of `ε·B`; always above [`allowed`](Self::allowed) (where
+    /// the division by `ε·B` rounds it down onto the allowance, it is the next `f64` above).
     pub difference: f64,
+    /// `their_error + phong_error`, in `ε·B`.
+    pub allowed: f64,
     /// The other implementation's allowance, in `ε·B` (as passed to [`Shader::check`]).
     pub their_error: f64,
     /// Phong's own error bound here, in `ε·B` ([`Shader::tolerance`]).
     pub phong_error: f64,
-    /// The point, normal and eye of the case.
+    /// The shader's power strategy ([`Power`]), as its type's name.
+    pub power: &'static str,
+    /// The shader's normaliser ([`Normalizer`]), as its type's name.
+    pub normalizer: &'static str,
+    /// The scene's ambient light `I_a`.
+    pub ambient: Spectrum<T, N>,
+    /// The scene's lights.
+    pub lights: &'a [Light<T, N>],
+    /// The material.
+    pub material: Material<T, N>,
+    /// The point of the case.
     pub point: Vec3<T>,
     /// The normal.
     pub normal: Vec3<T>,
@@ -43,39 +84,214 @@ pub struct Mismatch<T, const N: usize> {
     pub eye: Vec3<T>,
 }
 
-impl<T: Real, const N: usize> fmt::Display for Mismatch<T, N> {
+/// A number as a Rust literal of `T`: the shortest decimal that reads back to the same bits
+/// (Rust's `Debug`), or `f32::NAN`, `f64::INFINITY`, `-f32::INFINITY`.
+struct Lit<T>(T);
+
+impl<T: Real> fmt::Display for Lit<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
+        let ty = if T::MANTISSA_DIGITS <= 24 {
+            "f32"
+        } else {
+            "f64"
+        };
+        let x = self.0;
+        if x.is_finite() {
+            write!(f, "{x:?}")
+        } else if x.partial_cmp(&T::ZERO).is_none() {
+            write!(f, "{ty}::NAN")
+        } else if x > T::ZERO {
+            write!(f, "{ty}::INFINITY")
+        } else {
+            write!(f, "-{ty}::INFINITY")
+        }
+    }
+}
+
+/// `Vec3::new(x, y, z)`.
+struct VecCode<T>(Vec3<T>);
+
+impl<T: Real> fmt::Display for VecCode<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        write!(f, "Vec3::new({}, {}, {})", Lit(v.x), Lit(v.y), Lit(v.z))
+    }
+}
+
+/// `Spectrum([b0, b1, …])`.
+struct BandsCode<T, const N: usize>(Spectrum<T, N>);
+
+impl<T: Real, const N: usize> fmt::Display for BandsCode<T, N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("Spectrum([")?;
+        for (i, &b) in self.0.0.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            write!(f, "{sep}{}", Lit(b))?;
+        }
+        f.write_str("])")
+    }
+}
+
+/// The light through its constructor.
+struct LightCode<'l, T, const N: usize>(&'l Light<T, N>);
+
+impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let intensity = BandsCode(self.0.intensity());
+        match *self.0.source() {
+            Source::Directional { towards_light } => {
+                write!(
+                    f,
+                    "Light::directional({}, {intensity})?",
+                    VecCode(towards_light)
+                )
+            }
+            Source::Point {
+                position,
+                attenuation: a,
+            } => {
+                write!(f, "Light::point({}, {intensity}, ", VecCode(position))?;
+                if a == Attenuation::NONE {
+                    f.write_str("Attenuation::NONE")?;
+                } else {
+                    let kind = match a.falloff() {
+                        Falloff::OpenGl => "opengl",
+                        _ => "clamped",
+                    };
+                    let (c0, c1, c2) = (a.constant(), a.linear(), a.quadratic());
+                    write!(
+                        f,
+                        "Attenuation::{kind}({}, {}, {})?",
+                        Lit(c0),
+                        Lit(c1),
+                        Lit(c2)
+                    )?;
+                }
+                f.write_str(")?")
+            }
+        }
+    }
+}
+
+/// A type's name without its paths (`Naive<FastPow>`, not `phong::math::power::Naive<…>`).
+struct TypeName(&'static str);
+
+impl fmt::Display for TypeName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut rest = self.0;
+        while !rest.is_empty() {
+            let end = rest.find(['<', '>', ',', ' ']).unwrap_or(rest.len());
+            let (word, tail) = rest.split_at(end);
+            f.write_str(word.rsplit("::").next().unwrap_or(word))?;
+            let (sep, tail) = tail.split_at(tail.len().min(1));
+            f.write_str(sep)?;
+            rest = tail;
+        }
+        Ok(())
+    }
+}
+
+/// A fixed buffer to format a number into, for comparing two numbers' printed forms without
+/// allocating.
+struct Buf {
+    bytes: [u8; 64],
+    len: usize,
+}
+
+impl fmt::Write for Buf {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len + s.len();
+        self.bytes
+            .get_mut(self.len..end)
+            .ok_or(fmt::Error)?
+            .copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// The fewest digits (3 to 17 after the point) at which `x` and `y` print differently, so
+/// that "by X where Y are allowed" always shows `X > Y`.
+fn digits(x: f64, y: f64) -> usize {
+    use fmt::Write as _;
+    let print = |v: f64, p: usize| {
+        let mut b = Buf {
+            bytes: [0; 64],
+            len: 0,
+        };
+        let _ = write!(b, "{v:.p$e}");
+        b
+    };
+    (3..=17)
+        .find(|&p| {
+            let (a, b) = (print(x, p), print(y, p));
+            a.bytes.get(..a.len) != b.bytes.get(..b.len)
+        })
+        .unwrap_or(17)
+}
+
+impl<T: Real, const N: usize> fmt::Display for Mismatch<'_, T, N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let p = digits(self.difference, self.allowed);
+        writeln!(
             f,
-            "band {} differs: phong {:e}, theirs {:e}, by {:.3e} ε·B where {:.3e} are allowed \
-             ({:.3e} theirs + {:.3e} phong's; B = {:e}) at point {:?}, normal {:?}, eye {:?}",
+            "band {} differs: phong {:?}, theirs {:?}, by {:.p$e} ε·B where {:.p$e} are allowed \
+             ({:.3e} theirs + {:.3e} phong's; B = {:?}), shading with {} and {}. The case:",
             self.band,
-            self.phong.to_f64(),
-            self.theirs.to_f64(),
+            self.phong,
+            self.theirs,
             self.difference,
-            self.their_error + self.phong_error,
+            self.allowed,
             self.their_error,
             self.phong_error,
-            self.bound.to_f64(),
-            self.point,
-            self.normal,
-            self.eye
+            self.bound,
+            TypeName(self.power),
+            TypeName(self.normalizer),
+        )?;
+        writeln!(f, "let ambient = {};", BandsCode(self.ambient))?;
+        f.write_str("let lights = [\n")?;
+        for light in self.lights {
+            writeln!(f, "    {},", LightCode(light))?;
+        }
+        f.write_str("];\n")?;
+        let m = &self.material;
+        write!(
+            f,
+            "let material = Material::new({}, {}, {}, {})?",
+            BandsCode(m.ambient()),
+            BandsCode(m.diffuse()),
+            BandsCode(m.specular()),
+            Lit(m.shininess())
+        )?;
+        if m.specular_model() == Specular::BlinnPhong {
+            f.write_str(".with_specular_model(Specular::BlinnPhong)")?;
+        }
+        write!(
+            f,
+            ";\nlet (point, normal, eye) = ({}, {}, {});\n\
+             // Scene::new(ambient, &lights)?.shader(&material), or (features proptest, arbitrary) \
+             phong::case::Case::new(ambient, lights.to_vec(), material, point, normal, eye)?",
+            VecCode(self.point),
+            VecCode(self.normal),
+            VecCode(self.eye)
         )
     }
 }
 
-impl<T: Real, const N: usize> core::error::Error for Mismatch<T, N> {}
+impl<T: Real, const N: usize> core::error::Error for Mismatch<'_, T, N> {}
 
-/// Per band: `B`, the specular part `Σ f·I·R_w` and the specular part of the lights whose
-/// highlight the rounding may switch (the ill-conditioned ones), all in f64.
+/// Per band: `B`, the specular part `Σ f·I·R_w`, the specular part of the lights whose
+/// highlight the rounding may switch (the ill-conditioned ones), and the Blinn–Phong lights'
+/// specular part times their half vector's extra amplification `2/‖r̂ + v̂‖ − 1`, all in f64.
 struct Budget<const N: usize> {
     bound: [f64; N],
     specular: [f64; N],
     switchable: [f64; N],
+    amplified: [f64; N],
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
-    Shader<'_, T, N, P, R, E>
+impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
+    Shader<'a, T, N, P, R, E>
 {
     /// Decision 9's bound `B = I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band, over
     /// the terms this shader evaluates (`f_l = 1` where attenuation is left out; a light exactly
@@ -99,7 +315,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// Phong's own error bound for [`shade`](Self::shade)`(point, normal, eye)`, per band,
     /// absolute: the exact model on these very inputs is within it of phong's value.
     ///
-    /// It is `ε·B·k·(S + H(ν)) + e_P(ν)·Σ f·I·R_w + C`, every figure read from the
+    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C`, every figure read from the
     /// [`precision`](crate::precision) page (the figures the repository's reference test
     /// enforces against a double-double evaluation):
     ///
@@ -108,6 +324,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   at the next tabulated ν (beyond 10⁵ it grows like `√ν`, or `ν` for the naive form),
     ///   read in units of `T`'s ε also for f64;
     /// - `k`: the normaliser's error relative to the exact one's ([`Normalizer::error`]);
+    /// - `A = Σ_l f·I·R_w·(2/‖r̂ + v̂‖ − 1)` over the Blinn–Phong lights: the half vector
+    ///   `normalize(r̂ + v̂)` has the directions' errors `2/‖r̂ + v̂‖` times larger (its
+    ///   conditioning; 1 where `r̂ = v̂`), so its highlight figure is that much larger;
     /// - `e_P(ν)`: the power strategy's own error ([`Power::error`]);
     /// - `C`, the model's conditioning: where a light grazes the surface (`|n̂·r̂| ≤ 2k·ε`
     ///   times the `lambert` figure) the highlight may switch either way, and so may
@@ -161,7 +380,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// assert!(shader.check(p, n, e, Spectrum::splat(0.8 * 0.8), 4.0).is_ok());
     /// let wrong = shader.check(p, n, e, Spectrum::splat(0.8), 4.0).unwrap_err();
     /// assert_eq!(wrong.band, 0);
-    /// assert!(wrong.to_string().starts_with("band 0 differs: phong 6.4"));
+    /// assert!(wrong.to_string().starts_with("band 0 differs: phong 0.64"), "{wrong}");
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn check(
@@ -171,7 +390,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         theirs: Spectrum<T, N>,
         their_error: f64,
-    ) -> Result<(), Mismatch<T, N>> {
+    ) -> Result<(), Mismatch<'a, T, N>> {
         let ours = self.shade(point, normal, eye);
         let (tolerance, bound) = self.errors(point, normal, eye);
         let unit = |b: f64| T::EPSILON.to_f64() * b;
@@ -180,14 +399,27 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             let allowed = their_error * unit(bound[band]) + tolerance[band];
             let difference = (t - p).abs();
             if !(difference <= allowed) {
+                let phong_error = tolerance[band] / unit(bound[band]);
+                let allowed = their_error + phong_error;
+                let mut difference = difference / unit(bound[band]);
+                if difference <= allowed {
+                    // Rounded down onto the allowance: the next f64 above it.
+                    difference = f64::from_bits(allowed.to_bits() + 1);
+                }
                 return Err(Mismatch {
                     band,
                     phong: ours.0[band],
                     theirs: theirs.0[band],
                     bound: T::from_f64(bound[band]),
-                    difference: difference / unit(bound[band]),
+                    difference,
+                    allowed,
                     their_error,
-                    phong_error: tolerance[band] / unit(bound[band]),
+                    phong_error,
+                    power: core::any::type_name::<P>(),
+                    normalizer: core::any::type_name::<R>(),
+                    ambient: self.bound.scene_ambient,
+                    lights: self.bound.lights,
+                    material: self.bound.material,
                     point,
                     normal,
                     eye,
@@ -210,12 +442,16 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             return ([tiny; N], budget.bound);
         }
         let nu = self.bound.shininess;
-        let geometry = eps
-            * normaliser_factor::<T, R>()
-            * (evaluator_figure::<T>() + highlight(P::HIGHLIGHT, nu.to_f64()));
+        let k = normaliser_factor::<T, R>();
+        let h = highlight(P::HIGHLIGHT, nu.to_f64());
+        let geometry = eps * k * (evaluator_figure::<T>() + h);
         let power = P::error(nu);
         let tolerance = core::array::from_fn(|i| {
-            geometry * budget.bound[i] + power * budget.specular[i] + budget.switchable[i] + tiny
+            geometry * budget.bound[i]
+                + eps * k * h * budget.amplified[i]
+                + power * budget.specular[i]
+                + budget.switchable[i]
+                + tiny
         });
         (tolerance, budget.bound)
     }
@@ -231,6 +467,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             bound: band(b.ambient, on.ambient),
             specular: [0.0; N],
             switchable: [0.0; N],
+            amplified: [0.0; N],
         };
         let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
         let (n, v) = geometry.map_or((None, None), |(n, e)| {
@@ -259,13 +496,19 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             let r = r.to_f64();
             // How much of this light's highlight the rounding may switch, as a fraction (of an
             // `R_w` that is 0 where the specular term is off).
+            // Blinn–Phong's half vector `normalize(r̂ + v̂)` turns the directions' errors into
+            // its own, `2/‖r̂ + v̂‖` times larger (1 where `r̂ = v̂`); below HALF_VECTOR the whole
+            // term is switchable instead.
+            let half = match v {
+                Some(v) if b.model == Specular::BlinnPhong => Some((r + v).length()),
+                _ => None,
+            };
+            let short = half.is_some_and(|h| h < HALF_VECTOR);
+            let extra = half.map_or(0.0, |h| if short { 0.0 } else { (2.0 / h - 1.0).max(0.0) });
             let switch = match n {
                 Some(n) => {
                     let cos = n.dot(r);
-                    let half = v.is_some_and(|v| {
-                        b.model == Specular::BlinnPhong && (r + v).length() < HALF_VECTOR
-                    });
-                    if cos.abs() <= grazing || half {
+                    if cos.abs() <= grazing || short {
                         1.0
                     } else if cos > 0.0 {
                         steep
@@ -282,6 +525,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 budget.bound[i] += il * (rd[i] + rw[i]) * f;
                 budget.specular[i] += il * rw[i] * f;
                 budget.switchable[i] += il * rw[i] * f * switch;
+                budget.amplified[i] += il * rw[i] * f * extra;
             }
         }
         budget
@@ -321,4 +565,56 @@ fn highlight(form: crate::Highlight, nu: f64) -> f64 {
         crate::Highlight::Naive => nu / last,
     };
     column(&rows[rows.len() - 1]) * growth
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Lit, TypeName, digits};
+
+    /// Every number prints as a Rust literal that reads back to the same bits.
+    #[test]
+    fn numbers_print_as_literals() {
+        assert_eq!(Lit(f32::NAN).to_string(), "f32::NAN");
+        assert_eq!(Lit(f64::NEG_INFINITY).to_string(), "-f64::INFINITY");
+        assert_eq!(Lit(f32::INFINITY).to_string(), "f32::INFINITY");
+        for x in [0.1_f32, 4.656_613e-10, -0.0, 1e-45, f32::MAX] {
+            assert_eq!(
+                Lit(x).to_string().parse::<f32>().unwrap().to_bits(),
+                x.to_bits()
+            );
+        }
+        assert_eq!(Lit(0.1_f64 + 0.2).to_string(), "0.30000000000000004");
+    }
+
+    /// "by X where Y are allowed" shows X > Y however close they are (the issue: `by 1.000e2
+    /// ε·B where 1.000e2 are allowed`, which reads as a pass).
+    #[test]
+    fn the_difference_prints_above_the_allowance() {
+        let cases = [
+            (100.000_000_01, 100.0),
+            (1.0e2 + 1e-12, 1.0e2),
+            (f64::from_bits(100f64.to_bits() + 1), 100.0),
+            (3.426e6, 337.8),
+            (f64::INFINITY, 4.0),
+        ];
+        for (x, y) in cases {
+            let p = digits(x, y);
+            let (sx, sy) = (format!("{x:.p$e}"), format!("{y:.p$e}"));
+            assert!(sx != sy, "{x} vs {y}: both print {sx}");
+            let read = |s: &str| s.parse::<f64>().unwrap();
+            assert!(read(&sx) > read(&sy), "{sx} must read above {sy}");
+        }
+        assert_eq!(digits(3.426e6, 337.8), 3, "far apart: the short form");
+    }
+
+    #[test]
+    fn type_names_lose_their_paths() {
+        let name = |s| TypeName(s).to_string();
+        assert_eq!(name("phong::math::power::FastPow"), "FastPow");
+        assert_eq!(
+            name("phong::math::power::Naive<phong::math::power::Exact>"),
+            "Naive<Exact>"
+        );
+        assert_eq!(name("phong::Table<256>"), "Table<256>");
+    }
 }

@@ -91,7 +91,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         used(c.material.specular(), on.specular),
     );
     let mut bound: [f64; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
-    let (mut specular, mut switchable) = ([0.0; 3], [0.0; 3]);
+    let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
     let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
     // Within this of grazing the highlight may switch; for 0 < ν < 1 a cosine error of ε·k·S
@@ -115,13 +115,20 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             },
             _ => unimplemented!("a light kind this code does not know"),
         };
+        // Blinn–Phong's half vector: its length, for the switch below 0.1 and the
+        // amplification 2/‖r̂ + v̂‖ − 1 above.
+        let blinn = c.material.specular_model() == Specular::BlinnPhong;
+        let h = v
+            .filter(|_| blinn)
+            .map(|v| crate::len64([r[0] + v[0], r[1] + v[1], r[2] + v[2]]));
+        let half = h.is_some_and(|h| h < 0.1);
+        let extra = match h {
+            Some(h) if h >= 0.1 => (2.0 / h - 1.0).max(0.0),
+            _ => 0.0,
+        };
         let switch = match n {
             Some(n) if on.specular => {
                 let cos = dot64(n, r);
-                let half = v.is_some_and(|v| {
-                    let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-                    c.material.specular_model() == Specular::BlinnPhong && crate::len64(h) < 0.1
-                });
                 if cos.abs() <= grazing || half {
                     1.0
                 } else if cos > 0.0 {
@@ -137,6 +144,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             bound[i] += f * il[i] * (rd[i] + rw[i]);
             specular[i] += f * il[i] * rw[i];
             switchable[i] += f * il[i] * rw[i] * switch;
+            amplified[i] += f * il[i] * rw[i] * extra;
         }
     }
     // The spacing of subnormals, 4 + 4L times.
@@ -145,10 +153,16 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     if !finite {
         return [[tiny; 3], bound];
     }
-    let geometry = eps * k * (s + highlight_figure(P::HIGHLIGHT, nu));
+    let h = highlight_figure(P::HIGHLIGHT, nu);
+    let geometry = eps * k * (s + h);
     let power = P::error(c.material.shininess());
-    let tolerance =
-        core::array::from_fn(|i| geometry * bound[i] + power * specular[i] + switchable[i] + tiny);
+    let tolerance = core::array::from_fn(|i| {
+        geometry * bound[i]
+            + eps * k * h * amplified[i]
+            + power * specular[i]
+            + switchable[i]
+            + tiny
+    });
     [tolerance, bound]
 }
 

@@ -1,0 +1,177 @@
+//! The MTL reader under the fuzzer, on untrusted text: the input bytes as text (lossy UTF-8),
+//! and the same bytes as an edit script on a real file of `tests/data/mtl/` (dictionary words
+//! inserted, ranges deleted: structured mutations of what exporters write). For every text:
+//!
+//! - no panic;
+//! - every `Ok` passes `Material::new` again, unchanged;
+//! - f32 and f64 agree: the same blocks with the same names, lines and flags, f32's values
+//!   exactly f64's rounded to f32; f32 refuses only what is above its own `value_limit`
+//!   (decision 11 of the crate docs), and nothing f64 accepts otherwise;
+//! - a successful read, written back as MTL (shortest round-trip decimals), reads back to the
+//!   same materials.
+#![no_main]
+
+#[path = "edits.rs"]
+mod edits;
+
+use libfuzzer_sys::fuzz_target;
+use phong::mtl::{Entry, Materials, MtlError, MtlProblem};
+use phong::{Material, Problem, Real, Spectrum, value_limit};
+use std::fmt::Write;
+use std::sync::OnceLock;
+
+/// The real files, read once.
+fn files() -> &'static [String] {
+    static FILES: OnceLock<Vec<String>> = OnceLock::new();
+    FILES.get_or_init(|| {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/mtl");
+        let mut paths: Vec<_> = std::fs::read_dir(dir)
+            .expect("tests/data/mtl")
+            .map(|e| e.expect("an entry").path())
+            .filter(|p| p.extension().is_some_and(|x| x == "mtl"))
+            .collect();
+        paths.sort();
+        paths
+            .iter()
+            .map(|p| std::fs::read_to_string(p).expect("a real file"))
+            .collect()
+    })
+}
+
+/// Words an edit inserts (the dictionary's, in short).
+const WORDS: &[&str] = &[
+    "newmtl ",
+    "Ka ",
+    "Kd ",
+    "Ks ",
+    "Ns ",
+    "illum ",
+    "map_Kd ",
+    "spectral ",
+    "#",
+    "\n",
+    "\r",
+    "\r\n",
+    "\t",
+    "\u{feff}",
+    "\u{a0}",
+    "\u{3000}",
+    " 1e400",
+    " -1e-50",
+    " 1e300",
+    " 4e18",
+    " 4.6e18",
+    " nan",
+    " -inf",
+    " -0",
+    " 0",
+    " 1",
+    " 11",
+    " 2.5",
+    " x",
+];
+
+/// The real file the first byte picks, edited by the rest ([`edits::edited`]).
+fn edited(data: &[u8]) -> Option<String> {
+    let (&pick, ops) = data.split_first()?;
+    Some(edits::edited(&files()[usize::from(pick) % files().len()], ops, WORDS))
+}
+
+/// The material again through its constructor: the same value.
+fn constructs_again<T: Real>(m: &Material<T, 3>) {
+    let again = Material::new(m.ambient(), m.diffuse(), m.specular(), m.shininess())
+        .expect("an accepted material passes the constructor again");
+    assert_eq!(&again, m);
+}
+
+/// The block written back as MTL: every coefficient explicit, no `illum` (all terms used).
+fn write_back<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) -> String {
+    let mut out = String::new();
+    for e in entries {
+        let m = &e.material;
+        let _ = writeln!(out, "newmtl {}", e.name);
+        for (key, s) in [
+            ("Ka", m.ambient()),
+            ("Kd", m.diffuse()),
+            ("Ks", m.specular()),
+        ] {
+            let [r, g, b] = s.0;
+            let _ = writeln!(out, "{key} {r:?} {g:?} {b:?}");
+        }
+        let _ = writeln!(out, "Ns {:?}", m.shininess());
+    }
+    out
+}
+
+fn round_trips<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) {
+    let text = write_back(entries);
+    let back: Vec<_> = Materials::<T>::new(&text)
+        .collect::<Result<_, _>>()
+        .unwrap_or_else(|e| panic!("written back: {e}\n{text}"));
+    assert_eq!(back.len(), entries.len(), "{text}");
+    for (b, e) in back.iter().zip(entries) {
+        assert_eq!((b.name, &b.material), (e.name, &e.material), "{text}");
+    }
+}
+
+/// f32's refusal of something f64 holds: a value (or `R_d + R_w`) above f32's limit.
+fn above_f32_limit(e: &MtlError<'_>) -> bool {
+    let limit = value_limit::<f32>().to_f64();
+    matches!(e.problem, MtlProblem::Invalid(i)
+        if matches!(i.problem(), Problem::TooLarge { limit: l } if l == limit) && i.value() > limit)
+}
+
+fn narrowed(m: &Material<f64, 3>) -> [[f32; 3]; 3] {
+    let s = |x: Spectrum<f64, 3>| x.0.map(|v| v as f32);
+    [s(m.ambient()), s(m.diffuse()), s(m.specular())]
+}
+
+fn check(text: &str) {
+    let r32: Vec<_> = Materials::<f32>::new(text).collect();
+    let r64: Vec<_> = Materials::<f64>::new(text).collect();
+    assert_eq!(r32.len(), r64.len(), "f32 and f64 read as many blocks");
+    let mut ok32 = Vec::new();
+    let mut ok64 = Vec::new();
+    for (a, b) in r32.into_iter().zip(r64) {
+        match (a, b) {
+            (Ok(a), Ok(b)) => {
+                constructs_again(&a.material);
+                constructs_again(&b.material);
+                assert_eq!(
+                    (a.name, a.line, a.illum, a.default_shininess, a.ignored),
+                    (b.name, b.line, b.illum, b.default_shininess, b.ignored)
+                );
+                let m = &a.material;
+                assert_eq!(
+                    [m.ambient().0, m.diffuse().0, m.specular().0],
+                    narrowed(&b.material)
+                );
+                assert_eq!(m.shininess(), b.material.shininess() as f32);
+                ok32.push(a);
+                ok64.push(b);
+            }
+            (Err(a), Ok(b)) => {
+                assert!(above_f32_limit(&a), "f32 refused {a} where f64 read {b:?}");
+                constructs_again(&b.material);
+                ok64.push(b);
+            }
+            (Ok(a), Err(b)) => panic!("f64 refused {b} where f32 read {a:?}"),
+            (Err(a), Err(b)) => {
+                let same = (a.line, a.statement, a.value) == (b.line, b.statement, b.value);
+                assert!(
+                    same || (above_f32_limit(&a) && a.line <= b.line),
+                    "f32: {a}\nf64: {b}"
+                );
+            }
+        }
+    }
+    round_trips(&ok32);
+    round_trips(&ok64);
+}
+
+fuzz_target!(|data: &[u8]| {
+    check(&String::from_utf8_lossy(data));
+    if let Some(text) = edited(data) {
+        check(&text);
+    }
+});
