@@ -394,13 +394,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             1
         )
     );
-    std::fs::create_dir_all(&out)?;
+    // Every file error names its path.
+    let write = |path: String, text: String| {
+        std::fs::write(&path, text).map_err(|e| format!("{path}: {e}"))
+    };
+    std::fs::create_dir_all(&out).map_err(|e| format!("{out}: {e}"))?;
     let files = ["accuracy.svg", "accuracy-loop.svg", "accuracy-batch.svg"];
     for (k, (file, path)) in files.iter().zip(PATHS).enumerate() {
         let title = format!("phong: error against time per strategy, {path} ({target})");
-        std::fs::write(format!("{out}/{file}"), svg(&title, &rows, k))?;
+        write(format!("{out}/{file}"), svg(&title, &rows, k))?;
     }
-    std::fs::write(
+    write(
         format!("{out}/effects.svg"),
         svg(
             "phong: error against time per effect set, per call",

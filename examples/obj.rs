@@ -4,7 +4,8 @@
 //! `Shader::shade_batch`; the materials come from the MTL text through `phong::mtl`.
 //!
 //! `cargo run --release --example obj [-- OUT.png] [--model PATH.obj]` (default:
-//! `examples/data/scene.obj`, CC0, and `target/obj.png`).
+//! `examples/data/scene.obj`, CC0, and `target/obj.png`, both in the crate's directory, so it
+//! runs from any directory; an error names the file it could not open or read).
 
 mod support;
 
@@ -171,9 +172,10 @@ fn rasterise(camera: &Camera, models: &[tobj::Model]) -> GBuffer {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
+    // Defaults from the crate's directory, so the example runs from any directory.
     let (mut out, mut model) = (
-        "target/obj.png".to_owned(),
-        "examples/data/scene.obj".to_owned(),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/target/obj.png").to_owned(),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/scene.obj").to_owned(),
     );
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -188,11 +190,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             single_index: true,
             ..Default::default()
         },
-    )?;
-    let tobj_materials = tobj_materials?;
+    )
+    .map_err(|e| format!("{model}: {e}"))?;
+    let tobj_materials = tobj_materials.map_err(|e| format!("the MTL file of {model}: {e}"))?;
     // The MTL file the OBJ names, read by phong (tobj read it too; we use its names to map ids).
     let mtl_path = std::path::Path::new(&model).with_extension("mtl");
-    let mtl_text = std::fs::read_to_string(&mtl_path)?;
+    let mtl_text =
+        std::fs::read_to_string(&mtl_path).map_err(|e| format!("{}: {e}", mtl_path.display()))?;
     let mut by_name = std::collections::HashMap::new();
     for entry in Materials::<f32>::new(&mtl_text) {
         let e = entry.map_err(|e| format!("{}: {e}", mtl_path.display()))?;

@@ -193,7 +193,7 @@
 //! for the scalar, strategy and normaliser in use, times `B`, plus the model's conditioning),
 //! and [`Shader::check`] compares another implementation's result with phong's: within the
 //! other's stated error plus phong's, or a [`Mismatch`] naming the band, both values, the
-//! difference in `ε·B` and the case. The optional features `proptest` (module `strategy`) and
+//! difference in `ε·B` and the whole case, as Rust code that reproduces it. The optional features `proptest` (module `strategy`) and
 //! `arbitrary` draw valid cases (module `case`) that reach the hard regions on purpose:
 //!
 //! ```

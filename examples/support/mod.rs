@@ -7,7 +7,8 @@ pub fn write_png(
     height: usize,
     rgb: &[u8],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let file = std::fs::File::create(path).map_err(|e| format!("{path}: {e}"))?;
+    let file = std::io::BufWriter::new(file);
     let mut encoder = png::Encoder::new(file, u32::try_from(width)?, u32::try_from(height)?);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
