@@ -158,9 +158,19 @@ fn caught(flaw: Flaw) {
             );
             assert!(why.message().contains("differs"), "{why}");
             let pasted = from_message(why.message());
+            // The report writes the ambient term as the product I_a·R_a (as R_a under I_a = 1).
             let parts = |c: &Case<f32, 3>| {
+                let m = c.material();
                 let (p, n, e) = (c.point(), c.normal(), c.eye());
-                (c.ambient(), c.lights().to_vec(), *c.material(), p, n, e)
+                let material = (m.diffuse(), m.specular(), m.shininess(), m.specular_model());
+                (
+                    c.ambient() * m.ambient(),
+                    c.lights().to_vec(),
+                    material,
+                    p,
+                    n,
+                    e,
+                )
             };
             assert_eq!(
                 parts(&pasted),

@@ -9,8 +9,7 @@
 use crate::Selection;
 use crate::precision::{column, figures};
 use crate::{
-    Attenuation, Falloff, Light, Material, Normalizer, Power, Real, Shader, Source, Spectrum,
-    Specular, Vec3,
+    Attenuation, Falloff, Light, Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3,
 };
 use core::fmt;
 
@@ -24,12 +23,14 @@ pub(crate) const HALF_VECTOR: f64 = 0.1;
 /// property-test failure can be pasted back into a test.
 ///
 /// `Display` is a sentence — the band, both values, the difference and the allowance in `ε·B`
-/// with as many digits as it takes to show the difference above the allowance — followed by
-/// the case as Rust code: the scene's `ambient`, its `lights`, the `material` and the
-/// `(point, normal, eye)`, every number in its shortest form that reads back to the same bits
-/// (a directional light's stored unit direction is kept as given,
-/// [decision 12](crate#decisions-where-the-lecture-is-silent)), and the shader's power and
-/// normaliser.
+/// with as many digits as it takes to show the difference above the allowance, the shader's
+/// power and normaliser — followed by the case as Rust code: the scene's `ambient`, its
+/// `lights`, the `material` and the `(point, normal, eye)`, every number in its shortest form
+/// that reads back to the same bits (a directional light's stored unit direction is kept as
+/// given, [decision 12](crate#decisions-where-the-lecture-is-silent)). The ambient term is
+/// written as the product the shader keeps: `I_a = 1` and `R_a = I_a·R_a` (or both 0), which
+/// shades, bounds and tolerates bit for bit alike; any code that forms `I_a·R_a` with one
+/// multiplication fails on it as it failed on the original.
 ///
 /// ```
 /// use phong::{Light, Material, Mono, Scene, Spectrum, Vec3};
@@ -41,9 +42,10 @@ pub(crate) const HALF_VECTOR: f64 = 0.1;
 /// assert!(wrong.difference > wrong.allowed);
 /// let shown = wrong.to_string();
 /// assert!(shown.starts_with("band 0 differs: phong 0.875, theirs 1.0, by "), "{shown}");
-/// assert!(shown.contains("let ambient = Spectrum([0.25]);"), "{shown}");
+/// // I_a·R_a = 0.125, written as R_a under I_a = 1.
+/// assert!(shown.contains("let ambient = Spectrum([1.0]);"), "{shown}");
 /// assert!(shown.contains("Light::directional(Vec3::new(0.0, 0.0, 1.0), Spectrum([1.0]))?,"), "{shown}");
-/// assert!(shown.contains("let material = Material::new(Spectrum([0.5]), Spectrum([0.75]), Spectrum([0.0]), 1.0)?"), "{shown}");
+/// assert!(shown.contains("let material = Material::new(Spectrum([0.125]), Spectrum([0.75]), Spectrum([0.0]), 1.0)?"), "{shown}");
 /// # Ok::<(), phong::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,12 +72,20 @@ pub struct Mismatch<'a, T, const N: usize> {
     pub power: &'static str,
     /// The shader's normaliser ([`Normalizer`]), as its type's name.
     pub normalizer: &'static str,
-    /// The scene's ambient light `I_a`.
+    /// The ambient light reflected, `I_a·R_a` per band: the shader keeps only the product
+    /// (so that binding a material costs nothing more), and the case's code writes it as the
+    /// material's `R_a` under `I_a = 1`, which shades bit for bit alike (`1·x = x`).
     pub ambient: Spectrum<T, N>,
     /// The scene's lights.
     pub lights: &'a [Light<T, N>],
-    /// The material.
-    pub material: Material<T, N>,
+    /// The material's `R_d`.
+    pub diffuse: Spectrum<T, N>,
+    /// The material's `R_w`.
+    pub specular: Spectrum<T, N>,
+    /// The material's ν.
+    pub shininess: T,
+    /// The material's specular lobe.
+    pub model: Specular,
     /// The point of the case.
     pub point: Vec3<T>,
     /// The normal.
@@ -248,22 +258,24 @@ impl<T: Real, const N: usize> fmt::Display for Mismatch<'_, T, N> {
             TypeName(self.power),
             TypeName(self.normalizer),
         )?;
-        writeln!(f, "let ambient = {};", BandsCode(self.ambient))?;
+        // I_a·R_a as R_a under I_a = 1 (zero stays zero).
+        let lit = !self.ambient.is_zero();
+        let ia: Spectrum<T, N> = if lit { Spectrum::ONE } else { Spectrum::ZERO };
+        writeln!(f, "let ambient = {};", BandsCode(ia))?;
         f.write_str("let lights = [\n")?;
         for light in self.lights {
             writeln!(f, "    {},", LightCode(light))?;
         }
         f.write_str("];\n")?;
-        let m = &self.material;
         write!(
             f,
             "let material = Material::new({}, {}, {}, {})?",
-            BandsCode(m.ambient()),
-            BandsCode(m.diffuse()),
-            BandsCode(m.specular()),
-            Lit(m.shininess())
+            BandsCode(self.ambient),
+            BandsCode(self.diffuse),
+            BandsCode(self.specular),
+            Lit(self.shininess)
         )?;
-        if m.specular_model() == Specular::BlinnPhong {
+        if self.model == Specular::BlinnPhong {
             f.write_str(".with_specular_model(Specular::BlinnPhong)")?;
         }
         write!(
@@ -417,9 +429,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                     phong_error,
                     power: core::any::type_name::<P>(),
                     normalizer: core::any::type_name::<R>(),
-                    ambient: self.bound.scene_ambient,
+                    ambient: self.bound.ambient,
                     lights: self.bound.lights,
-                    material: self.bound.material,
+                    diffuse: self.bound.diffuse,
+                    specular: self.bound.specular,
+                    shininess: self.bound.shininess,
+                    model: self.bound.model,
                     point,
                     normal,
                     eye,

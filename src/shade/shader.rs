@@ -21,10 +21,6 @@ pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     /// The terms the data can make non-zero.
     data: Effects,
     pub(super) nu: P::Prepared,
-    /// The scene's `I_a` and the material as given, for [`Shader::check`]'s report of the
-    /// whole case (the kernel reads the fields above).
-    pub(crate) scene_ambient: Spectrum<T, N>,
-    pub(crate) material: Material<T, N>,
 }
 
 impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
@@ -47,8 +43,6 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             model: self.model,
             data: self.data,
             nu: Q::prepare(self.shininess),
-            scene_ambient: self.scene_ambient,
-            material: self.material,
         }
     }
 }
@@ -134,8 +128,6 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 model,
                 data,
                 nu: FastPow::prepare(material.shininess()),
-                scene_ambient: scene.ambient(),
-                material: *material,
             },
             plan: FromData::plan(data, model),
             knobs: PhantomData,
