@@ -115,8 +115,8 @@
 //!     bit for bit.
 //! 13. **Text as real tools write it** ([`mtl`]): a UTF-8 byte-order mark is skipped, `\n`,
 //!     `\r\n` and a lone `\r` each end a line, and every Unicode whitespace character
-//!     separates words (as tinyobjloader and tobj read them), so no statement is silently
-//!     lost to an editor's habits.
+//!     separates words (line ends as tinyobjloader's `safeGetline` reads them, words as tobj's
+//!     `split_whitespace` does), so no statement is silently lost to an editor's habits.
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

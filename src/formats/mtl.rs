@@ -23,7 +23,7 @@
 //!
 //! | text | here |
 //! | --- | --- |
-//! | a UTF-8 byte-order mark (Windows editors) | skipped, as tinyobjloader does |
+//! | a UTF-8 byte-order mark (Windows editors) | skipped: it is no part of the text (tobj reads `\u{feff}newmtl` as an unknown statement and loses the first material) |
 //! | line ends `\n`, `\r\n`, and a lone `\r` (classic Mac OS) | each ends a line, as tinyobjloader's `safeGetline` does; mixed in one file too |
 //! | Unicode whitespace (no-break space U+00A0, ideographic space U+3000, …) | separates words like a space or a tab, as tobj's `split_whitespace` does |
 //!
