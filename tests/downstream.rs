@@ -157,6 +157,19 @@ fn caught(flaw: Flaw) {
                 "{flaw:?}: the shrunk case still has {emitting} emitting lights"
             );
             assert!(why.message().contains("differs"), "{why}");
+            // Readable: shrinking ends on simple fractions (multiples of 1/256), not on the
+            // low end of a range plus 2⁻³² (an intensity of 4.656613e-10, B ≈ 10⁻¹⁹).
+            let m = minimal.material();
+            let simple = |x: f32| (x * 256.0).fract() == 0.0;
+            let coefficients = [m.diffuse(), m.specular()]
+                .into_iter()
+                .chain(minimal.lights().iter().map(|l| l.intensity()));
+            for s in coefficients {
+                assert!(
+                    s.0.iter().all(|&x| simple(x)),
+                    "{flaw:?}: {s:?} in the shrunk case"
+                );
+            }
             let pasted = from_message(why.message());
             // The report writes the ambient term as the product I_a·R_a (as R_a under I_a = 1).
             let parts = |c: &Case<f32, 3>| {
