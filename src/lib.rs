@@ -107,12 +107,17 @@
 //!     alike, except a value between the two types' limits ([`value_limit`], `f32::MAX`),
 //!     which only f64 can hold. Every error names the field (and in a file the statement or
 //!     the key path) and the value.
-//! 12. **A direction is stored as given when it is already unit length**:
-//!     [`Light::directional`] keeps a `towards_light` whose squared length is within `4ε` of
-//!     1 (what [`Vec3::normalize`] itself returns: length within `2ε` of 1) and normalises any
-//!     other. So normalising is idempotent, a stored light rebuilt from its
-//!     [`source`](Light::source) is the same light, and a serialised light reads back
-//!     bit for bit.
+//! 12. **A stored direction is kept**: [`Light::directional`] always normalises its
+//!     `towards_light`; where a stored direction is read back — [`Light::from_source`],
+//!     deserialisation — one that is already unit length (squared length within `4ε` of 1,
+//!     as every result of [`Vec3::normalize`] is) is kept bit for bit instead of normalised
+//!     again, which would move its last bits. So a light rebuilt from its own source is the
+//!     same light, and a serialised light reads back exactly. A hand-written direction that
+//!     close to unit length is used as written: its length may be off by `2ε`, where a
+//!     normalised one is off by `1.5ε` at most and mostly less, which a sharp Blinn–Phong
+//!     highlight can turn into
+//!     a few ε more than the [`precision`] table's figures (measured: 21.6 ε where the f64
+//!     evaluator row says 16 ε, for ν = 182).
 //! 13. **Text as real tools write it** ([`mtl`]): a UTF-8 byte-order mark is skipped, `\n`,
 //!     `\r\n` and a lone `\r` each end a line, and every Unicode whitespace character
 //!     separates words (line ends as tinyobjloader's `safeGetline` reads them, words as tobj's

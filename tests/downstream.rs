@@ -248,8 +248,11 @@ fn from_message(message: &str) -> Case<f32, 3> {
     let mut lights = Vec::new();
     for l in message.lines().map(str::trim_start) {
         let x = numbers(l);
-        if l.starts_with("Light::directional(") {
-            lights.push(Light::directional(v(&x[0..3]), s(&x[3..6])).unwrap());
+        if l.starts_with("Light::from_source(Source::Directional") {
+            let stored = Source::Directional {
+                towards_light: v(&x[0..3]),
+            };
+            lights.push(Light::from_source(stored, s(&x[3..6])).unwrap());
         } else if l.starts_with("Light::point(") {
             let a = if l.contains("Attenuation::NONE") {
                 Attenuation::NONE

@@ -619,7 +619,7 @@ seed!(DirectionalAt[T, N] => Light<T, N>, "directional", DIRECTIONAL, |at, map| 
     })?;
     let [x, y, z] = required(towards, "towards_light")?;
     let intensity = Spectrum(required(intensity, "intensity")?);
-    Light::directional(Vec3::new(x, y, z), intensity).map_err(|e| at.sentence(e))
+    Light::directional_stored(Vec3::new(x, y, z), intensity).map_err(|e| at.sentence(e))
 });
 
 impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {

@@ -104,33 +104,34 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// A directional light: `towards_light` points from the scene to the light and need not
     /// have unit length (it is normalised here, once).
     ///
-    /// A `towards_light` that is already unit length — its squared length within `4ε` of 1,
-    /// which every result of [`Vec3::normalize`] is — is kept bit for bit
-    /// ([decision 12](crate#decisions-where-the-lecture-is-silent)): normalising it again
-    /// would only move its last bits. So `Light::directional(*dir, …)` of a stored direction
-    /// is the same light, and a serialised light reads back exactly.
-    ///
-    /// ```
-    /// use phong::{Light, Rgb, Source, Vec3};
-    /// let sun = Light::directional(Vec3::new(1.0_f32, 1.0, 0.0), Rgb::splat(1.0))?;
-    /// let Source::Directional { towards_light } = *sun.source() else { unreachable!() };
-    /// assert!(towards_light.is_normalized_within(2.0 * f32::EPSILON));
-    /// let again = Light::directional(towards_light, Rgb::splat(1.0))?;
-    /// assert_eq!(again, sun); // not normalised a second time
-    /// # Ok::<(), phong::Error>(())
-    /// ```
-    ///
     /// # Errors
     /// A non-finite or zero `towards_light`; an intensity band as for [`point`](Self::point).
     pub fn directional(towards_light: Vec3<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
+        let dir = check_point(Field::LightDirection, towards_light)?.try_normalize();
+        Self::directional_towards(dir, intensity)
+    }
+
+    /// A directional light from a stored direction ([`Source::Directional`], a file): kept bit
+    /// for bit when it is already unit length — its squared length within `4ε` of 1, which
+    /// every result of [`Vec3::normalize`] is — and normalised otherwise
+    /// ([decision 12](crate#decisions-where-the-lecture-is-silent)).
+    pub(crate) fn directional_stored(
+        towards_light: Vec3<T>,
+        intensity: Spectrum<T, N>,
+    ) -> Result<Self, Error> {
         let given = check_point(Field::LightDirection, towards_light)?;
         let unit = (given.length_squared() - T::ONE).abs() <= T::EPSILON * T::from_f64(4.0);
         let dir = if unit {
             Some(given)
         } else {
             given.try_normalize()
-        }
-        .ok_or(Error::new(
+        };
+        Self::directional_towards(dir, intensity)
+    }
+
+    /// The light towards the unit vector `dir` (`None`: no direction could be formed).
+    fn directional_towards(dir: Option<Vec3<T>>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
+        let dir = dir.ok_or(Error::new(
             Field::LightDirection,
             None,
             0.0,
@@ -142,19 +143,23 @@ impl<T: Real, const N: usize> Light<T, N> {
         })
     }
 
-    /// A light of any kind: [`point`](Self::point) or [`directional`](Self::directional) as
-    /// `source` says, with that constructor's validation. (A directional light's direction is
-    /// normalised unless it is already unit length, as [`directional`](Self::directional)
-    /// says: a source taken from a light gives the same light.)
+    /// A light of any kind from a stored [`Source`], with the validation of the constructor
+    /// for the kind: [`point`](Self::point)'s, or for a directional light
+    /// [`directional`](Self::directional)'s — except that a `towards_light` that is already
+    /// unit length (squared length within `4ε` of 1, as every stored one is) is kept bit for
+    /// bit instead of normalised again ([decision 12](crate#decisions-where-the-lecture-is-silent)):
+    /// a light rebuilt from its own source is the same light.
     ///
     /// # Errors
     /// As the constructor for the kind.
     ///
     /// ```
     /// use phong::{Light, Mono, Rgb, Vec3};
-    /// let rgb = Light::directional(Vec3::new(0.3_f32, 0.1, 0.7), Rgb::splat(1.0))?;
+    /// let rgb = Light::directional(Vec3::new(1.0_f32, 1.0, 0.0), Rgb::splat(1.0))?;
     /// let mono = Light::from_source(*rgb.source(), Mono::splat(0.5))?;
-    /// assert_eq!(mono.source(), rgb.source());
+    /// assert_eq!(mono.source(), rgb.source()); // (0.70710677, 0.70710677, 0), not renormalised
+    /// let again = Light::from_source(*rgb.source(), rgb.intensity())?;
+    /// assert_eq!(again, rgb);
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn from_source(source: Source<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
@@ -163,7 +168,9 @@ impl<T: Real, const N: usize> Light<T, N> {
                 position,
                 attenuation,
             } => Self::point(position, intensity, attenuation),
-            Source::Directional { towards_light } => Self::directional(towards_light, intensity),
+            Source::Directional { towards_light } => {
+                Self::directional_stored(towards_light, intensity)
+            }
         }
     }
 

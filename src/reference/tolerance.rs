@@ -26,8 +26,8 @@ pub(crate) const HALF_VECTOR: f64 = 0.1;
 /// with as many digits as it takes to show the difference above the allowance, the shader's
 /// power and normaliser — followed by the case as Rust code: the scene's `ambient`, its
 /// `lights`, the `material` and the `(point, normal, eye)`, every number in its shortest form
-/// that reads back to the same bits (a directional light's stored unit direction is kept as
-/// given, [decision 12](crate#decisions-where-the-lecture-is-silent)). The ambient term is
+/// that reads back to the same bits (a directional light through [`Light::from_source`], which
+/// keeps its stored unit direction, [decision 12](crate#decisions-where-the-lecture-is-silent)). The ambient term is
 /// written as the product the shader keeps: `I_a = 1` and `R_a = I_a·R_a` (or both 0), which
 /// shades, bounds and tolerates bit for bit alike; any code that forms `I_a·R_a` with one
 /// multiplication fails on it as it failed on the original.
@@ -44,7 +44,9 @@ pub(crate) const HALF_VECTOR: f64 = 0.1;
 /// assert!(shown.starts_with("band 0 differs: phong 0.875, theirs 1.0, by "), "{shown}");
 /// // I_a·R_a = 0.125, written as R_a under I_a = 1.
 /// assert!(shown.contains("let ambient = Spectrum([1.0]);"), "{shown}");
-/// assert!(shown.contains("Light::directional(Vec3::new(0.0, 0.0, 1.0), Spectrum([1.0]))?,"), "{shown}");
+/// assert!(shown.contains(
+///     "Light::from_source(Source::Directional { towards_light: Vec3::new(0.0, 0.0, 1.0) }, Spectrum([1.0]))?,"
+/// ), "{shown}");
 /// assert!(shown.contains("let material = Material::new(Spectrum([0.125]), Spectrum([0.75]), Spectrum([0.0]), 1.0)?"), "{shown}");
 /// # Ok::<(), phong::Error>(())
 /// ```
@@ -149,13 +151,13 @@ impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let intensity = BandsCode(self.0.intensity());
         match *self.0.source() {
-            Source::Directional { towards_light } => {
-                write!(
-                    f,
-                    "Light::directional({}, {intensity})?",
-                    VecCode(towards_light)
-                )
-            }
+            // The stored direction through `from_source`, which keeps it bit for bit
+            // (decision 12; `Light::directional` would normalise it again).
+            Source::Directional { towards_light } => write!(
+                f,
+                "Light::from_source(Source::Directional {{ towards_light: {} }}, {intensity})?",
+                VecCode(towards_light)
+            ),
             Source::Point {
                 position,
                 attenuation: a,
