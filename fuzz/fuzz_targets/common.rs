@@ -1,4 +1,6 @@
 //! Decoding raw fuzzer bytes into scene data, and the oracle every shaded result must pass.
+// Each target includes this module and uses a part of it.
+#![allow(dead_code)]
 
 use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
 
