@@ -351,23 +351,32 @@ pub fn value_limit<T: Real>() -> T {
     T::HALF / T::MIN_POSITIVE.sqrt() // exact: MIN_POSITIVE is an even power of two
 }
 
+/// Why a coefficient `x` is refused against `limit`, if it is: NaN or ±∞, negative, or
+/// above `limit`. The one rule behind [`check_coefficient`] (in `T`) and [`narrow`] (on the
+/// `f64` a file wrote, against `T`'s limit).
+fn coefficient_problem<U: Real>(x: U, limit: U) -> Option<Problem> {
+    if !x.is_finite() {
+        Some(Problem::NotFinite)
+    } else if x < U::ZERO {
+        Some(Problem::Negative)
+    } else if x > limit {
+        Some(Problem::TooLarge {
+            limit: limit.to_f64(),
+        })
+    } else {
+        None
+    }
+}
+
 /// `value` finite and in `[0, value_limit]`.
 pub(crate) fn check_coefficient<T: Real>(
     field: Field,
     index: Option<usize>,
     value: T,
 ) -> Result<T, Error> {
-    let reject = |problem| Err(Error::new(field, index, value.to_f64(), problem));
-    if !value.is_finite() {
-        reject(Problem::NotFinite)
-    } else if value < T::ZERO {
-        reject(Problem::Negative)
-    } else if value > value_limit() {
-        reject(Problem::TooLarge {
-            limit: value_limit::<T>().to_f64(),
-        })
-    } else {
-        Ok(value + T::ZERO) // −0 + 0 = +0 under round-to-nearest
+    match coefficient_problem(value, value_limit()) {
+        Some(problem) => Err(Error::new(field, index, value.to_f64(), problem)),
+        None => Ok(value + T::ZERO), // −0 + 0 = +0 under round-to-nearest
     }
 }
 
@@ -382,26 +391,24 @@ pub(crate) fn check_coefficient<T: Real>(
 /// again. The same input is thus rejected in f32 and f64 alike, except for a value between
 /// the two types' limits.
 pub(crate) fn narrow<T: Real>(field: Field, index: Option<usize>, x: f64) -> Result<T, Error> {
-    let reject = |problem| Err(Error::new(field, index, x, problem));
-    let signed = matches!(field, Field::LightPosition | Field::LightDirection);
-    if !x.is_finite() {
-        return reject(Problem::NotFinite);
-    }
     let t = T::from_f64(x);
-    if signed {
-        if !t.is_finite() {
-            return reject(Problem::OutOfRange {
+    let problem = if matches!(field, Field::LightPosition | Field::LightDirection) {
+        if !x.is_finite() {
+            Some(Problem::NotFinite)
+        } else if !t.is_finite() {
+            Some(Problem::OutOfRange {
                 max: T::MAX.to_f64(),
-            });
+            })
+        } else {
+            None
         }
-    } else if x < 0.0 {
-        return reject(Problem::Negative);
-    } else if x > value_limit::<T>().to_f64() {
-        return reject(Problem::TooLarge {
-            limit: value_limit::<T>().to_f64(),
-        });
+    } else {
+        coefficient_problem(x, value_limit::<T>().to_f64())
+    };
+    match problem {
+        Some(problem) => Err(Error::new(field, index, x, problem)),
+        None => Ok(t),
     }
-    Ok(t)
 }
 
 /// Every band finite and in `[0, value_limit]`.
