@@ -223,13 +223,19 @@ impl<T: Real, const N: usize> Serialize for Light<T, N> {
 // names where it stands.
 // ---------------------------------------------------------------------------------------
 
+/// One step of a path: into a struct's key or a list's index.
+#[derive(Clone, Copy)]
+enum Step {
+    Key(&'static str),
+    Index(usize),
+}
+
 /// Where a value stands, as this crate's keys spell it (`point.attenuation.constant`,
-/// `diffuse[1]`); the root is empty.
+/// `diffuse[1]`): the steps from the root (which has none), as a chain on the stack.
 #[derive(Clone, Copy)]
 struct At<'p> {
-    parent: Option<&'p At<'p>>,
-    key: Option<&'static str>,
-    index: Option<usize>,
+    /// The parent and the step from it; `None` at the root.
+    up: Option<(&'p At<'p>, Step)>,
     /// Set once the error on its way out has said where it stands (or is a constructor's
     /// sentence, which names its field), so that the levels above pass it on as it is.
     named: &'p Cell<bool>,
@@ -237,35 +243,27 @@ struct At<'p> {
 
 impl<'p> At<'p> {
     const fn root(named: &'p Cell<bool>) -> Self {
+        Self { up: None, named }
+    }
+
+    const fn step(&'p self, step: Step) -> Self {
         Self {
-            parent: None,
-            key: None,
-            index: None,
-            named,
+            up: Some((self, step)),
+            named: self.named,
         }
     }
 
     const fn key(&'p self, key: &'static str) -> Self {
-        Self {
-            parent: Some(self),
-            key: Some(key),
-            index: None,
-            named: self.named,
-        }
+        self.step(Step::Key(key))
     }
 
     const fn index(&'p self, index: usize) -> Self {
-        Self {
-            parent: Some(self),
-            key: None,
-            index: Some(index),
-            named: self.named,
-        }
+        self.step(Step::Index(index))
     }
 
     /// `e` with this path in front, unless it already says where it stands.
     fn name<E: de::Error>(&self, e: E) -> E {
-        if self.named.replace(true) || self.parent.is_none() {
+        if self.named.replace(true) || self.up.is_none() {
             e
         } else {
             E::custom(format_args!("{self}: {e}"))
@@ -281,16 +279,15 @@ impl<'p> At<'p> {
 
 impl fmt::Display for At<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Some(parent) = self.parent {
-            write!(f, "{parent}")?;
-        }
-        match (self.key, self.index) {
-            (Some(key), _) if self.parent.is_some_and(|p| p.parent.is_some()) => {
-                write!(f, ".{key}")
-            }
-            (Some(key), _) => f.write_str(key),
-            (None, Some(i)) => write!(f, "[{i}]"),
-            (None, None) => Ok(()),
+        let Some((parent, step)) = self.up else {
+            return Ok(());
+        };
+        write!(f, "{parent}")?;
+        match step {
+            // A key after another step takes a dot; the first does not.
+            Step::Key(key) if parent.up.is_some() => write!(f, ".{key}"),
+            Step::Key(key) => f.write_str(key),
+            Step::Index(i) => write!(f, "[{i}]"),
         }
     }
 }
@@ -544,17 +541,16 @@ seed!(MaterialAt[T, N] => Material<T, N>, "Material", MATERIAL, |at, map| {
     let (mut bands, mut shininess, mut model) = ([None; 3], None, None);
     let fields = [Field::MaterialAmbient, Field::MaterialDiffuse, Field::MaterialSpecular];
     entries(&mut map, MATERIAL, |k, map| {
+        let here = at.key(MATERIAL[k]);
         match k {
             0..=2 => {
-                let here = at.key(MATERIAL[k]);
                 bands[k] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(fields[k])))?);
             }
             3 => {
-                let here = at.key("shininess");
                 let field = Some((Field::MaterialShininess, None));
                 shininess = Some(map.next_value_seed(NumAt::<T>::new(here, field))?);
             }
-            _ => model = Some(map.next_value_seed(PlainAt(at.key("model"), PhantomData))?),
+            _ => model = Some(map.next_value_seed(PlainAt(here, PhantomData))?),
         }
         Ok(())
     })?;
@@ -572,10 +568,11 @@ seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| 
         Field::AttenuationQuadratic,
     ];
     entries(&mut map, ATTENUATION, |k, map| {
+        let here = at.key(ATTENUATION[k]);
         if k == 0 {
-            falloff = Some(map.next_value_seed(PlainAt(at.key("falloff"), PhantomData))?);
+            falloff = Some(map.next_value_seed(PlainAt(here, PhantomData))?);
         } else {
-            let seed = NumAt::<T>::new(at.key(ATTENUATION[k]), Some((fields[k - 1], None)));
+            let seed = NumAt::<T>::new(here, Some((fields[k - 1], None)));
             c[k - 1] = Some(map.next_value_seed(seed)?);
         }
         Ok(())
