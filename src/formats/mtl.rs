@@ -322,14 +322,8 @@ impl<'a, T: Real> Block<'a, T> {
     ) -> Result<(), Failure<'a>> {
         match keyword {
             "Ka" => self.ka = colour(Field::MaterialAmbient, args)?,
-            "Kd" | "Ks" => {
-                if keyword == "Kd" {
-                    self.kd = colour(Field::MaterialDiffuse, args)?;
-                } else {
-                    self.ks = colour(Field::MaterialSpecular, args)?;
-                }
-                self.sum_at = Some((line, statement));
-            }
+            "Kd" => self.kd = colour(Field::MaterialDiffuse, args)?,
+            "Ks" => self.ks = colour(Field::MaterialSpecular, args)?,
             "Ns" => self.ns = Some(checked(Field::MaterialShininess, None, one(args)?)?),
             "illum" => {
                 let (x, word) = one(args)?;
@@ -343,6 +337,9 @@ impl<'a, T: Real> Block<'a, T> {
             }
             k if is_texture(k) => self.ignored.textures += 1,
             _ => self.ignored.statements += 1,
+        }
+        if matches!(keyword, "Kd" | "Ks") {
+            self.sum_at = Some((line, statement));
         }
         Ok(())
     }
