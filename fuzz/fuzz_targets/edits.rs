@@ -1,11 +1,12 @@
 //! Structured mutations for the untrusted-input targets: a base text edited by a script of
 //! fuzzer bytes.
 
-/// `base` edited by `ops`: per 3 bytes, at the position the first two give (moved to a
-/// character boundary), an insertion of one of `words` (third byte even) or a deletion of up
-/// to 16 bytes (odd).
-pub fn edited(base: &str, mut ops: &[u8], words: &[&str]) -> String {
-    let mut text = base.to_owned();
+/// The base of `bases` that the first byte of `data` picks, edited by the rest: per 3 bytes,
+/// at the position the first two give (moved to a character boundary), an insertion of one of
+/// `words` (third byte even) or a deletion of up to 16 bytes (odd). `None` for empty `data`.
+pub fn edited(data: &[u8], bases: &[impl AsRef<str>], words: &[&str]) -> Option<String> {
+    let (&pick, mut ops) = data.split_first()?;
+    let mut text = bases[usize::from(pick) % bases.len()].as_ref().to_owned();
     while let [a, b, c, rest @ ..] = ops {
         ops = rest;
         let mut at = (usize::from(*a) << 8 | usize::from(*b)) % (text.len() + 1);
@@ -22,5 +23,5 @@ pub fn edited(base: &str, mut ops: &[u8], words: &[&str]) -> String {
             text.replace_range(at..end, "");
         }
     }
-    text
+    Some(text)
 }

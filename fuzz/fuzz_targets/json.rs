@@ -64,12 +64,6 @@ const WORDS: &[&str] = &[
     "\"x\"",
 ];
 
-/// The seed the first byte picks, edited by the rest ([`edits::edited`]).
-fn edited(data: &[u8]) -> Option<String> {
-    let (&pick, ops) = data.split_first()?;
-    Some(edits::edited(&SEEDS[usize::from(pick) % SEEDS.len()], ops, WORDS))
-}
-
 /// Reads `text` as `V`; an accepted value serialises and reads back bit for bit; an error
 /// names what it is about.
 fn read<V: Serialize + DeserializeOwned + PartialEq + Debug>(text: &str) -> Result<V, String> {
@@ -247,7 +241,7 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
         check(text);
     }
-    if let Some(text) = edited(data) {
+    if let Some(text) = edits::edited(data, SEEDS, WORDS) {
         check(&text);
     }
 });

@@ -71,12 +71,6 @@ const WORDS: &[&str] = &[
     " x",
 ];
 
-/// The real file the first byte picks, edited by the rest ([`edits::edited`]).
-fn edited(data: &[u8]) -> Option<String> {
-    let (&pick, ops) = data.split_first()?;
-    Some(edits::edited(&files()[usize::from(pick) % files().len()], ops, WORDS))
-}
-
 /// The material again through its constructor: the same value.
 fn constructs_again<T: Real>(m: &Material<T, 3>) {
     let again = Material::new(m.ambient(), m.diffuse(), m.specular(), m.shininess())
@@ -171,7 +165,7 @@ fn check(text: &str) {
 
 fuzz_target!(|data: &[u8]| {
     check(&String::from_utf8_lossy(data));
-    if let Some(text) = edited(data) {
+    if let Some(text) = edits::edited(data, files(), WORDS) {
         check(&text);
     }
 });
