@@ -2,6 +2,7 @@
 """The README's "Cost on the chip" tables against what `firmware/run` measured.
 
 Usage: firmware/run | tee LOG; firmware/readme_figures.py LOG README.md
+       firmware/readme_figures.py --write LOG README.md   (rewrites every cell from the run)
 
 Every cell of the two tables must agree with the run: code sizes exactly (llvm-size is
 deterministic), instruction counts within COUNT_TOLERANCE. The counts are averages over 60
@@ -54,9 +55,13 @@ def number(cell):
     return float(cell.replace("*", "").replace(" ", "").replace("\u202f", ""))
 
 
-def main(log_path, readme_path):
-    log = open(log_path, encoding="utf-8").read().splitlines()
-    readme = open(readme_path, encoding="utf-8").read().splitlines()
+def figure(n):
+    """A cell as the README writes it: whole numbers, thousands separated by a space."""
+    return f"{round(n):,}".replace(",", " ")
+
+
+def run_figures(log):
+    """The run's figures: {(chip, cost line): count}, {(chip, probe): shading path bytes}."""
     costs, sizes, chip = {}, {}, None
     for line in log:
         m = re.match(r"== (\S+) on qemu", line)
@@ -68,6 +73,27 @@ def main(log_path, readme_path):
         m = re.match(r"size: (\S+) (\S+): text \d+ B, shading path (\d+) B", line)
         if m:
             sizes[(m.group(1), m.group(2))] = int(m.group(3))
+    return costs, sizes
+
+
+def write(log_path, readme_path):
+    """Rewrites every cell of the two tables from the run (missing figures are an error)."""
+    costs, sizes = run_figures(open(log_path, encoding="utf-8").read().splitlines())
+    out = []
+    for line in open(readme_path, encoding="utf-8").read().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
+            key, table = (COST_ROWS, costs) if cells[0] in COST_ROWS else (SIZE_ROWS, sizes)
+            values = [table[(chip, key[cells[0]])] for chip in CHIPS]
+            line = "| " + cells[0] + " | " + " | ".join(figure(v) for v in values) + " |"
+        out.append(line)
+    open(readme_path, "w", encoding="utf-8").write("\n".join(out) + "\n")
+
+
+def main(log_path, readme_path):
+    log = open(log_path, encoding="utf-8").read().splitlines()
+    readme = open(readme_path, encoding="utf-8").read().splitlines()
+    costs, sizes = run_figures(log)
     rows = {}
     for line in readme:
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
@@ -99,4 +125,6 @@ def main(log_path, readme_path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    if sys.argv[1] == "--write":
+        write(sys.argv[2], sys.argv[3])
+    main(sys.argv[-2], sys.argv[-1])

@@ -37,7 +37,7 @@
 //! | quantity | format | accepted range |
 //! | --- | --- | --- |
 //! | points, the eye, light positions ([`Point`]) | Q8.24 (`i32`, `1.0 = 2²⁴`) | every coordinate `|x| < 64` ([`POSITION_LIMIT`]) |
-//! | normals ([`Direction`]) | any `i32` vector (only its direction counts) | any; zero is degenerate |
+//! | normals ([`Direction`]) | a unit vector in Q30, normalised once from any `i32` or float vector | any; zero is degenerate |
 //! | unit vectors, cosines, `t^ν` | Q30 inside, Q31 as factors | `[−1, 1]` |
 //! | `I·R` products per band | Q7.25 | see the sum below |
 //! | shaded light ([`Shader::shade`]) | Q8.24 (`u32`, [`ONE`] `= 2²⁴`) | `[0, 64)` |
@@ -62,7 +62,10 @@
 //! Every product is the high word of a 32×32 multiply built from three 16×16 multiplies (a
 //! Cortex-M0 has no 32×32→64 multiply); vectors are normalised by an integer inverse square
 //! root (a 98-entry knot table with linear interpolation and one Newton step, relative error
-//! 1.1·10⁻⁸, measured); the mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue:
+//! 1.1·10⁻⁸, measured). A normal is normalised once, when its [`Direction`] is made; per call
+//! [`Shader::shade`] normalises the light directions and, only once a light faces the point,
+//! the eye direction (an LED that faces away from every light costs less than half of one
+//! that faces a light: the README's chip table). The mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue:
 //! fixed point has uniform absolute resolution, 2⁻²⁸ here; its error is about 2⁻²²·³, from the
 //! three dot products' truncation); the power is repeated squaring (ν is an
 //! integer); the attenuation's reciprocal is the square of the inverse square root. The code
@@ -214,15 +217,17 @@ impl Point {
     }
 }
 
-/// A direction (a surface normal) as an integer vector of any length: only its direction
-/// counts. The zero vector is accepted and is degenerate (no diffuse and no specular light,
-/// [decision 5](crate#decisions-where-the-lecture-is-silent)).
+/// A direction (a surface normal), held as a unit vector in Q30: it is normalised once, when
+/// it is made, so that [`Shader::shade`] does not normalise it per call (an LED's normal is
+/// fixed: build its `Direction` once). The zero vector is accepted and is degenerate (no
+/// diffuse and no specular light, [decision 5](crate#decisions-where-the-lecture-is-silent)).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Direction([i32; 3]);
 
 impl Direction {
-    /// The direction of `v`, scaled by a power of two so that its largest component has
-    /// magnitude in `[2²⁹, 2³⁰)` and rounded (relative error below 2⁻²⁹ per component).
+    /// The direction of `v`: `v` scaled by a power of two so that its largest component has
+    /// magnitude in `[2²⁹, 2³⁰)` and rounded (relative error below 2⁻²⁹ per component), then
+    /// normalised as [`from_raw`](Self::from_raw) does.
     ///
     /// # Errors
     /// A component that is NaN or ±∞: [`Field::FixedDirection`].
@@ -230,7 +235,7 @@ impl Direction {
     /// ```
     /// use phong::fixed::Direction;
     /// use phong::Vec3;
-    /// assert_eq!(Direction::new(Vec3::new(0.0_f32, 0.0, 3.0))?.raw(), [0, 0, 3 << 28]);
+    /// assert_eq!(Direction::new(Vec3::new(0.0_f32, 0.0, 3.0))?, Direction::from_raw([0, 0, 3]));
     /// assert_eq!(Direction::new(Vec3::<f64>::ZERO)?.raw(), [0, 0, 0]);
     /// assert!(Direction::new(Vec3::new(f32::NAN, 0.0, 1.0)).is_err());
     /// # Ok::<(), phong::Error>(())
@@ -268,16 +273,29 @@ impl Direction {
             let y = x * scale;
             (if y < 0.0 { y - 0.5 } else { y + 0.5 }) as i32
         });
-        Ok(Self(raw))
+        Ok(Self::from_raw(raw))
     }
 
-    /// A direction from integer components (any, including `i32::MIN`).
+    /// The direction of the integer vector `raw` (any, including `i32::MIN`): normalised to
+    /// a unit vector in Q30 by the fixed-point path's integer normalisation (each component
+    /// within 2.7·10⁻⁸, 29 units of 2⁻³⁰, of the exact unit vector's: the inverse square
+    /// root's 1.2·10⁻⁸ plus the products' truncation); the zero vector stays zero.
+    ///
+    /// ```
+    /// use phong::fixed::Direction;
+    /// let within = |got: i32, exact: f64| (f64::from(got) - exact * 2f64.powi(30)).abs() <= 29.0;
+    /// let [x, y, z] = Direction::from_raw([0, -7, 0]).raw();
+    /// assert!(x == 0 && within(y, -1.0) && z == 0);
+    /// let [x, y, z] = Direction::from_raw([3, 4, 0]).raw();
+    /// assert!(within(x, 0.6) && within(y, 0.8) && z == 0);
+    /// assert_eq!(Direction::from_raw([0; 3]).raw(), [0; 3]);
+    /// ```
     #[must_use]
-    pub const fn from_raw(raw: [i32; 3]) -> Self {
-        Self(raw)
+    pub fn from_raw(raw: [i32; 3]) -> Self {
+        Self(normalise(raw).unwrap_or([0; 3]))
     }
 
-    /// The integer components.
+    /// The unit vector in Q30 (`1.0 = 2³⁰`), or zero for a degenerate direction.
     #[must_use]
     pub const fn raw(self) -> [i32; 3] {
         self.0
@@ -417,8 +435,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                     }
                 }
                 Source::Directional { towards_light } => {
-                    let d = Direction::new(towards_light)?;
-                    lamp.at = normalise(d.0).unwrap_or([0; 3]);
+                    lamp.at = Direction::new(towards_light)?.0;
                 }
             }
             #[allow(clippy::needless_range_loop, reason = "four arrays, one band index")]
@@ -577,10 +594,11 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     pub fn shade(&self, point: Point, normal: Direction, eye: Point) -> [u32; N] {
         let fx = E::EFFECTS;
         let mut out = if fx.ambient { self.ambient } else { [0; N] };
-        if fx.diffuse || fx.specular {
-            if let Some((n, _)) = normalise_inline::<false>(normal.0) {
-                self.lights(point, n, eye, &mut out);
-            }
+        // (`normal` is a unit vector already, or zero: no light terms. One OR, not a
+        // comparison of arrays, which is a `memcmp` call on a Cortex-M0.)
+        let [x, y, z] = normal.0;
+        if (fx.diffuse || fx.specular) && x | y | z != 0 {
+            self.lights(point, normal.0, eye, &mut out);
         }
         out.map(i32::unsigned_abs)
     }
@@ -590,12 +608,9 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     fn lights(&self, point: Point, n: [i32; 3], eye: Point, out: &mut [i32; N]) {
         let fx = E::EFFECTS;
         let specular = fx.specular && self.specular;
-        // The eye direction and n·v, once per point (no eye direction: no specular light).
-        let eye = if specular {
-            normalise(eye.minus(point)).map(|v| (v, dot(n, v)))
-        } else {
-            None
-        };
+        // The eye direction and n·v, once per point and only once a light reaches it (no eye
+        // direction: no specular light); an LED that faces away from every light skips it.
+        let mut seen: Option<Option<([i32; 3], i32)>> = None;
         for lamp in self.lamps.iter().take(self.count) {
             let (r, d) = if lamp.positional {
                 match normalise_inline::<true>(Point(lamp.at).minus(point)) {
@@ -611,7 +626,11 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
             }
             #[expect(clippy::cast_sign_loss, reason = "positive")]
             let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31
-            // (`eye` is `None` unless the specular term is on.)
+            let eye = if specular {
+                *seen.get_or_insert_with(|| normalise(eye.minus(point)).map(|v| (v, dot(n, v))))
+            } else {
+                None
+            };
             let mut highlight = match eye {
                 Some((v, n_dot_v)) => {
                     let t = if self.blinn {
