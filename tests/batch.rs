@@ -212,3 +212,87 @@ fn mismatched_lengths_are_an_error_and_write_nothing() {
     let mut none: [Spectrum<f32, 3>; 0] = [];
     assert!(s.shade_batch(&[], &[], l.eye, &mut none).is_ok());
 }
+
+// ---------------------------------------------------------------------------------------
+// One point that every light faces away from is its ambient part at once (the kernel's
+// `unlit` test on the unnormalised vectors); near grazing the kernel decides. Either way the
+// bits are the batch's.
+// ---------------------------------------------------------------------------------------
+
+/// Normals swept through grazing for a directional and a point light: the cosine `c` of the
+/// normal with each light from `−2⁻⁴` to `+2⁻⁴` on a geometric grid of ratio `2^⅛` down to
+/// `ε/4`, each with a random length and tilt about the light, so that the sweep crosses the
+/// `unlit` margin (`4e + 8ε` of the normaliser, `e` its per-component error) and the sign
+/// change of the kernel's own cosine. Every point is compared with `shade_batch` bit for bit;
+/// both the points left unlit and the lit ones must occur (the sweep reaches both sides).
+fn grazing_sweep<T: phong::Real, R: Normalizer<T>>() {
+    let mut rng = Rng(0x6772_617a);
+    let lights = [
+        Light::directional(v::<T>([0.0, 0.0, 1.0]), sp([0.6, 0.5, 0.4])).unwrap(),
+        Light::point(
+            v::<T>([0.3, -0.2, 2.0]),
+            sp([0.9, 0.8, 0.7]),
+            phong::Attenuation::NONE,
+        )
+        .unwrap(),
+    ];
+    let ambient = [0.05, 0.04, 0.03];
+    let scene = Scene::new(sp::<T>(ambient), &lights).unwrap();
+    let material = Material::new(
+        sp::<T>([1.0; 3]),
+        sp([0.7, 0.6, 0.5]),
+        sp([0.3; 3]),
+        T::from_f64(24.0),
+    )
+    .unwrap();
+    let shader = scene.shader(&material).normalizer::<R>();
+    let eye = v::<T>([0.1, 0.2, 3.0]);
+    let (mut points, mut normals) = (Vec::new(), Vec::new());
+    let steps = ((2.0 - eps::<T>().log2() - 4.0) * 8.0) as i32; // 2⁻⁴ down to ε/4
+    for (k, towards) in [[0.0, 0.0, 1.0], [0.3, -0.2, 2.0]].into_iter().enumerate() {
+        for j in 0..steps {
+            for sign in [-1.0, 1.0] {
+                let c = sign * 2f64.powf(-4.0 - f64::from(j) / 8.0);
+                let p = [rng.unit() * 0.1, rng.unit() * 0.1, 0.0];
+                let l = unit64(if k == 0 { towards } else { sub64(towards, p) });
+                // A unit vector perpendicular to l, turned by a random angle about it.
+                let a = unit64([l[2], 0.0, -l[0]]);
+                let b = [
+                    l[1] * a[2] - l[2] * a[1],
+                    l[2] * a[0] - l[0] * a[2],
+                    l[0] * a[1] - l[1] * a[0],
+                ];
+                let t = rng.unit() * core::f64::consts::TAU;
+                let s = (1.0 - c * c).sqrt();
+                let length = 2f64.powf(rng.unit() * 8.0 - 4.0);
+                let n: [f64; 3] = core::array::from_fn(|i| {
+                    length * (c * l[i] + s * (t.cos() * a[i] + t.sin() * b[i]))
+                });
+                points.push(v::<T>(p));
+                normals.push(v::<T>(n));
+            }
+        }
+    }
+    support::batch::batch_matches("grazing sweep", &shader, &points, &normals, eye).unwrap();
+    let only_ambient = sp::<T>(ambient); // I_a·R_a with R_a = 1
+    let unlit = points
+        .iter()
+        .zip(&normals)
+        .filter(|&(&p, &n)| same_bits(shader.shade(p, n, eye), only_ambient))
+        .count();
+    assert!(
+        unlit > 0 && unlit < points.len(),
+        "{unlit} of {} unlit",
+        points.len()
+    );
+}
+
+#[test]
+fn points_near_grazing_shade_as_in_a_batch() {
+    grazing_sweep::<f32, phong::ExactSqrt>();
+    grazing_sweep::<f32, phong::Reciprocal>();
+    grazing_sweep::<f32, FastInvSqrt>();
+    grazing_sweep::<f64, phong::ExactSqrt>();
+    grazing_sweep::<f64, phong::Reciprocal>();
+    grazing_sweep::<f64, FastInvSqrt>();
+}

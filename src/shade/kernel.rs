@@ -116,9 +116,18 @@ struct State<T, const N: usize, const L: usize> {
 impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
     Kernel<'_, '_, T, N, P, R, E, Lb>
 {
-    /// One point: the direct form, redone by the robust form where needed.
+    /// One point: the direct form, redone by the robust form where needed; a point that every
+    /// light certainly faces away from ([`unlit`](Self::unlit)) is its ambient part at once.
     #[inline(always)]
     fn one(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
+        let fx = E::EFFECTS;
+        if (fx.diffuse || fx.specular) && self.unlit(point, normal) {
+            return if fx.ambient {
+                self.b.ambient
+            } else {
+                Spectrum::ZERO
+            };
+        }
         let mut out = [Spectrum::ZERO; 1];
         let slow = self.lanes::<1, false>(move |_| point, move |_| normal, eye, &mut out);
         if slow[0] {
@@ -126,6 +135,42 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         } else {
             out[0]
         }
+    }
+
+    /// Whether every light is behind the surface at `point` by a margin that no rounding of
+    /// the kernel can cross, tested on the unnormalised vectors before anything is
+    /// normalised: then the kernel (direct or robust) finds `n̂·r̂ ≤ 0` for each light, and
+    /// the point's light is exactly its ambient part (decision 1; the same bits as the
+    /// kernel's, which adds nothing for such a light). A point that faces away from every
+    /// light then costs a few multiplications instead of two or more normalisations (on a
+    /// chip with software floating point, most of its cost).
+    ///
+    /// The test, per light with `l = position − point` (as the kernel rounds it) or the stored
+    /// unit `r` of a directional light: `fl(n·l) < −k·fl(‖n‖₁·‖l‖₁)` and
+    /// `fl(‖n‖₁·‖l‖₁) ≥ MIN_POSITIVE/ε`, with `k = 4·e + 8ε` and `e` the normaliser's
+    /// per-component error ([`Normalizer::error`]). Why it suffices: `fl(n·l)` is within
+    /// `γ₃·Σ|nᵢlᵢ| ≤ γ₃·‖n‖₁‖l‖₁` of `n·l` (the second condition keeps every product's
+    /// underflow far below that margin), so `n·l < −(k − 4ε)·‖n‖₁‖l‖₁`; as
+    /// `|n|·|l| ≤ ‖n‖₁‖l‖₁`, the exact cosine is below `−(4e + 4ε)`; the kernel's computed
+    /// `n̂·r̂` is within `2√3·e + e² + 3.1ε < 4e + 4ε` of it (each unit vector's components
+    /// within `e`, then a dot product of three terms), so it is negative. A non-finite value
+    /// fails the test (a comparison with NaN, or `∞ < ∞`), a light at the point or a zero
+    /// normal too (`‖n‖₁‖l‖₁ = 0`): the kernel decides those. A normaliser whose error is not
+    /// known (`e = 1`, the trait's default) never passes it.
+    #[inline(always)]
+    fn unlit(self, point: Vec3<T>, normal: Vec3<T>) -> bool {
+        let margin = T::from_f64(4.0 * R::error() + 8.0 * T::EPSILON.to_f64());
+        let least = T::MIN_POSITIVE / T::EPSILON;
+        let l1 = |v: Vec3<T>| v.x.abs() + v.y.abs() + v.z.abs();
+        let n1 = l1(normal);
+        self.b.lights.iter().all(|light| {
+            let l = match *light.source() {
+                Source::Directional { towards_light } => towards_light,
+                Source::Point { position, .. } => position - point,
+            };
+            let scale = n1 * l1(l);
+            normal.dot(l) < -(margin * scale) && scale >= least
+        })
     }
 
     /// The robust form for one point, out of line: the rare case.
