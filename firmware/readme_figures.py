@@ -76,13 +76,21 @@ def run_figures(log):
     return costs, sizes
 
 
+def table_row(line):
+    """The cells of a chip-table row (label and three chips), or None for any other line."""
+    cells = [c.strip() for c in line.strip().strip("|").split("|")]
+    if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
+        return cells
+    return None
+
+
 def write(log_path, readme_path):
     """Rewrites every cell of the two tables from the run (missing figures are an error)."""
     costs, sizes = run_figures(open(log_path, encoding="utf-8").read().splitlines())
     out = []
     for line in open(readme_path, encoding="utf-8").read().splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
+        cells = table_row(line)
+        if cells:
             key, table = (COST_ROWS, costs) if cells[0] in COST_ROWS else (SIZE_ROWS, sizes)
             values = [table[(chip, key[cells[0]])] for chip in CHIPS]
             line = "| " + cells[0] + " | " + " | ".join(figure(v) for v in values) + " |"
@@ -96,8 +104,8 @@ def main(log_path, readme_path):
     costs, sizes = run_figures(log)
     rows = {}
     for line in readme:
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) == 4 and (cells[0] in COST_ROWS or cells[0] in SIZE_ROWS):
+        cells = table_row(line)
+        if cells:
             rows[cells[0]] = cells[1:]
     errors, checked = [], 0
     # (row labels → what the run calls them, measured values, whether a cell agrees, unit)

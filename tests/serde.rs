@@ -143,6 +143,17 @@ fn invalid_data_is_an_error_naming_the_field_and_the_value() {
         e.starts_with("a spectrum has 3 values, but it needs 4"),
         "{e}"
     );
+    // Three bands are a spectrum too, not a vector.
+    let e = error::<Spectrum<f32, 3>>("[1, 2]");
+    assert!(
+        e.starts_with("a spectrum has 2 values, but it needs 3"),
+        "{e}"
+    );
+    let e = error::<phong::Vec3<f32>>("[1, 2, 3, 4]");
+    assert!(
+        e.starts_with("a vector has 4 values, but it needs 3"),
+        "{e}"
+    );
     // OpenGL c0 = 0.
     let e = error::<Attenuation<f32>>(
         r#"{"falloff": "opengl", "constant": 0, "linear": 1, "quadratic": 0}"#,

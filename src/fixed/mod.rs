@@ -65,10 +65,11 @@
 //! 1.1·10⁻⁸, measured). A normal is normalised once, when its [`Direction`] is made; per call
 //! [`Shader::shade`] normalises the light directions and, only once a light faces the point,
 //! the eye direction (an LED that faces away from every light costs less than half of one
-//! that faces a light: the README's chip table). The mirror cosine is `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue:
-//! fixed point has uniform absolute resolution, 2⁻²⁸ here; its error is about 2⁻²²·³, from the
-//! three dot products' truncation); the power is repeated squaring (ν is an
-//! integer); the attenuation's reciprocal is the square of the inverse square root. The code
+//! that faces a light: the README's chip table). The mirror cosine is
+//! `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue: fixed point has uniform absolute
+//! resolution, 2⁻²⁸ here; its error is about 2⁻²²·³, from the three dot products'
+//! truncation); the power is repeated squaring (ν is an integer); the attenuation's
+//! reciprocal is the square of the inverse square root. The code
 //! is the definition: a Cortex-M0, a Cortex-M4F, an RV32IMC core and the host compute the
 //! same bits (the repository's `firmware/run` checks it on all three in QEMU).
 //!

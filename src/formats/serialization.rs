@@ -353,18 +353,31 @@ impl<'de, T: Real> DeserializeSeed<'de> for NumAt<'_, T> {
     }
 }
 
-/// Exactly `N` numbers; `field` names them in the count's error and in each value's check.
+/// What a list of numbers is, for the count's error: a field of this crate's types (which
+/// also checks each value), or a type read on its own (`"a vector"`, `"a spectrum"`).
+#[derive(Clone, Copy)]
+enum Label {
+    Field(Field),
+    Type(&'static str),
+}
+
+/// Exactly `N` numbers, named by `label`.
 struct BandsAt<'p, T, const N: usize> {
     at: At<'p>,
-    field: Option<Field>,
+    label: Label,
     scalar: PhantomData<T>,
 }
 
 impl<'p, T, const N: usize> BandsAt<'p, T, N> {
-    const fn new(at: At<'p>, field: Option<Field>) -> Self {
+    /// The numbers of `field`, each checked for it.
+    const fn new(at: At<'p>, field: Field) -> Self {
+        Self::labelled(at, Label::Field(field))
+    }
+
+    const fn labelled(at: At<'p>, label: Label) -> Self {
         Self {
             at,
-            field,
+            label,
             scalar: PhantomData,
         }
     }
@@ -380,7 +393,10 @@ impl<'de, T: Real, const N: usize> Visitor<'de> for BandsAt<'_, T, N> {
         let mut count = 0;
         loop {
             let at = self.at.index(count);
-            let field = self.field.filter(|_| count < N).map(|f| (f, Some(count)));
+            let field = match self.label {
+                Label::Field(f) if count < N => Some((f, Some(count))),
+                _ => None,
+            };
             let Some(x) = seq.next_element_seed(NumAt::<T>::new(at, field))? else {
                 break;
             };
@@ -392,10 +408,9 @@ impl<'de, T: Real, const N: usize> Visitor<'de> for BandsAt<'_, T, N> {
         if count == N {
             return Ok(values);
         }
-        let what: &dyn fmt::Display = match &self.field {
-            Some(field) => field,
-            None if N == 3 => &"a vector",
-            None => &"a spectrum",
+        let what: &dyn fmt::Display = match &self.label {
+            Label::Field(field) => field,
+            Label::Type(name) => name,
         };
         Err(self
             .at
@@ -496,7 +511,8 @@ fn read_struct<'de, D: Deserializer<'de>, V: Visitor<'de>>(
 impl<'de, T: Real> Deserialize<'de> for Vec3<T> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let named = Cell::new(false);
-        let [x, y, z] = BandsAt::<T, 3>::new(At::root(&named), None).deserialize(d)?;
+        let [x, y, z] =
+            BandsAt::<T, 3>::labelled(At::root(&named), Label::Type("a vector")).deserialize(d)?;
         Ok(Self::new(x, y, z))
     }
 }
@@ -504,7 +520,7 @@ impl<'de, T: Real> Deserialize<'de> for Vec3<T> {
 impl<'de, T: Real, const N: usize> Deserialize<'de> for Spectrum<T, N> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let named = Cell::new(false);
-        BandsAt::<T, N>::new(At::root(&named), None)
+        BandsAt::<T, N>::labelled(At::root(&named), Label::Type("a spectrum"))
             .deserialize(d)
             .map(Self)
     }
@@ -544,7 +560,7 @@ seed!(MaterialAt[T, N] => Material<T, N>, "Material", MATERIAL, |at, map| {
         let here = at.key(MATERIAL[k]);
         match k {
             0..=2 => {
-                bands[k] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(fields[k])))?);
+                bands[k] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, fields[k]))?);
             }
             3 => {
                 let field = Some((Field::MaterialShininess, None));
@@ -591,8 +607,8 @@ seed!(PointAt[T, N] => Light<T, N>, "point", POINT, |at, map| {
     entries(&mut map, POINT, |k, map| {
         let here = at.key(POINT[k]);
         match k {
-            0 => position = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Some(Field::LightPosition)))?),
-            1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(Field::LightIntensity)))?),
+            0 => position = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightPosition))?),
+            1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?),
             _ => attenuation = Some(map.next_value_seed(AttenuationAt::<T>(here, PhantomData))?),
         }
         Ok(())
@@ -608,9 +624,9 @@ seed!(DirectionalAt[T, N] => Light<T, N>, "directional", DIRECTIONAL, |at, map| 
     entries(&mut map, DIRECTIONAL, |k, map| {
         let here = at.key(DIRECTIONAL[k]);
         if k == 0 {
-            towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Some(Field::LightDirection)))?);
+            towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightDirection))?);
         } else {
-            intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Some(Field::LightIntensity)))?);
+            intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?);
         }
         Ok(())
     })?;

@@ -521,7 +521,10 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 _ => None,
             };
             let short = half.is_some_and(|h| h < HALF_VECTOR);
-            let extra = half.map_or(0.0, |h| if short { 0.0 } else { (2.0 / h - 1.0).max(0.0) });
+            let extra = match half {
+                Some(h) if !short => (2.0 / h - 1.0).max(0.0),
+                _ => 0.0,
+            };
             let switch = match n {
                 Some(n) => {
                     let cos = n.dot(r);

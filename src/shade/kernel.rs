@@ -122,11 +122,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     fn one(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
         let fx = E::EFFECTS;
         if (fx.diffuse || fx.specular) && self.unlit(point, normal) {
-            return if fx.ambient {
-                self.b.ambient
-            } else {
-                Spectrum::ZERO
-            };
+            return self.ambient();
         }
         let mut out = [Spectrum::ZERO; 1];
         let slow = self.lanes::<1, false>(move |_| point, move |_| normal, eye, &mut out);
@@ -134,6 +130,17 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             self.robust(&Inputs::new(point, normal, eye))
         } else {
             out[0]
+        }
+    }
+
+    /// The ambient part `I_a·R_a` where `E` has the term, else 0: a point's whole light when
+    /// no light reaches it.
+    #[inline(always)]
+    fn ambient(self) -> Spectrum<T, N> {
+        if E::EFFECTS.ambient {
+            self.b.ambient
+        } else {
+            Spectrum::ZERO
         }
     }
 
@@ -245,11 +252,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         out: &mut [Spectrum<T, N>; L],
     ) -> [bool; L] {
         let (b, fx) = (self.b, E::EFFECTS);
-        let ambient = if fx.ambient {
-            b.ambient
-        } else {
-            Spectrum::ZERO
-        };
+        let ambient = self.ambient();
         let mut slow = [false; L];
         if !(fx.diffuse || fx.specular) {
             *out = [ambient; L];
