@@ -201,12 +201,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for entry in Materials::<f32>::new(&mtl_text) {
         let e = entry.map_err(|e| format!("{}: {e}", mtl_path.display()))?;
         println!(
-            "material {:>12}: Kd {:?}, Ks {:?}, ν {}, illum {:?}, {} statements and {} textures ignored",
+            "material {:>12}: Kd {:?}, Ks {:?}, ν {}, illum {:?}, {} textures, {} statements and {} unknown maps ignored",
             e.name,
             e.material.diffuse().0,
             e.material.specular().0,
             e.material.shininess(),
             e.illum,
+            e.textures.count(),
             e.ignored.statements,
             e.ignored.textures
         );

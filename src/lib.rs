@@ -122,6 +122,15 @@
 //!     `\r\n` and a lone `\r` each end a line, and every Unicode whitespace character
 //!     separates words (line ends as tinyobjloader's `safeGetline` reads them, words as tobj's
 //!     `split_whitespace` does), so no statement is silently lost to an editor's habits.
+//! 14. **Texture statements** ([`mtl::Texture`]): options come before the file name, which
+//!     runs to the end of the line with its spaces (`map_Kd texture 01.png`, as tinyobjloader
+//!     and tobj read it), except for a tail of the line that reads entirely as options
+//!     (`map_bump bump.png -bm 1.5`: tinyobjloader keeps `bump.png -bm 1.5` as the name);
+//!     `-o`, `-s`, `-t` take one to three numbers and `-mm` one or two, the rest keeping their
+//!     defaults (the format's text), where tinyobjloader always takes three words and so loses
+//!     the file of `map_Kd -o 0.1 diffuse.jpg`; a word starting with `-` before the name that
+//!     is no option is an error (a misspelt option is not read as a file name); every number
+//!     must be finite in `T`. `d` wins over `Tr` in either order (tinyobjloader's rule).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

@@ -3,9 +3,10 @@
 //! transcription of the files and against tobj's own reader.
 
 use phong::Real;
-use phong::mtl::{Entry, Materials};
+use phong::mtl::{Entry, Map, Materials, TextureOptions};
 
-/// (name, newmtl line, Ka, Kd, Ks, Ns as written, illum, textures, other statements).
+/// (name, newmtl line, Ka, Kd, Ks, Ns as written, illum, unknown `map_*` statements, other
+/// statements).
 type Block = (
     &'static str,
     usize,
@@ -115,6 +116,130 @@ fn agrees_with_tobj() {
     }
 }
 
+/// A number as the transcription writes it: the shortest text that reads back to it in `T`.
+fn num<T: Real>(x: T) -> String {
+    let d = x.to_f64();
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "the f32 value, if it is one"
+    )]
+    let f = d as f32;
+    if f64::from(f) == d {
+        format!("{f}")
+    } else {
+        format!("{d}")
+    }
+}
+
+/// The options that differ from the format's defaults, in the transcription's order.
+fn written<T: Real>(o: &TextureOptions<'_, T>) -> String {
+    let d = TextureOptions::<T>::new();
+    let mut out = Vec::new();
+    let switch = |b: bool| if b { "on" } else { "off" };
+    for (flag, value, default) in [
+        ("-blendu", o.blend_u, d.blend_u),
+        ("-blendv", o.blend_v, d.blend_v),
+        ("-cc", o.color_correction, d.color_correction),
+        ("-clamp", o.clamp, d.clamp),
+    ] {
+        if value != default {
+            out.push(format!("{flag} {}", switch(value)));
+        }
+    }
+    let list = |v: &[T]| v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(" ");
+    if o.bump_multiplier != d.bump_multiplier {
+        out.push(format!("-bm {}", num(o.bump_multiplier)));
+    }
+    if let Some(b) = o.boost {
+        out.push(format!("-boost {}", num(b)));
+    }
+    for (flag, value, default) in [
+        ("-mm", &o.base_gain[..], &d.base_gain[..]),
+        ("-o", &o.offset[..], &d.offset[..]),
+        ("-s", &o.scale[..], &d.scale[..]),
+        ("-t", &o.turbulence[..], &d.turbulence[..]),
+    ] {
+        if value != default {
+            out.push(format!("{flag} {}", list(value)));
+        }
+    }
+    if let Some(r) = o.resolution {
+        out.push(format!("-texres {r}"));
+    }
+    if let Some(c) = o.channel {
+        out.push(format!("-imfchan {}", c.word()));
+    }
+    if let Some(p) = o.projection {
+        out.push(format!("-type {}", p.word()));
+    }
+    if let Some(c) = o.colorspace {
+        out.push(format!("-colorspace {c}"));
+    }
+    out.join(" ")
+}
+
+fn textures_and_dissolve<T: Real>(file: &str, text: &str) {
+    let mut maps = Vec::new();
+    for e in read::<T>(text) {
+        for t in e.textures {
+            assert_eq!(Map::from_keyword(t.keyword), Some(t.map), "{file}");
+            maps.push((file, t.line, t.keyword, t.file, written(&t.options)));
+        }
+        let listed = DISSOLVE
+            .iter()
+            .find(|&&(f, name, _)| f == file && name == e.name)
+            .map(|&(_, _, d)| T::from_f64(d));
+        assert_eq!(e.dissolve, listed, "{file}: {}", e.name);
+    }
+    let listed: Vec<_> = TEXTURES
+        .iter()
+        .filter(|t| t.0 == file)
+        .map(|&(f, l, k, name, o)| (f, l, k, name, o.to_owned()))
+        .collect();
+    assert_eq!(maps, listed, "{file}");
+}
+
+/// Every texture statement of every real file — map, line, file name (spaces kept), every
+/// option — and every `d`/`Tr`, in f32 and f64, as the transcription has them.
+#[test]
+fn every_texture_statement_reads_as_transcribed() {
+    for (file, text) in files() {
+        textures_and_dissolve::<f32>(&file, &text);
+        textures_and_dissolve::<f64>(&file, &text);
+    }
+}
+
+/// tobj keeps a texture statement's arguments as the map's name (options included) and the
+/// last statement of each kind; phong's `args` is that text for the same statement, and the
+/// dissolve is tobj's `d`.
+#[test]
+fn textures_agree_with_tobj() {
+    for (file, text) in files() {
+        let (theirs, _) = tobj::load_mtl_buf(&mut text.as_bytes()).unwrap();
+        for (o, t) in read::<f32>(&text).iter().zip(&theirs) {
+            let last = |map: Map, keywords: &[&str]| {
+                o.textures
+                    .filter(|x| x.map == map && keywords.contains(&x.keyword))
+                    .last()
+                    .map(|x| x.args.to_owned())
+            };
+            let at = format!("{file}: {}", o.name);
+            assert_eq!(last(Map::Ambient, &["map_Ka"]), t.ambient_texture, "{at}");
+            assert_eq!(last(Map::Diffuse, &["map_Kd"]), t.diffuse_texture, "{at}");
+            assert_eq!(last(Map::Specular, &["map_Ks"]), t.specular_texture, "{at}");
+            let ns = ["map_Ns", "map_ns", "map_NS"];
+            assert_eq!(last(Map::Shininess, &ns), t.shininess_texture, "{at}");
+            let bump = ["map_Bump", "map_bump", "bump"];
+            assert_eq!(last(Map::Bump, &bump), t.normal_texture, "{at}");
+            assert_eq!(last(Map::Dissolve, &["map_d"]), t.dissolve_texture, "{at}");
+            // tobj reads `d` only; where a block has `d`, both report it.
+            if t.dissolve.is_some() {
+                assert_eq!(o.dissolve, t.dissolve, "{at}");
+            }
+        }
+    }
+}
+
 /// What real exporters write that the 25 files do not show: Blender's `Ns 0` with a non-zero
 /// `Ks`, inline comments, tabs and blank lines of spaces, values above 1, `illum 0`, `1`, `3`,
 /// one-value colours.
@@ -131,7 +256,8 @@ fn exporter_habits() {
         "Ns 0 is ν = 0: a flat specular term"
     );
     assert_eq!(blender.material.specular().0, [0.5; 3]);
-    assert_eq!(blender.ignored.statements, 3); // Ke, Ni, d
+    assert_eq!(blender.ignored.statements, 2); // Ke, Ni
+    assert_eq!(blender.dissolve, Some(1.0));
     // With ν = 0 the specular term is R_w·I wherever the light is in front, whatever the eye.
     let light = [phong::Light::directional(phong::Vec3::Z, phong::Spectrum::splat(1.0)).unwrap()];
     let scene = phong::Scene::new(phong::Spectrum::ZERO, &light).unwrap();
@@ -324,4 +450,84 @@ fn real_world_text_reads_as_written() {
         (ours[0].material.diffuse().0, ours[0].ignored.statements),
         ([0.5, 0.25, 0.125], 0)
     );
+}
+
+/// A texture statement that is not understood is an error at its line that names the option
+/// and the word at fault.
+#[test]
+fn texture_errors_name_the_line_and_the_option() {
+    use phong::mtl::{MtlProblem, TextureOption as O};
+    #[rustfmt::skip]
+    let cases: [(&str, MtlProblem, Option<&str>); 12] = [
+        ("map_Kd -clamp maybe x.png", MtlProblem::TextureOption(O::Clamp), Some("maybe")),
+        ("map_Kd -s x.png", MtlProblem::TextureOption(O::Scale), Some("x.png")),
+        ("map_Kd -bm", MtlProblem::TextureOption(O::BumpMultiplier), None),
+        ("map_Kd -clmap on x.png", MtlProblem::UnknownTextureOption, Some("-clmap")),
+        ("map_Kd -clamp on", MtlProblem::MissingTextureFile, None),
+        ("map_Kd", MtlProblem::MissingTextureFile, None),
+        ("map_Ks -texres 0 a.png", MtlProblem::TextureOption(O::Resolution), Some("0")),
+        ("bump -imfchan q a.png", MtlProblem::TextureOption(O::Channel), Some("q")),
+        ("refl -type cube a.png", MtlProblem::TextureOption(O::Projection), Some("cube")),
+        ("map_Kd -boost -1 a.png", MtlProblem::TextureOption(O::Boost), Some("-1")),
+        ("map_Kd -mm nan a.png", MtlProblem::TextureOption(O::Range), Some("nan")),
+        ("d 1.5", MtlProblem::BadDissolve, Some("1.5")),
+    ];
+    for (statement, problem, value) in cases {
+        let text = format!("newmtl a\nKd 1 1 1\n{statement}\n");
+        let e = first_error::<f64>(&text);
+        assert_eq!(
+            (e.line, e.statement, e.problem, e.value),
+            (3, statement, problem, value)
+        );
+    }
+    let e = first_error::<f32>("newmtl a\nmap_Kd -clamp maybe x.png\n");
+    assert_eq!(
+        e.to_string(),
+        "line 2 (`map_Kd -clamp maybe x.png`), `maybe`: -clamp takes on or off"
+    );
+    // Finite as written but not in f32: refused in f32 only.
+    let text = "newmtl a\nmap_Kd -o 1e39 a.png\n";
+    assert_eq!(
+        first_error::<f32>(text).problem,
+        MtlProblem::TextureOption(O::Offset)
+    );
+    assert!(Materials::<f64>::new(text).next().unwrap().is_ok());
+    // The same for options after the name, and for a second component: f32 and f64 split the
+    // statement alike (a fuzzer finding: f32 had read `a.png -o 1e39` as the name).
+    for text in [
+        "newmtl a\nmap_Kd a.png -o 1e39\n",
+        "newmtl a\nmap_Kd -o 1 1e39 a.png\n",
+    ] {
+        assert_eq!(first_error::<f32>(text).value, Some("1e39"), "{text}");
+        let e = read::<f64>(text);
+        let mut maps = e[0].textures;
+        assert_eq!(maps.next().unwrap().file, "a.png", "{text}");
+    }
+}
+
+/// What the real files do not show: negative offsets, `-halo`, `Tr` alone, unknown `map_*`
+/// keywords, a name with a word that looks like an option, and the iterator ending at its block.
+#[test]
+fn texture_statements_as_exporters_write_them() {
+    let text = "newmtl a\nmap_Kd -o 0.5 -0.25 -blendu off my file.png\nd -halo 0.5\nmap_Kn x.png\n\
+                map_Ks a -s b.png\nnewmtl b\nTr 0.25\nmap_Kd b.png\n";
+    let e = read::<f32>(text);
+    let mut a = e[0].textures;
+    let kd = a.next().unwrap();
+    assert_eq!(
+        (kd.file, kd.options.offset, kd.options.blend_u),
+        ("my file.png", [0.5, -0.25, 0.0], false)
+    );
+    let ks = a.next().unwrap();
+    assert_eq!(
+        ks.file, "a -s b.png",
+        "-s b.png is no option: part of the name"
+    );
+    assert!(
+        a.next().is_none(),
+        "the next block's map is not this block's"
+    );
+    assert_eq!((e[0].dissolve, e[0].ignored.textures), (Some(0.5), 1));
+    assert_eq!(e[1].dissolve, Some(0.75), "Tr alone: 1 − Tr");
+    assert_eq!(e[1].textures.map(|t| t.file).collect::<Vec<_>>(), ["b.png"]);
 }

@@ -7,15 +7,18 @@
 //! - f32 and f64 agree: the same blocks with the same names, lines and flags, f32's values
 //!   exactly f64's rounded to f32; f32 refuses only what is above its own `value_limit`
 //!   (decision 11 of the crate docs), and nothing f64 accepts otherwise;
-//! - a successful read, written back as MTL (shortest round-trip decimals), reads back to the
-//!   same materials.
+//!   the same texture statements (map, line, keyword, file name) with f32's options exactly
+//!   f64's rounded to f32 (f32 may also refuse an option finite in f64 only), the same
+//!   dissolve rounded;
+//! - a successful read, written back as MTL (shortest round-trip decimals, every texture
+//!   option written out), reads back to the same materials, textures and dissolve.
 #![no_main]
 
 #[path = "edits.rs"]
 mod edits;
 
 use libfuzzer_sys::fuzz_target;
-use phong::mtl::{Entry, Materials, MtlError, MtlProblem};
+use phong::mtl::{Entry, Materials, MtlError, MtlProblem, Texture, TextureOptions};
 use phong::{Material, Problem, Real, Spectrum, value_limit};
 use std::fmt::Write;
 use std::sync::OnceLock;
@@ -47,6 +50,27 @@ const WORDS: &[&str] = &[
     "Ns ",
     "illum ",
     "map_Kd ",
+    "bump ",
+    "map_Ks ",
+    "d ",
+    "Tr ",
+    " -halo",
+    " -bm",
+    " -o",
+    " -s",
+    " -mm",
+    " -clamp",
+    " on",
+    " off",
+    " -imfchan",
+    " r",
+    " -type",
+    " cube_top",
+    " -texres",
+    " -colorspace",
+    " -boost",
+    " 1e39",
+    " file.png",
     "spectral ",
     "#",
     "\n",
@@ -78,7 +102,55 @@ fn constructs_again<T: Real>(m: &Material<T, 3>) {
     assert_eq!(&again, m);
 }
 
-/// The block written back as MTL: every coefficient explicit, no `illum` (all terms used).
+/// A texture statement written back with every option explicit, then the file name.
+fn write_texture<T: Real + std::fmt::Debug>(out: &mut String, t: &Texture<'_, T>) {
+    let o = &t.options;
+    let on = |b: bool| if b { "on" } else { "off" };
+    let _ = write!(
+        out,
+        "{} -blendu {} -blendv {} -cc {} -clamp {} -bm {:?}",
+        t.keyword,
+        on(o.blend_u),
+        on(o.blend_v),
+        on(o.color_correction),
+        on(o.clamp),
+        o.bump_multiplier
+    );
+    let [base, gain] = o.base_gain;
+    let _ = write!(out, " -mm {base:?} {gain:?}");
+    for (flag, [u, v, w]) in [("-o", o.offset), ("-s", o.scale), ("-t", o.turbulence)] {
+        let _ = write!(out, " {flag} {u:?} {v:?} {w:?}");
+    }
+    if let Some(b) = o.boost {
+        let _ = write!(out, " -boost {b:?}");
+    }
+    if let Some(r) = o.resolution {
+        let _ = write!(out, " -texres {r}");
+    }
+    if let Some(c) = o.channel {
+        let _ = write!(out, " -imfchan {}", c.word());
+    }
+    if let Some(p) = o.projection {
+        let _ = write!(out, " -type {}", p.word());
+    }
+    if let Some(c) = o.colorspace {
+        let _ = write!(out, " -colorspace {c}");
+    }
+    let _ = writeln!(out, " {}", t.file);
+}
+
+/// Where a texture statement stands and what it names.
+fn place<T: Real>(t: Texture<'_, T>) -> (phong::mtl::Map, usize, &str, &str, &str) {
+    (t.map, t.line, t.keyword, t.args, t.file)
+}
+
+/// What a texture statement says, without where it stands.
+fn said<'a, T: Real>(t: Texture<'a, T>) -> (&'a str, &'a str, TextureOptions<'a, T>) {
+    (t.keyword, t.file, t.options)
+}
+
+/// The block written back as MTL: every coefficient explicit, no `illum` (all terms used),
+/// every texture statement, the dissolve.
 fn write_back<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) -> String {
     let mut out = String::new();
     for e in entries {
@@ -93,6 +165,12 @@ fn write_back<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) -> String {
             let _ = writeln!(out, "{key} {r:?} {g:?} {b:?}");
         }
         let _ = writeln!(out, "Ns {:?}", m.shininess());
+        for t in e.textures {
+            write_texture(&mut out, &t);
+        }
+        if let Some(d) = e.dissolve {
+            let _ = writeln!(out, "d {d:?}");
+        }
     }
     out
 }
@@ -105,14 +183,37 @@ fn round_trips<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) {
     assert_eq!(back.len(), entries.len(), "{text}");
     for (b, e) in back.iter().zip(entries) {
         assert_eq!((b.name, &b.material), (e.name, &e.material), "{text}");
+        assert!(b.textures.map(said).eq(e.textures.map(said)), "{text}");
+        assert_eq!(b.dissolve, e.dissolve, "{text}");
     }
 }
 
-/// f32's refusal of something f64 holds: a value (or `R_d + R_w`) above f32's limit.
+/// f32's refusal of something f64 holds: a value (or `R_d + R_w`) above f32's limit, or a
+/// texture option's number that is ∞ in f32.
 fn above_f32_limit(e: &MtlError<'_>) -> bool {
     let limit = value_limit::<f32>().to_f64();
-    matches!(e.problem, MtlProblem::Invalid(i)
-        if matches!(i.problem(), Problem::TooLarge { limit: l } if l == limit) && i.value() > limit)
+    let infinite = |w: Option<&str>| w.and_then(|w| w.parse::<f32>().ok()).is_some_and(f32::is_infinite);
+    match e.problem {
+        MtlProblem::Invalid(i) => {
+            matches!(i.problem(), Problem::TooLarge { limit: l } if l == limit) && i.value() > limit
+        }
+        MtlProblem::TextureOption(_) => infinite(e.value),
+        _ => false,
+    }
+}
+
+/// f64's texture options rounded to f32.
+fn narrowed_options<'a>(o: &TextureOptions<'a, f64>) -> TextureOptions<'a, f32> {
+    let mut n = TextureOptions::<f32>::new();
+    let v = |x: [f64; 3]| x.map(|x| x as f32);
+    (n.blend_u, n.blend_v, n.color_correction, n.clamp) =
+        (o.blend_u, o.blend_v, o.color_correction, o.clamp);
+    (n.bump_multiplier, n.boost) = (o.bump_multiplier as f32, o.boost.map(|b| b as f32));
+    n.base_gain = o.base_gain.map(|x| x as f32);
+    (n.offset, n.scale, n.turbulence) = (v(o.offset), v(o.scale), v(o.turbulence));
+    (n.resolution, n.channel, n.projection, n.colorspace) =
+        (o.resolution, o.channel, o.projection, o.colorspace);
+    n
 }
 
 fn narrowed(m: &Material<f64, 3>) -> [[f32; 3]; 3] {
@@ -141,6 +242,9 @@ fn check(text: &str) {
                     narrowed(&b.material)
                 );
                 assert_eq!(m.shininess(), b.material.shininess() as f32);
+                assert!(a.textures.map(place).eq(b.textures.map(place)));
+                assert!(a.textures.map(|t| t.options).eq(b.textures.map(|t| narrowed_options(&t.options))));
+                assert_eq!(a.dissolve, b.dissolve.map(|d| d as f32));
                 ok32.push(a);
                 ok64.push(b);
             }

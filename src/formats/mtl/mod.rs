@@ -15,8 +15,10 @@
 //! | `illum 2` | ambient, diffuse and specular |
 //! | `illum 3`–`10` | as 2; their ray-traced reflection, transparency and glass terms are not this model: ignored and reported ([`Ignored::illum_extras`]) |
 //! | no `illum` | as 2: every coefficient the file gives is used (most files without `illum` give `Ks 0` anyway) |
-//! | `map_*`, `bump`, `disp`, `decal`, `refl`, `norm` | textures: skipped (file names may contain spaces), reported ([`Ignored::textures`]) |
-//! | any other statement (`Ni`, `d`, `Tr`, `Tf`, `Ke`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
+//! | `map_Kd`, `map_bump`, `bump`, `disp`, `decal`, `refl`, `norm`, the PBR maps, … ([`Map`]) | textures, read with their options and file names (which may contain spaces) and checked ([`Entry::textures`], [decision 14](crate#decisions-where-the-lecture-is-silent)); not applied: a renderer samples them and gives the per-pixel values to the shader |
+//! | other `map_*` (`map_Kn`, `map_aat`, …) | skipped, counted ([`Ignored::textures`]) |
+//! | `d f`, `d -halo f`, `Tr f` | the dissolve factor in `[0, 1]`, `d` before `1 − Tr` ([`Entry::dissolve`]); reported, not shaded |
+//! | any other statement (`Ni`, `Tf`, `Ke`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
 //! | `#` | a comment, also after a statement; blank lines, leading and trailing whitespace are nothing |
 //!
 //! The text as real tools write it ([decision 13](crate#decisions-where-the-lecture-is-silent)):
@@ -34,6 +36,8 @@
 //! [`value_limit`](crate::value_limit)). A value is checked as written, before it is rounded
 //! to `T` ([decision 11](crate#decisions-where-the-lecture-is-silent)): `Kd -1e-50 0 0` is
 //! negative in f32 as in f64, and `Ns 1e300` is "1e300, above the limit" in f32, not "∞".
+//! A texture statement with an option it does not understand, a value an option does not
+//! take, or no file name is an error too, naming the option ([`MtlProblem::TextureOption`]).
 //! [`MtlError::value`] is the word at fault as written. Only `R_d + R_w` above the limit
 //! (each valid alone) is a property of two statements; the error then stands at the later of
 //! the block's `Kd` and `Ks`.
@@ -53,6 +57,10 @@
 //! assert!(read.next().is_none());
 //! # Ok::<(), phong::mtl::MtlError<'static>>(())
 //! ```
+
+mod texture;
+
+pub use texture::{Channel, Map, Projection, Texture, TextureOption, TextureOptions, Textures};
 
 use crate::model::error::narrow;
 use crate::{Error, Field, Material, Real, Spectrum};
@@ -80,6 +88,15 @@ pub enum MtlProblem {
     /// A value [`Material::new`] rejects, checked as written: the error names the field, the
     /// band and the value ([decision 11](crate#decisions-where-the-lecture-is-silent)).
     Invalid(Error),
+    /// A texture option without its value, or with one it does not take
+    /// ([`TextureOption::expects`]); [`MtlError::value`] is the word at fault.
+    TextureOption(TextureOption),
+    /// A word starting with `-` before a texture's file name that is no option of the format.
+    UnknownTextureOption,
+    /// A texture statement without a file name.
+    MissingTextureFile,
+    /// `d` or `Tr` outside `[0, 1]` (or not one number).
+    BadDissolve,
 }
 
 /// A statement of an `.mtl` text that could not be read: its line number (from 1), the line
@@ -132,6 +149,13 @@ impl fmt::Display for MtlError<'_> {
             MtlProblem::OutsideMaterial => f.write_str("a statement before the first newmtl"),
             MtlProblem::MissingName => f.write_str("newmtl needs a name"),
             MtlProblem::Invalid(e) => write!(f, "{e}"),
+            MtlProblem::TextureOption(o) => write!(f, "{} takes {}", o.flag(), o.expects()),
+            MtlProblem::UnknownTextureOption => f.write_str(
+                "not a texture option (-blendu, -blendv, -bm, -boost, -cc, -clamp, -colorspace, \
+                 -imfchan, -mm, -o, -s, -t, -texres, -type)",
+            ),
+            MtlProblem::MissingTextureFile => f.write_str("a texture statement needs a file name"),
+            MtlProblem::BadDissolve => f.write_str("dissolve must be one number from 0 to 1"),
         }
     }
 }
@@ -142,11 +166,12 @@ impl core::error::Error for MtlError<'_> {}
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct Ignored {
-    /// Texture statements (`map_*`, `bump`, `disp`, `decal`, `refl`, `norm`).
+    /// `map_*` statements that name no [`Map`] (such as `map_Kn` or `map_aat`); the maps of
+    /// the table are read ([`Entry::textures`]).
     pub textures: usize,
     /// `illum` 3–10: their extra terms (ray-traced reflection, transparency, glass).
     pub illum_extras: bool,
-    /// Other statements (`Ni`, `d`, `Tr`, `Tf`, `Ke`, PBR extensions, unknown ones).
+    /// Other statements (`Ni`, `Tf`, `Ke`, PBR extensions, unknown ones).
     pub statements: usize,
 }
 
@@ -164,6 +189,13 @@ pub struct Entry<'a, T> {
     pub illum: Option<u8>,
     /// `Ns` was missing (ν = 1 was used).
     pub default_shininess: bool,
+    /// Its texture statements, in order ([`Texture`]; each was checked when the block was
+    /// read).
+    pub textures: Textures<'a, T>,
+    /// The dissolve (opacity) factor from `d`, or `1 − Tr` where the block has no `d` (as
+    /// tinyobjloader reads them); `None` where it has neither. Reported, not shaded: the
+    /// model has no transparency.
+    pub dissolve: Option<T>,
     /// What the block said that is not used.
     pub ignored: Ignored,
 }
@@ -172,8 +204,7 @@ pub struct Entry<'a, T> {
 /// [`Entry`] or the first error in it (the iterator then goes on with the next block).
 #[derive(Clone, Debug)]
 pub struct Materials<'a, T> {
-    rest: &'a str,
-    line: usize,
+    lines: Lines<'a>,
     /// A `newmtl` already read (its name, line and statement) whose block comes next.
     next_name: Option<(&'a str, usize, &'a str)>,
     started: bool,
@@ -185,18 +216,36 @@ impl<'a, T: Real> Materials<'a, T> {
     #[must_use]
     pub const fn new(text: &'a str) -> Self {
         Self {
-            rest: text,
-            line: 0,
+            lines: Lines {
+                rest: text,
+                line: 0,
+            },
             next_name: None,
             started: false,
             scalar: core::marker::PhantomData,
         }
     }
+}
 
-    /// The next line without comment and surrounding whitespace, with its number; blank
-    /// lines are skipped. A line ends at `\n`, `\r\n` or a lone `\r`; a byte-order mark
-    /// before the first line is skipped.
-    fn statement(&mut self) -> Option<(usize, &'a str)> {
+/// The statements of a text: each line without comment and surrounding whitespace, with its
+/// number; blank lines are skipped. A line ends at `\n`, `\r\n` or a lone `\r`; a
+/// byte-order mark before the first line is skipped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Lines<'a> {
+    rest: &'a str,
+    /// The number of the line before `rest`.
+    line: usize,
+}
+
+impl Lines<'_> {
+    /// No statements.
+    pub(crate) const EMPTY: Self = Self { rest: "", line: 0 };
+}
+
+impl<'a> Iterator for Lines<'a> {
+    type Item = (usize, &'a str);
+
+    fn next(&mut self) -> Option<(usize, &'a str)> {
         if self.line == 0 {
             self.rest = self.rest.strip_prefix('\u{feff}').unwrap_or(self.rest);
         }
@@ -283,8 +332,17 @@ fn one(args: &str) -> Result<Word<'_>, Failure<'_>> {
     }
 }
 
-fn is_texture(keyword: &str) -> bool {
-    keyword.starts_with("map_") || matches!(keyword, "bump" | "disp" | "decal" | "refl" | "norm")
+/// `d x` (also `d -halo x`) or `Tr x` (then `1 − x`, in f64 before `T`: f32 reads exactly
+/// f64's value rounded), `x` in `[0, 1]`.
+fn dissolve<T: Real>(args: &str, transparency: bool) -> Result<T, Failure<'_>> {
+    let args = args.strip_prefix("-halo").map_or(args, str::trim_start);
+    let bad = (MtlProblem::BadDissolve, Some(args));
+    match numbers(args) {
+        Ok(([(x, _), ..], 1)) if (0.0..=1.0).contains(&x) => {
+            Ok(T::from_f64(if transparency { 1.0 - x } else { x }))
+        }
+        _ => Err(bad),
+    }
 }
 
 /// A block's values while it is read, each checked at its statement.
@@ -294,6 +352,8 @@ struct Block<'a, T> {
     ks: Spectrum<T, 3>,
     ns: Option<T>,
     illum: Option<u8>,
+    d: Option<T>,
+    tr: Option<T>,
     ignored: Ignored,
     /// The line and statement of the later of `Kd` and `Ks`, where `R_d + R_w` is refused.
     sum_at: Option<(usize, &'a str)>,
@@ -307,6 +367,8 @@ impl<'a, T: Real> Block<'a, T> {
             ks: Spectrum::ZERO,
             ns: None,
             illum: None,
+            d: None,
+            tr: None,
             ignored: Ignored::default(),
             sum_at: None,
         }
@@ -335,7 +397,10 @@ impl<'a, T: Real> Block<'a, T> {
                 self.illum = Some(n);
                 self.ignored.illum_extras = n > 2;
             }
-            k if is_texture(k) => self.ignored.textures += 1,
+            "d" => self.d = Some(dissolve(args, false)?),
+            "Tr" => self.tr = Some(dissolve(args, true)?),
+            k if Map::from_keyword(k).is_some() => _ = texture::parse::<T>(args)?,
+            k if k.starts_with("map_") => self.ignored.textures += 1,
             _ => self.ignored.statements += 1,
         }
         if matches!(keyword, "Kd" | "Ks") {
@@ -349,6 +414,7 @@ impl<'a, T: Real> Block<'a, T> {
         name: &'a str,
         line: usize,
         header: &'a str,
+        lines: Lines<'a>,
     ) -> Result<Entry<'a, T>, MtlError<'a>> {
         let zero = Spectrum::ZERO;
         let (ka, kd, ks) = match self.illum {
@@ -372,6 +438,11 @@ impl<'a, T: Real> Block<'a, T> {
             material,
             illum: self.illum,
             default_shininess: self.ns.is_none(),
+            textures: Textures {
+                lines,
+                scalar: core::marker::PhantomData,
+            },
+            dissolve: self.d.or(self.tr),
             ignored: self.ignored,
         })
     }
@@ -393,7 +464,7 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
             let next = match self.next_name.take() {
                 Some(next) => next,
                 None => {
-                    let (line, statement) = self.statement()?;
+                    let (line, statement) = self.lines.next()?;
                     let (keyword, args) = split(statement);
                     if keyword != "newmtl" {
                         if self.started {
@@ -410,9 +481,10 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
             }
             break next;
         };
+        let start = self.lines;
         let mut block = Block::new();
         let mut failed = None;
-        while let Some((l, statement)) = self.statement() {
+        for (l, statement) in self.lines.by_ref() {
             let (keyword, args) = split(statement);
             if keyword == "newmtl" {
                 self.next_name = Some((args, l, statement));
@@ -429,7 +501,7 @@ impl<'a, T: Real> Iterator for Materials<'a, T> {
         }
         Some(match failed {
             Some(e) => Err(e),
-            None => block.finish(name, line, header),
+            None => block.finish(name, line, header, start),
         })
     }
 }
