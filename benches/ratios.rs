@@ -19,7 +19,9 @@
 //! Peers (`benches/common/peer.rs`): *slice*, over the scene's light slice; *single*, one fixed
 //! light with its body written out (only for one light).
 
-use phong::{Attenuation, Light, Material, Normalizer, Power, Scene, Spectrum, Vec3};
+use phong::{
+    Attenuation, Coefficients, Light, LightSums, Material, Normalizer, Power, Scene, Spectrum, Vec3,
+};
 use phong_testkit::workloads::*;
 use std::hint::black_box;
 use std::time::Instant;
@@ -169,6 +171,44 @@ fn shader_passes<'a, T: phong::Real, P: Power<T> + 'a, R: Normalizer<T> + 'a>(
     passes
 }
 
+/// The light sums of `shader` batched (`light_sums_batch`), and with per-point coefficients
+/// applied (`+ apply_batch`, the material's coefficients per point, trusted): the textured
+/// path beside `shade_batch`.
+fn sums_passes<'a, T: phong::Real>(
+    shader: phong::Shader<'a, T, 3>,
+    material: &Material<T, 3>,
+    pts: Vec<Vec3<T>>,
+    nrm: Vec<Vec3<T>>,
+    eye: Vec3<T>,
+) -> Vec<Pass<'a>> {
+    let texels = vec![Coefficients::of(material); pts.len()];
+    let (p2, n2) = (pts.clone(), nrm.clone());
+    let mut sums = vec![LightSums::ZERO; pts.len()];
+    let mut sums2 = sums.clone();
+    let mut out = vec![Spectrum::ZERO; pts.len()];
+    vec![
+        (
+            "light_sums_batch".to_owned(),
+            Box::new(move || {
+                shader
+                    .light_sums_batch(black_box(&pts), black_box(&nrm), eye, &mut sums)
+                    .unwrap();
+                black_box(&mut sums);
+            }),
+        ),
+        (
+            "light_sums_batch + apply_batch".to_owned(),
+            Box::new(move || {
+                shader
+                    .light_sums_batch(black_box(&p2), black_box(&n2), eye, &mut sums2)
+                    .unwrap();
+                LightSums::apply_batch(&sums2, black_box(&texels), &mut out).unwrap();
+                black_box(&mut out);
+            }),
+        ),
+    ]
+}
+
 /// The peer passes every ratio is taken against (the single-light ones only for one light).
 const PEERS: [&str; 4] = [
     "peer slice, per call",
@@ -188,6 +228,7 @@ fn group(name: &str, w: &Workload, count: usize, strategies: bool) {
     passes.push(per_call);
     let shader = scene.shader(&s.material);
     passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
+    passes.extend(sums_passes(shader, m, pts.clone(), nrm.clone(), eye));
     let reference = shader.reference();
     passes.extend(shader_passes(
         "reference: ",
@@ -261,6 +302,7 @@ fn group_f64(w: &Workload) {
     }));
     let eye = d3(EYE);
     passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
+    passes.extend(sums_passes(shader, &m, pts.clone(), nrm.clone(), eye));
     passes.extend(shader_passes(
         "reference: ",
         shader.reference(),

@@ -66,6 +66,14 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 //!
+//! Where the coefficients vary per pixel (textured materials, a deferred renderer's material
+//! channels), [`Shader::light_sums_batch`] gives the light that reaches each point instead —
+//! [`LightSums`]: `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`, `S = Σ f_l·I_l·S_l` per band, with
+//! the material's ν and lobe, at the same speed — and [`LightSums::apply_batch`] multiplies
+//! them by each pixel's [`Coefficients`] (`E + R_a·A + R_d·D + R_w·S`): checked once with
+//! [`Coefficients::new`], or trusted as decoded ([`Coefficients::trusted`]), with no
+//! validation per pixel. Their error is in the precision table too.
+//!
 //! ## Decisions where the lecture is silent
 //!
 //! Numbered, so that the rest of these docs can cite them; each is also stated where it applies.
@@ -311,7 +319,7 @@ pub use reference::case;
 #[cfg(feature = "proptest")]
 pub use reference::strategy;
 pub use reference::tolerance::Mismatch;
-pub use shade::{FromData, Reference, Selection, Shader};
+pub use shade::{Coefficients, FromData, LightSums, Reference, Selection, Shader};
 
 /// Unstable internals for the repository's own test kit (feature `unstable-internals`): the
 /// constants it shares with the crate, so that it keeps no second copy. Not for users, and

@@ -325,6 +325,64 @@ fn evaluator_error<T: Real>(case: &Case, reference: bool) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The light sums' error on one case, in ε: `[A, D, S]` per band against their bound
+/// `Σ_l f_l·I_l` (`I_a` for `A`), a subnormal bound counted as `MIN_POSITIVE` (its absolute
+/// error is what counts, as for `Vec3::length`), and `apply` with the case's coefficients
+/// against `B`.
+fn light_sums_error<T: Real>(case: &Case) -> [f64; 2] {
+    let (got, applied) = case.light_sums::<T>();
+    let [a, d, s, bound] = reference::light_sums::<T>(case);
+    let least = Dd::from(T::MIN_POSITIVE.to_f64());
+    let bound = bound.map(|b| if b.hi > 0.0 && b < least { least } else { b });
+    let (want, b) = reference::shade::<T>(case);
+    let rel = |got: f64, want: Dd, b: Dd| {
+        let b = b.to_f64();
+        if b == 0.0 {
+            assert_eq!(got, 0.0, "a bound of 0 but {got}: {case:?}");
+            0.0
+        } else {
+            err_eps::<T>(got, want, b)
+        }
+    };
+    let mut sums: f64 = 0.0;
+    for i in 0..3 {
+        sums = sums
+            .max(rel(got[0][i], a[i], a[i]))
+            .max(rel(got[1][i], d[i], bound[i]))
+            .max(rel(got[2][i], s[i], bound[i]));
+    }
+    let apply = (0..3)
+        .map(|i| rel(applied[i], want[i], b[i]))
+        .fold(0.0, f64::max);
+    [sums, apply]
+}
+
+/// The light sums' worst errors on random scenes and on the hard-case catalogue:
+/// `[sums random, apply random, sums hard, apply hard]`.
+fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
+    let mut w: [Worst; 4] = Default::default();
+    let mut seen = 0;
+    while seen < samples(SAMPLES) {
+        let case = rng.case();
+        if case.is_well_posed() {
+            seen += 1;
+            let e = light_sums_error::<T>(&case);
+            for (w, e) in w.iter_mut().zip(e) {
+                w.see(e, || format!("{case:?}"));
+            }
+        }
+    }
+    for (name, case) in support::hard_catalogue() {
+        if case.fits::<T>() {
+            let e = light_sums_error::<T>(&case);
+            for (w, e) in w[2..].iter_mut().zip(e) {
+                w.see(e, || name.to_owned());
+            }
+        }
+    }
+    w
+}
+
 /// The default's and the reference grade's worst error on the same random scenes.
 fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
     let mut w = [Worst::default(), Worst::default()];
@@ -420,6 +478,11 @@ fn table<T: Real>(column: usize, name: &str) {
     let [default, reference] = measure_catalogue::<T>();
     enforce("`Scene::shade`, hard cases", column, name, &default);
     enforce("`Shader::reference`, hard cases", column, name, &reference);
+    let [sums, apply, sums_hard, apply_hard] = measure_light_sums::<T>(&mut rng);
+    enforce("`LightSums`, random scenes", column, name, &sums);
+    enforce("`LightSums::apply`, random scenes", column, name, &apply);
+    enforce("`LightSums`, hard cases", column, name, &sums_hard);
+    enforce("`LightSums::apply`, hard cases", column, name, &apply_hard);
 }
 
 #[test]

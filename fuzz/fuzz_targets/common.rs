@@ -249,6 +249,21 @@ fn batch_matches<T: Real, P: Power<T>, R: phong::Normalizer<T>, E: phong::Select
             "{what}: point {i}: shade {one:?}, shade_batch {o:?} (p {p:?}, n {n:?})"
         );
     }
+    // The light sums, from the same kernel: light_sums_batch against light_sums.
+    let mut sums = vec![phong::LightSums::ZERO; points.len()];
+    s.light_sums_batch(points, normals, eye, &mut sums)
+        .expect("equal lengths");
+    let bits = |x: Spectrum<T, 3>| x.0.map(|v| v.to_f64().to_bits());
+    for (i, ((&p, &n), o)) in points.iter().zip(normals).zip(&sums).enumerate() {
+        let one = s.light_sums(p, n, eye);
+        let same = [(one.ambient, o.ambient), (one.diffuse, o.diffuse), (one.specular, o.specular)]
+            .into_iter()
+            .all(|(a, b)| bits(a) == bits(b));
+        assert!(
+            same,
+            "{what}: point {i}: light_sums {one:?}, light_sums_batch {o:?} (p {p:?}, n {n:?})"
+        );
+    }
     out
 }
 

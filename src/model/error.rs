@@ -116,6 +116,9 @@ fields! {
     /// `R_d + R_w` of one band: their sum bounds the reflected light, so it is limited too.
     MaterialReflectance => "Material::diffuse + Material::specular",
         "the material's R_d + R_w";
+    /// [`Coefficients::new`](crate::Coefficients::new)'s `emission`, `E`.
+    Emission => "Coefficients::emission",
+        "the emission E";
     /// An [`Attenuation`](crate::Attenuation)'s constant coefficient `c0`.
     AttenuationConstant => "Attenuation::constant",
         "the attenuation's constant coefficient c0";

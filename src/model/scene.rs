@@ -98,7 +98,13 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        let (s, m) = (self.terms, material.terms());
+        self.effects_for(material.terms())
+    }
+
+    /// The terms that can be non-zero for a material whose coefficients make the terms `m`
+    /// non-zero.
+    pub(crate) fn effects_for(&self, m: Effects) -> Effects {
+        let s = self.terms;
         let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
         Effects {
             ambient: s.ambient && m.ambient,

@@ -8,28 +8,83 @@ use crate::math::power::Power;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
-use crate::{EffectSet, Real, Spectrum, Vec3};
+use crate::{EffectSet, LightSums, Real, Spectrum, Vec3};
 use core::marker::PhantomData;
+
+/// What the kernel gives per point: the model's total ([`Spectrum`]), or the light sums
+/// ([`LightSums`]), which add each light's diffuse and specular light apart and without
+/// coefficients (the binding's coefficients are then 1, so `I·R = I` exactly).
+pub(super) trait Gather<T: Real, const N: usize>: Copy {
+    /// Diffuse and specular light summed apart, from 0 (the light sums), or into one total
+    /// that starts at the ambient part.
+    const SUMS: bool;
+    /// A placeholder.
+    const ZERO: Self;
+    /// A point that no light reaches: its ambient part only (`ambient`, or 0 without the term).
+    fn unlit(ambient: Spectrum<T, N>) -> Self;
+    /// A lit point from its accumulators (for a total, `diffuse` holds it).
+    fn lit(ambient: Spectrum<T, N>, diffuse: [T; N], specular: [T; N]) -> Self;
+}
+
+impl<T: Real, const N: usize> Gather<T, N> for Spectrum<T, N> {
+    const SUMS: bool = false;
+    const ZERO: Self = Spectrum::ZERO;
+
+    #[inline(always)]
+    fn unlit(ambient: Spectrum<T, N>) -> Self {
+        ambient
+    }
+
+    #[inline(always)]
+    fn lit(_: Spectrum<T, N>, total: [T; N], _: [T; N]) -> Self {
+        Spectrum(total)
+    }
+}
+
+impl<T: Real, const N: usize> Gather<T, N> for LightSums<T, N> {
+    const SUMS: bool = true;
+    const ZERO: Self = LightSums::ZERO;
+
+    #[inline(always)]
+    fn unlit(ambient: Spectrum<T, N>) -> Self {
+        Self {
+            ambient,
+            ..Self::ZERO
+        }
+    }
+
+    #[inline(always)]
+    fn lit(ambient: Spectrum<T, N>, diffuse: [T; N], specular: [T; N]) -> Self {
+        Self {
+            ambient,
+            diffuse: Spectrum(diffuse),
+            specular: Spectrum(specular),
+        }
+    }
+}
 
 /// How many points the batch kernel shades at once. At 8, LLVM fully unrolls each lane loop
 /// before its loop vectoriser runs, and then vectorises nothing (measured); at 64 the loops
 /// stay loops and vectorise at the target's width (4 f32 lanes with SSE2, 8 with AVX2).
 const LANES: usize = 64;
 
-/// One point: the lane kernel for `L = 1`, redone by its robust form where needed.
-pub(super) struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+/// One point: the lane kernel for `L = 1`, redone by its robust form where needed; `O` is
+/// what it gives.
+pub(super) struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O> {
     pub(super) bound: &'s Bound<'a, T, N, P>,
     pub(super) point: Vec3<T>,
     pub(super) normal: Vec3<T>,
     pub(super) eye: Vec3<T>,
-    pub(super) knob: PhantomData<R>,
+    pub(super) knob: PhantomData<(R, O)>,
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_, T, N, P, R> {
-    type Output = Spectrum<T, N>;
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Call
+    for One<'_, '_, T, N, P, R, O>
+{
+    type Output = O;
 
     #[inline(always)]
-    fn call<E: EffectSet, Lb: Lobe>(self) -> Spectrum<T, N> {
+    fn call<E: EffectSet, Lb: Lobe>(self) -> O {
         let kernel = Kernel::<T, N, P, R, E, Lb> {
             b: self.bound,
             knobs: PhantomData,
@@ -39,16 +94,18 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for One<'_, '_
 }
 
 /// A buffer of points.
-pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R> {
+pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O> {
     pub(super) bound: &'s Bound<'a, T, N, P>,
     pub(super) points: &'s [Vec3<T>],
     pub(super) normals: &'s [Vec3<T>],
     pub(super) eye: Vec3<T>,
-    pub(super) out: &'s mut [Spectrum<T, N>],
+    pub(super) out: &'s mut [O],
     pub(super) knob: PhantomData<R>,
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>> Call for Batch<'_, '_, T, N, P, R> {
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Call
+    for Batch<'_, '_, T, N, P, R, O>
+{
     type Output = ();
 
     fn call<E: EffectSet, Lb: Lobe>(self) {
@@ -98,7 +155,8 @@ impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Copy for Kernel<'_, '_, T, 
 
 /// The per-lane state of one evaluation: the point, the unit normal and, with a specular
 /// term, the unit vector towards the eye (three arrays each, contiguous per component: packed
-/// loads, no shuffles), and the running total per band.
+/// loads, no shuffles), and the running total per band (for the light sums, the diffuse sum
+/// in `total` and the specular sum in `spec`).
 ///
 /// For `L = 1` the eye's direction is found only when a light first reaches the point from in
 /// front (`v_done`): a point that no light faces never needs it. Its arithmetic is the same
@@ -111,6 +169,7 @@ struct State<T, const N: usize, const L: usize> {
     v_ok: [bool; L],
     v_done: bool,
     total: [[T; L]; N],
+    spec: [[T; L]; N],
 }
 
 impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
@@ -119,13 +178,13 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// One point: the direct form, redone by the robust form where needed; a point that every
     /// light certainly faces away from ([`unlit`](Self::unlit)) is its ambient part at once.
     #[inline(always)]
-    fn one(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
+    fn one<O: Gather<T, N>>(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> O {
         let fx = E::EFFECTS;
         if (fx.diffuse || fx.specular) && self.unlit(point, normal) {
-            return self.ambient();
+            return O::unlit(self.ambient());
         }
-        let mut out = [Spectrum::ZERO; 1];
-        let slow = self.lanes::<1, false>(move |_| point, move |_| normal, eye, &mut out);
+        let mut out = [O::ZERO; 1];
+        let slow = self.lanes::<1, false, O>(move |_| point, move |_| normal, eye, &mut out);
         if slow[0] {
             self.robust(&Inputs::new(point, normal, eye))
         } else {
@@ -183,20 +242,20 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// The robust form for one point, out of line: the rare case.
     #[cold]
     #[inline(never)]
-    fn robust(self, inputs: &Inputs<T>) -> Spectrum<T, N> {
-        let mut out = [Spectrum::ZERO; 1];
+    fn robust<O: Gather<T, N>>(self, inputs: &Inputs<T>) -> O {
+        let mut out = [O::ZERO; 1];
         let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
-        self.lanes::<1, true>(move |_| point, move |_| normal, eye, &mut out);
+        self.lanes::<1, true, O>(move |_| point, move |_| normal, eye, &mut out);
         out[0]
     }
 
     /// A buffer, in blocks of [`LANES`] points; lanes that need it are redone one by one.
-    fn batch(
+    fn batch<O: Gather<T, N>>(
         self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
         eye: Vec3<T>,
-        out: &mut [Spectrum<T, N>],
+        out: &mut [O],
     ) {
         let mut start = 0;
         while start < points.len() {
@@ -212,9 +271,13 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             ) else {
                 return; // never: the lengths were checked equal
             };
-            let mut block = [Spectrum::ZERO; LANES];
-            let slow =
-                self.lanes::<LANES, false>(|i| points[at(i)], |i| normals[at(i)], eye, &mut block);
+            let mut block = [O::ZERO; LANES];
+            let slow = self.lanes::<LANES, false, O>(
+                |i| points[at(i)],
+                |i| normals[at(i)],
+                eye,
+                &mut block,
+            );
             // The block's real lanes; those that need it are redone by the robust form.
             let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
             for (((o, r), slow), (&p, &n)) in lanes {
@@ -244,18 +307,18 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         clippy::needless_range_loop,
         reason = "lane loops index several arrays in step"
     )]
-    fn lanes<const L: usize, const ROBUST: bool>(
+    fn lanes<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
         points: impl Fn(usize) -> Vec3<T>,
         normals: impl Fn(usize) -> Vec3<T>,
         eye: Vec3<T>,
-        out: &mut [Spectrum<T, N>; L],
+        out: &mut [O; L],
     ) -> [bool; L] {
         let (b, fx) = (self.b, E::EFFECTS);
         let ambient = self.ambient();
         let mut slow = [false; L];
         if !(fx.diffuse || fx.specular) {
-            *out = [ambient; L];
+            *out = [O::unlit(ambient); L];
             return slow;
         }
         // The point, the unit normal and, with a specular term, the unit vector towards the
@@ -268,6 +331,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             v_ok: [false; L],
             v_done: !fx.specular,
             total: [[T::ZERO; L]; N],
+            spec: [[T::ZERO; L]; N],
         };
         let mut n_ok = [false; L];
         let mut n_slow = [false; L];
@@ -281,8 +345,10 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                 slow[i] = st.eye_direction::<R, ROBUST>(i);
             }
         }
-        for band in 0..N {
-            st.total[band] = [ambient[band]; L];
+        if !O::SUMS {
+            for band in 0..N {
+                st.total[band] = [ambient[band]; L];
+            }
         }
         for light in b.lights {
             let intensity = light.intensity();
@@ -302,7 +368,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                         slow: false,
                     };
                     let one = |_| (T::ONE, false);
-                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, |_| to, one);
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, |_| to, one);
                 }
                 Source::Point {
                     position,
@@ -316,19 +382,19 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                             (T::ONE, false)
                         }
                     };
-                    self.light::<L, ROBUST>(&mut st, &mut slow, &id, &is, toward, factor);
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, toward, factor);
                 }
             }
         }
         for i in 0..L {
-            for band in 0..N {
-                // decision 5: no normal, no diffuse, no specular.
-                out[i][band] = if n_ok[i] {
-                    st.total[band][i]
-                } else {
-                    ambient[band]
-                };
-            }
+            // decision 5: no normal, no diffuse, no specular.
+            let diffuse = core::array::from_fn(|band| st.total[band][i]);
+            let specular = core::array::from_fn(|band| st.spec[band][i]);
+            out[i] = if n_ok[i] {
+                O::lit(ambient, diffuse, specular)
+            } else {
+                O::unlit(ambient)
+            };
             // Without a normal nothing else matters; with one that needs the slow path, all
             // does.
             slow[i] = n_slow[i] | (n_ok[i] & slow[i]);
@@ -339,7 +405,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// Adds one light to every lane: `toward` finds the direction and distance from a lane's
     /// point, `factor` the attenuation at that distance (and whether it needs the robust form).
     #[inline(always)]
-    fn light<const L: usize, const ROBUST: bool>(
+    fn light<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
         st: &mut State<T, N, L>,
         slow: &mut [bool; L],
@@ -350,14 +416,14 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     ) {
         for (i, slow) in slow.iter_mut().enumerate() {
             let to = toward(st.p.get(i));
-            *slow |= to.slow | self.add::<L, ROBUST>(st, i, to, &factor, id, is);
+            *slow |= to.slow | self.add::<L, ROBUST, O>(st, i, to, &factor, id, is);
         }
     }
 
     /// Adds a light's contribution to lane `i`'s total; returns whether the lane needs the
     /// robust form for it.
     #[inline(always)]
-    fn add<const L: usize, const ROBUST: bool>(
+    fn add<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
         st: &mut State<T, N, L>,
         i: usize,
@@ -409,11 +475,21 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             (T::ZERO, T::ZERO)
         };
         for band in 0..N {
-            st.total[band][i] += match (fx.diffuse, fx.specular) {
-                (true, true) => id[band] * w_diffuse + is[band] * w_specular,
-                (true, false) => id[band] * w_diffuse,
-                (false, _) => is[band] * w_specular,
-            };
+            if O::SUMS {
+                // The binding's coefficients are 1: `id` and `is` are each light's `I`.
+                if fx.diffuse {
+                    st.total[band][i] += id[band] * w_diffuse;
+                }
+                if fx.specular {
+                    st.spec[band][i] += is[band] * w_specular;
+                }
+            } else {
+                st.total[band][i] += match (fx.diffuse, fx.specular) {
+                    (true, true) => id[band] * w_diffuse + is[band] * w_specular,
+                    (true, false) => id[band] * w_diffuse,
+                    (false, _) => is[band] * w_specular,
+                };
+            }
         }
         slow
     }

@@ -18,7 +18,9 @@
 mod kernel;
 mod selection;
 mod shader;
+mod sums;
 
 pub use selection::{FromData, Selection};
 pub(crate) use shader::Bound;
 pub use shader::{Reference, Shader};
+pub use sums::{Coefficients, LightSums};

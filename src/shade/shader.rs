@@ -1,12 +1,89 @@
 //! [`Shader`]: a material bound to a scene, with every knob chosen by type.
 
-use super::kernel::{Batch, One};
+use super::kernel::{Batch, Gather, One};
 use super::selection::{FromData, Plan, Selection};
 use crate::math::normalizer::{ExactSqrt, Normalizer};
 use crate::math::power::{Exact, FastPow, Power};
 use crate::model::error::{Error, Field, Problem};
-use crate::{Effects, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+use crate::{Effects, Light, LightSums, Material, Real, Scene, Spectrum, Specular, Vec3};
 use core::marker::PhantomData;
+
+/// A batch's three lengths, equal, or [`Problem::LengthMismatch`] with all three.
+pub(super) fn same_lengths(points: usize, normals: usize, out: usize) -> Result<(), Error> {
+    if points == normals && points == out {
+        Ok(())
+    } else {
+        Err(Error::new(
+            Field::ShadeBatch,
+            None,
+            f64::NAN,
+            Problem::LengthMismatch {
+                points,
+                normals,
+                out,
+            },
+        ))
+    }
+}
+
+/// One point through the kernel that `plan` names, giving `O`.
+#[inline(always)]
+fn run_one<
+    T: Real,
+    const N: usize,
+    P: Power<T>,
+    R: Normalizer<T>,
+    E: Selection,
+    O: Gather<T, N>,
+>(
+    bound: &Bound<'_, T, N, P>,
+    plan: Plan,
+    point: Vec3<T>,
+    normal: Vec3<T>,
+    eye: Vec3<T>,
+) -> O {
+    E::run(
+        plan,
+        One::<'_, '_, T, N, P, R, O> {
+            bound,
+            point,
+            normal,
+            eye,
+            knob: PhantomData,
+        },
+    )
+}
+
+/// A buffer through the kernel that `plan` names, after the lengths' check.
+fn run_batch<
+    T: Real,
+    const N: usize,
+    P: Power<T>,
+    R: Normalizer<T>,
+    E: Selection,
+    O: Gather<T, N>,
+>(
+    bound: &Bound<'_, T, N, P>,
+    plan: Plan,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: Vec3<T>,
+    out: &mut [O],
+) -> Result<(), Error> {
+    same_lengths(points.len(), normals.len(), out.len())?;
+    E::run(
+        plan,
+        Batch::<'_, '_, T, N, P, R, O> {
+            bound,
+            points,
+            normals,
+            eye,
+            out,
+            knob: PhantomData,
+        },
+    );
+    Ok(())
+}
 
 /// What a kernel reads: the scene and material data it needs, settled once per binding.
 #[derive(Debug)]
@@ -97,6 +174,9 @@ pub struct Shader<
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
     plan: Plan,
+    /// The light sums' binding: the same scene, ν and lobe with every coefficient 1.
+    sums: Bound<'a, T, N, P>,
+    sums_plan: Plan,
     knobs: PhantomData<(R, E)>,
 }
 
@@ -116,20 +196,30 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
 
 impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
-        let data = scene.effects(material);
         let model = material.specular_model();
+        let bind = |ambient: Spectrum<T, N>, diffuse, specular, data| Bound {
+            lights: scene.lights(),
+            ambient: crate::ambient(scene.ambient(), ambient),
+            diffuse,
+            specular,
+            shininess: material.shininess(),
+            model,
+            data,
+            nu: FastPow::prepare(material.shininess()),
+        };
+        let data = scene.effects(material);
+        let one = Spectrum::splat(T::ONE);
+        let sums_data = scene.effects_for(Effects::ALL.with_attenuation(false));
         Self {
-            bound: Bound {
-                lights: scene.lights(),
-                ambient: crate::ambient(scene.ambient(), material.ambient()),
-                diffuse: material.diffuse(),
-                specular: material.specular(),
-                shininess: material.shininess(),
-                model,
+            bound: bind(
+                material.ambient(),
+                material.diffuse(),
+                material.specular(),
                 data,
-                nu: FastPow::prepare(material.shininess()),
-            },
+            ),
             plan: FromData::plan(data, model),
+            sums: bind(one, one, one, sums_data),
+            sums_plan: FromData::plan(sums_data, model),
             knobs: PhantomData,
         }
     }
@@ -145,6 +235,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound.with_power::<Q>(),
             plan: self.plan,
+            sums: self.sums.with_power::<Q>(),
+            sums_plan: self.sums_plan,
             knobs: PhantomData,
         }
     }
@@ -186,6 +278,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound,
             plan: self.plan,
+            sums: self.sums,
+            sums_plan: self.sums_plan,
             knobs: PhantomData,
         }
     }
@@ -204,6 +298,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             plan: F::plan(self.bound.data, self.bound.model),
             bound: self.bound,
+            sums_plan: F::plan(self.sums.data, self.sums.model),
+            sums: self.sums,
             knobs: PhantomData,
         }
     }
@@ -219,16 +315,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline]
     #[must_use]
     pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        E::run(
-            self.plan,
-            One::<'_, 'a, T, N, P, R> {
-                bound: &self.bound,
-                point,
-                normal,
-                eye,
-                knob: PhantomData,
-            },
-        )
+        run_one::<T, N, P, R, E, _>(&self.bound, self.plan, point, normal, eye)
     }
 
     /// Shades a buffer: `out[i] = self.shade(points[i], normals[i], eye)` for every `i`, with
@@ -272,30 +359,69 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
-        if points.len() != normals.len() || points.len() != out.len() {
-            return Err(Error::new(
-                Field::ShadeBatch,
-                None,
-                f64::NAN,
-                Problem::LengthMismatch {
-                    points: points.len(),
-                    normals: normals.len(),
-                    out: out.len(),
-                },
-            ));
-        }
-        E::run(
-            self.plan,
-            Batch::<'_, 'a, T, N, P, R> {
-                bound: &self.bound,
-                points,
-                normals,
-                eye,
-                out,
-                knob: PhantomData,
-            },
-        );
-        Ok(())
+        run_batch::<T, N, P, R, E, _>(&self.bound, self.plan, points, normals, eye, out)
+    }
+
+    /// The light that reaches `point` ([`LightSums`]): `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`
+    /// and `S = Σ f_l·I_l·S_l` per band, with this binding's ν, lobe and knobs, for
+    /// coefficients that vary per point ([`LightSums::apply`]). The material's own
+    /// coefficients are not used, and its terms do not switch the sums off: a material with
+    /// `R_w = 0` still gets `S` (a specular map gives it per pixel); a compile-time
+    /// [`effects`](Self::effects) set does leave its terms out (`S = 0` without the specular
+    /// term). Degenerate geometry as in [`Scene::shade`]: no normal, no `D` and `S`.
+    ///
+    /// Accuracy: the precision table's `LightSums` rows. Never panics, allocates or returns
+    /// NaN for finite geometry.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 3.0, 4.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let matte = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.0), 20.0)?;
+    /// let sums = scene.shader(&matte).light_sums(Vec3::ZERO, Vec3::Z, Vec3::new(0.0, -3.0, 4.0));
+    /// assert!((sums.diffuse[0] - 0.8).abs() < 1e-6); // cos φ = 4/5
+    /// assert!((sums.specular[0] - 1.0).abs() < 1e-5); // the eye on the mirror direction, although R_w = 0
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
+        run_one::<T, N, P, R, E, _>(&self.sums, self.sums_plan, point, normal, eye)
+    }
+
+    /// [`light_sums`](Self::light_sums) for a buffer, with exactly those bits, at the speed of
+    /// [`shade_batch`](Self::shade_batch) (the same kernel, 64 points at a time).
+    ///
+    /// # Errors
+    /// The three slices differ in length: [`Problem::LengthMismatch`]; `out` is then left
+    /// untouched.
+    ///
+    /// ```
+    /// use phong::{Coefficients, LightSums, Light, Material, Rgb, Scene, Spectrum, Vec3};
+    /// // A textured quad: one material (ν and lobe), coefficients per pixel from its maps.
+    /// let sun = [Light::directional(Vec3::new(0.0_f32, 1.0, 2.0), Rgb::splat(1.0))?];
+    /// let shader = Scene::new(Rgb::splat(0.1), &sun)?.shader(&Material::new(Rgb::splat(1.0), Rgb::splat(1.0), Rgb::splat(1.0), 30.0)?);
+    /// let quad: Vec<Vec3<f32>> = (0..64).map(|i| Vec3::new((i % 8) as f32, (i / 8) as f32, 0.0)).collect();
+    /// let up = [Vec3::Z; 64];
+    /// let mut sums = [LightSums::ZERO; 64];
+    /// shader.light_sums_batch(&quad, &up, Vec3::new(3.5, -4.0, 6.0), &mut sums)?;
+    /// assert_eq!(sums[9], shader.light_sums(quad[9], up[9], Vec3::new(3.5, -4.0, 6.0)));
+    /// let checker: Vec<_> = (0..64)
+    ///     .map(|i| Coefficients::trusted(Spectrum::ZERO, Rgb::splat(1.0), Rgb::splat(if i % 2 == 0 { 0.8 } else { 0.2 }), Rgb::splat(0.3)))
+    ///     .collect();
+    /// let mut pixels = [Spectrum::ZERO; 64];
+    /// LightSums::apply_batch(&sums, &checker, &mut pixels)?;
+    /// assert!(pixels[0][0] > pixels[1][0]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn light_sums_batch(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: Vec3<T>,
+        out: &mut [LightSums<T, N>],
+    ) -> Result<(), Error> {
+        run_batch::<T, N, P, R, E, _>(&self.sums, self.sums_plan, points, normals, eye, out)
     }
 }
 

@@ -1,13 +1,14 @@
-//! `shade_batch` against per-point `shade`, bit for bit: the drawn buffers (ordinary points
-//! mixed with the inputs that take the slow paths, at every position in a block and in the
-//! tail) and the sets of shaders they run through, shared by `tests/batch.rs` (each knob once)
-//! and `tests/batch_matrix.rs` (every combination, run when asked).
+//! `shade_batch` against per-point `shade`, and `light_sums_batch` against `light_sums`, bit
+//! for bit: the drawn buffers (ordinary points mixed with the inputs that take the slow paths,
+//! at every position in a block and in the tail) and the sets of shaders they run through,
+//! shared by `tests/batch.rs` (each knob once) and `tests/batch_matrix.rs` (every combination,
+//! run when asked).
 
 use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
-    IntegerPower, Light, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal, Scene,
-    Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3,
+    IntegerPower, Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal,
+    Scene, Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3,
 };
 use proptest::prelude::*;
 
@@ -63,6 +64,24 @@ pub fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: 
         prop_assert!(
             same_bits(one, o),
             "{what}: point {i} of {}: shade {one:?} but shade_batch {o:?} (p = {p:?}, n = {n:?})",
+            points.len()
+        );
+    }
+    // The light sums run the same kernel: light_sums_batch against light_sums.
+    let mut sums = vec![LightSums::ZERO; points.len()];
+    shader
+        .light_sums_batch(points, normals, eye, &mut sums)
+        .map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
+    for (i, ((&p, &n), s)) in points.iter().zip(normals).zip(&sums).enumerate() {
+        let one = shader.light_sums(p, n, eye);
+        let same = [
+            (one.ambient, s.ambient),
+            (one.diffuse, s.diffuse),
+            (one.specular, s.specular),
+        ];
+        prop_assert!(
+            same.into_iter().all(|(a, b)| same_bits(a, b)),
+            "{what}: point {i} of {}: light_sums {one:?} but light_sums_batch {s:?} (p = {p:?}, n = {n:?})",
             points.len()
         );
     }

@@ -220,6 +220,21 @@ impl Case {
         self.shade_by::<T>(true)
     }
 
+    /// The case's light sums in `T` (default knobs: `A`, `D`, `S`), and them applied to the
+    /// case's material coefficients (`LightSums::apply`).
+    pub fn light_sums<T: Real>(&self) -> ([[f64; 3]; 3], [f64; 3]) {
+        let lights = self.lights::<T>();
+        let scene = Scene::new(sp(self.ambient), &lights).unwrap();
+        let material = self.material.build();
+        let (p, n, e) = (v(self.point), v(self.normal), v(self.eye));
+        let s = scene.shader(&material).light_sums(p, n, e);
+        let applied = s.apply(&phong::Coefficients::of(&material));
+        (
+            [sp64(s.ambient), sp64(s.diffuse), sp64(s.specular)],
+            sp64(applied),
+        )
+    }
+
     fn shade_by<T: Real>(&self, reference: bool) -> [f64; 3] {
         let lights = self.lights::<T>();
         let scene = Scene::new(sp(self.ambient), &lights).unwrap();

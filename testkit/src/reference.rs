@@ -67,21 +67,22 @@ pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
     power(cos, nu)
 }
 
-/// The model's output and the crate docs' decision 9's bound B per band, in dd, for `case` as `T` sees it.
-pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
-    let ia = case.ambient.map(exact::<T>);
+/// One light as a point sees it, in dd: its intensity, its factor `f_l`, and (where it
+/// reaches the point from in front) the cosine factor and the specular factor.
+struct Seen {
+    il: [Dd; 3],
+    f: Dd,
+    lit: Option<(Dd, Dd)>,
+}
+
+/// Every light of `case` as its point sees it, as `T` sees the inputs.
+fn seen<T: Real>(case: &Case) -> Vec<Seen> {
     let m = &case.material;
-    let (ra, rd, rw) = (
-        m.ambient.map(exact::<T>),
-        m.diffuse.map(exact::<T>),
-        m.specular.map(exact::<T>),
-    );
     let nu = exact::<T>(m.shininess);
-    let mut out: [Dd; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
-    let mut bound = out;
     let p = exact_v::<T>(case.point);
     let normal = dd::normalize(exact_v::<T>(case.normal)).map(|(n, _)| n);
     let to_eye = dd::normalize(dd::vsub(exact_v::<T>(case.eye), p)).map(|(e, _)| e);
+    let mut out = Vec::new();
     for light in &case.lights {
         let il = light.intensity.map(exact::<T>);
         let (r, f) = match light.source {
@@ -98,29 +99,63 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
                 None => (None, Dd::ZERO),
             },
         };
+        let lit = match (normal, r) {
+            (Some(n), Some(r)) if dd::dot(n, r).hi > 0.0 => {
+                let s = match to_eye {
+                    None => Dd::ZERO,
+                    Some(e) if m.blinn => blinn_phong(n, r, e, nu),
+                    Some(e) => phong(n, r, e, nu),
+                };
+                Some((dd::dot(n, r).min(Dd::ONE), s))
+            }
+            _ => None,
+        };
+        out.push(Seen { il, f, lit });
+    }
+    out
+}
+
+/// The model's output and the crate docs' decision 9's bound B per band, in dd, for `case` as `T` sees it.
+pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
+    let ia = case.ambient.map(exact::<T>);
+    let m = &case.material;
+    let (ra, rd, rw) = (
+        m.ambient.map(exact::<T>),
+        m.diffuse.map(exact::<T>),
+        m.specular.map(exact::<T>),
+    );
+    let mut out: [Dd; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
+    let mut bound = out;
+    for Seen { il, f, lit } in seen::<T>(case) {
         for i in 0..3 {
             // I·R first: double-double has f64's exponent range, so f·I can underflow
             // where the whole product does not.
             bound[i] = bound[i] + il[i] * (rd[i] + rw[i]) * f;
         }
-        let (Some(n), Some(r)) = (normal, r) else {
-            continue;
-        };
-        let c = dd::dot(n, r);
-        if c.hi <= 0.0 {
-            continue;
-        }
-        let s = match to_eye {
-            None => Dd::ZERO,
-            Some(e) if m.blinn => blinn_phong(n, r, e, nu),
-            Some(e) => phong(n, r, e, nu),
-        };
-        let lambert = c.min(Dd::ONE);
-        for i in 0..3 {
-            out[i] = out[i] + (il[i] * rd[i] * lambert + il[i] * rw[i] * s) * f;
+        if let Some((lambert, s)) = lit {
+            for i in 0..3 {
+                out[i] = out[i] + (il[i] * rd[i] * lambert + il[i] * rw[i] * s) * f;
+            }
         }
     }
     (out, bound)
+}
+
+/// The light sums `A = I_a`, `D = Σ f·I·λ`, `S = Σ f·I·S` per band, in dd, for `case` as `T`
+/// sees it, and their bound `Σ f_l·I_l` (the largest value `D` and `S` can take).
+pub fn light_sums<T: Real>(case: &Case) -> [[Dd; 3]; 4] {
+    let a = case.ambient.map(exact::<T>);
+    let (mut d, mut s, mut bound) = ([Dd::ZERO; 3], [Dd::ZERO; 3], [Dd::ZERO; 3]);
+    for Seen { il, f, lit } in seen::<T>(case) {
+        for i in 0..3 {
+            bound[i] = bound[i] + il[i] * f;
+            if let Some((lambert, spec)) = lit {
+                d[i] = d[i] + il[i] * lambert * f;
+                s[i] = s[i] + il[i] * spec * f;
+            }
+        }
+    }
+    [a, d, s, bound]
 }
 
 /// The reference for the term functions' vector inputs, exact in dd.
