@@ -18,9 +18,9 @@ mod strategies;
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use phong::{
-    AmbientOnly, Attenuation, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full, Light, Material,
-    Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader, Spectrum, Specular, Vec3,
-    attenuation, blinn_phong, lambert, phong, mirror,
+    AmbientOnly, Attenuation, Coefficients, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full,
+    Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader,
+    Spectrum, Specular, Vec3, attenuation, blinn_phong, lambert, mirror, phong,
 };
 
 unsafe extern "C" {
@@ -95,7 +95,11 @@ fn exercise<T: Real, const N: usize>() -> T {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {
             acc += batch(&s0.power::<$p>().normalizer::<$r>());
             acc += batch(&s1.power::<$p>().normalizer::<$r>());
-            acc += s0.power::<$p>().normalizer::<$r>().shade(p, n, e).max_band();
+            acc += s0
+                .power::<$p>()
+                .normalizer::<$r>()
+                .shade(p, n, e)
+                .max_band();
         };
     }
     for_each_power_and_normalizer!(with_both);
@@ -107,7 +111,9 @@ fn exercise<T: Real, const N: usize>() -> T {
     }
     for_each_effect_set!(with_effects);
     acc += led::<T, N>(outs[0]);
-    acc += T::from_f64(f64::from(fixed_point(&scene, &m) + fixed_point(&scene, &blinn)));
+    acc += T::from_f64(f64::from(
+        fixed_point(&scene, &m) + fixed_point(&scene, &blinn),
+    ));
     acc += mirror(n, e).x
         + lambert(n, e)
         + phong(n, e, p, black_box(T::TWO))
@@ -127,10 +133,18 @@ fn led<T: Real, const N: usize>(x: Spectrum<T, N>) -> T {
                 .unwrap_or(LedOutput::new())
                 .with_gamma(gamma)
                 .keep_lit(keep);
-            acc += out.encode(black_box(x)).iter().map(|&q| u32::from(q)).sum::<u32>();
+            acc += out
+                .encode(black_box(x))
+                .iter()
+                .map(|&q| u32::from(q))
+                .sum::<u32>();
             acc += u32::from(out.encode_band(black_box(x.max_band())));
             let rgb = black_box(Spectrum::splat(x.max_band()));
-            acc += out.encode_rgbw(rgb).iter().map(|&q| u32::from(q)).sum::<u32>();
+            acc += out
+                .encode_rgbw(rgb)
+                .iter()
+                .map(|&q| u32::from(q))
+                .sum::<u32>();
         }
     }
     let w = rgb_to_rgbw(black_box(Spectrum::splat(x.max_band())));
@@ -152,11 +166,15 @@ fn fixed_point<T: Real, const N: usize>(scene: &Scene<'_, T, N>, m: &Material<T,
     let (Ok(p), Ok(e)) = (Point::from_raw(raw()), Point::from_raw(raw())) else {
         return 0;
     };
-    let normals = [Direction::from_raw(raw()), Direction::from_raw(black_box([i32::MIN; 3]))];
+    let normals = [
+        Direction::from_raw(raw()),
+        Direction::from_raw(black_box([i32::MIN; 3])),
+    ];
     let mut acc = 0u32;
     for gamma in [Gamma::Linear, Gamma::Table28] {
         for keep in [false, true] {
-            let Ok(out) = Output::new(&LedOutput::<T>::new().with_gamma(gamma).keep_lit(keep)) else {
+            let Ok(out) = Output::new(&LedOutput::<T>::new().with_gamma(gamma).keep_lit(keep))
+            else {
                 continue;
             };
             for n in normals {
@@ -169,7 +187,11 @@ fn fixed_point<T: Real, const N: usize>(scene: &Scene<'_, T, N>, m: &Material<T,
                 }
                 for_each_compile_time_effect_set!(with_set);
                 let l = shader.shade(p, n, e);
-                acc += out.encode_rgbw(black_box([l[0], l[N / 2], l[N - 1]])).iter().map(|&q| u32::from(q)).sum::<u32>();
+                acc += out
+                    .encode_rgbw(black_box([l[0], l[N / 2], l[N - 1]]))
+                    .iter()
+                    .map(|&q| u32::from(q))
+                    .sum::<u32>();
             }
         }
     }
@@ -187,7 +209,22 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     let ok = shader.shade_batch(&points, &normals, v(), &mut out).is_ok();
     let err = shader.shade_batch(&points, &short, v(), &mut out).is_err();
     black_box((ok, err));
-    out.iter().fold(T::ZERO, |a, o| a + o.max_band())
+    // The light sums: the batch, one point, and applied to checked and trusted coefficients.
+    let mut sums = [LightSums::ZERO; 70];
+    let ok = shader
+        .light_sums_batch(&points, &normals, v(), &mut sums)
+        .is_ok();
+    let err = shader
+        .light_sums_batch(&points, &short, v(), &mut sums)
+        .is_err();
+    sums[0] = shader.light_sums(v(), v(), v());
+    let s = || Spectrum::splat(black_box(T::HALF));
+    let texel =
+        Coefficients::new(s(), s(), s(), s()).unwrap_or(Coefficients::trusted(s(), s(), s(), s()));
+    let texels = black_box([texel; 70]);
+    let applied = LightSums::apply_batch(&sums, &texels, &mut out).is_ok();
+    black_box((ok, err, applied));
+    out.iter().fold(T::ZERO, |a, o| a + o.max_band()) + sums[1].apply(&texel).max_band()
 }
 
 #[unsafe(no_mangle)]
