@@ -98,6 +98,10 @@ pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     /// The terms the data can make non-zero.
     data: Effects,
     pub(super) nu: P::Prepared,
+    /// For the light sums: the scene's `I_a`, and the terms its light can make non-zero with
+    /// every coefficient 1 (kept here, so that binding computes nothing more for them).
+    light_ambient: Spectrum<T, N>,
+    sums_data: Effects,
 }
 
 impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
@@ -120,6 +124,20 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             model: self.model,
             data: self.data,
             nu: Q::prepare(self.shininess),
+            light_ambient: self.light_ambient,
+            sums_data: self.sums_data,
+        }
+    }
+
+    /// The light sums' binding: the same lights, ν and lobe with every coefficient 1 (then
+    /// `I·R = I` and `I_a·R_a = I_a` exactly), and the terms of that data.
+    fn for_sums(&self) -> Self {
+        Self {
+            ambient: self.light_ambient,
+            diffuse: Spectrum::splat(T::ONE),
+            specular: Spectrum::splat(T::ONE),
+            data: self.sums_data,
+            ..*self
         }
     }
 }
@@ -174,9 +192,6 @@ pub struct Shader<
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
     plan: Plan,
-    /// The light sums' binding: the same scene, ν and lobe with every coefficient 1.
-    sums: Bound<'a, T, N, P>,
-    sums_plan: Plan,
     knobs: PhantomData<(R, E)>,
 }
 
@@ -196,30 +211,22 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
 
 impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
-        let model = material.specular_model();
-        let bind = |ambient: Spectrum<T, N>, diffuse, specular, data| Bound {
-            lights: scene.lights(),
-            ambient: crate::ambient(scene.ambient(), ambient),
-            diffuse,
-            specular,
-            shininess: material.shininess(),
-            model,
-            data,
-            nu: FastPow::prepare(material.shininess()),
-        };
         let data = scene.effects(material);
-        let one = Spectrum::splat(T::ONE);
-        let sums_data = scene.effects_for(Effects::ALL.with_attenuation(false));
+        let model = material.specular_model();
         Self {
-            bound: bind(
-                material.ambient(),
-                material.diffuse(),
-                material.specular(),
+            bound: Bound {
+                lights: scene.lights(),
+                ambient: crate::ambient(scene.ambient(), material.ambient()),
+                diffuse: material.diffuse(),
+                specular: material.specular(),
+                shininess: material.shininess(),
+                model,
                 data,
-            ),
+                nu: FastPow::prepare(material.shininess()),
+                light_ambient: scene.ambient(),
+                sums_data: scene.effects_for(Effects::ALL.with_attenuation(false)),
+            },
             plan: FromData::plan(data, model),
-            sums: bind(one, one, one, sums_data),
-            sums_plan: FromData::plan(sums_data, model),
             knobs: PhantomData,
         }
     }
@@ -235,8 +242,6 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound.with_power::<Q>(),
             plan: self.plan,
-            sums: self.sums.with_power::<Q>(),
-            sums_plan: self.sums_plan,
             knobs: PhantomData,
         }
     }
@@ -278,8 +283,6 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound,
             plan: self.plan,
-            sums: self.sums,
-            sums_plan: self.sums_plan,
             knobs: PhantomData,
         }
     }
@@ -298,8 +301,6 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             plan: F::plan(self.bound.data, self.bound.model),
             bound: self.bound,
-            sums_plan: F::plan(self.sums.data, self.sums.model),
-            sums: self.sums,
             knobs: PhantomData,
         }
     }
@@ -386,7 +387,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline]
     #[must_use]
     pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
-        run_one::<T, N, P, R, E, _>(&self.sums, self.sums_plan, point, normal, eye)
+        let sums = self.bound.for_sums();
+        run_one::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), point, normal, eye)
     }
 
     /// [`light_sums`](Self::light_sums) for a buffer, with exactly those bits, at the speed of
@@ -421,7 +423,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
-        run_batch::<T, N, P, R, E, _>(&self.sums, self.sums_plan, points, normals, eye, out)
+        let sums = self.bound.for_sums();
+        run_batch::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), points, normals, eye, out)
     }
 }
 
