@@ -98,19 +98,23 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        self.effects_for(material.terms())
+        reachable(self.terms, material.terms())
     }
 
-    /// The terms that can be non-zero for a material whose coefficients make the terms `m`
-    /// non-zero.
-    pub(crate) fn effects_for(&self, m: Effects) -> Effects {
-        let s = self.terms;
-        let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
-        Effects {
-            ambient: s.ambient && m.ambient,
-            diffuse,
-            specular,
-            attenuation: s.attenuation && (diffuse || specular),
-        }
+    /// The terms the scene's light can make non-zero (before any material).
+    pub(crate) const fn light_terms(&self) -> Effects {
+        self.terms
+    }
+}
+
+/// The terms that can be non-zero where the scene's light makes the terms `s` non-zero and a
+/// material's coefficients the terms `m`: a term needs both, attenuation needs a lit term.
+pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
+    let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
+    Effects {
+        ambient: s.ambient && m.ambient,
+        diffuse,
+        specular,
+        attenuation: s.attenuation && (diffuse || specular),
     }
 }

@@ -98,10 +98,6 @@ pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     /// The terms the data can make non-zero.
     data: Effects,
     pub(super) nu: P::Prepared,
-    /// For the light sums: the scene's `I_a`, and the terms its light can make non-zero with
-    /// every coefficient 1 (kept here, so that binding computes nothing more for them).
-    light_ambient: Spectrum<T, N>,
-    sums_data: Effects,
 }
 
 impl<T: Real, const N: usize, P: Power<T>> Clone for Bound<'_, T, N, P> {
@@ -124,22 +120,35 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             model: self.model,
             data: self.data,
             nu: Q::prepare(self.shininess),
-            light_ambient: self.light_ambient,
-            sums_data: self.sums_data,
         }
     }
 
     /// The light sums' binding: the same lights, ν and lobe with every coefficient 1 (then
     /// `I·R = I` and `I_a·R_a = I_a` exactly), and the terms of that data.
-    fn for_sums(&self) -> Self {
+    fn for_sums(&self, sums: &SumsData<T, N>) -> Self {
         Self {
-            ambient: self.light_ambient,
+            ambient: sums.light_ambient,
             diffuse: Spectrum::splat(T::ONE),
             specular: Spectrum::splat(T::ONE),
-            data: self.sums_data,
+            data: crate::model::scene::reachable(
+                sums.light_terms,
+                Effects::ALL.with_attenuation(false),
+            ),
             ..*self
         }
     }
+}
+
+/// What the light sums need beyond a [`Bound`]: the scene's `I_a` (an ambient product with
+/// `R_a = 1`), and the terms the scene's light can make non-zero (combined with every
+/// coefficient 1 only when the sums are asked for).
+/// Kept beside the `Bound`, not in it: one more spectrum in the struct the kernel reads costs
+/// `scene.shade` about 100 instructions per call on a Cortex-M4F (measured with the
+/// firmware), where the binding is redone per call.
+#[derive(Clone, Copy, Debug)]
+struct SumsData<T: Real, const N: usize> {
+    light_ambient: Spectrum<T, N>,
+    light_terms: Effects,
 }
 
 /// A [`Shader`] at the reference grade ([`Shader::reference`]): [`Exact`] power, [`ExactSqrt`]
@@ -192,6 +201,7 @@ pub struct Shader<
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
     plan: Plan,
+    sums: SumsData<T, N>,
     knobs: PhantomData<(R, E)>,
 }
 
@@ -223,10 +233,12 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 model,
                 data,
                 nu: FastPow::prepare(material.shininess()),
-                light_ambient: scene.ambient(),
-                sums_data: scene.effects_for(Effects::ALL.with_attenuation(false)),
             },
             plan: FromData::plan(data, model),
+            sums: SumsData {
+                light_ambient: scene.ambient(),
+                light_terms: scene.light_terms(),
+            },
             knobs: PhantomData,
         }
     }
@@ -242,6 +254,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound.with_power::<Q>(),
             plan: self.plan,
+            sums: self.sums,
             knobs: PhantomData,
         }
     }
@@ -283,6 +296,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound,
             plan: self.plan,
+            sums: self.sums,
             knobs: PhantomData,
         }
     }
@@ -301,6 +315,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             plan: F::plan(self.bound.data, self.bound.model),
             bound: self.bound,
+            sums: self.sums,
             knobs: PhantomData,
         }
     }
@@ -387,7 +402,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline]
     #[must_use]
     pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
-        let sums = self.bound.for_sums();
+        let sums = self.bound.for_sums(&self.sums);
         run_one::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), point, normal, eye)
     }
 
@@ -423,8 +438,15 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
-        let sums = self.bound.for_sums();
-        run_batch::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), points, normals, eye, out)
+        let sums = self.bound.for_sums(&self.sums);
+        run_batch::<T, N, P, R, E, _>(
+            &sums,
+            E::plan(sums.data, sums.model),
+            points,
+            normals,
+            eye,
+            out,
+        )
     }
 }
 
