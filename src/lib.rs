@@ -10,7 +10,7 @@
 //! Per wavelength band (Remark 7.6), at a surface point `P`:
 //!
 //! ```text
-//! I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )
+//! I(P) = E + I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )
 //!
 //! S_l  = clamp(v·s_l, 0, 1)^ν  if n·r_l > 0, else 0         s_l = 2(n·r_l)n − r_l
 //! f_l  = min(1/(c0 + c1·d + c2·d²), 1)  (lecture) or  1/(c0 + c1·d + c2·d²)  (OpenGL)
@@ -26,6 +26,7 @@
 //! | `I_a`, `I_l` | ambient and light intensities | [`Scene::ambient`], [`Light::intensity`] |
 //! | `R_{k,a}`, `R_{k,d}`, `R_{k,w}` | reflection coefficients | [`Material::ambient`], [`Material::diffuse`], [`Material::specular`] |
 //! | `ν_k` | specular exponent | [`Material::shininess`] |
+//! | — | the material's emission `E` (not in the lecture: [decision 15](#decisions-where-the-lecture-is-silent); 0 unless set) | [`Material::emission`] |
 //! | `d_l`, `c_{l,i}` | light distance, attenuation coefficients | [`Attenuation`] |
 //! | `f_l(P)` | attenuation factor | [`attenuation`], [`Attenuation::factor`] |
 //!
@@ -101,11 +102,11 @@
 //!    just `c0 > 0`) so that `1/c0` is finite and bounded.
 //! 8. **Output** is not clamped: values above 1 are legal (high dynamic range).
 //! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
-//!    and at most `I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
+//!    and at most `B = E + I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
 //!    [`FastInvSqrt`] up to its error, as its docs say).
 //! 10. **Fixed point** ([`fixed`]): the same model in integers for chips without an FPU, on
 //!     validated ranges — points in Q8.24 with every coordinate below 64 in magnitude, ν an
-//!     integer up to 65 535, every band's `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
+//!     integer up to 65 535, every band's `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
 //!     `c_i·max(f_l)` below 256 — so that no integer operation can overflow; outside them
 //!     [`fixed::Shader::new`] refuses with an [`Error`]. Decisions 1–5 and 9 hold.
 //! 11. **Numbers from files** ([`mtl`], `serde`) are checked as written, before they are
@@ -139,6 +140,18 @@
 //!     the file of `map_Kd -o 0.1 diffuse.jpg`; a word starting with `-` before the name that
 //!     is no option is an error (a misspelt option is not read as a file name); every number
 //!     must be finite in `T`. `d` wins over `Tr` in either order (tinyobjloader's rule).
+//! 15. **Emission** ([`Material::with_emission`]): a material may emit light `E` per band
+//!     (OpenGL's `e_cm`, GL 2.1 §2.14.1; MTL's `Ke`), which the lecture does not have. It is
+//!     added unchanged, once: not multiplied by any light, not attenuated, the same at every
+//!     point, on a back face, with a zero or non-finite normal and for a non-finite point
+//!     (decision 5 keeps it as it keeps the ambient part). It is its own term
+//!     ([`Effects::emission`]): a material without it computes nothing for it, and with it
+//!     the kernel adds `E + I_a·R_a`, summed once per binding (one rounding more than the
+//!     product alone, within the precision table's figures, whose bound `B` includes `E`).
+//!     A compile-time [`Terms`] set leaves it out unless its fifth flag is on ([`Full`] has
+//!     it), so that a set written before emission existed keeps its meaning. The light sums
+//!     do not contain it: [`LightSums::apply`] adds a point's own `E`
+//!     ([`Coefficients::of`] takes the material's).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

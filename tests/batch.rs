@@ -164,7 +164,8 @@ fn terms_report_the_selection() {
     let l = lit();
     let scene = Scene::new(Spectrum::splat(0.1), &l.lights).unwrap();
     let s = scene.shader(&l.material);
-    assert_eq!(s.terms(), Effects::ALL);
+    // Every term but the emission, which the material has not.
+    assert_eq!(s.terms(), Effects::ALL.with_emission(false));
     assert_eq!(
         s.effects::<DiffuseOnly>().terms(),
         Effects::NONE.with_diffuse(true)

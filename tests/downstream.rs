@@ -41,7 +41,7 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
     let p = g(case.point());
     let n = g(case.normal()).normalize_or_zero();
     let v = (g(case.eye()) - p).normalize_or_zero();
-    let mut out = gs(case.ambient()) * gs(m.ambient());
+    let mut out = gs(m.emission()) + gs(case.ambient()) * gs(m.ambient());
     for light in case.lights() {
         let (r, f) = match *light.source() {
             Source::Directional { towards_light } => (g(towards_light), 1.0),

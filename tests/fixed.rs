@@ -405,3 +405,49 @@ fn rgbw_output_moves_the_common_part_to_white() {
         }
     }
 }
+
+/// Decision 15 in fixed point: the emission is part of the constant, rounded to Q8.24 apart
+/// from the ambient product so that every effect set's constant is exact: `Full` has both,
+/// `AmbientOnly` the product alone, a set with only the emission flag the emission alone; a
+/// back face sees the constant and nothing else.
+#[test]
+fn emission_is_the_constant_part_of_every_set_that_names_it() {
+    use phong::{AmbientOnly, Full, Terms};
+    let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Spectrum::splat(1.0)).unwrap()];
+    let scene = Scene::new(Spectrum::splat(0.5), &lights).unwrap();
+    let m = Material::new(
+        Spectrum::splat(0.5),
+        Spectrum::splat(0.5),
+        Spectrum::ZERO,
+        1.0,
+    )
+    .unwrap()
+    .with_emission(Spectrum::from([0.125, 0.0, 1.0]))
+    .unwrap();
+    let shader = fixed::Shader::<3, 1>::new(&scene, &m).unwrap();
+    let p = Point::new(Vec3::<f32>::ZERO).unwrap();
+    let back = Direction::from_raw([0, 0, -1]);
+    let q = |x: f64| (x * f64::from(fixed::ONE)) as u32; // exact: multiples of 2⁻²⁴
+    // 0.25 ambient product (0.5·0.5), plus the emission.
+    assert_eq!(shader.shade(p, back, p), [q(0.375), q(0.25), q(1.25)]);
+    assert_eq!(
+        shader.effects::<Full>().shade(p, back, p),
+        [q(0.375), q(0.25), q(1.25)]
+    );
+    assert_eq!(
+        shader.effects::<AmbientOnly>().shade(p, back, p),
+        [q(0.25); 3]
+    );
+    type EmissionOnly = Terms<false, false, false, false, true>;
+    let glow = shader.effects::<EmissionOnly>().shade(p, back, p);
+    assert_eq!(glow, [q(0.125), 0, q(1.0)]);
+    // Facing the light: + R_d·cos 0° = 0.5, and the same in f64.
+    let front = shader.shade(p, Direction::from_raw([0, 0, 1]), p);
+    assert_eq!(front, [q(0.875), q(0.75), q(1.75)]);
+    let exact = scene.shade(&m, Vec3::ZERO, Vec3::Z, Vec3::Z);
+    assert_eq!(exact.0.map(|x| q(f64::from(x))), front);
+    // Its check counts E: an emission that takes a band over the limit is refused.
+    let hot = m.with_emission(Spectrum::splat(63.0)).unwrap();
+    let e = fixed::Shader::<3, 1>::new(&scene, &hot).unwrap_err();
+    assert_eq!(e.field(), phong::Field::FixedLight);
+}

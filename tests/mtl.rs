@@ -112,6 +112,12 @@ fn agrees_with_tobj() {
                 "{file}: {}",
                 o.name
             );
+            assert_eq!(
+                m.emission().0,
+                t.emissive.unwrap_or([0.0; 3]),
+                "{file}: {} (Ke)",
+                o.name
+            );
         }
     }
 }
@@ -190,6 +196,16 @@ fn textures_and_dissolve<T: Real>(file: &str, text: &str) {
             .find(|&&(f, name, _)| f == file && name == e.name)
             .map(|&(_, _, d)| T::from_f64(d));
         assert_eq!(e.dissolve, listed, "{file}: {}", e.name);
+        let emits = EMISSION
+            .iter()
+            .find(|&&(f, name, _)| f == file && name == e.name)
+            .map_or([0.0; 3], |&(_, _, k)| k.map(|x| T::from_f64(x).to_f64()));
+        assert_eq!(
+            e.material.emission().0.map(Real::to_f64),
+            emits,
+            "{file}: {}",
+            e.name
+        );
     }
     let listed: Vec<_> = TEXTURES
         .iter()
@@ -200,7 +216,7 @@ fn textures_and_dissolve<T: Real>(file: &str, text: &str) {
 }
 
 /// Every texture statement of every real file — map, line, file name (spaces kept), every
-/// option — and every `d`/`Tr`, in f32 and f64, as the transcription has them.
+/// option — and every `d`/`Tr` and `Ke`, in f32 and f64, as the transcription has them.
 #[test]
 fn every_texture_statement_reads_as_transcribed() {
     for (file, text) in files() {
@@ -256,7 +272,8 @@ fn exporter_habits() {
         "Ns 0 is ν = 0: a flat specular term"
     );
     assert_eq!(blender.material.specular().0, [0.5; 3]);
-    assert_eq!(blender.ignored.statements, 2); // Ke, Ni
+    assert_eq!(blender.ignored.statements, 1); // Ni (Ke 0 0 0 is read: no emission)
+    assert!(blender.material.emission().is_zero());
     assert_eq!(blender.dissolve, Some(1.0));
     // With ν = 0 the specular term is R_w·I wherever the light is in front, whatever the eye.
     let light = [phong::Light::directional(phong::Vec3::Z, phong::Spectrum::splat(1.0)).unwrap()];

@@ -232,17 +232,20 @@ fn linearity<T: Real>(case: &Case, k: f64) -> Result<(), TestCaseError> {
     let m = case.material.build::<T>();
     let (p, n, e) = (v(case.point), v(case.normal), v(case.eye));
     let scene = Scene::new(sp(case.ambient), &lights).unwrap();
-    // The result is the ambient part plus the sum of single contributions, in light order.
-    let mut sum = ambient(scene.ambient(), m.ambient());
+    // The result is the constant part (the emission plus the ambient product, summed once:
+    // decision 15) plus the sum of single contributions, in light order; a single light's
+    // contribution is shaded without the emission.
+    let mut sum = m.emission() + ambient(scene.ambient(), m.ambient());
+    let dark = m.with_emission(Spectrum::ZERO).unwrap();
     for light in &lights {
         let alone = Scene::new(Spectrum::ZERO, core::slice::from_ref(light)).unwrap();
-        let c = alone.shade(&m, p, n, e);
+        let c = alone.shade(&dark, p, n, e);
         sum += c;
         // Scaling I_l scales that light's contribution.
         let scaled = [light.scaled(T::from_f64(k)).unwrap()];
         let cs = Scene::new(Spectrum::ZERO, &scaled)
             .unwrap()
-            .shade(&m, p, n, e);
+            .shade(&dark, p, n, e);
         for (b, (x, y)) in sp64(cs).into_iter().zip(sp64(c)).enumerate() {
             let expected = T::from_f64(k).to_f64() * y;
             let tol = LINEARITY_ULPS * (eps::<T>() * expected + eta::<T>());
@@ -264,6 +267,7 @@ fn bands_independent<T: Real>(case: &Case, band: usize, scale: f64) -> Result<()
     poke(&mut changed.material.ambient);
     poke(&mut changed.material.diffuse);
     poke(&mut changed.material.specular);
+    poke(&mut changed.material.emission);
     let (a, b) = (case.shade::<T>(), changed.shade::<T>());
     for i in (0..3).filter(|&i| i != band) {
         prop_assert_eq!(a[i], b[i], "band {} changed when band {} did", i, band);

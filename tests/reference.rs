@@ -88,6 +88,7 @@ fn reference_model_closed_forms() {
             specular: [0.0; 3],
             shininess: 1.0,
             blinn: false,
+            emission: [0.0; 3],
         },
         point: [0.0; 3],
         normal: z,
@@ -114,9 +115,24 @@ fn reference_model_closed_forms() {
         },
         intensity: [1.0; 3],
     };
-    let (out, bound) = reference::shade::<f64>(&lambert_only(lamp, z));
+    let (out, bound) = reference::shade::<f64>(&lambert_only(lamp.clone(), z));
     dd_close("attenuation 1/7", out[1], Dd::ONE / Dd::from(7.0));
     dd_close("bound = 1/7 head-on", bound[1], Dd::ONE / Dd::from(7.0));
+    // Decision 15: an emission of 1/4 is added unchanged, to the output and to B; on a back
+    // face it is all there is.
+    let mut glowing = lambert_only(lamp, z);
+    glowing.material.emission = [0.25; 3];
+    let (out, bound) = reference::shade::<f64>(&glowing);
+    let quarter = Dd::ONE / Dd::from(4.0);
+    dd_close("emission + 1/7", out[2], quarter + Dd::ONE / Dd::from(7.0));
+    dd_close(
+        "bound with emission",
+        bound[2],
+        quarter + Dd::ONE / Dd::from(7.0),
+    );
+    glowing.normal = [0.0, 0.0, -1.0];
+    let (out, _) = reference::shade::<f64>(&glowing);
+    dd_close("emission on a back face", out[0], quarter);
     // Phong 45° off the mirror direction with ν = 5: cos⁵ 45° = 2^-2.5.
     let r = [1.0, 0.0, 1.0];
     let s = reference::phong(dd::vdd(z), dd::vdd(r), dd::vdd(z), Dd::from(5.0));
@@ -366,9 +382,12 @@ fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
         let case = rng.case();
         if case.is_well_posed() {
             seen += 1;
-            let e = light_sums_error::<T>(&case);
-            for (w, e) in w.iter_mut().zip(e) {
-                w.see(e, || format!("{case:?}"));
+            // As drawn, and emitting (decision 15: `apply` adds the point's own E).
+            for case in [rng.glowing(&case), case] {
+                let e = light_sums_error::<T>(&case);
+                for (w, e) in w.iter_mut().zip(e) {
+                    w.see(e, || format!("{case:?}"));
+                }
             }
         }
     }
@@ -383,7 +402,8 @@ fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
     w
 }
 
-/// The default's and the reference grade's worst error on the same random scenes.
+/// The default's and the reference grade's worst error on the same random scenes, each
+/// shaded as drawn and again emitting.
 fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
     let mut w = [Worst::default(), Worst::default()];
     let mut seen = 0;
@@ -391,10 +411,13 @@ fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
         let case = rng.case();
         if case.is_well_posed() {
             seen += 1;
-            for (w, reference) in w.iter_mut().zip([false, true]) {
-                w.see(evaluator_error::<T>(&case, reference), || {
-                    format!("{case:?}")
-                });
+            // As drawn, and emitting (decision 15).
+            for case in [rng.glowing(&case), case] {
+                for (w, reference) in w.iter_mut().zip([false, true]) {
+                    w.see(evaluator_error::<T>(&case, reference), || {
+                        format!("{case:?}")
+                    });
+                }
             }
         }
     }

@@ -394,3 +394,30 @@ fn non_finite_vectors_round_trip_as_strings() {
     let s = Spectrum::<f32, 2>::from([f32::INFINITY, 0.5]);
     round_trip(s);
 }
+
+#[test]
+fn emission_is_optional_written_only_when_set_and_checked() {
+    let dark = Material::new(Rgb::splat(0.1_f32), Rgb::splat(0.5), Rgb::splat(0.25), 8.0).unwrap();
+    let text = serde_json::to_string(&dark).unwrap();
+    assert!(!text.contains("emission"), "{text}");
+    let lamp = dark.with_emission(Rgb::from([0.5, 0.25, 0.0])).unwrap();
+    let text = serde_json::to_string(&lamp).unwrap();
+    assert!(text.contains(r#""emission":[0.5,0.25,0.0]"#), "{text}");
+    round_trip(lamp);
+    let read: Material<f32, 3> = serde_json::from_str(&material_json(
+        "[0.5, 0.5, 0.5]",
+        "8",
+        r#", "emission": [1, 0, 2]"#,
+    ))
+    .unwrap();
+    assert_eq!(<[f32; 3]>::from(read.emission()), [1.0, 0.0, 2.0]);
+    let e = error::<Material<f32, 3>>(&material_json(
+        "[0, 0, 0]",
+        "1",
+        r#", "emission": [0, -1, 0]"#,
+    ));
+    assert!(
+        e.starts_with("the material's emission E in band 1 is -1, but it must not be negative"),
+        "{e}"
+    );
+}

@@ -47,7 +47,9 @@ fn reconstruct<T: Real, const N: usize>(light: &Light<T, N>) {
 fn reconstruct_material<T: Real, const N: usize>(m: &Material<T, N>) {
     let again = Material::new(m.ambient(), m.diffuse(), m.specular(), m.shininess())
         .expect("drawn material is valid")
-        .with_specular_model(m.specular_model());
+        .with_specular_model(m.specular_model())
+        .with_emission(m.emission())
+        .expect("drawn emission is valid");
     assert_eq!(&again, m);
 }
 

@@ -46,7 +46,7 @@
 //!
 //! [`Shader::new`] refuses what does not fit with the crate's usual [`Error`]: a coordinate
 //! out of range ([`Problem::NotBelow`]), a non-integer ν ([`Problem::NotInteger`]), a band
-//! whose most reflected light `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` exceeds
+//! whose most reflected light `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` exceeds
 //! [`LIGHT_LIMIT`] ([`Field::FixedLight`], naming the light), more lights than the shader's
 //! capacity `L` ([`Field::SceneLights`]). With every sum at most 63, no integer operation can
 //! overflow: each product is the high word of a 32×32 product of operands below 2³¹, and the
@@ -97,7 +97,7 @@ pub use output::Output;
 
 use crate::model::error::{Error, Field, Problem};
 use crate::model::light::Source;
-use crate::{EffectSet, Full};
+use crate::{EffectSet, Effects, Full};
 use crate::{Material, Real, Scene, Specular, Vec3};
 use arith::{
     Coefficient, dot, falloff, mul_ss, mul_su, mul_uu, normalise, normalise_inline, power,
@@ -108,7 +108,7 @@ use core::marker::PhantomData;
 pub const ONE: u32 = 1 << 24;
 /// Every coordinate of a [`Point`] is below this in magnitude (`2⁶`).
 pub const POSITION_LIMIT: f64 = 64.0;
-/// A band's most reflected light, `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)`, is at most this.
+/// A band's most reflected light, `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)`, is at most this.
 pub const LIGHT_LIMIT: f64 = 63.0;
 /// The largest ν the fixed-point path takes (an integer).
 pub const SHININESS_LIMIT: u32 = 65_535;
@@ -328,7 +328,11 @@ struct Lamp<const N: usize> {
 /// per light, once), the shading is not.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shader<const N: usize, const L: usize, E = Full> {
+    /// The constant part for `E`'s terms: `E + I_a·R_a`, `I_a·R_a`, `E` or 0, from `parts`.
     ambient: [i32; N],
+    /// `I_a·R_a` and the emission `E`, each rounded to Q8.24 (so that the constant of every
+    /// effect set is exact, and without emission the very bits of `I_a·R_a` alone).
+    parts: [[i32; N]; 2],
     lamps: [Lamp<N>; L],
     count: usize,
     nu: u32,
@@ -361,7 +365,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// let e = Shader::<3, 1>::new(&scene, &m).unwrap_err();
     /// assert_eq!((e.field(), e.light()), (Field::FixedLight, Some(0)));
     /// assert_eq!(e.to_string(), "the most light the fixed-point path can return, \
-    ///     I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w), in band 0 is 80 with light 0, but it must be at most 63");
+    ///     E + I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w), in band 0 is 80 with light 0, but it must be at most 63");
     /// assert!(Shader::<3, 0>::new(&scene, &m).is_err()); // no room for the light
     /// # Ok::<(), phong::Error>(())
     /// ```
@@ -381,10 +385,17 @@ impl<const N: usize, const L: usize> Shader<N, L> {
         }
         let nu = shininess(material.shininess())?;
         let mut sums = [0.0f64; N];
-        let mut ambient = [0i32; N];
+        let mut parts = [[0i32; N]; 2];
         for b in 0..N {
-            sums[b] = scene.ambient()[b].to_f64() * material.ambient()[b].to_f64();
-            ambient[b] = checked_q(sums[b], 24, b, None)?;
+            let product = scene.ambient()[b].to_f64() * material.ambient()[b].to_f64();
+            let emission = material.emission()[b].to_f64();
+            sums[b] = product + emission;
+            checked_q(sums[b], 24, b, None)?;
+            // Each at most the checked sum (both ≥ 0): in range.
+            #[expect(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q24")]
+            let q = |x: f64| to_q(x, 24) as i32;
+            parts[0][b] = q(product);
+            parts[1][b] = q(emission);
         }
         let dark = Lamp {
             at: [0; 3],
@@ -453,7 +464,8 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }
         }
         Ok(Self {
-            ambient,
+            ambient: constant(&parts, Full::EFFECTS),
+            parts,
             specular: lamps.iter().any(|l| l.specular.iter().any(|&k| k != 0)),
             lamps,
             count: lights.len(),
@@ -516,6 +528,23 @@ fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
 /// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (a band's running sum, or one
 /// product of it).
 #[inline(never)]
+/// The constant part for the terms `on`: `I_a·R_a` and `E` (`parts`), those `on` keeps,
+/// summed exactly (each at most their checked sum, so below 2³¹ in Q8.24).
+const fn constant<const N: usize>(parts: &[[i32; N]; 2], on: Effects) -> [i32; N] {
+    let mut out = [0; N];
+    let mut b = 0;
+    while b < N {
+        if on.ambient {
+            out[b] += parts[0][b];
+        }
+        if on.emission {
+            out[b] += parts[1][b];
+        }
+        b += 1;
+    }
+    out
+}
+
 fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32, Error> {
     if !(x <= LIGHT_LIMIT) {
         let e = Error::new(
@@ -548,7 +577,8 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     #[must_use]
     pub const fn effects<F: EffectSet>(self) -> Shader<N, L, F> {
         Shader {
-            ambient: self.ambient,
+            ambient: constant(&self.parts, F::EFFECTS),
+            parts: self.parts,
             lamps: self.lamps,
             count: self.count,
             nu: self.nu,
@@ -572,7 +602,8 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     /// `B·(2⁻²⁰ + ν·2⁻²¹) + (6L + 1)·2⁻²⁴` of the exact model for the same integer inputs (`B`
     /// [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound, `L` lights; the mirror cosine is within about 2⁻²²·³, which `t^ν`
     /// multiplies by up to ν; each light's two band products truncate by up to three units of
-    /// the output's 2⁻²⁴), plus for each attenuated light the distance's resolution: `d` is
+    /// the output's 2⁻²⁴; the ambient product and the emission are rounded to nearest, half a
+    /// unit each), plus for each attenuated light the distance's resolution: `d` is
     /// rounded to Q8.24, which moves `f_l` by up to `f_l²·(c1 + 2c2·d)·2⁻²⁵`. The
     /// repository's `fixed` fuzz target checks this bound; see the module docs for what it
     /// means after 8-bit quantisation.
@@ -594,7 +625,11 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     #[must_use]
     pub fn shade(&self, point: Point, normal: Direction, eye: Point) -> [u32; N] {
         let fx = E::EFFECTS;
-        let mut out = if fx.ambient { self.ambient } else { [0; N] };
+        let mut out = if fx.ambient || fx.emission {
+            self.ambient
+        } else {
+            [0; N]
+        };
         // (`normal` is a unit vector already, or zero: no light terms. One OR, not a
         // comparison of arrays, which is a `memcmp` call on a Cortex-M0.)
         let [x, y, z] = normal.0;

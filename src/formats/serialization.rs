@@ -4,7 +4,8 @@
 //!
 //! - `Vec3`: `[x, y, z]`; `Spectrum`: `[b0, b1, …]` with exactly `N` bands;
 //! - `Material`: `{"ambient": […], "diffuse": […], "specular": […], "shininess": ν,
-//!   "model": "phong" | "blinn_phong"}` (`model` optional, Phong by default);
+//!   "model": "phong" | "blinn_phong", "emission": […]}` (`model` optional, Phong by default;
+//!   `emission` optional, none by default, and written only where a band is not 0);
 //! - `Attenuation`: `{"falloff": "clamped" | "opengl", "constant": c0, "linear": c1,
 //!   "quadratic": c2}` (`falloff` optional, clamped by default);
 //! - `Light`: `{"point": {"position": […], "intensity": […], "attenuation": {…}}}` (attenuation
@@ -135,10 +136,19 @@ struct RawMaterial<T: Real, const N: usize> {
     specular: Spectrum<T, N>,
     shininess: Num<T>,
     model: Specular,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    emission: Option<Spectrum<T, N>>,
 }
 
 /// The keys of a material, in [`RawMaterial`]'s order.
-const MATERIAL: &[&str] = &["ambient", "diffuse", "specular", "shininess", "model"];
+const MATERIAL: &[&str] = &[
+    "ambient",
+    "diffuse",
+    "specular",
+    "shininess",
+    "model",
+    "emission",
+];
 
 impl<T: Real, const N: usize> Serialize for Material<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -148,6 +158,7 @@ impl<T: Real, const N: usize> Serialize for Material<T, N> {
             specular: self.specular(),
             shininess: Num(self.shininess()),
             model: self.specular_model(),
+            emission: Some(self.emission()).filter(|e| !e.is_zero()),
         }
         .serialize(s)
     }
@@ -554,25 +565,33 @@ macro_rules! seed {
 }
 
 seed!(MaterialAt[T, N] => Material<T, N>, "Material", MATERIAL, |at, map| {
-    let (mut bands, mut shininess, mut model) = ([None; 3], None, None);
-    let fields = [Field::MaterialAmbient, Field::MaterialDiffuse, Field::MaterialSpecular];
+    let (mut bands, mut shininess, mut model) = ([None; 4], None, None);
+    let fields = [
+        Field::MaterialAmbient,
+        Field::MaterialDiffuse,
+        Field::MaterialSpecular,
+        Field::MaterialEmission,
+    ];
     entries(&mut map, MATERIAL, |k, map| {
         let here = at.key(MATERIAL[k]);
         match k {
-            0..=2 => {
-                bands[k] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, fields[k]))?);
-            }
             3 => {
                 let field = Some((Field::MaterialShininess, None));
                 shininess = Some(map.next_value_seed(NumAt::<T>::new(here, field))?);
             }
-            _ => model = Some(map.next_value_seed(PlainAt(here, PhantomData))?),
+            4 => model = Some(map.next_value_seed(PlainAt(here, PhantomData))?),
+            _ => {
+                // ambient, diffuse, specular, emission
+                let b = if k == 5 { 3 } else { k };
+                bands[b] = Some(map.next_value_seed(BandsAt::<T, N>::new(here, fields[b]))?);
+            }
         }
         Ok(())
     })?;
     let [a, d, s] = [0, 1, 2].map(|k| required(bands[k], MATERIAL[k]));
     Material::new(Spectrum(a?), Spectrum(d?), Spectrum(s?), required(shininess, "shininess")?)
         .map(|m| m.with_specular_model(model.unwrap_or_default()))
+        .and_then(|m| m.with_emission(Spectrum(bands[3].unwrap_or([T::ZERO; N]))))
         .map_err(|e| at.sentence(e))
 });
 

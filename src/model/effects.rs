@@ -22,6 +22,11 @@ pub struct Effects {
     pub specular: bool,
     /// 7.2.4: `f_l(P)` for positional lights (needs the distance polynomial and a division).
     pub attenuation: bool,
+    /// The material's emission `E` (OpenGL's `e_cm`, MTL's `Ke`; [decision 15](crate#decisions-where-the-lecture-is-silent)): light the
+    /// surface gives off itself, added unchanged. A constant per binding, like the ambient
+    /// product: it costs nothing per point.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub emission: bool,
 }
 
 impl Effects {
@@ -31,6 +36,7 @@ impl Effects {
         diffuse: true,
         specular: true,
         attenuation: true,
+        emission: true,
     };
     /// No term: the result is 0.
     pub const NONE: Self = Self {
@@ -38,6 +44,7 @@ impl Effects {
         diffuse: false,
         specular: false,
         attenuation: false,
+        emission: false,
     };
 
     /// `self` with the ambient term on or off (the struct is `#[non_exhaustive]`, so that a new
@@ -84,6 +91,15 @@ impl Effects {
         }
     }
 
+    /// `self` with the material's emission on or off.
+    #[must_use]
+    pub const fn with_emission(self, on: bool) -> Self {
+        Self {
+            emission: on,
+            ..self
+        }
+    }
+
     /// `true` when every term of `other` is also in `self`.
     #[must_use]
     pub const fn contains(self, other: Self) -> bool {
@@ -91,6 +107,7 @@ impl Effects {
             && (self.diffuse || !other.diffuse)
             && (self.specular || !other.specular)
             && (self.attenuation || !other.attenuation)
+            && (self.emission || !other.emission)
     }
 }
 
@@ -101,7 +118,9 @@ pub trait EffectSet {
     const EFFECTS: Effects;
 }
 
-/// The compile-time effect set with the given terms on.
+/// The compile-time effect set with the given terms on: the lecture's four in its order,
+/// then the material's emission (off unless named, so that a set written before it existed
+/// keeps its meaning).
 ///
 /// ```
 /// use phong::{EffectSet, Light, Material, Rgb, Scene, Spectrum, Terms, Vec3};
@@ -120,14 +139,18 @@ pub struct Terms<
     const DIFFUSE: bool,
     const SPECULAR: bool,
     const ATTENUATION: bool,
+    const EMISSION: bool = false,
 >;
 
-impl<const A: bool, const D: bool, const S: bool, const F: bool> EffectSet for Terms<A, D, S, F> {
+impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool> EffectSet
+    for Terms<A, D, S, F, M>
+{
     const EFFECTS: Effects = Effects {
         ambient: A,
         diffuse: D,
         specular: S,
         attenuation: F,
+        emission: M,
     };
 }
 
@@ -137,5 +160,5 @@ pub type AmbientOnly = Terms<true, false, false, false>;
 pub type DiffuseOnly = Terms<false, true, false, false>;
 /// Diffuse and specular reflection (7.2.2, 7.2.3), unattenuated.
 pub type DiffuseSpecular = Terms<false, true, true, false>;
-/// Every term (7.2.1–7.2.4).
-pub type Full = Terms<true, true, true, true>;
+/// Every term (7.2.1–7.2.4, and the material's emission).
+pub type Full = Terms<true, true, true, true, true>;

@@ -113,6 +113,9 @@ fields! {
     /// [`Material::new`](crate::Material::new)'s `shininess`, ν.
     MaterialShininess => "Material::shininess",
         "the material's shininess ν";
+    /// [`Material::with_emission`](crate::Material::with_emission)'s `emission`, `E`.
+    MaterialEmission => "Material::emission",
+        "the material's emission E";
     /// `R_d + R_w` of one band: their sum bounds the reflected light, so it is limited too.
     MaterialReflectance => "Material::diffuse + Material::specular",
         "the material's R_d + R_w";
@@ -161,10 +164,10 @@ fields! {
     FixedDirection => "fixed::Direction::new",
         "the fixed-point direction";
     /// The most light the fixed-point path can return in one band,
-    /// `I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` ([`fixed::Shader::new`](crate::fixed::Shader::new));
+    /// `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` ([`fixed::Shader::new`](crate::fixed::Shader::new));
     /// [`Error::light`] is the light that took it over the limit.
     FixedLight => "fixed::Shader::new",
-        "the most light the fixed-point path can return, I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w),";
+        "the most light the fixed-point path can return, E + I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w),";
 }
 
 impl fmt::Display for Field {

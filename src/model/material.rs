@@ -4,7 +4,8 @@ use crate::model::error::{Error, Field, check_coefficient, check_spectrum};
 use crate::{Effects, Real, Spectrum, Specular};
 
 /// The reflection coefficients `R_{k,a}`, `R_{k,d}`, `R_{k,w}` per band and the specular
-/// exponent `ν_k` of one object, validated at construction.
+/// exponent `ν_k` of one object, validated at construction, and the light it emits itself,
+/// `E` (0 unless set with [`with_emission`](Self::with_emission)).
 ///
 /// ```
 /// use phong::{Rgb, Material, Spectrum, Specular};
@@ -26,6 +27,7 @@ pub struct Material<T, const N: usize> {
     specular: Spectrum<T, N>,
     shininess: T,
     model: Specular,
+    emission: Spectrum<T, N>,
     /// Which of the three coefficients have a non-zero band, settled in [`new`](Self::new) so
     /// that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a scan of
     /// the spectra per shaded point.
@@ -51,6 +53,7 @@ impl<const N: usize> From<Material<f32, N>> for Material<f64, N> {
             specular: m.specular.into(),
             shininess: f64::from(m.shininess),
             model: m.model,
+            emission: m.emission.into(),
             terms: m.terms,
         }
     }
@@ -83,6 +86,7 @@ impl<T: Real, const N: usize> Material<T, N> {
             diffuse: !diffuse.is_zero(),
             specular: !specular.is_zero(),
             attenuation: false,
+            emission: false,
         };
         Ok(Self {
             ambient,
@@ -90,7 +94,38 @@ impl<T: Real, const N: usize> Material<T, N> {
             specular,
             shininess,
             model: Specular::Phong,
+            emission: Spectrum::ZERO,
             terms,
+        })
+    }
+
+    /// The same material emitting `E` per band ([decision 15](crate#decisions-where-the-lecture-is-silent)): light the surface gives off
+    /// itself (OpenGL's `e_cm`, MTL's `Ke`), added to the result unchanged — not reflected,
+    /// not attenuated, the same at every point and from every side. The lecture has no such
+    /// term; without this call a material emits nothing, and the result is the lecture's.
+    ///
+    /// # Errors
+    /// A band that is NaN, ±∞, negative or above [`value_limit`](crate::value_limit)
+    /// ([`Field::MaterialEmission`]).
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Spectrum, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let lamp = Material::new(Spectrum::ZERO, Rgb::splat(0.5), Spectrum::ZERO, 1.0)?
+    ///     .with_emission(Rgb::from([0.25, 0.125, 0.0]))?;
+    /// // Facing the light: E + R_d·cos 0° = 0.75 in red; facing away: E alone.
+    /// assert_eq!(scene.shade(&lamp, Vec3::ZERO, Vec3::Z, Vec3::Z)[0], 0.75);
+    /// assert_eq!(scene.shade(&lamp, Vec3::ZERO, -Vec3::Z, Vec3::Z)[1], 0.125);
+    /// assert!(lamp.with_emission(Rgb::from([0.0, -1.0, 0.0])).is_err());
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn with_emission(self, emission: Spectrum<T, N>) -> Result<Self, Error> {
+        let emission = check_spectrum(Field::MaterialEmission, emission)?;
+        Ok(Self {
+            emission,
+            terms: self.terms.with_emission(!emission.is_zero()),
+            ..self
         })
     }
 
@@ -114,6 +149,11 @@ impl<T: Real, const N: usize> Material<T, N> {
     #[must_use]
     pub const fn specular(&self) -> Spectrum<T, N> {
         self.specular
+    }
+    /// `E`, the light the material emits itself (0 unless set).
+    #[must_use]
+    pub const fn emission(&self) -> Spectrum<T, N> {
+        self.emission
     }
     /// `ν_k`.
     #[must_use]

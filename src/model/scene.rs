@@ -8,7 +8,7 @@ use crate::{Effects, Light, Material, Real, Spectrum};
 ///
 /// Shading evaluates the model's total, per band:
 ///
-/// `I(P) = I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )`
+/// `I(P) = E + I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )`
 ///
 /// ```
 /// use phong::{Rgb, Light, Material, Scene, Spectrum, Vec3};
@@ -77,6 +77,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
                     diffuse: emits,
                     specular: emits,
                     attenuation: emitting().any(Light::attenuates),
+                    emission: false,
                 }
             },
         })
@@ -108,7 +109,8 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
 }
 
 /// The terms that can be non-zero where the scene's light makes the terms `s` non-zero and a
-/// material's coefficients the terms `m`: a term needs both, attenuation needs a lit term.
+/// material's coefficients the terms `m`: a term needs both, attenuation needs a lit term,
+/// emission only the material.
 pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
     let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
     Effects {
@@ -116,5 +118,6 @@ pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
         diffuse,
         specular,
         attenuation: s.attenuation && (diffuse || specular),
+        emission: m.emission,
     }
 }

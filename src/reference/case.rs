@@ -29,7 +29,7 @@
 //! `[0, 1)`; material coefficients in `[0, 1)` and intensities in `[0, 2)`, each spectrum all
 //! zero with 10 % probability; ν is drawn in `[1, 200)` (60 %), `{1, …, 64}` (10 %),
 //! `[200, 10⁴)` log-uniform (15 %), `[10⁻³, 1)` (5 %) or 0 (10 %) outside the highlight region;
-//! Blinn–Phong 30 %; normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! Blinn–Phong 30 %; an emission `E` in `[0, 1)` per band 30 % (drawn last); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
@@ -352,10 +352,24 @@ pub(crate) fn attenuation<T: Real>(s: &mut impl Draw) -> Attenuation<T> {
     valid.unwrap_or(Attenuation::NONE)
 }
 
-/// A material: coefficients in `[0, 1)`, ν as the module says, Phong (70 %) or Blinn–Phong.
+/// A material: coefficients in `[0, 1)`, ν as the module says, Phong (70 %) or Blinn–Phong,
+/// emitting as [`emitting`] draws.
 pub(crate) fn material<T: Real, const N: usize>(s: &mut impl Draw) -> Material<T, N> {
     let nu = shininess(s);
-    material_with(s, nu)
+    let m = material_with(s, nu);
+    emitting(s, m)
+}
+
+/// `m` emitting nothing (70 %) or `E` with bands uniform in `[0, 1)` (drawn last, after
+/// everything else of a case, so that a stream draws the same case as before emission
+/// existed, with `E` on top).
+fn emitting<T: Real, const N: usize>(s: &mut impl Draw, m: Material<T, N>) -> Material<T, N> {
+    if !s.chance(30) {
+        return m;
+    }
+    // Valid: bands in [0, 1).
+    m.with_emission(spectrum(s, 1.0))
+        .unwrap_or_else(|_| unreachable!())
 }
 
 fn shininess(s: &mut impl Draw) -> f64 {
@@ -471,6 +485,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
         direction(s)
     };
     let eye = point + to_eye * s.range(0.5, 50.0);
+    let material = emitting(s, material);
     Case {
         ambient,
         lights,

@@ -85,7 +85,8 @@ pub fn lights<T: Real, const N: usize>(max: usize) -> impl Strategy<Value = Vec<
 }
 
 /// Materials: coefficients in `[0, 1)`, ν in `[1, 200]` (60 %), `{1, …, 64}` (10 %),
-/// `[200, 10⁴]` (15 %), `(0, 1)` (5 %) or 0 (10 %); Phong (70 %) or Blinn–Phong.
+/// `[200, 10⁴]` (15 %), `(0, 1)` (5 %) or 0 (10 %); Phong (70 %) or Blinn–Phong; emitting
+/// nothing (70 %) or `E` in `[0, 1)`.
 pub fn material<T: Real, const N: usize>() -> impl Strategy<Value = Material<T, N>> {
-    from_words(3 * N + 8, |s| case::material(s))
+    from_words(4 * N + 10, |s| case::material(s))
 }

@@ -4,7 +4,7 @@
 //! A test suite that checks its lighting against phong asserts "my value is within my
 //! tolerance plus phong's of phong's value". Both tolerances are in units of `ε·B` per band,
 //! the unit of the crate's [`precision`](crate::precision) page, where
-//! `B = I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` is the largest value the band can take at that point.
+//! `B = E + I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` is the largest value the band can take at that point.
 
 use crate::Selection;
 use crate::precision::{column, figures};
@@ -27,8 +27,9 @@ pub(crate) const HALF_VECTOR: f64 = 0.1;
 /// power and normaliser — followed by the case as Rust code: the scene's `ambient`, its
 /// `lights`, the `material` and the `(point, normal, eye)`, every number in its shortest form
 /// that reads back to the same bits (a directional light through [`Light::from_source`], which
-/// keeps its stored unit direction, [decision 12](crate#decisions-where-the-lecture-is-silent)). The ambient term is
-/// written as the product the shader keeps: `I_a = 1` and `R_a = I_a·R_a` (or both 0), which
+/// keeps its stored unit direction, [decision 12](crate#decisions-where-the-lecture-is-silent)). The ambient term, with the
+/// material's emission ([decision 15](crate#decisions-where-the-lecture-is-silent)), is
+/// written as the constant the shader keeps: `I_a = 1` and `R_a = E + I_a·R_a` (or both 0), which
 /// shades, bounds and tolerates bit for bit alike; any code that forms `I_a·R_a` with one
 /// multiplication fails on it as it failed on the original.
 ///
@@ -74,9 +75,10 @@ pub struct Mismatch<'a, T, const N: usize> {
     pub power: &'static str,
     /// The shader's normaliser ([`Normalizer`]), as its type's name.
     pub normalizer: &'static str,
-    /// The ambient light reflected, `I_a·R_a` per band: the shader keeps only the product
-    /// (so that binding a material costs nothing more), and the case's code writes it as the
-    /// material's `R_a` under `I_a = 1`, which shades bit for bit alike (`1·x = x`).
+    /// The constant part, `E + I_a·R_a` per band (the emission and the ambient light
+    /// reflected): the shader keeps only this sum (so that shading costs nothing more), and
+    /// the case's code writes it as the material's `R_a` under `I_a = 1` with no emission,
+    /// which shades bit for bit alike (`1·x = x`).
     pub ambient: Spectrum<T, N>,
     /// The scene's lights.
     pub lights: &'a [Light<T, N>],
@@ -307,8 +309,8 @@ struct Budget<const N: usize> {
 impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     Shader<'a, T, N, P, R, E>
 {
-    /// Decision 9's bound `B = I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band, over
-    /// the terms this shader evaluates (`f_l = 1` where attenuation is left out; a light exactly
+    /// Decision 9's bound `B = E + I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band,
+    /// over the terms this shader evaluates (`f_l = 1` where attenuation is left out; a light exactly
     /// at `point` adds nothing). The unit of every error figure of the crate.
     ///
     /// ```
@@ -481,7 +483,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         let band = |s: Spectrum<T, N>, used: bool| s.0.map(|x| if used { x.to_f64() } else { 0.0 });
         let (rd, rw) = (band(b.diffuse, on.diffuse), band(b.specular, on.specular));
         let mut budget = Budget {
-            bound: band(b.ambient, on.ambient),
+            bound: band(b.ambient, on.ambient || on.emission),
             specular: [0.0; N],
             switchable: [0.0; N],
             amplified: [0.0; N],

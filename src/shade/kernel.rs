@@ -192,11 +192,12 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         }
     }
 
-    /// The ambient part `I_a·R_a` where `E` has the term, else 0: a point's whole light when
-    /// no light reaches it.
+    /// The constant part (`E + I_a·R_a` for the terms the binding selected, summed when it was
+    /// made), or 0 at compile time where `E` has neither term: a point's whole light when no
+    /// light reaches it.
     #[inline(always)]
     fn ambient(self) -> Spectrum<T, N> {
-        if E::EFFECTS.ambient {
+        if E::EFFECTS.ambient || E::EFFECTS.emission {
             self.b.ambient
         } else {
             Spectrum::ZERO

@@ -2,7 +2,7 @@
 //! compile-time [`EffectSet`].
 
 use crate::model::specular::{BlinnPhongLobe, Lobe, PhongLobe};
-use crate::{AmbientOnly, EffectSet, Effects, Specular, Terms};
+use crate::{EffectSet, Effects, Specular, Terms};
 
 /// How a [`Shader`](crate::Shader) chooses the terms it evaluates: from the data ([`FromData`], the
 /// default) or fixed at compile time (any [`EffectSet`]: [`Terms`], [`Full`](crate::Full), [`DiffuseOnly`](crate::DiffuseOnly),
@@ -25,10 +25,11 @@ pub trait Selection {
 /// ([`Scene::effects`](crate::Scene::effects)), once per binding, and the kernel compiled for them runs. The results
 /// are bit-identical to evaluating every term.
 ///
-/// The choice is made among seven kernels: no light term (ambient only), or Lambert with no
-/// specular term, Phong or Blinn–Phong, each with or without attenuation. The ambient product
-/// and the diffuse term cost nothing to leave on (a constant, and one product per band next to
-/// the specular one), so they are not kernel dimensions.
+/// The choice is made among seven kernels: no light term (the constant part only), or Lambert
+/// with no specular term, Phong or Blinn–Phong, each with or without attenuation. The constant
+/// part (the ambient product and the emission, summed once per binding) and the diffuse term
+/// cost nothing to leave on (a constant, and one product per band next to the specular one),
+/// so they are not kernel dimensions.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct FromData;
 
@@ -79,13 +80,13 @@ impl Selection for FromData {
         #[inline(always)]
         fn lit<C: Call, const S: bool, L: Lobe>(attenuation: bool, call: C) -> C::Output {
             if attenuation {
-                call.call::<Terms<true, true, S, true>, L>()
+                call.call::<Terms<true, true, S, true, true>, L>()
             } else {
-                call.call::<Terms<true, true, S, false>, L>()
+                call.call::<Terms<true, true, S, false, true>, L>()
             }
         }
         match plan {
-            Plan::Unlit => call.call::<AmbientOnly, PhongLobe>(),
+            Plan::Unlit => call.call::<Terms<true, false, false, false, true>, PhongLobe>(),
             Plan::Lit {
                 specular,
                 attenuation,

@@ -89,7 +89,8 @@ fn run_batch<
 #[derive(Debug)]
 pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     pub(crate) lights: &'a [Light<T, N>],
-    /// `I_a·R_a` (0 where the data has no ambient term).
+    /// The constant part: `E + I_a·R_a` over the terms selected and the data can make
+    /// non-zero ([`Parts::constant`]).
     pub(crate) ambient: Spectrum<T, N>,
     pub(crate) diffuse: Spectrum<T, N>,
     pub(crate) specular: Spectrum<T, N>,
@@ -125,30 +126,55 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 
     /// The light sums' binding: the same lights, ν and lobe with every coefficient 1 (then
     /// `I·R = I` and `I_a·R_a = I_a` exactly), and the terms of that data.
-    fn for_sums(&self, sums: &SumsData<T, N>) -> Self {
+    fn for_sums(&self, parts: &Parts<T, N>) -> Self {
         Self {
-            ambient: sums.light_ambient,
+            ambient: parts.light_ambient,
             diffuse: Spectrum::splat(T::ONE),
             specular: Spectrum::splat(T::ONE),
             data: crate::model::scene::reachable(
-                sums.light_terms,
-                Effects::ALL.with_attenuation(false),
+                parts.light_terms,
+                Effects::ALL.with_attenuation(false).with_emission(false),
             ),
             ..*self
         }
     }
 }
 
-/// What the light sums need beyond a [`Bound`]: the scene's `I_a` (an ambient product with
-/// `R_a = 1`), and the terms the scene's light can make non-zero (combined with every
-/// coefficient 1 only when the sums are asked for).
-/// Kept beside the `Bound`, not in it: one more spectrum in the struct the kernel reads costs
-/// `scene.shade` about 100 instructions per call on a Cortex-M4F (measured with the
-/// firmware), where the binding is redone per call.
+/// The binding's constant parts apart — the material's `E`, the ambient product `I_a·R_a`,
+/// and for the light sums the scene's `I_a` and the terms its light can make non-zero — from
+/// which [`Bound::ambient`] is summed for the terms a selection keeps. Kept beside the
+/// `Bound`, not in it: one more spectrum in the struct the kernel reads cost `scene.shade`
+/// about 100 instructions per call on a Cortex-M4F (measured with the firmware), where the
+/// binding is redone per call.
 #[derive(Clone, Copy, Debug)]
-struct SumsData<T: Real, const N: usize> {
+struct Parts<T: Real, const N: usize> {
+    emission: Spectrum<T, N>,
+    product: Spectrum<T, N>,
     light_ambient: Spectrum<T, N>,
     light_terms: Effects,
+}
+
+impl<T: Real, const N: usize> Parts<T, N> {
+    /// The constant the kernel adds for the terms `on` where the data `data` can make them
+    /// non-zero: `E + I_a·R_a` rounded once, or the one part present (exact), or 0.
+    #[inline(always)]
+    fn constant(&self, data: Effects, on: Effects) -> Spectrum<T, N> {
+        // The product is exactly 0 where the data has no ambient term.
+        let product = if on.ambient {
+            self.product
+        } else {
+            Spectrum::ZERO
+        };
+        if on.emission && data.emission {
+            if on.ambient {
+                self.emission + product
+            } else {
+                self.emission
+            }
+        } else {
+            product
+        }
+    }
 }
 
 /// A [`Shader`] at the reference grade ([`Shader::reference`]): [`Exact`] power, [`ExactSqrt`]
@@ -201,7 +227,7 @@ pub struct Shader<
 > {
     pub(crate) bound: Bound<'a, T, N, P>,
     plan: Plan,
-    sums: SumsData<T, N>,
+    parts: Parts<T, N>,
     knobs: PhantomData<(R, E)>,
 }
 
@@ -220,13 +246,20 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
 }
 
 impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
+    #[inline(always)]
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
         let data = scene.effects(material);
         let model = material.specular_model();
+        let parts = Parts {
+            emission: material.emission(),
+            product: crate::ambient(scene.ambient(), material.ambient()),
+            light_ambient: scene.ambient(),
+            light_terms: scene.light_terms(),
+        };
         Self {
             bound: Bound {
                 lights: scene.lights(),
-                ambient: crate::ambient(scene.ambient(), material.ambient()),
+                ambient: parts.constant(data, data),
                 diffuse: material.diffuse(),
                 specular: material.specular(),
                 shininess: material.shininess(),
@@ -235,10 +268,7 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 nu: FastPow::prepare(material.shininess()),
             },
             plan: FromData::plan(data, model),
-            sums: SumsData {
-                light_ambient: scene.ambient(),
-                light_terms: scene.light_terms(),
-            },
+            parts,
             knobs: PhantomData,
         }
     }
@@ -254,7 +284,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound.with_power::<Q>(),
             plan: self.plan,
-            sums: self.sums,
+            parts: self.parts,
             knobs: PhantomData,
         }
     }
@@ -296,7 +326,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         Shader {
             bound: self.bound,
             plan: self.plan,
-            sums: self.sums,
+            parts: self.parts,
             knobs: PhantomData,
         }
     }
@@ -311,11 +341,16 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// light and can exceed [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound for the scene's own attenuation (it stays
     /// within the bound with `f_l = 1`). Leaving out the other terms only removes light.
     #[must_use]
+    #[inline(always)]
     pub fn effects<F: Selection>(self) -> Shader<'a, T, N, P, R, F> {
+        let data = self.bound.data;
         Shader {
-            plan: F::plan(self.bound.data, self.bound.model),
-            bound: self.bound,
-            sums: self.sums,
+            plan: F::plan(data, self.bound.model),
+            bound: Bound {
+                ambient: self.parts.constant(data, F::terms(data)),
+                ..self.bound
+            },
+            parts: self.parts,
             knobs: PhantomData,
         }
     }
@@ -402,7 +437,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline]
     #[must_use]
     pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
-        let sums = self.bound.for_sums(&self.sums);
+        let sums = self.bound.for_sums(&self.parts);
         run_one::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), point, normal, eye)
     }
 
@@ -438,7 +473,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
-        let sums = self.bound.for_sums(&self.sums);
+        let sums = self.bound.for_sums(&self.parts);
         run_batch::<T, N, P, R, E, _>(
             &sums,
             E::plan(sums.data, sums.model),
@@ -462,10 +497,10 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// use [`Shader::shade_batch`].
     ///
     /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
-    /// is in `[0, I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry ([decision 5](crate#decisions-where-the-lecture-is-silent)): a
-    /// zero or non-finite normal leaves only the ambient part; a light at the point
+    /// is in `[0, E + I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry ([decision 5](crate#decisions-where-the-lecture-is-silent)): a
+    /// zero or non-finite normal leaves only the constant part (`E + I_a·R_a`); a light at the point
     /// contributes nothing; an eye at the point, or a non-finite one, removes the specular
-    /// part; a non-finite point keeps only the ambient part and directional lights' diffuse
+    /// part; a non-finite point keeps only the constant part and directional lights' diffuse
     /// light.
     #[inline]
     #[must_use]
@@ -486,6 +521,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// reference grade with [`Shader::reference`]); shade a buffer with
     /// [`Shader::shade_batch`].
     #[must_use]
+    #[inline(always)]
     pub fn shader(&self, material: &Material<T, N>) -> Shader<'a, T, N> {
         Shader::new(self, material)
     }

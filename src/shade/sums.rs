@@ -77,7 +77,7 @@ impl<T: Real, const N: usize> LightSums<T, N> {
     /// sums[i].apply(&coefficients[i])`, a plain loop that the compiler vectorises.
     ///
     /// # Errors
-    /// The three slices differ in length: [`Problem::LengthMismatch`] (`points` is the sums'
+    /// The three slices differ in length: [`Problem::LengthMismatch`](crate::Problem::LengthMismatch) (`points` is the sums'
     /// length, `normals` the coefficients'); `out` is then left untouched.
     ///
     /// ```
@@ -170,11 +170,12 @@ impl<T: Real, const N: usize> Coefficients<T, N> {
         }
     }
 
-    /// A material's coefficients, without emission.
+    /// A material's coefficients, its emission included (then `apply` is the model that
+    /// [`Scene::shade`](crate::Scene::shade) evaluates, within the precision table's figures).
     #[must_use]
     pub fn of(material: &Material<T, N>) -> Self {
         Self::trusted(
-            Spectrum::ZERO,
+            material.emission(),
             material.ambient(),
             material.diffuse(),
             material.specular(),

@@ -94,6 +94,15 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
     } else {
         m
     };
+    // Emission (decision 15) in a third of the scenes.
+    let m = if u.ratio(1, 3)? {
+        let Ok(m) = m.with_emission(spectrum(u, 1.0)?) else {
+            return Ok(false);
+        };
+        m
+    } else {
+        m
+    };
     let Ok(shader) = fixed::Shader::<3, 4>::new(&scene, &m) else {
         return Ok(false);
     };
@@ -153,7 +162,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
         // dot products of Q30 vectors, each truncating 9 units of 2⁻²⁸ plus the unit
         // vectors' 2⁻²⁶: about 2⁻²²·³, so ν·2⁻²¹ with margin, times ν through t^ν); absolute:
         // each light's two band products truncate by up to 3 units of 2⁻²⁴, the ambient
-        // product rounds by ½.
+        // product and the emission round by ½ each.
         let units = 6.0 * lights.len() as f64 + 1.0;
         let tol = bound[b] * (2f64.powi(-20) + nu * 2f64.powi(-21))
             + units * 2f64.powi(-24)

@@ -51,6 +51,7 @@ macro_rules! for_each_compile_time_effect_set {
         $m!(::phong::DiffuseOnly, "DiffuseOnly" $(, $extra)*);
         $m!(::phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);
         $m!(::phong::Full, "Full" $(, $extra)*);
+        $m!(::phong::Terms<true, true, true, true>, "the lecture's four terms" $(, $extra)*);
     };
 }
 

@@ -175,6 +175,8 @@ pub struct MaterialSpec {
     pub specular: [f64; 3],
     pub shininess: f64,
     pub blinn: bool,
+    /// `E` per band (all 0: no emission).
+    pub emission: [f64; 3],
 }
 
 impl MaterialSpec {
@@ -192,6 +194,8 @@ impl MaterialSpec {
         )
         .unwrap()
         .with_specular_model(model)
+        .with_emission(sp(self.emission))
+        .unwrap()
     }
 }
 
@@ -395,14 +399,16 @@ pub fn material() -> impl Strategy<Value = MaterialSpec> {
         bands_or_zero(1.0),
         0.0..=200.0f64,
         any::<bool>(),
+        prop_oneof![7 => Just([0.0; 3]), 3 => bands(1.0)],
     )
         .prop_map(
-            |(ambient, diffuse, specular, shininess, blinn)| MaterialSpec {
+            |(ambient, diffuse, specular, shininess, blinn, emission)| MaterialSpec {
                 ambient,
                 diffuse,
                 specular,
                 shininess,
                 blinn,
+                emission,
             },
         )
 }
@@ -552,6 +558,7 @@ impl Rng {
             // to δ^ν), so its forward error says nothing about the implementation.
             shininess: self.range(1.0, 200.0),
             blinn: self.coin(0.5),
+            emission: [0.0; 3],
         }
     }
     /// A random well-posed scene: 0–4 lights, the geometry of [`case`].
@@ -571,6 +578,15 @@ impl Rng {
             normal,
             eye: self.vec_in(20.0),
         }
+    }
+    /// `case` emitting `E` with bands uniform in `[0, 1)`, drawn from a side stream that
+    /// leaves this one where it is: the measurements shade every random scene as drawn and
+    /// again with an emission, and the scenes after it are those drawn before emission existed.
+    pub fn glowing(&self, case: &Case) -> Case {
+        let mut side = Rng(self.0 ^ 0x6a09_e667_f3bc_c908);
+        let mut glowing = case.clone();
+        glowing.material.emission = side.bands(1.0);
+        glowing
     }
 }
 
@@ -597,6 +613,7 @@ fn shiny(nu: f64) -> MaterialSpec {
         specular: [0.5; 3],
         shininess: nu,
         blinn: false,
+        emission: [0.0; 3],
     }
 }
 

@@ -119,12 +119,14 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
 pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
     let ia = case.ambient.map(exact::<T>);
     let m = &case.material;
-    let (ra, rd, rw) = (
+    let (e, ra, rd, rw) = (
+        m.emission.map(exact::<T>),
         m.ambient.map(exact::<T>),
         m.diffuse.map(exact::<T>),
         m.specular.map(exact::<T>),
     );
-    let mut out: [Dd; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
+    // Decision 15: the emission E, added unchanged.
+    let mut out: [Dd; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let mut bound = out;
     for Seen { il, f, lit } in seen::<T>(case) {
         for i in 0..3 {

@@ -90,7 +90,8 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         used(c.material.diffuse(), on.diffuse),
         used(c.material.specular(), on.specular),
     );
-    let mut bound: [f64; 3] = core::array::from_fn(|i| ia[i] * ra[i]);
+    let e = used(c.material.emission(), on.emission);
+    let mut bound: [f64; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
     let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
@@ -168,10 +169,11 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
 
 /// The crate rounds its f64 figures to `T` (½ ε) after summing them in another order (at most
 /// 64 lights, 2⁻⁵³ each, far below ε of f32 and within 2ε of f64 for the few terms of a band),
-/// and the products of a light that underflow may round differently: 2ε relative and one
-/// subnormal spacing.
+/// its constant part `E + I_a·R_a` is summed in `T` once per binding (½ ε more of `B`, which
+/// every figure scales), and the products of a light that underflow may round differently:
+/// 2.5ε relative and one subnormal spacing.
 fn same_figure<T: Real>(what: &str, got: T, want: f64) {
-    let slack = 2.0 * T::EPSILON.to_f64() * want.abs() + (T::MIN_POSITIVE * T::EPSILON).to_f64();
+    let slack = 2.5 * T::EPSILON.to_f64() * want.abs() + (T::MIN_POSITIVE * T::EPSILON).to_f64();
     crate::assert_close(what, got.to_f64(), want, slack);
 }
 

@@ -43,6 +43,7 @@ pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
             specular: sp(m.specular()),
             shininess: m.shininess().to_f64(),
             blinn: m.specular_model() == phong::Specular::BlinnPhong,
+            emission: sp(m.emission()),
         },
         point: v64(case.point()),
         normal: v64(case.normal()),

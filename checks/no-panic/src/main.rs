@@ -67,6 +67,10 @@ fn exercise<T: Real, const N: usize>() -> T {
     let Ok(m) = Material::new(s(), s(), s(), black_box(T::TWO)) else {
         return acc;
     };
+    // An emitting material (decision 15), checked like the others.
+    let Ok(m) = m.with_emission(s()) else {
+        return acc;
+    };
     let blinn = m.with_specular_model(Specular::BlinnPhong);
     let (p, n, e) = (v::<T>(), v::<T>(), v::<T>());
     let outs = [

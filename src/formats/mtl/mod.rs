@@ -8,6 +8,7 @@
 //! | statement | here |
 //! | --- | --- |
 //! | `Ka r g b`, `Kd …`, `Ks …` | the coefficients; one value `Ka r` means `r r r` (as the format says); values above 1 are kept (a file's "light" material may say `Ka 20 20 20`); a missing one is 0 |
+//! | `Ke r g b` | the emission `E` ([`Material::emission`], [decision 15](crate#decisions-where-the-lecture-is-silent)), under every `illum`; one value means `r r r`; missing is 0 (Blender writes `Ke 0 0 0` for every material) |
 //! | `Ka spectral …`, `Ka xyz …` | an error ([`MtlProblem::Unsupported`]): no conversion to RGB is guessed |
 //! | `Ns ν` | ν; **missing `Ns` means ν = 1** (as tinyobjloader does); **`Ns 0` means ν = 0**: `x⁰ = 1`, a flat specular term `R_w·I_l` wherever the light is in front (Blender writes `Ns 0` with a non-zero `Ks`; that is what it asks for) |
 //! | `illum 0` | "colour on, ambient off": the colour is `Kd`, unlit — here `R_a = Kd`, `R_d = R_w = 0`, so the point shades as `I_a·Kd` (the colour itself under `I_a = 1`) |
@@ -18,7 +19,7 @@
 //! | `map_Kd`, `map_bump`, `bump`, `disp`, `decal`, `refl`, `norm`, the PBR maps, … ([`Map`]) | textures, read with their options and file names (which may contain spaces) and checked ([`Entry::textures`], [decision 14](crate#decisions-where-the-lecture-is-silent)); not applied: a renderer samples them and gives the per-pixel values to the shader |
 //! | other `map_*` (`map_Kn`, `map_aat`, …) | skipped, counted ([`Ignored::textures`]) |
 //! | `d f`, `d -halo f`, `Tr f` | the dissolve factor in `[0, 1]`, `d` before `1 − Tr` ([`Entry::dissolve`]); reported, not shaded |
-//! | any other statement (`Ni`, `Tf`, `Ke`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
+//! | any other statement (`Ni`, `Tf`, PBR extensions, …) | skipped, counted ([`Ignored::statements`]) |
 //! | `#` | a comment, also after a statement; blank lines, leading and trailing whitespace are nothing |
 //!
 //! The text as real tools write it ([decision 13](crate#decisions-where-the-lecture-is-silent)):
@@ -171,7 +172,7 @@ pub struct Ignored {
     pub textures: usize,
     /// `illum` 3–10: their extra terms (ray-traced reflection, transparency, glass).
     pub illum_extras: bool,
-    /// Other statements (`Ni`, `Tf`, `Ke`, PBR extensions, unknown ones).
+    /// Other statements (`Ni`, `Tf`, PBR extensions, unknown ones).
     pub statements: usize,
 }
 
@@ -350,6 +351,7 @@ struct Block<'a, T> {
     ka: Spectrum<T, 3>,
     kd: Spectrum<T, 3>,
     ks: Spectrum<T, 3>,
+    ke: Spectrum<T, 3>,
     ns: Option<T>,
     illum: Option<u8>,
     d: Option<T>,
@@ -365,6 +367,7 @@ impl<'a, T: Real> Block<'a, T> {
             ka: Spectrum::ZERO,
             kd: Spectrum::ZERO,
             ks: Spectrum::ZERO,
+            ke: Spectrum::ZERO,
             ns: None,
             illum: None,
             d: None,
@@ -386,6 +389,7 @@ impl<'a, T: Real> Block<'a, T> {
             "Ka" => self.ka = colour(Field::MaterialAmbient, args)?,
             "Kd" => self.kd = colour(Field::MaterialDiffuse, args)?,
             "Ks" => self.ks = colour(Field::MaterialSpecular, args)?,
+            "Ke" => self.ke = colour(Field::MaterialEmission, args)?,
             "Ns" => self.ns = Some(checked(Field::MaterialShininess, None, one(args)?)?),
             "illum" => {
                 let (x, word) = one(args)?;
@@ -422,8 +426,11 @@ impl<'a, T: Real> Block<'a, T> {
             Some(1) => (self.ka, self.kd, zero),
             _ => (self.ka, self.kd, self.ks),
         };
-        // Every value passed its statement's check; only R_d + R_w can be refused here.
-        let material = Material::new(ka, kd, ks, self.ns.unwrap_or(T::ONE)).map_err(|e| {
+        // Every value passed its statement's check (Ke's too); only R_d + R_w can be refused
+        // here.
+        let material = Material::new(ka, kd, ks, self.ns.unwrap_or(T::ONE))
+            .and_then(|m| m.with_emission(self.ke));
+        let material = material.map_err(|e| {
             let (line, statement) = self.sum_at.unwrap_or((line, header));
             MtlError {
                 line,
