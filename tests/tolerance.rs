@@ -343,6 +343,13 @@ fn cases_draw_the_documented_distributions() {
             }
         }
         spectrum_sample(&mut s, "ambient all zero", "ambient bands", case.ambient());
+        // Emission: drawn for 30 % of the cases, then all zero for 10 % of those.
+        s.flag("the case's material emits", !m.emission().is_zero());
+        if !m.emission().is_zero() {
+            for &x in &m.emission().0 {
+                s.add("E bands", x);
+            }
+        }
         for (zero, bands, x) in [
             ("R_a all zero", "R_a bands", m.ambient()),
             ("R_d all zero", "R_d bands", m.diffuse()),
@@ -446,6 +453,7 @@ fn cases_draw_the_documented_distributions() {
     }
     // The strategies for single values draw from the same generator.
     let (vectors, lights) = (strategy::vector::<f64>(), strategy::lights::<f64, 3>(8));
+    let materials = strategy::material::<f64, 3>();
     for _ in 0..DRAWS / 4 {
         // 10^k times a direction, k uniform in [−1, 1] (80 %) or in ±305 (20 %).
         let k = norm(v64(draw(&vectors, &mut r))).log10();
@@ -457,6 +465,10 @@ fn cases_draw_the_documented_distributions() {
         }
         let ls = draw(&lights, &mut r);
         s.add("lights(8)", ls.len() as f64);
+        s.flag(
+            "material() emits",
+            !draw(&materials, &mut r).emission().is_zero(),
+        );
         for l in &ls {
             if let Source::Point { position, .. } = *l.source() {
                 s.add("light(): distance from the origin", norm(v64(position)));
@@ -490,6 +502,10 @@ fn cases_draw_the_documented_distributions() {
         get(zero).share(zero, 0.10);
         get(bands).continuous(bands, 0.0, hi);
     }
+    for what in ["the case's material emits", "material() emits"] {
+        get(what).share(what, 0.3 * 0.9);
+    }
+    get("E bands").continuous("E bands", 0.0, 1.0);
     get("ln |normal|").continuous("ln |normal|", ln(1e-2), ln(1e2));
     get("point coordinates").continuous("point coordinates", -10.0, 10.0);
     // The eye's distance is drawn in [0.5, 50); the point's rounding to f64 moves it by ulps.

@@ -47,6 +47,7 @@ const WORDS: &[&str] = &[
     "Ka ",
     "Kd ",
     "Ks ",
+    "Ke ",
     "Ns ",
     "illum ",
     "map_Kd ",
@@ -95,10 +96,11 @@ const WORDS: &[&str] = &[
     " x",
 ];
 
-/// The material again through its constructor: the same value.
+/// The material again through its constructors (`Ke` through `with_emission`): the same value.
 fn constructs_again<T: Real>(m: &Material<T, 3>) {
     let again = Material::new(m.ambient(), m.diffuse(), m.specular(), m.shininess())
-        .expect("an accepted material passes the constructor again");
+        .and_then(|again| again.with_emission(m.emission()))
+        .expect("an accepted material passes the constructors again");
     assert_eq!(&again, m);
 }
 
@@ -160,6 +162,7 @@ fn write_back<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) -> String {
             ("Ka", m.ambient()),
             ("Kd", m.diffuse()),
             ("Ks", m.specular()),
+            ("Ke", m.emission()),
         ] {
             let [r, g, b] = s.0;
             let _ = writeln!(out, "{key} {r:?} {g:?} {b:?}");
@@ -216,9 +219,9 @@ fn narrowed_options<'a>(o: &TextureOptions<'a, f64>) -> TextureOptions<'a, f32> 
     n
 }
 
-fn narrowed(m: &Material<f64, 3>) -> [[f32; 3]; 3] {
+fn narrowed(m: &Material<f64, 3>) -> [[f32; 3]; 4] {
     let s = |x: Spectrum<f64, 3>| x.0.map(|v| v as f32);
-    [s(m.ambient()), s(m.diffuse()), s(m.specular())]
+    [s(m.ambient()), s(m.diffuse()), s(m.specular()), s(m.emission())]
 }
 
 fn check(text: &str) {
@@ -238,7 +241,7 @@ fn check(text: &str) {
                 );
                 let m = &a.material;
                 assert_eq!(
-                    [m.ambient().0, m.diffuse().0, m.specular().0],
+                    [m.ambient().0, m.diffuse().0, m.specular().0, m.emission().0],
                     narrowed(&b.material)
                 );
                 assert_eq!(m.shininess(), b.material.shininess() as f32);

@@ -499,7 +499,8 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Draw, Vec3, Words, tangent};
+    use super::{Draw, Vec3, Words, emitting, material_with, tangent};
+    use crate::Spectrum;
 
     const HALF: u32 = 1 << 31;
 
@@ -559,6 +560,20 @@ mod tests {
         let top = |percent: u64| u32::try_from(((100 - percent) << 32).div_ceil(100)).unwrap();
         assert!(!Words::new(&[0]).chance(10) && !Words::new(&[top(10) - 1]).chance(10));
         assert!(Words::new(&[top(10)]).chance(10) && Words::new(&[u32::MAX]).chance(10));
+    }
+
+    /// `emitting`: the top 30 % of the words draw an emission (its bands from the words after),
+    /// the others — a word of 0 first — leave the material as it was.
+    #[test]
+    fn the_top_thirty_percent_of_words_draw_an_emission() {
+        let m = material_with::<f32, 3>(&mut Words::new(&[]), 1.0);
+        let top = u32::try_from((70_u64 << 32).div_ceil(100)).unwrap();
+        assert_eq!(emitting(&mut Words::new(&[0]), m), m);
+        assert_eq!(emitting(&mut Words::new(&[top - 1]), m), m);
+        // chance(10) of the spectrum's word 0: not all zero; bands ½, ¼, ¾ from words 1, 2, 3.
+        let lit = emitting(&mut Words::new(&[top, 0, 1, 2, 3]), m);
+        assert_eq!(lit.emission(), Spectrum::from([0.5, 0.25, 0.75]));
+        assert_eq!(lit.with_emission(Spectrum::ZERO).unwrap(), m);
     }
 
     /// `tangent` gives a unit vector orthogonal to `n` also where the drawn direction is
