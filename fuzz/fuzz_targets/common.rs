@@ -70,14 +70,22 @@ pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
         .collect()
 }
 
+/// A material: its lobe from bit 0 of the first byte, an emission (decision 15, its bands
+/// after the material's) where bit 1 is set.
 pub fn material<T: FromBits>(b: &mut Bytes<'_>) -> Option<Material<T, 3>> {
-    let model = if b.byte() % 2 == 0 {
+    let choice = b.byte();
+    let model = if choice % 2 == 0 {
         Specular::Phong
     } else {
         Specular::BlinnPhong
     };
     let m = Material::new(b.spectrum(), b.spectrum(), b.spectrum(), b.real()).ok()?;
-    Some(m.with_specular_model(model))
+    let m = m.with_specular_model(model);
+    if choice & 2 == 0 {
+        Some(m)
+    } else {
+        m.with_emission(b.spectrum()).ok()
+    }
 }
 
 /// Shades with every entry point and power strategy, checking each result.
