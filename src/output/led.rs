@@ -23,7 +23,7 @@
 //! - **On a chip, keep the default power.** The default [`FastPow`](crate::FastPow) is f32
 //!   arithmetic only; the reference grade's [`Exact`](crate::Exact) forms its f32 power in f64
 //!   (half an ulp), which is software arithmetic on these chips (the M4F's FPU is single
-//!   precision) and costs about three times the default on the M4F (the README's chip table). [`IntegerPower`](crate::IntegerPower),
+//!   precision) and costs about four times the default on the M4F (the README's chip table). [`IntegerPower`](crate::IntegerPower),
 //!   [`Table<256>`](crate::Table) and [`Schlick`](crate::Schlick) save a little more where
 //!   their error is acceptable. [`FastInvSqrt`](crate::FastInvSqrt) saves more on the M4F
 //!   (libm's `sqrtf` is a software routine there, not the FPU's `VSQRT`) and costs more on

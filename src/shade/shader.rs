@@ -294,7 +294,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// reference ([`Reference`]). The terms `E` are kept.
     ///
     /// It costs about a quarter more time than the default in a batch, about the same per
-    /// call, and about three times the default on a Cortex-M4F (the
+    /// call, and about four times the default on a Cortex-M4F (the
     /// default's figures and the reference grade's are both rows of the precision table in
     /// [`precision`](crate::precision); `BENCHMARKS.md` in the repository has the times).
     ///
