@@ -100,7 +100,7 @@ fn coefficients_are_checked_or_trusted() {
     let one = Rgb::splat(1.0);
     let e =
         Coefficients::<f32, 3>::new(Rgb::from([0.0, f32::NAN, 0.0]), one, one, one).unwrap_err();
-    assert_eq!((e.field(), e.index()), (Field::Emission, Some(1)));
+    assert_eq!((e.field(), e.index()), (Field::MaterialEmission, Some(1)));
     let e = Coefficients::<f32, 3>::new(Spectrum::ZERO, one, Rgb::splat(-0.5), one).unwrap_err();
     assert_eq!(e.field(), Field::MaterialDiffuse);
     let glow = Coefficients::trusted(

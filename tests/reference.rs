@@ -373,24 +373,31 @@ fn light_sums_error<T: Real>(case: &Case) -> [f64; 2] {
     [sums, apply]
 }
 
-/// The light sums' worst errors on random scenes and on the hard-case catalogue:
-/// `[sums random, apply random, sums hard, apply hard]`.
-fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
-    let mut w: [Worst; 4] = Default::default();
+/// `samples(SAMPLES)` well-posed random scenes, each given to `see` emitting and then as
+/// drawn (decision 15; the emission comes from a side stream, so the scenes are the ones
+/// drawn without it).
+fn each_random_scene(rng: &mut Rng, mut see: impl FnMut(&Case)) {
     let mut seen = 0;
     while seen < samples(SAMPLES) {
         let case = rng.case();
         if case.is_well_posed() {
             seen += 1;
-            // As drawn, and emitting (decision 15: `apply` adds the point's own E).
-            for case in [rng.glowing(&case), case] {
-                let e = light_sums_error::<T>(&case);
-                for (w, e) in w.iter_mut().zip(e) {
-                    w.see(e, || format!("{case:?}"));
-                }
-            }
+            see(&rng.glowing(&case));
+            see(&case);
         }
     }
+}
+
+/// The light sums' worst errors on random scenes and on the hard-case catalogue:
+/// `[sums random, apply random, sums hard, apply hard]`.
+fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
+    let mut w: [Worst; 4] = Default::default();
+    each_random_scene(rng, |case| {
+        let e = light_sums_error::<T>(case);
+        for (w, e) in w.iter_mut().zip(e) {
+            w.see(e, || format!("{case:?}"));
+        }
+    });
     for (name, case) in support::hard_catalogue() {
         if case.fits::<T>() {
             let e = light_sums_error::<T>(&case);
@@ -406,21 +413,13 @@ fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
 /// shaded as drawn and again emitting.
 fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
     let mut w = [Worst::default(), Worst::default()];
-    let mut seen = 0;
-    while seen < samples(SAMPLES) {
-        let case = rng.case();
-        if case.is_well_posed() {
-            seen += 1;
-            // As drawn, and emitting (decision 15).
-            for case in [rng.glowing(&case), case] {
-                for (w, reference) in w.iter_mut().zip([false, true]) {
-                    w.see(evaluator_error::<T>(&case, reference), || {
-                        format!("{case:?}")
-                    });
-                }
-            }
+    each_random_scene(rng, |case| {
+        for (w, reference) in w.iter_mut().zip([false, true]) {
+            w.see(evaluator_error::<T>(case, reference), || {
+                format!("{case:?}")
+            });
         }
-    }
+    });
     w
 }
 

@@ -113,15 +113,13 @@ fields! {
     /// [`Material::new`](crate::Material::new)'s `shininess`, ν.
     MaterialShininess => "Material::shininess",
         "the material's shininess ν";
-    /// [`Material::with_emission`](crate::Material::with_emission)'s `emission`, `E`.
+    /// [`Material::with_emission`](crate::Material::with_emission)'s `emission`, `E` (and
+    /// [`Coefficients::new`](crate::Coefficients::new)'s).
     MaterialEmission => "Material::emission",
         "the material's emission E";
     /// `R_d + R_w` of one band: their sum bounds the reflected light, so it is limited too.
     MaterialReflectance => "Material::diffuse + Material::specular",
         "the material's R_d + R_w";
-    /// [`Coefficients::new`](crate::Coefficients::new)'s `emission`, `E`.
-    Emission => "Coefficients::emission",
-        "the emission E";
     /// An [`Attenuation`](crate::Attenuation)'s constant coefficient `c0`.
     AttenuationConstant => "Attenuation::constant",
         "the attenuation's constant coefficient c0";

@@ -26,65 +26,6 @@ pub(super) fn same_lengths(points: usize, normals: usize, out: usize) -> Result<
     }
 }
 
-/// One point through the kernel that `plan` names, giving `O`.
-#[inline(always)]
-fn run_one<
-    T: Real,
-    const N: usize,
-    P: Power<T>,
-    R: Normalizer<T>,
-    E: Selection,
-    O: Gather<T, N>,
->(
-    bound: &Bound<'_, T, N, P>,
-    plan: Plan,
-    point: Vec3<T>,
-    normal: Vec3<T>,
-    eye: Vec3<T>,
-) -> O {
-    E::run(
-        plan,
-        One::<'_, '_, T, N, P, R, O> {
-            bound,
-            point,
-            normal,
-            eye,
-            knob: PhantomData,
-        },
-    )
-}
-
-/// A buffer through the kernel that `plan` names, after the lengths' check.
-fn run_batch<
-    T: Real,
-    const N: usize,
-    P: Power<T>,
-    R: Normalizer<T>,
-    E: Selection,
-    O: Gather<T, N>,
->(
-    bound: &Bound<'_, T, N, P>,
-    plan: Plan,
-    points: &[Vec3<T>],
-    normals: &[Vec3<T>],
-    eye: Vec3<T>,
-    out: &mut [O],
-) -> Result<(), Error> {
-    same_lengths(points.len(), normals.len(), out.len())?;
-    E::run(
-        plan,
-        Batch::<'_, '_, T, N, P, R, O> {
-            bound,
-            points,
-            normals,
-            eye,
-            out,
-            knob: PhantomData,
-        },
-    );
-    Ok(())
-}
-
 /// What a kernel reads: the scene and material data it needs, settled once per binding.
 #[derive(Debug)]
 pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
@@ -138,11 +79,55 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             ..*self
         }
     }
+
+    /// One point through the kernel that `plan` names, giving `O`.
+    #[inline(always)]
+    fn run_one<R: Normalizer<T>, E: Selection, O: Gather<T, N>>(
+        &self,
+        plan: Plan,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: Vec3<T>,
+    ) -> O {
+        let call = One::<'_, '_, T, N, P, R, O> {
+            bound: self,
+            point,
+            normal,
+            eye,
+            knob: PhantomData,
+        };
+        E::run(plan, call)
+    }
+
+    /// A buffer through the kernel that `plan` names, after the lengths' check.
+    fn run_batch<R: Normalizer<T>, E: Selection, O: Gather<T, N>>(
+        &self,
+        plan: Plan,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: Vec3<T>,
+        out: &mut [O],
+    ) -> Result<(), Error> {
+        same_lengths(points.len(), normals.len(), out.len())?;
+        let call = Batch::<'_, '_, T, N, P, R, O> {
+            bound: self,
+            points,
+            normals,
+            eye,
+            out,
+            knob: PhantomData,
+        };
+        E::run(plan, call);
+        Ok(())
+    }
 }
 
-/// The binding's constant parts apart — the material's `E`, the ambient product `I_a·R_a`,
-/// and for the light sums the scene's `I_a` and the terms its light can make non-zero — from
-/// which [`Bound::ambient`] is summed for the terms a selection keeps. Kept beside the
+/// The binding's constant parts apart — the material's `E` and the ambient product `I_a·R_a`,
+/// from which [`Bound::ambient`] is summed for the terms a selection keeps — and what the
+/// light sums need: the scene's `I_a` and the terms its light can make non-zero. The sums'
+/// terms and kernel are settled per `light_sums` call (a few boolean operations beside the
+/// kernel): settled here instead, they cost the firmware's `scene.shade`, which binds per
+/// LED, 8–15 instructions on the Cortex-M4F (measured). Kept beside the
 /// `Bound`, not in it: one more spectrum in the struct the kernel reads cost `scene.shade`
 /// about 100 instructions per call on a Cortex-M4F (measured with the firmware), where the
 /// binding is redone per call.
@@ -156,10 +141,12 @@ struct Parts<T: Real, const N: usize> {
 
 impl<T: Real, const N: usize> Parts<T, N> {
     /// The constant the kernel adds for the terms `on` where the data `data` can make them
-    /// non-zero: `E + I_a·R_a` rounded once, or the one part present (exact), or 0.
+    /// non-zero: `E + I_a·R_a` rounded once, or the one part present (exact), or 0. The
+    /// product is exactly 0 where the data has no ambient term. Each part alone is taken
+    /// as it is rather than added to a zero (the same bits): the addition, when `on` is only
+    /// known at run time, costs `scene.shade` 6 instructions per call on the Cortex-M4F.
     #[inline(always)]
     fn constant(&self, data: Effects, on: Effects) -> Spectrum<T, N> {
-        // The product is exactly 0 where the data has no ambient term.
         let product = if on.ambient {
             self.product
         } else {
@@ -366,7 +353,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline]
     #[must_use]
     pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        run_one::<T, N, P, R, E, _>(&self.bound, self.plan, point, normal, eye)
+        self.bound.run_one::<R, E, _>(self.plan, point, normal, eye)
     }
 
     /// Shades a buffer: `out[i] = self.shade(points[i], normals[i], eye)` for every `i`, with
@@ -410,7 +397,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: Vec3<T>,
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
-        run_batch::<T, N, P, R, E, _>(&self.bound, self.plan, points, normals, eye, out)
+        self.bound
+            .run_batch::<R, E, _>(self.plan, points, normals, eye, out)
     }
 
     /// The light that reaches `point` ([`LightSums`]): `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`
@@ -438,7 +426,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[must_use]
     pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
         let sums = self.bound.for_sums(&self.parts);
-        run_one::<T, N, P, R, E, _>(&sums, E::plan(sums.data, sums.model), point, normal, eye)
+        sums.run_one::<R, E, _>(E::plan(sums.data, sums.model), point, normal, eye)
     }
 
     /// [`light_sums`](Self::light_sums) for a buffer, with exactly those bits, at the speed of
@@ -474,14 +462,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
         let sums = self.bound.for_sums(&self.parts);
-        run_batch::<T, N, P, R, E, _>(
-            &sums,
-            E::plan(sums.data, sums.model),
-            points,
-            normals,
-            eye,
-            out,
-        )
+        sums.run_batch::<R, E, _>(E::plan(sums.data, sums.model), points, normals, eye, out)
     }
 }
 

@@ -116,7 +116,7 @@ impl<T: Real, const N: usize> LightSums<T, N> {
 /// use phong::{Coefficients, Field, Rgb};
 /// assert!(Coefficients::new(Rgb::splat(0.0), Rgb::splat(0.1), Rgb::splat(0.5), Rgb::splat(0.5)).is_ok());
 /// let e = Coefficients::<f32, 3>::new(Rgb::splat(-1.0), Rgb::splat(0.1), Rgb::splat(0.5), Rgb::splat(0.5)).unwrap_err();
-/// assert_eq!(e.field(), Field::Emission);
+/// assert_eq!(e.field(), Field::MaterialEmission);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients<T, const N: usize> {
@@ -134,22 +134,20 @@ impl<T: Real, const N: usize> Coefficients<T, N> {
     /// Checked coefficients.
     ///
     /// # Errors
-    /// A value that [`Material::new`] would reject, naming the field ([`Field::Emission`] for
-    /// `emission`, the material's fields for the others) and the band.
+    /// A value that [`Material::new`] or [`Material::with_emission`] would reject, naming the
+    /// material's field and the band (the emission is checked first).
     pub fn new(
         emission: Spectrum<T, N>,
         ambient: Spectrum<T, N>,
         diffuse: Spectrum<T, N>,
         specular: Spectrum<T, N>,
     ) -> Result<Self, Error> {
-        let emission = check_spectrum(Field::Emission, emission)?;
+        let emission = check_spectrum(Field::MaterialEmission, emission)?;
         let m = Material::new(ambient, diffuse, specular, T::ONE)?;
-        Ok(Self::trusted(
+        Ok(Self {
             emission,
-            m.ambient(),
-            m.diffuse(),
-            m.specular(),
-        ))
+            ..Self::of(&m)
+        })
     }
 
     /// Coefficients as given, unchecked: the caller promises what [`new`](Self::new) checks.
