@@ -668,3 +668,89 @@ fn tolerance_holds_against_the_reference_f32() {
 fn tolerance_holds_against_the_reference_f64() {
     tolerance_reference::tolerance_holds::<f64>(false);
 }
+
+/// The shade fuzzer's case of 2026-12-22 (`docs/fuzzing.md`), f32: a light at ~10¹⁸ whose
+/// inverse-square factor `1/(c2·d²)` ≈ 6.5·10⁻⁴² is subnormal, so it carries an absolute error of
+/// up to half a subnormal spacing, which `I·R_d` ≈ 1.5·10³¹ then multiplies; and a NaN eye,
+/// which removes the specular term but leaves the diffuse one (decision 5). `eye` is the fuzzer's
+/// NaN eye or a finite one.
+fn underflowing_factor_case(eye: Vec3<f32>) -> phong::case::Case<f32, 3> {
+    let lights = vec![
+        Light::point(
+            Vec3::new(9.96938e17, 9.96938e17, 9.969_389_4e17),
+            Rgb::from([3.894_289e15, 1.463_751_3e13, 9.668_735e-35]),
+            phong::Attenuation::clamped(0.0, 0.0, 51_015.277).unwrap(),
+        )
+        .unwrap(),
+        Light::directional(
+            Vec3::new(0.577_302_75, 0.577_445_4, 0.577_302_75),
+            Rgb::from([8.863_832e12, 1.221_424e-38, 1e-44]),
+        )
+        .unwrap(),
+    ];
+    let material = Material::new(
+        Rgb::from([51_015.004, 51_015.277, 199.278_43]),
+        Rgb::from([51_015.277, 9.965_509_5e17, 9.96938e17]),
+        Rgb::from([51_015.363, 51_015.277, 51_015.277]),
+        51_015.277,
+    )
+    .unwrap()
+    .with_specular_model(phong::Specular::BlinnPhong);
+    let p = Vec3::splat(51_015.277_f32);
+    let ambient = Rgb::from([51_015.277, 3.655_124_8e-38, 2.374_469_7e-38]);
+    phong::case::Case::new(ambient, lights, material, p, p, eye).unwrap()
+}
+
+/// `Shader::tolerance` holds against the double-double reference on the fuzzer's case, with the
+/// default normaliser and with `FastInvSqrt`, for its NaN eye and for finite ones; and the
+/// repository's bound rule (decision 9) holds for `FastInvSqrt` there, the finding itself.
+#[test]
+fn a_subnormal_attenuation_factor_is_within_the_tolerance() {
+    use phong::{Exact, FastInvSqrt};
+    let eyes = [
+        Vec3::new(-2.645_178_1e38, f32::NAN, 2.305_842_9e18),
+        Vec3::new(0.0, 0.0, 1e6),
+        Vec3::new(9.96938e17, 9.96938e17, 9.969_389_4e17),
+    ];
+    for eye in eyes {
+        let case = underflowing_factor_case(eye);
+        let (exact, bound) =
+            support::reference::shade::<f32>(&tolerance_reference::descriptor(&case));
+        tolerance_reference::bound_matches(&case, &bound);
+        let scene = case.scene();
+        let shader = scene.shader(case.material());
+        let (p, n) = (case.point(), case.normal());
+        let within = |what: &str, out: Rgb<f32>, tol: Rgb<f32>| {
+            for i in 0..3 {
+                let diff = (f64::from(out[i]) - exact[i].to_f64()).abs();
+                assert!(
+                    diff <= f64::from(tol[i]),
+                    "{what}, eye {eye:?}: band {i} is {:e}, exact {:e}, tolerance {:e}",
+                    out[i],
+                    exact[i].to_f64(),
+                    tol[i]
+                );
+            }
+        };
+        within(
+            "ExactSqrt",
+            shader.shade(p, n, eye),
+            shader.tolerance(p, n, eye),
+        );
+        let fast = shader.power::<Exact>().normalizer::<FastInvSqrt>();
+        within(
+            "FastInvSqrt",
+            fast.shade(p, n, eye),
+            fast.tolerance(p, n, eye),
+        );
+        let slack = 8.0 * <FastInvSqrt as phong::Normalizer<f32>>::error();
+        support::check_bound(
+            "FastInvSqrt",
+            fast.shade(p, n, eye),
+            shader.bound(p),
+            case.lights(),
+            case.material(),
+            slack,
+        );
+    }
+}

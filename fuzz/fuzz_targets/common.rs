@@ -98,7 +98,7 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
     let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
     let full = scene.shade(&m, p, n, e);
     let bound = scene.shader(&m).bound(p);
-    check_bound("default", full, bound, scene.lights(), 0.0);
+    check_bound("default", full, bound, scene.lights(), &m, 0.0);
     assert_eq!(
         full,
         scene.shader(&m).effects::<phong::Full>().shade(p, n, e),
@@ -125,6 +125,7 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
         reduced,
         unattenuated,
         scene.lights(),
+        &m,
         0.0,
     );
     // Every power strategy with every normaliser (the one list), and every effect set.
@@ -137,14 +138,14 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
                 .shade(p, n, e);
             let what = concat!($pname, " with ", $rname);
             let slack = 8.0 * <$r as phong::Normalizer<T>>::error();
-            check_bound(what, out, bound, scene.lights(), slack);
+            check_bound(what, out, bound, scene.lights(), &m, slack);
         };
     }
     for_each_power_and_normalizer!(with_both);
     macro_rules! with_effects {
         ($e:ty, $name:expr) => {
             let s = scene.shader(&m).effects::<$e>();
-            check_bound($name, s.shade(p, n, e), s.bound(p), scene.lights(), 0.0);
+            check_bound($name, s.shade(p, n, e), s.bound(p), scene.lights(), &m, 0.0);
         };
     }
     for_each_effect_set!(with_effects);
@@ -293,7 +294,7 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .iter()
         .zip(&points)
     {
-        check_bound("batch", *o, s.bound(p), scene.lights(), 0.0);
+        check_bound("batch", *o, s.bound(p), scene.lights(), &m, 0.0);
     }
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {

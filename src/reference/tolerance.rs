@@ -304,6 +304,7 @@ struct Budget<const N: usize> {
     specular: [f64; N],
     switchable: [f64; N],
     amplified: [f64; N],
+    underflow: [f64; N],
 }
 
 impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
@@ -331,7 +332,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// Phong's own error bound for [`shade`](Self::shade)`(point, normal, eye)`, per band,
     /// absolute: the exact model on these very inputs is within it of phong's value.
     ///
-    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C`, every figure read from the
+    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C + U`, every figure read from the
     /// [`precision`](crate::precision) page (the figures the repository's reference test
     /// enforces against a double-double evaluation):
     ///
@@ -348,12 +349,21 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   times the `lambert` figure) the highlight may switch either way, and so may
     ///   Blinn–Phong's where `‖r̂ + v̂‖ < 0.1`: their whole specular term `f·I·R_w` is allowed;
     ///   for `0 < ν < 1` (`x^ν` is not Lipschitz at 0) `f·I·R_w·(ε·k·S)^ν`; plus `4 + 4L`
-    ///   spacings of subnormals `MIN_POSITIVE·ε` for `L` lights (one per operation of a band's
-    ///   sum, for results that underflow).
+    ///   spacings of subnormals `η = MIN_POSITIVE·ε` for `L` lights (one per operation of a
+    ///   band's sum, for results that underflow);
+    /// - `U = Σ_l (1 + f_l)·(1 + I_l·(R_d + R_w))·η`, underflow inside a light's term: the
+    ///   factor `f`, the power `S`, the products `f·λ`, `f·S` and `I·R` may each round to a
+    ///   subnormal, carrying up to `η/2` that the light's `I·R` (or, for `S` and `I·R`, its `f`)
+    ///   multiplies afterwards. Negligible (below `ε·MIN_POSITIVE/f` of the light's share of
+    ///   `B`) unless a factor is near `MIN_POSITIVE`: a light at 10¹⁸ with an inverse-square
+    ///   factor of 10⁻⁴¹ and `I·R_d` of 10³¹ in f32 (a fuzzer's case, now a test) has `U` as
+    ///   its whole tolerance.
     ///
-    /// For validated data and finite geometry; with non-finite geometry the bands are 0 or the
-    /// ambient part exactly, and the tolerance is the subnormal spacing only. Checked over 10⁵
-    /// cases of the crate's proptest strategies per scalar and strategy (the repository's
+    /// For validated data. Non-finite geometry leaves what [decision
+    /// 5](crate#decisions-where-the-lecture-is-silent) says (a non-finite eye removes the
+    /// specular term, a non-finite point every positional light and the specular term, a
+    /// non-finite normal every light's terms) and the tolerance covers the terms that are left. Checked over 10⁵ cases of the
+    /// crate's proptest strategies per scalar and strategy (the repository's
     /// `tests/tolerance.rs`), which also reports how tight it is.
     ///
     /// ```
@@ -455,11 +465,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         #[expect(clippy::cast_precision_loss, reason = "a light count, far below 2⁵³")]
         let lights = self.bound.lights.len() as f64;
         let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * lights);
-        let finite = point.is_finite() && normal.is_finite() && eye.is_finite();
-        let budget = self.budget(point, finite.then_some((normal, eye)));
-        if !finite {
-            return ([tiny; N], budget.bound);
-        }
+        let budget = self.budget(point, Some((normal, eye)));
         let nu = self.bound.shininess;
         let k = normaliser_factor::<T, R>();
         let h = highlight(P::HIGHLIGHT, nu.to_f64());
@@ -470,6 +476,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 + eps * k * h * budget.amplified[i]
                 + power * budget.specular[i]
                 + budget.switchable[i]
+                + budget.underflow[i]
                 + tiny
         });
         (tolerance, budget.bound)
@@ -487,6 +494,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             specular: [0.0; N],
             switchable: [0.0; N],
             amplified: [0.0; N],
+            underflow: [0.0; N],
         };
         let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
         let (n, v) = geometry.map_or((None, None), |(n, e)| {
@@ -494,6 +502,9 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         });
         let k = normaliser_factor::<T, R>();
         let col = column::<T>();
+        // The spacing of subnormals: where the factor, the power, `f·λ`, `f·S` or `I·R`
+        // underflows, each carries up to half of it, which `I·R` or `f` multiplies afterwards.
+        let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
         // Where rounding may switch a light's highlight: within this of grazing.
         let grazing = 2.0 * k * eps * figures::LAMBERT[col];
         // For 0 < ν < 1, a cosine error of ε·k·S becomes (ε·k·S)^ν.
@@ -548,6 +559,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 budget.specular[i] += il * rw[i] * f;
                 budget.switchable[i] += il * rw[i] * f * switch;
                 budget.amplified[i] += il * rw[i] * f * extra;
+                budget.underflow[i] += (1.0 + f) * (1.0 + il * (rd[i] + rw[i])) * eta;
             }
         }
         budget

@@ -280,7 +280,7 @@ pub fn check_bounds<T: Real, const N: usize>(
     point: Vec3<T>,
 ) {
     let bound = scene.shader(material).bound(point);
-    check_bound(what, out, bound, scene.lights(), 0.0);
+    check_bound(what, out, bound, scene.lights(), material, 0.0);
 }
 
 /// The one bound rule of the repository's tests and fuzz targets (the crate docs' decision 9):
@@ -290,6 +290,7 @@ pub fn check_bounds<T: Real, const N: usize>(
 ///
 /// ```text
 /// B·(1 + relative) + (BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT·L)·(ε·B + η·f_max)
+///   + Σ_l 2·(1 + f_max)·η·I_l·(R_d + R_w)
 /// ```
 ///
 /// for `L` lights: [`BOUND_ULPS_FIXED`] and [`BOUND_ULPS_PER_LIGHT`] are the rounding of the
@@ -300,6 +301,11 @@ pub fn check_bounds<T: Real, const N: usize>(
 /// intermediate can only be amplified afterwards, by an OpenGL factor `f > 1`; `relative` is
 /// the caller's extra relative slack, for an approximate normaliser whose lengths are off by
 /// its error `e` (8e covers a factor `1/(c2·d²)`'s 2e, a fuzzer finding, and the directions).
+/// The sum over the lights is for an attenuation factor, a power or a product `f·λ`, `f·S`
+/// that underflows (a fuzzer finding: a light at 10¹⁸ whose factor `1/(c2·d²)` is subnormal):
+/// each carries up to `η/2`, which the light's `I·R` multiplies afterwards (and the power's
+/// also `f`); `B`'s own factor is rounded once more, and another normaliser's distance may round
+/// it the other way, so twice the `(1 + f)·η·I·R` of `Shader::tolerance`.
 ///
 /// # Panics
 /// Where `out` breaks the rule: the message names `what`, the band and both values.
@@ -308,6 +314,7 @@ pub fn check_bound<T: Real, const N: usize>(
     out: Spectrum<T, N>,
     bound: Spectrum<T, N>,
     lights: &[Light<T, N>],
+    material: &Material<T, N>,
     relative: f64,
 ) {
     let ulps = BOUND_ULPS_FIXED + BOUND_ULPS_PER_LIGHT * lights.len() as f64;
@@ -315,11 +322,19 @@ pub fn check_bound<T: Real, const N: usize>(
         .iter()
         .map(|l| l.max_factor().to_f64())
         .fold(1.0, f64::max);
+    let (rd, rw) = (material.diffuse(), material.specular());
     for (i, (&o, &b)) in out.bands().iter().zip(bound.bands()).enumerate() {
         let (o, b) = (o.to_f64(), b.to_f64());
         assert!(o.is_finite(), "{what}: band {i} is {o}");
         assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
-        let tol = relative * b + ulps * (eps::<T>() * b + eta::<T>() * f_max);
+        let underflow: f64 = lights
+            .iter()
+            .map(|l| {
+                let r = rd[i].to_f64() + rw[i].to_f64();
+                2.0 * (1.0 + f_max) * eta::<T>() * l.intensity()[i].to_f64() * r
+            })
+            .sum();
+        let tol = relative * b + ulps * (eps::<T>() * b + eta::<T>() * f_max) + underflow;
         assert!(
             o <= b + tol,
             "{what}: band {i} = {o:e} exceeds the bound {b:e}"

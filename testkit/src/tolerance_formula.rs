@@ -93,6 +93,8 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     let e = used(c.material.emission(), on.emission);
     let mut bound: [f64; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    let mut underflow = [0.0; 3];
+    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
     let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
     // Within this of grazing the highlight may switch; for 0 < ν < 1 a cosine error of ε·k·S
@@ -146,14 +148,12 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             specular[i] += f * il[i] * rw[i];
             switchable[i] += f * il[i] * rw[i] * switch;
             amplified[i] += f * il[i] * rw[i] * extra;
+            // (1 + f)·(1 + I·(R_d + R_w)) spacings of subnormals per light.
+            underflow[i] += (1.0 + f) * (1.0 + il[i] * (rd[i] + rw[i])) * eta;
         }
     }
     // The spacing of subnormals, 4 + 4L times.
-    let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64() * (4.0 + 4.0 * c.lights.len() as f64);
-    let finite = c.point.is_finite() && c.normal.is_finite() && c.eye.is_finite();
-    if !finite {
-        return [[tiny; 3], bound];
-    }
+    let tiny = eta * (4.0 + 4.0 * c.lights.len() as f64);
     let h = highlight_figure(P::HIGHLIGHT, nu);
     let geometry = eps * k * (s + h);
     let power = P::error(c.material.shininess());
@@ -162,6 +162,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             + eps * k * h * amplified[i]
             + power * specular[i]
             + switchable[i]
+            + underflow[i]
             + tiny
     });
     [tolerance, bound]
@@ -250,7 +251,8 @@ fn at_cosine(cos: f64) -> [f64; 3] {
 /// against the grazing limit and one exactly at it, a short half vector under either model
 /// and one exactly at its limit, ν in `(0, 1)` in front
 /// and behind, ν beyond the last tabulated row, a light at the point, a dark scene (the
-/// tolerance is the subnormal spacing alone), and non-finite geometry.
+/// tolerance is the subnormal spacings alone), and non-finite geometry (the terms it leaves,
+/// decision 5).
 fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
     let v = |a: [f64; 3]| Vec3::new(T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2]));
     let rgb = |a: f64, b: f64, c: f64| Rgb::from([a, b, c].map(T::from_f64));

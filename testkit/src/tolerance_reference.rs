@@ -99,14 +99,26 @@ pub fn measure<T: Real, P: Power<T>, R: Normalizer<T>>(
 /// `Shader::bound` against the reference's `B`: the crate forms each light's distance in `T`
 /// (1.5 ε, the table's `Vec3::length`; a factor ∝ 1/d² doubles that to 3 ε), its attenuation
 /// factor in `T` (1.5 ε) and the rest in f64, and rounds `B` to `T` (½ ε): 5 ε, so 6 ε of `T`
-/// relative, plus the subnormal spacing for factors that underflow.
+/// relative, plus the subnormal spacing for factors that underflow: four per light, and a
+/// factor rounded to a subnormal carries up to half of it, which the light's `I·(R_d + R_w)`
+/// multiplies (a fuzzer finding: a light at 10¹⁸ with a factor near 10⁻⁴¹ and `I·R_d` near
+/// 10³¹).
 pub fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
     let b = case.scene().shader(case.material()).bound(case.point());
-    let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64() * case.lights().len() as f64 * 4.0;
+    let eta = crate::eta::<T>();
+    let m = case.material();
     for i in 0..3 {
+        let underflow: f64 = case
+            .lights()
+            .iter()
+            .map(|l| {
+                let r = m.diffuse()[i].to_f64() + m.specular()[i].to_f64();
+                eta * (4.0 + l.intensity()[i].to_f64() * r)
+            })
+            .sum();
         let (got, want) = (b[i].to_f64(), exact[i].to_f64());
         assert!(
-            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * want + eta,
+            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * want + underflow,
             "band {i}: Shader::bound {got:e}, reference {want:e} in {case:?}"
         );
     }
