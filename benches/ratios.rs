@@ -313,6 +313,44 @@ fn group_f64(w: &Workload) {
     report("f64, box, 1 light", &mut passes, &PEERS);
 }
 
+/// What a cone costs (decision 16): the same scene without cones, with OpenGL's cones and
+/// with glTF's smooth ones, each light's cone aimed at the box's centre (OpenGL: cutoff 30°,
+/// exponent 8; smooth: inner 15°, outer 30°, so that some points lie outside, some on the
+/// edge, some inside), against phong's own passes without cones in the same process.
+fn spot_group(name: &str, w: &Workload, count: usize) {
+    let s = setup(count, w.nu);
+    let aimed = |make: &dyn Fn(Vec3<f32>) -> phong::Cone<f32>| -> Vec<Light<f32, 3>> {
+        s.lights
+            .iter()
+            .map(|l| match *l.source() {
+                phong::Source::Point { position, .. } => l.with_cone(make(-position)),
+                _ => *l,
+            })
+            .collect()
+    };
+    let gl = aimed(&|axis| phong::Cone::gl(axis, 8.0, 30.0).unwrap());
+    let smooth =
+        aimed(&|axis| phong::Cone::smooth(axis, 15f32.to_radians(), 30f32.to_radians()).unwrap());
+    let ia = Spectrum::from(IA);
+    let scenes = [
+        ("no cone: ", Scene::new(ia, &s.lights).unwrap()),
+        ("gl cone: ", Scene::new(ia, &gl).unwrap()),
+        ("smooth cone: ", Scene::new(ia, &smooth).unwrap()),
+    ];
+    let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
+    let mut passes = Vec::new();
+    for (prefix, scene) in &scenes {
+        let shader = scene.shader(&s.material);
+        passes.extend(shader_passes(prefix, shader, pts.clone(), nrm.clone(), eye));
+    }
+    let against = [
+        "no cone: shade, per call",
+        "no cone: shade, loop",
+        "no cone: shade_batch",
+    ];
+    report(name, &mut passes, &against);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -338,5 +376,10 @@ fn main() {
     }
     if wanted("f64, box, 1 light") {
         group_f64(&boxed);
+    }
+    for (name, count) in [("spot, box, 1 light", 1), ("spot, box, 4 lights", 4)] {
+        if wanted(name) {
+            spot_group(name, &boxed, count);
+        }
     }
 }

@@ -152,6 +152,23 @@
 //!     it), so that a set written before emission existed keeps its meaning. The light sums
 //!     do not contain it: [`LightSums::apply`] adds a point's own `E`
 //!     ([`Coefficients::of`] takes the material's).
+//! 16. **Spot lights** ([`Light::with_cone`], [`Cone`]): a light may have a cone, which the
+//!     lecture does not have. Its spot factor ([`spot`]) for `c = −r̂_l·â` (`â` the cone's
+//!     unit axis, from the light into the scene) multiplies the attenuation factor, so that
+//!     `f_l(P) = att(d_l)·spot(c)` everywhere `f_l` appears, including the bound `B`; a
+//!     compile-time set without attenuation ([`DiffuseSpecular`], …) takes `f_l = 1` and so
+//!     ignores cones too. OpenGL's cone (GL 2.1 §2.14.1): `spot = c^e` where `c ≥ cos(cutoff)`,
+//!     else 0 — the test is `≥` against `cos(cutoff)` rounded to `T` once at construction,
+//!     `c⁰ = 1` even for `c = 0` (GL §2.1.1), exponent in `[0, 128]`, cutoff in `[0, 90]` or
+//!     180; cutoff 180 is "no cone" (factor 1 whatever the exponent) and a light built with it
+//!     has none; as in GL, a directional light may have a cone too, whose factor is then the
+//!     same at every point. glTF's smooth cone (`KHR_lights_punctual`): `spot = t²`,
+//!     `t = clamp((c − cos(outer))·scale, 0, 1)`, `scale = 1/max(0.001, cos(inner) − cos(outer))`
+//!     (glTF's `c·scale + offset` with `offset = −cos(outer)·scale`, in the form that does not
+//!     cancel at the edge), `scale` and `cos(outer)` rounded to `T` once;
+//!     `0 ≤ inner < outer ≤ π/2` (π/2 rounded up to [`MAX_OUTER_ANGLE`]).
+//!     A scene whose lights have no cone computes nothing for cones (one branch per light).
+//!     The fixed-point path refuses spot lights ([`Problem::Unsupported`]).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -314,6 +331,9 @@ pub use math::spectrum::{Mono, Rgb, Rgbw, Spectrum};
 pub use math::vec3::{Vec3, Vec3d, Vec3f};
 pub use model::ambient::ambient;
 pub use model::attenuation::{Attenuation, Falloff, attenuation};
+pub use model::cone::{
+    Cone, ConeShape, MAX_OUTER_ANGLE, MAX_SPOT_EXPONENT, SMOOTH_EDGE_FLOOR, spot,
+};
 pub use model::effects::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full, Terms,
 };

@@ -9,7 +9,7 @@ use phong_testkit as support;
 
 use glam::Vec3 as G;
 use phong::case::{Case, Region};
-use phong::{Falloff, Source, Spectrum, Specular, Vec3, strategy};
+use phong::{ConeShape, Falloff, Source, Spectrum, Specular, Vec3, strategy};
 use proptest::prelude::*;
 use proptest::test_runner::{TestCaseError, TestError, TestRunner};
 
@@ -60,6 +60,26 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
             }
             _ => unimplemented!("a light kind this code does not know"),
         };
+        // A spot light's cone (the crate docs' decision 16), as GL and glTF write it.
+        let f = f * light.cone().map_or(1.0, |cone| {
+            let c = -r.dot(g(cone.axis()));
+            match *cone.shape() {
+                ConeShape::Gl {
+                    exponent,
+                    cos_cutoff,
+                    ..
+                } if c >= cos_cutoff => c.clamp(0.0, 1.0).powf(exponent),
+                ConeShape::Gl { .. } => 0.0,
+                // glTF's sample code: `offset = −cos(outer)·scale`, `c·scale + offset`.
+                ConeShape::Smooth {
+                    scale, cos_outer, ..
+                } => {
+                    let t = (c * scale - cos_outer * scale).clamp(0.0, 1.0);
+                    t * t
+                }
+                _ => unimplemented!("a cone this code does not know"),
+            }
+        });
         let ndr = n.dot(r);
         if ndr <= 0.0 && flaw != Flaw::BackFaceSpecular {
             continue;
@@ -93,14 +113,32 @@ fn peer_error(case: &Case<f32, 3>) -> f64 {
         e += (64.0 * eps).powf(nu) / eps;
     }
     let n = g(case.normal()).normalize_or_zero();
-    let grazing = case.lights().iter().any(|l| {
+    let mut grazing = false;
+    for l in case.lights() {
         let r = match *l.source() {
             Source::Directional { towards_light } => g(towards_light),
             Source::Point { position, .. } => (g(position) - g(case.point())).normalize_or_zero(),
             _ => unimplemented!("a light kind this code does not know"),
         };
-        n.dot(r).abs() < 1e-5
-    });
+        grazing |= n.dot(r).abs() < 1e-5;
+        // A cone: a cosine error of 64 ε becomes e·64 ε in `c^e` and 2·scale·64 ε in the smooth
+        // `t²`; within 10⁻⁵ of OpenGL's cutoff the light may switch.
+        if let Some(cone) = l.cone() {
+            let c = -r.dot(g(cone.axis()));
+            match *cone.shape() {
+                ConeShape::Gl {
+                    exponent,
+                    cos_cutoff,
+                    ..
+                } => {
+                    grazing |= (c - cos_cutoff).abs() < 1e-5;
+                    e += 64.0 * f64::from(exponent);
+                }
+                ConeShape::Smooth { scale, .. } => e += 128.0 * f64::from(scale),
+                _ => unimplemented!("a cone this code does not know"),
+            }
+        }
+    }
     if grazing { 1.0 / eps } else { e }
 }
 
@@ -232,6 +270,20 @@ fn numbers(text: &str) -> Vec<f32> {
         .collect()
 }
 
+/// `light` with the cone a report's light line `line` ends with, from its numbers `x` after
+/// the light's own.
+fn coned(line: &str, x: &[f32], light: phong::Light<f32, 3>) -> phong::Light<f32, 3> {
+    use phong::Cone;
+    let axis = || Vec3::new(x[0], x[1], x[2]);
+    if line.contains("Cone::gl(") {
+        light.with_cone(Cone::gl(axis(), x[3], x[4]).unwrap())
+    } else if line.contains("Cone::smooth(") {
+        light.with_cone(Cone::smooth(axis(), x[3], x[4]).unwrap())
+    } else {
+        light
+    }
+}
+
 /// The case of a `Mismatch` report, read back from its code lines as a user pasting it
 /// would: the same constructors with the same numbers.
 fn from_message(message: &str) -> Case<f32, 3> {
@@ -252,7 +304,11 @@ fn from_message(message: &str) -> Case<f32, 3> {
             let stored = Source::Directional {
                 towards_light: v(&x[0..3]),
             };
-            lights.push(Light::from_source(stored, s(&x[3..6])).unwrap());
+            lights.push(coned(
+                l,
+                &x[6..],
+                Light::from_source(stored, s(&x[3..6])).unwrap(),
+            ));
         } else if l.starts_with("Light::point(") {
             let a = if l.contains("Attenuation::NONE") {
                 Attenuation::NONE
@@ -261,7 +317,16 @@ fn from_message(message: &str) -> Case<f32, 3> {
             } else {
                 Attenuation::clamped(x[6], x[7], x[8]).unwrap()
             };
-            lights.push(Light::point(v(&x[0..3]), s(&x[3..6]), a).unwrap());
+            let rest = if l.contains("Attenuation::NONE") {
+                6
+            } else {
+                9
+            };
+            lights.push(coned(
+                l,
+                &x[rest..],
+                Light::point(v(&x[0..3]), s(&x[3..6]), a).unwrap(),
+            ));
         }
     }
     let m = line("let material");

@@ -795,6 +795,7 @@ fn fuzzer_finding_subnormal_intermediate() {
                 opengl: false,
             },
             intensity: [8.688_050_5e-44, 9.803_429e-19, 1.479_771_2e-42],
+            cone: None,
         }],
         material: MaterialSpec {
             ambient: [0.0, 2.833_986e-41, 2.0],
@@ -845,6 +846,7 @@ fn fuzzer_finding_underflowing_oracle() {
                 opengl: true,
             },
             intensity: [5e-324, 0.0, 6.4758e-319],
+            cone: None,
         }],
         material: MaterialSpec {
             ambient: [1.6443e-319, 9.740_130_440_193_877e-309, 0.0],

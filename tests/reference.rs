@@ -98,6 +98,7 @@ fn reference_model_closed_forms() {
         LightSpec {
             source: SourceSpec::Directional { towards: at_4_5 },
             intensity: [1.0; 3],
+            cone: None,
         },
         z,
     ));
@@ -114,6 +115,7 @@ fn reference_model_closed_forms() {
             opengl: false,
         },
         intensity: [1.0; 3],
+        cone: None,
     };
     let (out, bound) = reference::shade::<f64>(&lambert_only(lamp.clone(), z));
     dd_close("attenuation 1/7", out[1], Dd::ONE / Dd::from(7.0));
@@ -304,6 +306,58 @@ fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
     w
 }
 
+/// `Cone::factor` on a given cosine against its formula in dd on the stored parameters,
+/// absolute (the factor is at most 1): OpenGL's cone with `e` in `[0, 128]` and the cosine in
+/// `[cos(cutoff), 1]` (inside, where the power is taken), or glTF's smooth one with the
+/// cosine anywhere in `[cos(outer) − 0.01, 1]` (its edge and beyond).
+fn measure_spot<T: Real>(rng: &mut Rng, smooth: bool) -> Worst {
+    let mut w = Worst::default();
+    for _ in 0..samples(SAMPLES) {
+        let axis = v::<T>(rng.unit_vec());
+        let (cone, want_of): (phong::Cone<T>, Box<dyn Fn(Dd) -> Dd>) = if smooth {
+            let outer = rng.range(1e-3, core::f64::consts::FRAC_PI_2);
+            let inner = outer * rng.unit();
+            let Ok(cone) = phong::Cone::smooth(axis, T::from_f64(inner), T::from_f64(outer)) else {
+                continue;
+            };
+            let phong::ConeShape::Smooth {
+                scale, cos_outer, ..
+            } = *cone.shape()
+            else {
+                unreachable!()
+            };
+            let (scale, co) = (Dd::from(scale.to_f64()), Dd::from(cos_outer.to_f64()));
+            (
+                cone,
+                Box::new(move |c: Dd| {
+                    let t = ((c - co) * scale).clamp01();
+                    t * t
+                }),
+            )
+        } else {
+            let e = rng.range(0.0, 128.0);
+            let cutoff = rng.range(0.0, 90.0);
+            let cone = phong::Cone::gl(axis, T::from_f64(e), T::from_f64(cutoff)).unwrap();
+            let phong::ConeShape::Gl { exponent, .. } = *cone.shape() else {
+                unreachable!()
+            };
+            let e = Dd::from(exponent.to_f64());
+            (cone, Box::new(move |c: Dd| reference::power(c, e)))
+        };
+        let low = match *cone.shape() {
+            phong::ConeShape::Gl { cos_cutoff, .. } => cos_cutoff.to_f64(),
+            phong::ConeShape::Smooth { cos_outer, .. } => cos_outer.to_f64() - 0.01,
+            _ => unreachable!(),
+        };
+        let c = T::from_f64(rng.range(low, 1.0)).max(T::from_f64(low).min(T::ONE));
+        let want = want_of(Dd::from(c.to_f64()));
+        w.see(err_eps::<T>(cone.factor(c).to_f64(), want, 1.0), || {
+            format!("{cone:?} c={c}")
+        });
+    }
+    w
+}
+
 fn measure_ambient<T: Real>(rng: &mut Rng) -> Worst {
     let mut w = Worst::default();
     for _ in 0..samples(SAMPLES) {
@@ -489,6 +543,18 @@ fn table<T: Real>(column: usize, name: &str) {
         &measure_attenuation::<T>(&mut rng, true),
     );
     enforce("`ambient`", column, name, &measure_ambient::<T>(&mut rng));
+    enforce(
+        "`spot`, OpenGL",
+        column,
+        name,
+        &measure_spot::<T>(&mut rng, false),
+    );
+    enforce(
+        "`spot`, smooth",
+        column,
+        name,
+        &measure_spot::<T>(&mut rng, true),
+    );
     let [default, reference] = measure_evaluator::<T>(&mut rng);
     enforce("`Scene::shade`, random scenes", column, name, &default);
     enforce(

@@ -91,6 +91,112 @@ fn the_documented_forms_read() {
     );
 }
 
+/// A spot light's cone is one more key of its light, written only where there is one; each
+/// kind reads back as its constructor builds it, and every invalid cone is the constructor's
+/// sentence at its key path.
+#[test]
+fn cones_read_write_and_refuse_by_name() {
+    use phong::Cone;
+    let gl = Cone::gl(Vec3::new(0.0_f32, -1.0, -1.0), 20.0, 30.0).unwrap();
+    let smooth = Cone::smooth(Vec3::new(0.3_f64, 0.0, -1.0), 0.2, 0.7).unwrap();
+    round_trip(gl);
+    round_trip(smooth);
+    // π/2 in f32 lies above π/2; it is accepted (MAX_OUTER_ANGLE) and reads back.
+    round_trip(Cone::smooth(-Vec3::Z, 0.0_f32, core::f32::consts::FRAC_PI_2).unwrap());
+    round_trip(Cone::smooth(-Vec3::Z, 0.0_f64, core::f64::consts::FRAC_PI_2).unwrap());
+    let lamp = Light::point(Vec3::Z, Rgb::ONE, Attenuation::NONE).unwrap();
+    round_trip(lamp.with_cone(gl));
+    round_trip(
+        Light::directional(Vec3::Z, Rgb::splat(0.5_f64))
+            .unwrap()
+            .with_cone(smooth),
+    );
+    let text = serde_json::to_string(&lamp).unwrap();
+    assert!(!text.contains("cone"), "no cone, no key: {text}");
+    let l: Light<f64, 3> = serde_json::from_str(
+        r#"{"point": {"position": [0, 0, 2], "intensity": [1, 1, 1],
+                      "cone": {"gl": {"direction": [0, 0, -3], "exponent": 2, "cutoff": 45}}}}"#,
+    )
+    .unwrap();
+    let want = Light::point(Vec3::new(0.0, 0.0, 2.0), Rgb::ONE, Attenuation::NONE)
+        .unwrap()
+        .with_cone(Cone::gl(-Vec3::Z, 2.0, 45.0).unwrap());
+    assert_eq!(l, want);
+    let c: Cone<f32> =
+        serde_json::from_str(r#"{"smooth": {"direction": [0, 0, -1], "inner": 0, "outer": 0.5}}"#)
+            .unwrap();
+    assert_eq!(c, Cone::smooth(-Vec3::Z, 0.0, 0.5).unwrap());
+    // Cutoff 180 is OpenGL's "no cone": the light reads back as a point light.
+    let open: Light<f32, 3> = serde_json::from_str(
+        r#"{"point": {"position": [0, 0, 1], "intensity": [1, 1, 1],
+                      "cone": {"gl": {"direction": [0, 0, -1], "exponent": 5, "cutoff": 180}}}}"#,
+    )
+    .unwrap();
+    assert_eq!(open.cone(), None);
+    let starts = |e: String, want: &str| assert!(e.starts_with(want), "{e}\nwanted: {want}");
+    let cone = |body: &str| {
+        format!(r#"{{"point": {{"position": [0, 0, 1], "intensity": [1, 1, 1], "cone": {body}}}}}"#)
+    };
+    let gl_cone = |e: &str, cutoff: &str| {
+        cone(&format!(
+            r#"{{"gl": {{"direction": [0, 0, -1], "exponent": {e}, "cutoff": {cutoff}}}}}"#
+        ))
+    };
+    for (e, cutoff, want) in [
+        (
+            "1",
+            "120",
+            "the spot cutoff (GL_SPOT_CUTOFF) is 120, but it must be in [0, 90] or exactly 180",
+        ),
+        // As written, not as rounded to f32 (which would be 90).
+        (
+            "1",
+            "90.000001",
+            "the spot cutoff (GL_SPOT_CUTOFF) is 90.000001, but it must be in [0, 90] or exactly 180",
+        ),
+        (
+            "1",
+            "\"NaN\"",
+            "the spot cutoff (GL_SPOT_CUTOFF) is NaN, but it must be finite",
+        ),
+        (
+            "200",
+            "30",
+            "the spot exponent (GL_SPOT_EXPONENT) is 200, but it must be at most 128",
+        ),
+        (
+            "1e300",
+            "30",
+            "the spot exponent (GL_SPOT_EXPONENT) is 1e300, but it must be at most 128",
+        ),
+        (
+            "-1",
+            "30",
+            "the spot exponent (GL_SPOT_EXPONENT) is -1, but it must not be negative",
+        ),
+    ] {
+        starts(error::<Light<f32, 3>>(&gl_cone(e, cutoff)), want);
+    }
+    let e = error::<Light<f32, 3>>(&cone(
+        r#"{"smooth": {"direction": [0, 0, 0], "inner": 0, "outer": 0.5}}"#,
+    ));
+    assert!(e.contains("non-zero length"), "{e}");
+    let e = error::<Light<f32, 3>>(&cone(
+        r#"{"smooth": {"direction": [0, 0, -1], "inner": 0.5, "outer": 0.5}}"#,
+    ));
+    assert!(e.contains("inner cone angle"), "{e}");
+    let e = error::<Light<f32, 3>>(&cone(r#"{"cookie": {}}"#));
+    assert!(
+        e.starts_with("point.cone: unknown field `cookie`, expected `gl` or `smooth`"),
+        "{e}"
+    );
+    let e = error::<Light<f32, 3>>(&cone(r#"{"gl": {"direction": [0, 0, -1], "exponent": 1}}"#));
+    assert!(
+        e.starts_with("point.cone.gl: missing field `cutoff`"),
+        "{e}"
+    );
+}
+
 /// The error's text for `json` as a `T`.
 fn error<T: DeserializeOwned + core::fmt::Debug>(json: &str) -> String {
     serde_json::from_str::<T>(json).unwrap_err().to_string()

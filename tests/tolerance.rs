@@ -180,20 +180,22 @@ struct Sample {
     values: Vec<f64>,
 }
 
-/// A mean within 2 % of its range's width: every checked statistic has at least 4000
-/// samples, whose mean has a standard error of at most 0.29·w/√4000 = 0.0046·w for a uniform
+/// A mean within 2 % of its range's width: every checked statistic has at least 3500
+/// samples, whose mean has a standard error of at most 0.29·w/√3500 = 0.0049·w for a uniform
 /// draw of width w, so 2 % is over four of them (the draws are seeded: the figures are the
 /// same on every run). Moving an end of a documented range by a tenth of its width moves the
 /// mean by 5 %.
 const MEAN_TOLERANCE: f64 = 0.02;
 
 /// A share within 3 % of the quarter a uniform draw puts in its range's first quarter: with
-/// at least 4000 samples the share's standard deviation is at most √(¼·¾/4000) = 0.68 %, so
+/// at least 3500 samples the share's standard deviation is at most √(¼·¾/3500) = 0.73 %, so
 /// 3 % is over four of them.
 const QUARTILE_TOLERANCE: f64 = 0.03;
 
-/// Samples a statistic needs (see [`MEAN_TOLERANCE`]).
-const MIN_SAMPLES: usize = 4_000;
+/// Samples a statistic needs (see [`MEAN_TOLERANCE`]). The rarest statistic, ν in `(0, 1)`,
+/// has 4 % of the draws (5 % of the 80 % outside the highlight region): 4000 expected of 10⁵,
+/// with a standard deviation of 62, so 3500 is eight of them below.
+const MIN_SAMPLES: usize = 3_500;
 
 impl Sample {
     fn add(&mut self, x: f64) {

@@ -51,7 +51,9 @@ impl Bytes<'_> {
     }
 }
 
-/// Every constructor, fed decoded values: each returns `Ok` or `Err` and never panics.
+/// Every constructor, fed decoded values: each returns `Ok` or `Err` and never panics. The
+/// kind byte's bits 0–1 choose the light, bit 2 gives it a cone (decision 16: OpenGL's where
+/// bit 3 is clear, glTF's smooth one where it is set; an invalid cone leaves none).
 pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
     let count = b.byte() % 5;
     (0..count)
@@ -59,13 +61,26 @@ pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
             let kind = b.byte();
             let (p, i) = (b.vec::<T>(), b.spectrum::<T>());
             let (c0, c1, c2) = (b.real::<T>(), b.real::<T>(), b.real::<T>());
-            let attenuation = match kind % 4 {
-                0 => Ok(Attenuation::NONE),
-                1 => Attenuation::clamped(c0, c1, c2),
-                2 => Attenuation::opengl(c0, c1, c2),
-                _ => return Light::directional(p, i).ok(),
+            let light = if kind % 4 == 3 {
+                Light::directional(p, i).ok()?
+            } else {
+                let attenuation = match kind % 4 {
+                    0 => Ok(Attenuation::NONE),
+                    1 => Attenuation::clamped(c0, c1, c2),
+                    _ => Attenuation::opengl(c0, c1, c2),
+                };
+                Light::point(p, i, attenuation.ok()?).ok()?
             };
-            Light::point(p, i, attenuation.ok()?).ok()
+            if kind & 4 == 0 {
+                return Some(light);
+            }
+            let (axis, x, y) = (b.vec::<T>(), b.real::<T>(), b.real::<T>());
+            let cone = if kind & 8 == 0 {
+                phong::Cone::gl(axis, x, y)
+            } else {
+                phong::Cone::smooth(axis, x, y)
+            };
+            Some(cone.map_or(light, |c| light.with_cone(c)))
         })
         .collect()
 }

@@ -27,6 +27,8 @@ const SEEDS: &[&str] = &[
     include_str!("../seeds/json/directional.json"),
     include_str!("../seeds/json/attenuation.json"),
     include_str!("../seeds/json/bands.json"),
+    include_str!("../seeds/json/spot.json"),
+    include_str!("../seeds/json/cone.json"),
 ];
 
 const WORDS: &[&str] = &[
@@ -44,6 +46,18 @@ const WORDS: &[&str] = &[
     "\"towards_light\": ",
     "\"intensity\": ",
     "\"attenuation\": ",
+    "\"cone\": ",
+    "\"gl\": ",
+    "\"smooth\": ",
+    "\"direction\": ",
+    "\"exponent\": ",
+    "\"cutoff\": ",
+    "\"inner\": ",
+    "\"outer\": ",
+    "90",
+    "180",
+    "128",
+    "1.5707963267948966",
     "\"NaN\"",
     "\"inf\"",
     "null",
@@ -161,8 +175,12 @@ fn v32<T: Real>(v: Vec3<T>) -> Vec3<f32> {
 impl<T: Real> Checked for Light<T, 3> {
     type F32 = Light<f32, 3>;
     fn again(&self) -> Self {
-        Light::from_source(*self.source(), self.intensity())
-            .expect("an accepted light passes again")
+        let light = Light::from_source(*self.source(), self.intensity())
+            .expect("an accepted light passes again");
+        match self.cone() {
+            Some(cone) => light.with_cone(cone.again()),
+            None => light,
+        }
     }
     fn narrowed(&self) -> Option<Light<f32, 3>> {
         let i = Spectrum(self.intensity().0.map(|x| x.to_f64() as f32));
@@ -180,10 +198,30 @@ impl<T: Real> Checked for Light<T, 3> {
     }
 }
 
+impl<T: Real> Checked for phong::Cone<T> {
+    type F32 = phong::Cone<f32>;
+    fn again(&self) -> Self {
+        let axis = self.axis();
+        match *self.shape() {
+            phong::ConeShape::Gl {
+                exponent, cutoff, ..
+            } => phong::Cone::gl(axis, exponent, cutoff),
+            phong::ConeShape::Smooth { inner, outer, .. } => phong::Cone::smooth(axis, inner, outer),
+            _ => unreachable!("a cone kind this target does not know"),
+        }
+        .expect("an accepted cone passes again")
+    }
+    // f64 normalised its axis in f64, f32 normalises the f32 input: compared only by refusal.
+    fn narrowed(&self) -> Option<phong::Cone<f32>> {
+        None
+    }
+}
+
 /// What f32 refuses of f64's accepted values only because f32 cannot hold them (decision 11):
 /// a value above f32's limit, a coordinate that rounds to ±∞, a direction or `c0` that rounds
-/// to 0.
+/// to 0, a smooth cone whose two angles round to one.
 const F32_ONLY: &[&str] = &[
+    "(0 ≤ inner < outer ≤ π/2)",
     "but it must be at most 4.611686e18",
     "but it rounds to ±∞ in the scalar type",
     "but a direction needs a non-zero length",
@@ -229,8 +267,10 @@ where
 fn check(text: &str) {
     agree::<Material<f32, 3>, Material<f64, 3>>(text, true);
     agree::<Attenuation<f32>, Attenuation<f64>>(text, true);
-    let directional = text.contains("directional");
-    agree::<Light<f32, 3>, Light<f64, 3>>(text, !directional);
+    // Directions that f64 normalises in f64 compare only by refusal.
+    let normalised = text.contains("directional") || text.contains("cone");
+    agree::<Light<f32, 3>, Light<f64, 3>>(text, !normalised);
+    agree::<phong::Cone<f32>, phong::Cone<f64>>(text, false);
     let _ = read::<Vec3<f32>>(text);
     let _ = read::<Vec3<f64>>(text);
     let _ = read::<Spectrum<f32, 4>>(text);

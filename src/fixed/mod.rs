@@ -351,7 +351,9 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// ([`Problem::NotInteger`]) or above [`SHININESS_LIMIT`]; an attenuation coefficient
     /// whose `c_i·max(f_l)` reaches 256 ([`Field::AttenuationLinear`] and its siblings); a
     /// band whose most reflected light exceeds [`LIGHT_LIMIT`] ([`Field::FixedLight`], with the
-    /// band and the light that took it over).
+    /// band and the light that took it over); a spot light (one with a
+    /// [`Cone`](crate::Cone)): [`Field::SpotCutoff`], [`Problem::Unsupported`], with the light
+    /// (the fixed-point path has no cone yet).
     ///
     /// ```
     /// use phong::fixed::Shader;
@@ -410,6 +412,11 @@ impl<const N: usize, const L: usize> Shader<N, L> {
         };
         let mut lamps = [dark; L];
         for (l, (light, lamp)) in lights.iter().zip(&mut lamps).enumerate() {
+            if light.cone().is_some() {
+                // Not yet shaded here: refused by name rather than shaded without its cone.
+                let e = Error::new(Field::SpotCutoff, None, 0.0, Problem::Unsupported);
+                return Err(e.of_light(l));
+            }
             let mut m = 1.0;
             match *light.source() {
                 Source::Point {

@@ -8,8 +8,13 @@
 //!   `emission` optional, none by default, and written only where a band is not 0);
 //! - `Attenuation`: `{"falloff": "clamped" | "opengl", "constant": c0, "linear": c1,
 //!   "quadratic": c2}` (`falloff` optional, clamped by default);
-//! - `Light`: `{"point": {"position": […], "intensity": […], "attenuation": {…}}}` (attenuation
-//!   optional: none) or `{"directional": {"towards_light": […], "intensity": […]}}`.
+//! - `Light`: `{"point": {"position": […], "intensity": […], "attenuation": {…}, "cone": {…}}}`
+//!   (attenuation optional: none) or `{"directional": {"towards_light": […], "intensity": […],
+//!   "cone": {…}}}`; `cone` optional (none: not a spot light), written only where there is one;
+//! - `Cone`: `{"gl": {"direction": […], "exponent": e, "cutoff": degrees}}` or
+//!   `{"smooth": {"direction": […], "inner": radians, "outer": radians}}` (the arguments of
+//!   [`Cone::gl`](crate::Cone::gl) and [`Cone::smooth`](crate::Cone::smooth); `direction` is
+//!   the stored unit axis, which reads back bit for bit).
 //!
 //! **Deserialising goes through the validating constructors**, so invalid data is an error,
 //! never an invalid value, and **every error says where it stands**:
@@ -58,7 +63,8 @@
 
 use crate::model::error::narrow;
 use crate::{
-    Attenuation, Error, Falloff, Field, Light, Material, Real, Source, Spectrum, Specular, Vec3,
+    Attenuation, Cone, ConeShape, Error, Falloff, Field, Light, Material, Real, Source, Spectrum,
+    Specular, Vec3,
 };
 use core::cell::Cell;
 use core::fmt;
@@ -196,21 +202,25 @@ enum RawLight<T: Real, const N: usize> {
         position: Vec3<T>,
         intensity: Spectrum<T, N>,
         attenuation: Attenuation<T>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        cone: Option<Cone<T>>,
     },
     Directional {
         towards_light: Vec3<T>,
         intensity: Spectrum<T, N>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        cone: Option<Cone<T>>,
     },
 }
 
 /// The kinds of light and their keys, in [`RawLight`]'s order.
 const LIGHT: &[&str] = &["point", "directional"];
-const POINT: &[&str] = &["position", "intensity", "attenuation"];
-const DIRECTIONAL: &[&str] = &["towards_light", "intensity"];
+const POINT: &[&str] = &["position", "intensity", "attenuation", "cone"];
+const DIRECTIONAL: &[&str] = &["towards_light", "intensity", "cone"];
 
 impl<T: Real, const N: usize> Serialize for Light<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let intensity = self.intensity();
+        let (intensity, cone) = (self.intensity(), self.cone().copied());
         match *self.source() {
             Source::Point {
                 position,
@@ -219,10 +229,54 @@ impl<T: Real, const N: usize> Serialize for Light<T, N> {
                 position,
                 intensity,
                 attenuation,
+                cone,
             },
             Source::Directional { towards_light } => RawLight::Directional {
                 towards_light,
                 intensity,
+                cone,
+            },
+        }
+        .serialize(s)
+    }
+}
+
+/// A cone as a file holds it: its constructor's arguments.
+#[derive(Serialize)]
+#[serde(rename_all = "snake_case", bound = "")]
+enum RawCone<T: Real> {
+    Gl {
+        direction: Vec3<T>,
+        exponent: Num<T>,
+        cutoff: Num<T>,
+    },
+    Smooth {
+        direction: Vec3<T>,
+        inner: Num<T>,
+        outer: Num<T>,
+    },
+}
+
+/// The kinds of cone and their keys, in [`RawCone`]'s order.
+const CONE: &[&str] = &["gl", "smooth"];
+const GL_CONE: &[&str] = &["direction", "exponent", "cutoff"];
+const SMOOTH_CONE: &[&str] = &["direction", "inner", "outer"];
+
+impl<T: Real> Serialize for Cone<T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let direction = self.axis();
+        match *self.shape() {
+            ConeShape::Gl {
+                exponent, cutoff, ..
+            } => RawCone::Gl {
+                direction,
+                exponent: Num(exponent),
+                cutoff: Num(cutoff),
+            },
+            ConeShape::Smooth { inner, outer, .. } => RawCone::Smooth {
+                direction,
+                inner: Num(inner),
+                outer: Num(outer),
             },
         }
         .serialize(s)
@@ -622,36 +676,88 @@ seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| 
 });
 
 seed!(PointAt[T, N] => Light<T, N>, "point", POINT, |at, map| {
-    let (mut position, mut intensity, mut attenuation) = (None, None, None);
+    let (mut position, mut intensity, mut attenuation, mut cone) = (None, None, None, None);
     entries(&mut map, POINT, |k, map| {
         let here = at.key(POINT[k]);
         match k {
             0 => position = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightPosition))?),
             1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?),
-            _ => attenuation = Some(map.next_value_seed(AttenuationAt::<T>(here, PhantomData))?),
+            2 => attenuation = Some(map.next_value_seed(AttenuationAt::<T>(here, PhantomData))?),
+            _ => cone = Some(map.next_value_seed(ConeAt::<T>(here, PhantomData))?),
         }
         Ok(())
     })?;
     let [x, y, z] = required(position, "position")?;
     let intensity = Spectrum(required(intensity, "intensity")?);
     Light::point(Vec3::new(x, y, z), intensity, attenuation.unwrap_or(Attenuation::NONE))
+        .map(|l| with_cone(l, cone))
         .map_err(|e| at.sentence(e))
 });
 
 seed!(DirectionalAt[T, N] => Light<T, N>, "directional", DIRECTIONAL, |at, map| {
-    let (mut towards, mut intensity) = (None, None);
+    let (mut towards, mut intensity, mut cone) = (None, None, None);
     entries(&mut map, DIRECTIONAL, |k, map| {
         let here = at.key(DIRECTIONAL[k]);
-        if k == 0 {
-            towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightDirection))?);
-        } else {
-            intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?);
+        match k {
+            0 => towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightDirection))?),
+            1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?),
+            _ => cone = Some(map.next_value_seed(ConeAt::<T>(here, PhantomData))?),
         }
         Ok(())
     })?;
     let [x, y, z] = required(towards, "towards_light")?;
     let intensity = Spectrum(required(intensity, "intensity")?);
-    Light::directional_stored(Vec3::new(x, y, z), intensity).map_err(|e| at.sentence(e))
+    Light::directional_stored(Vec3::new(x, y, z), intensity)
+        .map(|l| with_cone(l, cone))
+        .map_err(|e| at.sentence(e))
+});
+
+/// `light` with `cone`, if the file gave one.
+fn with_cone<T: Real, const N: usize>(light: Light<T, N>, cone: Option<Cone<T>>) -> Light<T, N> {
+    match cone {
+        Some(cone) => light.with_cone(cone),
+        None => light,
+    }
+}
+
+/// A cone's constructor: [`Cone::gl`] or [`Cone::smooth`].
+type MakeCone<T> = fn(Vec3<T>, T, T) -> Result<Cone<T>, Error>;
+
+/// The three entries of a cone's kind `keys` — its direction and two numbers — then the
+/// constructor: `check` on the numbers as written (f64, so that a value is judged before it
+/// is rounded to `T`, decision 11, with the constructor's own sentence), then `build`.
+fn read_cone<'de, T: Real, A: MapAccess<'de>>(
+    at: &At<'_>,
+    map: &mut A,
+    keys: &'static [&'static str],
+    check: MakeCone<f64>,
+    build: MakeCone<T>,
+) -> Result<Cone<T>, A::Error> {
+    let (mut direction, mut x) = (None, [None; 2]);
+    entries(map, keys, |k, map| {
+        let here = at.key(keys[k]);
+        if k == 0 {
+            direction =
+                Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::SpotDirection))?);
+        } else {
+            x[k - 1] = Some(map.next_value_seed(NumAt::<f64>::new(here, None))?);
+        }
+        Ok(())
+    })?;
+    let [dx, dy, dz] = required(direction, keys[0])?;
+    let (a, b) = (required(x[0], keys[1])?, required(x[1], keys[2])?);
+    let direction = Vec3::new(dx, dy, dz);
+    check(Vec3::new(dx.to_f64(), dy.to_f64(), dz.to_f64()), a, b)
+        .and_then(|_| build(direction, T::from_f64(a), T::from_f64(b)))
+        .map_err(|e| at.sentence(e))
+}
+
+seed!(GlConeAt[T] => Cone<T>, "gl", GL_CONE, |at, map| {
+    read_cone(at, &mut map, GL_CONE, Cone::gl, Cone::gl)
+});
+
+seed!(SmoothConeAt[T] => Cone<T>, "smooth", SMOOTH_CONE, |at, map| {
+    read_cone(at, &mut map, SMOOTH_CONE, Cone::smooth, Cone::smooth)
 });
 
 impl<'de, T: Real, const N: usize> Deserialize<'de> for Material<T, N> {
@@ -702,5 +808,42 @@ impl<'de, T: Real, const N: usize> Deserialize<'de> for Light<T, N> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let named = Cell::new(false);
         LightAt::<T, N>(At::root(&named), PhantomData).deserialize(d)
+    }
+}
+
+/// A cone: `{"gl": {…}}` or `{"smooth": {…}}`.
+struct ConeAt<'p, T>(At<'p>, PhantomData<T>);
+
+impl<'de, T: Real> Visitor<'de> for ConeAt<'_, T> {
+    type Value = Cone<T>;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a cone: {\"gl\": {…}} or {\"smooth\": {…}}")
+    }
+    fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Cone<T>, A::Error> {
+        let at = &self.0;
+        let (kind, variant) = data.variant_seed(Key(CONE))?;
+        let here = at.key(CONE[kind]);
+        let read = if kind == 0 {
+            variant.struct_variant(GL_CONE, GlConeAt::<T>(here, PhantomData))
+        } else {
+            variant.struct_variant(SMOOTH_CONE, SmoothConeAt::<T>(here, PhantomData))
+        };
+        read.map_err(|e| here.name(e))
+    }
+}
+
+impl<'de, T: Real> DeserializeSeed<'de> for ConeAt<'_, T> {
+    type Value = Cone<T>;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Cone<T>, D::Error> {
+        let at = self.0;
+        d.deserialize_enum("Cone", CONE, self)
+            .map_err(|e| at.name(e))
+    }
+}
+
+impl<'de, T: Real> Deserialize<'de> for Cone<T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let named = Cell::new(false);
+        ConeAt::<T>(At::root(&named), PhantomData).deserialize(d)
     }
 }

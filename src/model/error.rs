@@ -39,6 +39,16 @@ pub enum Problem {
         /// The type's largest finite value.
         max: f64,
     },
+    /// Neither in `[0, 90]` nor 180 (OpenGL's spot cutoff in degrees).
+    NotACutoff,
+    /// Not within `[min, max]`, or at an end the range excludes (glTF's cone angles,
+    /// `0 ≤ inner < outer ≤ π/2`).
+    NotBetween {
+        /// The lower end.
+        min: f64,
+        /// The upper end.
+        max: f64,
+    },
     /// A setting the fixed-point path has no integer form for ([`crate::fixed::Output`]'s
     /// [`Gamma::Power`](crate::led::Gamma::Power)).
     Unsupported,
@@ -139,6 +149,21 @@ fields! {
     /// [`Light::directional`](crate::Light::directional), [`Light::scaled`](crate::Light::scaled)).
     LightIntensity => "Light::intensity",
         "the light's intensity";
+    /// A spot cone's axis ([`Cone::gl`](crate::Cone::gl), [`Cone::smooth`](crate::Cone::smooth); OpenGL's `GL_SPOT_DIRECTION`).
+    SpotDirection => "Cone::axis",
+        "the spot direction";
+    /// OpenGL's spot exponent ([`Cone::gl`](crate::Cone::gl), `GL_SPOT_EXPONENT`).
+    SpotExponent => "Cone::exponent",
+        "the spot exponent (GL_SPOT_EXPONENT)";
+    /// OpenGL's spot cutoff in degrees ([`Cone::gl`](crate::Cone::gl), `GL_SPOT_CUTOFF`).
+    SpotCutoff => "Cone::cutoff",
+        "the spot cutoff (GL_SPOT_CUTOFF)";
+    /// glTF's inner cone angle ([`Cone::smooth`](crate::Cone::smooth), `innerConeAngle`).
+    ConeInner => "Cone::inner",
+        "the inner cone angle (innerConeAngle)";
+    /// glTF's outer cone angle ([`Cone::smooth`](crate::Cone::smooth), `outerConeAngle`).
+    ConeOuter => "Cone::outer",
+        "the outer cone angle (outerConeAngle)";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
     SceneAmbient => "Scene::ambient",
         "the scene's ambient light I_a";
@@ -310,6 +335,13 @@ impl fmt::Display for Error {
                 "it rounds to ±∞ in the scalar type, whose largest value is {}",
                 Short(max)
             ),
+            Problem::NotACutoff => f.write_str("it must be in [0, 90] or exactly 180"),
+            Problem::NotBetween { min, max } => write!(
+                f,
+                "it must lie in [{}, {}] (0 ≤ inner < outer ≤ π/2)",
+                Short(min),
+                Short(max)
+            ),
             Problem::Unsupported => f.write_str("the fixed-point path does not support it"),
             Problem::LengthMismatch { .. } => Ok(()), // written above
         }
@@ -396,7 +428,10 @@ pub(crate) fn check_coefficient<T: Real>(
 /// the two types' limits.
 pub(crate) fn narrow<T: Real>(field: Field, index: Option<usize>, x: f64) -> Result<T, Error> {
     let t = T::from_f64(x);
-    let problem = if matches!(field, Field::LightPosition | Field::LightDirection) {
+    let problem = if matches!(
+        field,
+        Field::LightPosition | Field::LightDirection | Field::SpotDirection
+    ) {
         if !x.is_finite() {
             Some(Problem::NotFinite)
         } else if !t.is_finite() {

@@ -1,7 +1,7 @@
 //! Light sources `L_l`: positional (with distance attenuation) and directional.
 
 use crate::model::error::{Error, Field, Problem, check_point, check_spectrum};
-use crate::{Attenuation, Real, Spectrum, Vec3};
+use crate::{Attenuation, Cone, Real, Spectrum, Vec3};
 
 /// Where the light of a [`Light`] comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,6 +46,7 @@ impl<const N: usize> From<Light<f32, N>> for Light<f64, N> {
                 },
             },
             intensity: l.intensity.into(),
+            cone: l.cone.map(Into::into),
         }
     }
 }
@@ -60,7 +61,8 @@ pub struct Reach<T> {
     /// `d_l = ‖L_l − P‖`, the distance to a positional light; `None` for a directional one
     /// (at infinity).
     pub distance: Option<T>,
-    /// `f_l(P)`: the attenuation factor (1 for a directional light).
+    /// `f_l(P)`: the attenuation factor (1 for a directional light) times the spot factor
+    /// of the light's cone, if it has one ([`Cone::factor`] at `−r_l·â`).
     pub factor: T,
 }
 
@@ -79,6 +81,7 @@ pub struct Reach<T> {
 pub struct Light<T, const N: usize> {
     source: Source<T>,
     intensity: Spectrum<T, N>,
+    cone: Option<Cone<T>>,
 }
 
 impl<T: Real, const N: usize> Light<T, N> {
@@ -98,6 +101,7 @@ impl<T: Real, const N: usize> Light<T, N> {
                 attenuation,
             },
             intensity: check_spectrum(Field::LightIntensity, intensity)?,
+            cone: None,
         })
     }
 
@@ -140,6 +144,7 @@ impl<T: Real, const N: usize> Light<T, N> {
         Ok(Self {
             source: Source::Directional { towards_light: dir },
             intensity: check_spectrum(Field::LightIntensity, intensity)?,
+            cone: None,
         })
     }
 
@@ -171,6 +176,46 @@ impl<T: Real, const N: usize> Light<T, N> {
             Source::Directional { towards_light } => {
                 Self::directional_stored(towards_light, intensity)
             }
+        }
+    }
+
+    /// This light as a spot light with the cone `cone` (replacing any it had): OpenGL's
+    /// ([`Cone::gl`]) for a positional or a directional light — for a directional one the
+    /// factor is the same at every point, as in GL — or glTF's smooth cone
+    /// ([`Cone::smooth`]). A cone that lets every direction through (OpenGL's cutoff 180,
+    /// [`Cone::is_open`]) leaves the light without one, as GL defines it
+    /// ([decision 16](crate#decisions-where-the-lecture-is-silent)).
+    ///
+    /// ```
+    /// use phong::{Attenuation, Cone, Light, Rgb, Vec3};
+    /// let lamp = Light::point(Vec3::new(0.0_f32, 0.0, 2.0), Rgb::splat(1.0), Attenuation::NONE)?;
+    /// let spot = lamp.with_cone(Cone::gl(-Vec3::Z, 1.0, 30.0)?);
+    /// assert_eq!(spot.reach(Vec3::ZERO).unwrap().factor, 1.0);         // on the axis
+    /// assert_eq!(spot.reach(Vec3::new(2.0, 0.0, 0.0)).unwrap().factor, 0.0); // 45° off it
+    /// assert_eq!(lamp.with_cone(Cone::gl(-Vec3::Z, 1.0, 180.0)?), lamp);   // no cone
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn with_cone(self, cone: Cone<T>) -> Self {
+        Self {
+            cone: (!cone.is_open()).then_some(cone),
+            ..self
+        }
+    }
+
+    /// The light's cone, if it is a spot light.
+    #[must_use]
+    pub const fn cone(&self) -> Option<&Cone<T>> {
+        self.cone.as_ref()
+    }
+
+    /// The spot factor for the unit direction `towards` from a point to the light: 1 without a
+    /// cone.
+    #[inline]
+    pub(crate) fn spot(&self, towards: Vec3<T>) -> T {
+        match &self.cone {
+            None => T::ONE,
+            Some(c) => c.factor(-towards.dot(c.axis())),
         }
     }
 
@@ -231,7 +276,7 @@ impl<T: Real, const N: usize> Light<T, N> {
             Source::Directional { towards_light } => Some(Reach {
                 direction: towards_light,
                 distance: None,
-                factor: T::ONE,
+                factor: self.spot(towards_light),
             }),
             Source::Point {
                 position,
@@ -241,7 +286,7 @@ impl<T: Real, const N: usize> Light<T, N> {
                 .map(|(direction, distance)| Reach {
                     direction,
                     distance: Some(distance),
-                    factor: attenuation.factor(distance),
+                    factor: attenuation.factor(distance) * self.spot(direction),
                 }),
         }
     }
@@ -268,6 +313,7 @@ impl<T: Real, const N: usize> Light<T, N> {
 
     /// `true` when the light's attenuation can differ from 1 somewhere.
     pub(crate) fn attenuates(&self) -> bool {
-        matches!(&self.source, Source::Point { attenuation, .. } if !attenuation.is_none())
+        self.cone.is_some()
+            || matches!(&self.source, Source::Point { attenuation, .. } if !attenuation.is_none())
     }
 }

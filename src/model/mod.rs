@@ -7,6 +7,7 @@
 
 pub(crate) mod ambient;
 pub(crate) mod attenuation;
+pub(crate) mod cone;
 pub(crate) mod effects;
 pub(crate) mod error;
 pub(crate) mod lambert;

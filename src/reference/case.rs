@@ -29,7 +29,9 @@
 //! `[0, 1)`; material coefficients in `[0, 1)` and intensities in `[0, 2)`, each spectrum all
 //! zero with 10 % probability; ν is drawn in `[1, 200)` (60 %), `{1, …, 64}` (10 %),
 //! `[200, 10⁴)` log-uniform (15 %), `[10⁻³, 1)` (5 %) or 0 (10 %) outside the highlight region;
-//! Blinn–Phong 30 %; an emission `E` in `[0, 1)` per band 30 % (drawn last); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! Blinn–Phong 30 %; an emission `E` in `[0, 1)` per band 30 % (drawn last); a cone on 20 %
+//! of the lights (drawn after the emission, as `coned` says: OpenGL's or glTF's, the point at
+//! the cone's edge in 40 % of them, with exponents 0 and 128 and cutoffs 90 and 180 on purpose); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
@@ -116,9 +118,10 @@ impl Draw for Words<'_> {
     }
 }
 
-/// How many words a [`Case`] may consume (64 lights of at most 14 words, and the rest).
+/// How many words a [`Case`] may consume (64 lights of at most 15 words and their cones of at
+/// most 14, and the rest).
 #[cfg(feature = "proptest")]
-pub(crate) const CASE_WORDS: usize = 1024;
+pub(crate) const CASE_WORDS: usize = 2048;
 
 /// The region of the input space a [`Case`] was drawn to reach (the module's table has the
 /// weights).
@@ -414,11 +417,81 @@ fn light_at<T: Real, const N: usize>(
     made.unwrap_or_else(|_| unreachable!())
 }
 
-/// A light anywhere near the origin.
+/// A light anywhere near the origin, seen from it; a spot light as [`coned`] draws it.
 pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Draw) -> Light<T, N> {
     let d = direction(s);
     let position = d * s.range(0.5, 20.0);
-    light_at(s, position, d)
+    let light = light_at(s, position, d);
+    coned(s, light, d)
+}
+
+/// `light` as it was (80 %) or a spot light (decision 16) whose cone is placed against the
+/// unit direction `r` from the point to the light: OpenGL's cone (60 %) with exponent 0
+/// (15 %), 128 (15 %) or uniform in `[0, 128)`, cutoff 180 (10 %: no cone), 90 (10 %) or
+/// uniform in `[0, 90)`; or glTF's smooth cone, outer angle uniform in `(0, π/2]`, inner 0
+/// (20 %), within 10⁻⁴ of the outer (10 %: the steepest edge) or uniform below it. The point
+/// then sits at an edge (40 %: OpenGL's cutoff, or either smooth angle, ± up to 4·10⁻⁷ in the
+/// cosine, 0 in a quarter of them), inside (30 %) or anywhere (30 %: a random axis).
+pub(crate) fn coned<T: Real, const N: usize>(
+    s: &mut impl Draw,
+    light: Light<T, N>,
+    r: Vec3<f64>,
+) -> Light<T, N> {
+    if !s.chance(20) {
+        return light;
+    }
+    let half_pi = core::f64::consts::FRAC_PI_2;
+    let gl = s.chance(60);
+    let (a, b) = if gl {
+        let exponent = match s.pick(&[70, 15, 15]) {
+            0 => s.range(0.0, 128.0),
+            1 => 0.0,
+            _ => 128.0,
+        };
+        let cutoff = match s.pick(&[80, 10, 10]) {
+            0 => s.range(0.0, 90.0),
+            1 => 90.0,
+            _ => 180.0,
+        };
+        (exponent, cutoff)
+    } else {
+        let outer = half_pi * (1.0 - s.unit()).max(1e-6);
+        let inner = match s.pick(&[70, 20, 10]) {
+            0 => outer * s.unit(),
+            1 => 0.0,
+            _ => (outer - 1e-4 * s.unit()).max(0.0),
+        };
+        (inner, outer.max(inner + 1e-9))
+    };
+    // The cosine c = −r·â the point is to see: at an edge, inside or anywhere.
+    let edge = if gl {
+        libm::cos(b.to_radians())
+    } else if s.chance(50) {
+        libm::cos(b)
+    } else {
+        libm::cos(a)
+    };
+    let c = match s.pick(&[40, 30, 30]) {
+        0 => {
+            let nudge = if s.chance(25) { 0.0 } else { s.signed() * 4e-7 };
+            Some((edge + nudge).clamp(-1.0, 1.0))
+        }
+        1 => Some(edge + (1.0 - edge) * s.unit()),
+        _ => None,
+    };
+    let axis = match c {
+        // â = −(c·r + √(1 − c²)·t) for a unit t ⊥ r: then −r·â = c.
+        Some(c) => -(r * c + tangent(s, r) * libm::sqrt((1.0 - c * c).max(0.0))),
+        None => direction(s),
+    };
+    let t = T::from_f64;
+    let cone = if gl {
+        crate::Cone::gl(to_t(axis), t(a), t(b))
+    } else {
+        crate::Cone::smooth(to_t(axis), t(a), t(b))
+    };
+    // Valid by construction; a rounding that left glTF's `inner < outer` keeps the light as it was.
+    cone.map_or(light, |cone| light.with_cone(cone))
 }
 
 fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
@@ -445,6 +518,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
         1 + (s.word() % 4) as usize
     };
     let mut lights = Vec::with_capacity(count);
+    let mut directions = Vec::with_capacity(count);
     let mut first = Vec3::Z;
     for i in 0..count {
         let mut r = direction(s);
@@ -475,6 +549,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
         };
         let position = point + r * distance;
         lights.push(light_at(s, position * scale, r));
+        directions.push(r);
     }
     let to_eye = if region == Region::Highlight {
         // Mirror direction of the first light, tilted by θ ≈ √(x/ν), x in [0, 4): the flank.
@@ -486,6 +561,10 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     };
     let eye = point + to_eye * s.range(0.5, 50.0);
     let material = emitting(s, material);
+    // Cones last too, so that a stream draws the same case as before cones, with cones on top.
+    for (light, &r) in lights.iter_mut().zip(&directions) {
+        *light = coned(s, *light, r);
+    }
     Case {
         ambient,
         lights,

@@ -71,14 +71,18 @@ pub fn attenuation<T: Real>() -> impl Strategy<Value = Attenuation<T>> {
 }
 
 /// Lights: positional (70 %, at 0.5–20 from the origin, any attenuation) or directional,
-/// intensities in `[0, 2)`.
+/// intensities in `[0, 2)`; 20 % of them spot lights, the cone placed against the direction
+/// from the origin (the module [`case`](crate::case)'s table).
 pub fn light<T: Real, const N: usize>() -> impl Strategy<Value = Light<T, N>> {
-    from_words(N + 15, |s| case::light(s))
+    from_words(LIGHT_WORDS + N, |s| case::light(s))
 }
+
+/// The words a light takes besides its bands: 15, and at most 14 for a cone.
+const LIGHT_WORDS: usize = 29;
 
 /// Between `0` and `max` lights, as [`light`] draws them.
 pub fn lights<T: Real, const N: usize>(max: usize) -> impl Strategy<Value = Vec<Light<T, N>>> {
-    from_words(1 + max * (N + 15), move |s| {
+    from_words(1 + max * (LIGHT_WORDS + N), move |s| {
         let count = (s.word() as usize) % (max + 1);
         (0..count).map(|_| case::light(s)).collect()
     })

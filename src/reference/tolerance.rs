@@ -9,7 +9,8 @@
 use crate::Selection;
 use crate::precision::{column, figures};
 use crate::{
-    Attenuation, Falloff, Light, Normalizer, Power, Real, Shader, Source, Spectrum, Specular, Vec3,
+    Attenuation, ConeShape, Falloff, Light, Normalizer, Power, Real, Shader, Source, Spectrum,
+    Specular, Vec3,
 };
 use core::fmt;
 
@@ -159,7 +160,7 @@ impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
                 f,
                 "Light::from_source(Source::Directional {{ towards_light: {} }}, {intensity})?",
                 VecCode(towards_light)
-            ),
+            )?,
             Source::Point {
                 position,
                 attenuation: a,
@@ -181,8 +182,30 @@ impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
                         Lit(c2)
                     )?;
                 }
-                f.write_str(")?")
+                f.write_str(")?")?;
             }
+        }
+        match self.0.cone().map(|c| (c.axis(), *c.shape())) {
+            Some((
+                axis,
+                ConeShape::Gl {
+                    exponent, cutoff, ..
+                },
+            )) => write!(
+                f,
+                ".with_cone(Cone::gl({}, {}, {})?)",
+                VecCode(axis),
+                Lit(exponent),
+                Lit(cutoff)
+            ),
+            Some((axis, ConeShape::Smooth { inner, outer, .. })) => write!(
+                f,
+                ".with_cone(Cone::smooth({}, {}, {})?)",
+                VecCode(axis),
+                Lit(inner),
+                Lit(outer)
+            ),
+            None => Ok(()),
         }
     }
 }
@@ -305,6 +328,7 @@ struct Budget<const N: usize> {
     switchable: [f64; N],
     amplified: [f64; N],
     underflow: [f64; N],
+    cone: [f64; N],
 }
 
 impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
@@ -332,7 +356,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// Phong's own error bound for [`shade`](Self::shade)`(point, normal, eye)`, per band,
     /// absolute: the exact model on these very inputs is within it of phong's value.
     ///
-    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C + U`, every figure read from the
+    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C + U + K`, every figure read from the
     /// [`precision`](crate::precision) page (the figures the repository's reference test
     /// enforces against a double-double evaluation):
     ///
@@ -357,7 +381,15 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   multiplies afterwards. Negligible (below `ε·MIN_POSITIVE/f` of the light's share of
     ///   `B`) unless a factor is near `MIN_POSITIVE`: a light at 10¹⁸ with an inverse-square
     ///   factor of 10⁻⁴¹ and `I·R_d` of 10³¹ in f32 (a fuzzer's case, now a test) has `U` as
-    ///   its whole tolerance.
+    ///   its whole tolerance;
+    /// - `K = Σ_l att_l·I_l·(R_d + R_w)·e_spot`, the spot lights' cones ([decision
+    ///   16](crate#decisions-where-the-lecture-is-silent)), with `att` the attenuation alone and
+    ///   `δ = 2k·ε` times the `lambert` figure the largest error of a computed cosine
+    ///   `c = −r̂·â`: for OpenGL's cone `e_spot = 1` within `δ` of `cos(cutoff)` (the cone edge
+    ///   may switch either way, like grazing), else `s(e, c) + e_Exact(e)` inside and 0 outside,
+    ///   with `s = e·δ` for `e ≥ 1`, 0 for `e = 0` and, for `0 < e < 1` where `c^e` is steep
+    ///   near 0, `e·δ·(c − δ)^(e−1)` (Hölder's `δ^e` within `2δ` of 0); for
+    ///   the smooth cone `e_spot = 2·(scale·δ + ε) + ε`.
     ///
     /// For validated data. Non-finite geometry leaves what [decision
     /// 5](crate#decisions-where-the-lecture-is-silent) says (a non-finite eye removes the
@@ -477,6 +509,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 + power * budget.specular[i]
                 + budget.switchable[i]
                 + budget.underflow[i]
+                + budget.cone[i]
                 + tiny
         });
         (tolerance, budget.bound)
@@ -495,6 +528,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             switchable: [0.0; N],
             amplified: [0.0; N],
             underflow: [0.0; N],
+            cone: [0.0; N],
         };
         let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
         let (n, v) = geometry.map_or((None, None), |(n, e)| {
@@ -522,6 +556,22 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 (seen.direction, seen.factor.to_f64())
             } else {
                 (seen.direction, 1.0)
+            };
+            // A cone's error, as a fraction of the light's unspotted share `att·I·(R_d + R_w)`.
+            let (spot_error, att) = match light.cone() {
+                Some(cone) if on.attenuation => {
+                    let att = match (*light.source(), seen.distance) {
+                        (Source::Point { attenuation, .. }, Some(d)) => {
+                            attenuation.factor(d).to_f64()
+                        }
+                        _ => 1.0,
+                    };
+                    // In f64 from `T`'s vectors, so that the edge test does not depend on
+                    // how `T` rounds the dot product.
+                    let cos = -seen.direction.to_f64().dot(cone.axis().to_f64());
+                    (cone_error(cone, cos, grazing), att)
+                }
+                _ => (0.0, 0.0),
             };
             let r = r.to_f64();
             // How much of this light's highlight the rounding may switch, as a fraction (of an
@@ -560,9 +610,52 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 budget.switchable[i] += il * rw[i] * f * switch;
                 budget.amplified[i] += il * rw[i] * f * extra;
                 budget.underflow[i] += (1.0 + f) * (1.0 + il * (rd[i] + rw[i])) * eta;
+                budget.cone[i] += il * (rd[i] + rw[i]) * att * spot_error;
             }
         }
         budget
+    }
+}
+
+/// The spot factor's absolute error for a cone at the cosine `cos = −r̂·â` (in f64 from `T`'s
+/// `r̂`), given `delta`, the largest error of a computed cosine (the grazing margin): OpenGL's
+/// cone is switchable (1) within `delta` of `cos(cutoff)`, else off by at most [`slope`] (`e·δ`
+/// for `e ≥ 1`) plus its power's error; the smooth cone's
+/// `t = (c − cos(outer))·scale` is off by `scale·δ + ε` (two roundings of a `t ≤ 1`), its
+/// square by twice that plus `ε`.
+fn cone_error<T: Real>(cone: &crate::Cone<T>, cos: f64, delta: f64) -> f64 {
+    let eps = T::EPSILON.to_f64();
+    match *cone.shape() {
+        ConeShape::Gl {
+            exponent,
+            cos_cutoff,
+            ..
+        } => {
+            if (cos - cos_cutoff.to_f64()).abs() <= delta {
+                1.0
+            } else if cos < cos_cutoff.to_f64() {
+                0.0
+            } else {
+                slope(exponent.to_f64(), cos, delta) + <crate::Exact as Power<T>>::error(exponent)
+            }
+        }
+        ConeShape::Smooth { scale, .. } => 2.0 * (scale.to_f64() * delta + eps) + eps,
+    }
+}
+
+/// How far `c^e` may move when `c ≥ 0` moves by up to `delta`: `e·δ` for `e ≥ 1` (the
+/// derivative is at most `e` on `[0, 1]`); nothing for `e = 0`; for `0 < e < 1`, where the
+/// derivative `e·c^(e−1)` grows without bound towards 0, `e·δ·(c − δ)^(e−1)` when `c > 2δ`,
+/// else Hölder's `δ^e`.
+pub(crate) fn slope(e: f64, c: f64, delta: f64) -> f64 {
+    if e >= 1.0 {
+        e * delta
+    } else if e <= 0.0 {
+        0.0
+    } else if c > 2.0 * delta {
+        e * delta * libm::pow(c - delta, e - 1.0)
+    } else {
+        libm::pow(delta, e)
     }
 }
 

@@ -368,22 +368,46 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                         found: true,
                         slow: false,
                     };
-                    let one = |_| (T::ONE, false);
-                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, |_| to, one);
+                    // A directional light's spot factor is the same at every point
+                    // (decision 16): 1 without a cone, found once with one.
+                    let spot = if E::EFFECTS.attenuation && light.cone().is_some() {
+                        light.spot(towards_light)
+                    } else {
+                        T::ONE
+                    };
+                    let once = move |_: &lane::Found<T>| (spot, false);
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, |_| to, once);
                 }
                 Source::Point {
                     position,
                     attenuation,
                 } => {
                     let toward = |p: Vec3<T>| lane::toward::<T, R, ROBUST>(p, position);
-                    let factor = |d: T| {
-                        if E::EFFECTS.attenuation {
-                            attenuation.factor_lane::<ROBUST>(d)
-                        } else {
-                            (T::ONE, false)
+                    // A spot light's loop is its own, so that a light without a cone runs the
+                    // same straight line as before cones existed (one branch per light).
+                    match light.cone() {
+                        Some(&cone) if E::EFFECTS.attenuation => {
+                            let factor = move |to: &lane::Found<T>| {
+                                let (f, slow) = attenuation.factor_lane::<ROBUST>(to.len);
+                                (f * cone.factor(-to.dir.dot(cone.axis())), slow)
+                            };
+                            self.light::<L, ROBUST, O>(
+                                &mut st, &mut slow, &id, &is, toward, factor,
+                            );
                         }
-                    };
-                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, toward, factor);
+                        _ => {
+                            let factor = |to: &lane::Found<T>| {
+                                if E::EFFECTS.attenuation {
+                                    attenuation.factor_lane::<ROBUST>(to.len)
+                                } else {
+                                    (T::ONE, false)
+                                }
+                            };
+                            self.light::<L, ROBUST, O>(
+                                &mut st, &mut slow, &id, &is, toward, factor,
+                            );
+                        }
+                    }
                 }
             }
         }
@@ -404,7 +428,8 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     }
 
     /// Adds one light to every lane: `toward` finds the direction and distance from a lane's
-    /// point, `factor` the attenuation at that distance (and whether it needs the robust form).
+    /// point, `factor` the attenuation (times the spot factor) for that direction and distance
+    /// (and whether it needs the robust form).
     #[inline(always)]
     fn light<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
@@ -413,7 +438,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         id: &[T; N],
         is: &[T; N],
         toward: impl Fn(Vec3<T>) -> lane::Found<T>,
-        factor: impl Fn(T) -> (T, bool),
+        factor: impl Fn(&lane::Found<T>) -> (T, bool),
     ) {
         for (i, slow) in slow.iter_mut().enumerate() {
             let to = toward(st.p.get(i));
@@ -429,7 +454,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         st: &mut State<T, N, L>,
         i: usize,
         to: lane::Found<T>,
-        factor: &impl Fn(T) -> (T, bool),
+        factor: &impl Fn(&lane::Found<T>) -> (T, bool),
         id: &[T; N],
         is: &[T; N],
     ) -> bool {
@@ -450,7 +475,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             st.v_done = true;
             slow |= st.eye_direction::<R, ROBUST>(i);
         }
-        let (f, f_slow) = factor(to.len);
+        let (f, f_slow) = factor(&to);
         slow |= f_slow & to.found;
         let (v, v_ok) = (st.v.get(i), st.v_ok[i]);
         let lambert = cosine_factor(n_dot_r);

@@ -139,15 +139,77 @@ pub enum SourceSpec {
     },
 }
 
+/// A spot light's cone (decision 16): the axis as the light stores it (unit) and OpenGL's
+/// exponent and cutoff in degrees, or glTF's inner and outer angles in radians.
+#[derive(Clone, Debug)]
+pub enum ConeSpec {
+    Gl {
+        axis: [f64; 3],
+        exponent: f64,
+        cutoff: f64,
+    },
+    Smooth {
+        axis: [f64; 3],
+        inner: f64,
+        outer: f64,
+    },
+}
+
+impl ConeSpec {
+    /// The crate's cone in `T` (its axis normalised again by the constructor).
+    pub fn build<T: Real>(&self) -> phong::Cone<T> {
+        let t = T::from_f64;
+        match *self {
+            ConeSpec::Gl {
+                axis,
+                exponent,
+                cutoff,
+            } => phong::Cone::gl(v(axis), t(exponent), t(cutoff)),
+            ConeSpec::Smooth { axis, inner, outer } => {
+                phong::Cone::smooth(v(axis), t(inner), t(outer))
+            }
+        }
+        .expect("a valid cone")
+    }
+
+    /// The axis as stored.
+    pub fn axis(&self) -> [f64; 3] {
+        match *self {
+            ConeSpec::Gl { axis, .. } | ConeSpec::Smooth { axis, .. } => axis,
+        }
+    }
+
+    /// The descriptor of the crate's cone.
+    pub fn of<T: Real>(cone: &phong::Cone<T>) -> Self {
+        let axis = v64(cone.axis());
+        match *cone.shape() {
+            phong::ConeShape::Gl {
+                exponent, cutoff, ..
+            } => ConeSpec::Gl {
+                axis,
+                exponent: exponent.to_f64(),
+                cutoff: cutoff.to_f64(),
+            },
+            phong::ConeShape::Smooth { inner, outer, .. } => ConeSpec::Smooth {
+                axis,
+                inner: inner.to_f64(),
+                outer: outer.to_f64(),
+            },
+            _ => unimplemented!("a cone shape this code does not know"),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct LightSpec {
     pub source: SourceSpec,
     pub intensity: [f64; 3],
+    pub cone: Option<ConeSpec>,
 }
 
 impl LightSpec {
     pub fn build<T: Real>(&self) -> Light<T, 3> {
-        match self.source {
+        let light = match self.source {
             SourceSpec::Point {
                 position,
                 c,
@@ -164,6 +226,10 @@ impl LightSpec {
             SourceSpec::Directional { towards } => {
                 Light::directional(v(towards), sp(self.intensity)).unwrap()
             }
+        };
+        match &self.cone {
+            Some(cone) => light.with_cone(cone.build::<T>()),
+            None => light,
         }
     }
 }
@@ -404,7 +470,11 @@ pub fn light() -> impl Strategy<Value = LightSpec> {
         prop_oneof![2 => point, 1 => none, 1 => directional],
         bands_or_zero(2.0),
     )
-        .prop_map(|(source, intensity)| LightSpec { source, intensity })
+        .prop_map(|(source, intensity)| LightSpec {
+            source,
+            intensity,
+            cone: None,
+        })
 }
 
 pub fn material() -> impl Strategy<Value = MaterialSpec> {
@@ -562,6 +632,7 @@ impl Rng {
         LightSpec {
             source,
             intensity: self.bands_or_zero(2.0),
+            cone: None,
         }
     }
     pub fn material(&mut self) -> MaterialSpec {
@@ -618,6 +689,7 @@ fn white_point(position: [f64; 3], c: [f64; 3], opengl: bool) -> LightSpec {
             opengl,
         },
         intensity: [1.0; 3],
+        cone: None,
     }
 }
 
@@ -779,6 +851,7 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
                         opengl: false,
                     },
                     intensity: [1.0 / count as f64; 3],
+                    cone: None,
                 }
             })
             .collect();

@@ -67,6 +67,37 @@ pub fn blinn_phong(n: V, r: V, v: V, nu: Dd) -> Dd {
     power(cos, nu)
 }
 
+/// The spot factor (decision 16) in dd for the unit direction `r` towards the light, from
+/// the cone as `T` stores it: its unit axis `â` exactly as the descriptor holds it, and
+/// `cos(cutoff)`, `scale` and `cos(outer)` as the crate's constructor rounds them (those are
+/// the documented inputs); then `c = −r·â` and OpenGL's `c ≥ cos(cutoff) ? c^e : 0` or glTF's
+/// `clamp((c − cos(outer))·scale, 0, 1)²`, exactly.
+pub fn spot<T: Real>(cone: &crate::ConeSpec, r: V) -> Dd {
+    let axis = exact_v::<T>(cone.axis());
+    let c = Dd::ZERO - dd::dot(r, axis);
+    match *cone.build::<T>().shape() {
+        phong::ConeShape::Gl {
+            exponent,
+            cos_cutoff,
+            ..
+        } => {
+            let inside = c.hi > cos_cutoff.to_f64() || (c.hi == cos_cutoff.to_f64() && c.lo >= 0.0);
+            if inside {
+                power(c, Dd::from(exponent.to_f64()))
+            } else {
+                Dd::ZERO
+            }
+        }
+        phong::ConeShape::Smooth {
+            scale, cos_outer, ..
+        } => {
+            let t = ((c - Dd::from(cos_outer.to_f64())) * Dd::from(scale.to_f64())).clamp01();
+            t * t
+        }
+        _ => unimplemented!("a cone shape this code does not know"),
+    }
+}
+
 /// One light as a point sees it, in dd: its intensity, its factor `f_l`, and (where it
 /// reaches the point from in front) the cosine factor and the specular factor.
 struct Seen {
@@ -98,6 +129,10 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
                 Some((r, d)) => (Some(r), attenuation(c.map(exact::<T>), opengl, d)),
                 None => (None, Dd::ZERO),
             },
+        };
+        let f = match (&light.cone, r) {
+            (Some(cone), Some(r)) => f * spot::<T>(cone, r),
+            _ => f,
         };
         let lit = match (normal, r) {
             (Some(n), Some(r)) if dd::dot(n, r).hi > 0.0 => {

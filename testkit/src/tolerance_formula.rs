@@ -93,7 +93,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     let e = used(c.material.emission(), on.emission);
     let mut bound: [f64; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-    let mut underflow = [0.0; 3];
+    let (mut underflow, mut cones) = ([0.0; 3], [0.0; 3]);
     let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
     let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
@@ -106,7 +106,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         0.0
     };
     for light in &c.lights {
-        let (r, f) = match *light.source() {
+        let (r, att) = match *light.source() {
             Source::Directional { towards_light } => (v64(towards_light), 1.0),
             Source::Point {
                 position,
@@ -117,6 +117,17 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
                 Some((r, _)) => (v64(r), 1.0),
             },
             _ => unimplemented!("a light kind this code does not know"),
+        };
+        // f = att·spot (decision 16) where attenuation is on; the cone's error K.
+        let (f, cone) = match light.cone() {
+            Some(cone) if on.attenuation => {
+                let cos = -dot64(r, v64(cone.axis()));
+                (
+                    light.reach(c.point).expect("reaches").factor.to_f64(),
+                    att * spot_error::<T>(cone, cos, grazing),
+                )
+            }
+            _ => (att, 0.0),
         };
         // Blinn–Phong's half vector: its length, for the switch below 0.1 and the
         // amplification 2/‖r̂ + v̂‖ − 1 above.
@@ -150,6 +161,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             amplified[i] += f * il[i] * rw[i] * extra;
             // (1 + f)·(1 + I·(R_d + R_w)) spacings of subnormals per light.
             underflow[i] += (1.0 + f) * (1.0 + il[i] * (rd[i] + rw[i])) * eta;
+            cones[i] += il[i] * (rd[i] + rw[i]) * cone;
         }
     }
     // The spacing of subnormals, 4 + 4L times.
@@ -163,9 +175,48 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             + power * specular[i]
             + switchable[i]
             + underflow[i]
+            + cones[i]
             + tiny
     });
     [tolerance, bound]
+}
+
+/// The spot factor's absolute error `e_spot` as `Shader::tolerance` documents it, for a cone
+/// seen at `cos = −r̂·â` where a computed cosine is off by at most `delta`: 1 within `delta` of
+/// OpenGL's `cos(cutoff)`, 0 outside, `e·δ + e_Exact(e)` inside; for the smooth cone
+/// `2·(scale·δ + 2ε·(|c·scale| + |offset|)) + ε`.
+pub fn spot_error<T: Real>(cone: &phong::Cone<T>, cos: f64, delta: f64) -> f64 {
+    let eps = T::EPSILON.to_f64();
+    match *cone.shape() {
+        phong::ConeShape::Gl {
+            exponent,
+            cos_cutoff,
+            ..
+        } => {
+            let edge = cos_cutoff.to_f64();
+            if (cos - edge).abs() <= delta {
+                1.0
+            } else if cos < edge {
+                0.0
+            } else {
+                // c^e moves by e·δ for e ≥ 1; for 0 < e < 1 its slope e·c^(e−1) at the far
+                // end of [c − δ, c], or Hölder's δ^e within 2δ of 0.
+                let e = exponent.to_f64();
+                let moved = if e >= 1.0 {
+                    e * delta
+                } else if e == 0.0 {
+                    0.0
+                } else if cos > 2.0 * delta {
+                    e * delta * (cos - delta).powf(e - 1.0)
+                } else {
+                    delta.powf(e)
+                };
+                moved + <Exact as Power<T>>::error(exponent)
+            }
+        }
+        phong::ConeShape::Smooth { scale, .. } => 2.0 * (scale.to_f64() * delta + eps) + eps,
+        _ => unimplemented!("a cone shape this code does not know"),
+    }
 }
 
 /// The crate rounds its f64 figures to `T` (½ ε) after summing them in another order (at most

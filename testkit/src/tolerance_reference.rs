@@ -5,7 +5,7 @@
 
 use crate::dd::Dd;
 use crate::for_each_power_and_normalizer;
-use crate::{LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
+use crate::{ConeSpec, LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
 use phong::case::Case;
 use phong::{Falloff, Normalizer, Power, Real, Source, strategy};
 
@@ -35,6 +35,7 @@ pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
                     _ => unimplemented!("a light kind this code does not know"),
                 },
                 intensity: sp(l.intensity()),
+                cone: l.cone().map(ConeSpec::of),
             })
             .collect(),
         material: MaterialSpec {
@@ -99,7 +100,8 @@ pub fn measure<T: Real, P: Power<T>, R: Normalizer<T>>(
 /// `Shader::bound` against the reference's `B`: the crate forms each light's distance in `T`
 /// (1.5 ε, the table's `Vec3::length`; a factor ∝ 1/d² doubles that to 3 ε), its attenuation
 /// factor in `T` (1.5 ε) and the rest in f64, and rounds `B` to `T` (½ ε): 5 ε, so 6 ε of `T`
-/// relative, plus the subnormal spacing for factors that underflow: four per light, and a
+/// relative, plus each spot light's cone error (see `cone_allowance`), plus the subnormal
+/// spacing for factors that underflow: four per light, and a
 /// factor rounded to a subnormal carries up to half of it, which the light's `I·(R_d + R_w)`
 /// multiplies (a fuzzer finding: a light at 10¹⁸ with a factor near 10⁻⁴¹ and `I·R_d` near
 /// 10³¹).
@@ -108,20 +110,40 @@ pub fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
     let eta = crate::eta::<T>();
     let m = case.material();
     for i in 0..3 {
-        let underflow: f64 = case
-            .lights()
-            .iter()
-            .map(|l| {
-                let r = m.diffuse()[i].to_f64() + m.specular()[i].to_f64();
-                eta * (4.0 + l.intensity()[i].to_f64() * r)
-            })
+        let share = |l: &phong::Light<T, 3>| {
+            let r = m.diffuse()[i].to_f64() + m.specular()[i].to_f64();
+            l.intensity()[i].to_f64() * r
+        };
+        let lights = case.lights().iter();
+        let underflow: f64 = lights.clone().map(|l| eta * (4.0 + share(l))).sum();
+        let cones: f64 = lights
+            .map(|l| share(l) * cone_allowance(l, case.point()))
             .sum();
+        // The relative part applies to the crate's own B, which a cone's edge may put `cones`
+        // above the exact one.
         let (got, want) = (b[i].to_f64(), exact[i].to_f64());
         assert!(
-            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * want + underflow,
+            (got - want).abs() <= 6.0 * T::EPSILON.to_f64() * (want + cones) + underflow + cones,
             "band {i}: Shader::bound {got:e}, reference {want:e} in {case:?}"
         );
     }
+}
+
+/// A spot light's share of `B` may differ from the exact one by its cone's error (decision
+/// 16: the spot factor is part of `f_l`), as `Shader::tolerance` states it with the exact
+/// normaliser, times the attenuation alone.
+fn cone_allowance<T: Real>(light: &phong::Light<T, 3>, point: phong::Vec3<T>) -> f64 {
+    let (Some(cone), Some(seen)) = (light.cone(), light.reach(point)) else {
+        return 0.0;
+    };
+    let att = match (*light.source(), seen.distance) {
+        (Source::Point { attenuation, .. }, Some(d)) => attenuation.factor(d).to_f64(),
+        _ => 1.0,
+    };
+    let col = usize::from(T::EPSILON.to_f64() < 1e-10);
+    let delta = 2.0 * T::EPSILON.to_f64() * crate::documented("`lambert`")[col];
+    let cos = -crate::dot64(v64(seen.direction), v64(cone.axis()));
+    att * crate::tolerance_formula::spot_error::<T>(cone, cos, delta)
 }
 
 /// Cases per scalar for the tolerance check (10⁵ with `PHONG_FULL`, a tenth without).

@@ -1,0 +1,201 @@
+//! Decision 16: a spot light's cone multiplies the light's factor `f_l`. Its edge cases as the
+//! crate docs state them, each asserted exactly where the model gives an exact answer (a point
+//! outside the cone sees no light at all, exponent 0 inside is factor 1, cutoff 180 is no cone)
+//! and on every path (one point, a batch, the light sums, the effect selections). Accuracy is
+//! `tests/reference.rs`' (the `spot` rows) and `tests/tolerance.rs`' (the strategies draw
+//! cones); this file holds the semantics.
+
+use phong::{
+    Attenuation, Cone, ConeShape, DiffuseSpecular, Light, Material, Rgb, Scene, Spectrum, Vec3,
+    spot,
+};
+
+/// A lamp 4 above the origin shining down, a grey material and a few points and normals on the
+/// plane z = 0 at increasing angles from the axis (0°, 14°, 27°, 37°, 45°, 63°).
+fn parts() -> (Light<f32, 3>, Material<f32, 3>, Vec<Vec3<f32>>) {
+    let lamp = Light::point(
+        Vec3::new(0.0, 0.0, 4.0),
+        Rgb::splat(1.0),
+        Attenuation::clamped(1.0, 0.0, 0.01).unwrap(),
+    )
+    .unwrap();
+    let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.3), 10.0).unwrap();
+    let points = [0.0, 1.0, 2.0, 3.0, 4.0, 8.0]
+        .map(|x| Vec3::new(x, 0.0, 0.0))
+        .to_vec();
+    (lamp, m, points)
+}
+
+const UP: Vec3<f32> = Vec3::Z;
+const EYE: Vec3<f32> = Vec3::new(1.0, 1.0, 5.0);
+
+fn shade(light: Light<f32, 3>, m: &Material<f32, 3>, p: Vec3<f32>) -> Spectrum<f32, 3> {
+    let lights = [light];
+    let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+    scene.shade(m, p, UP, EYE)
+}
+
+fn dark(m: &Material<f32, 3>, p: Vec3<f32>) -> Spectrum<f32, 3> {
+    let lamp = Light::point(Vec3::new(0.0, 0.0, 4.0), Rgb::splat(0.0), Attenuation::NONE).unwrap();
+    shade(lamp, m, p)
+}
+
+#[test]
+fn outside_the_cone_is_no_light_and_exponent_zero_inside_is_the_bare_light() {
+    let (lamp, m, points) = parts();
+    // Cutoff 30°: the points at 0°, 14° and 27° are inside, those at 37° and beyond outside.
+    let spot_lamp = lamp.with_cone(Cone::gl(-UP, 0.0, 30.0).unwrap());
+    for (k, &p) in points.iter().enumerate() {
+        let got = shade(spot_lamp, &m, p);
+        let want = if k < 3 {
+            shade(lamp, &m, p)
+        } else {
+            dark(&m, p)
+        };
+        assert_eq!(got, want, "point {k} at {p:?}");
+    }
+}
+
+#[test]
+fn cutoff_180_is_no_cone_and_the_spot_factor_multiplies_f() {
+    let (lamp, _, points) = parts();
+    assert_eq!(lamp.with_cone(Cone::gl(-UP, 77.0, 180.0).unwrap()), lamp);
+    assert!(Cone::gl(-UP, 77.0_f32, 180.0).unwrap().is_open());
+    // reach's factor is att · spot, with spot = c^e for c = −r̂·â.
+    let e = 3.0;
+    let coned = lamp.with_cone(Cone::gl(-UP, e, 60.0).unwrap());
+    for &p in &points[..5] {
+        let bare = lamp.reach(p).unwrap();
+        let c = -bare.direction.dot(-UP);
+        let f = coned.reach(p).unwrap().factor;
+        let want = bare.factor * c.powf(e);
+        assert!(
+            (f - want).abs() <= 4.0 * f32::EPSILON * want,
+            "{p:?}: {f} against {want}"
+        );
+    }
+}
+
+#[test]
+fn the_smooth_cone_is_full_inside_zero_outside_and_monotone_between() {
+    let down = Vec3::new(0.0_f64, 0.0, -1.0);
+    let cone = Cone::smooth(down, 0.3, 0.6).unwrap();
+    let (ci, co) = (0.3_f64.cos(), 0.6_f64.cos());
+    assert_eq!(cone.factor(1.0), 1.0);
+    assert_eq!(cone.factor(ci), 1.0); // at the inner angle, t = 1 exactly (clamped)
+    assert_eq!(cone.factor(co), 0.0); // at the outer one, c − cos(outer) = 0
+    assert_eq!(cone.factor(-1.0), 0.0);
+    let mut last = 0.0;
+    for k in 0..=1000 {
+        let c = co + (ci - co) * f64::from(k) / 1000.0;
+        let f = spot(&cone, c);
+        assert!(
+            f >= last && (0.0..=1.0).contains(&f),
+            "{c}: {f} after {last}"
+        );
+        last = f;
+    }
+    // Midway in the cosine, t = ½: a quarter.
+    assert!((cone.factor(f64::midpoint(ci, co)) - 0.25).abs() < 1e-15);
+    // The floor on cos(inner) − cos(outer): two angles 10⁻⁶ apart give scale 1000, not 10⁶⁺.
+    let steep = Cone::smooth(down, 0.5, 0.500_001).unwrap();
+    let ConeShape::Smooth { scale, .. } = *steep.shape() else {
+        unreachable!()
+    };
+    assert_eq!(scale, 1.0 / phong::SMOOTH_EDGE_FLOOR);
+}
+
+#[test]
+fn a_directional_spot_has_one_factor_everywhere() {
+    let (_, m, points) = parts();
+    let sun = Light::directional(Vec3::new(0.0, 0.0, 1.0), Rgb::splat(1.0)).unwrap();
+    // The cone's axis 20° off the light's direction, exponent 2: spot = cos²20° at every point.
+    let a = 20_f32.to_radians();
+    let coned = sun.with_cone(Cone::gl(Vec3::new(a.sin(), 0.0, -a.cos()), 2.0, 45.0).unwrap());
+    let f = coned.reach(Vec3::ZERO).unwrap().factor;
+    assert!((f - a.cos().powi(2)).abs() < 4.0 * f32::EPSILON);
+    for &p in &points {
+        assert_eq!(coned.reach(p).unwrap().factor, f);
+    }
+    // Outside (cutoff 10°): the directional light adds nothing anywhere.
+    let away = sun.with_cone(Cone::gl(Vec3::new(a.sin(), 0.0, -a.cos()), 2.0, 10.0).unwrap());
+    for &p in &points {
+        assert_eq!(shade(away, &m, p), dark(&m, p));
+    }
+}
+
+#[test]
+fn every_path_agrees_and_a_set_without_attenuation_ignores_cones() {
+    let (lamp, m, points) = parts();
+    let lights = [
+        lamp.with_cone(Cone::gl(-UP, 5.0, 35.0).unwrap()),
+        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE)
+            .unwrap()
+            .with_cone(Cone::smooth(Vec3::new(-1.0, 0.0, -1.0), 0.2, 0.9).unwrap()),
+    ];
+    let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+    // A cone counts as attenuation in the scene's effects, even without a distance term.
+    assert!(scene.effects(&m).attenuation);
+    let shader = scene.shader(&m);
+    let normals = vec![UP; points.len()];
+    let mut out = vec![Spectrum::ZERO; points.len()];
+    shader
+        .shade_batch(&points, &normals, EYE, &mut out)
+        .unwrap();
+    for (k, &p) in points.iter().enumerate() {
+        assert_eq!(out[k], shader.shade(p, UP, EYE), "batch at {p:?}");
+        assert_eq!(out[k], scene.shade(&m, p, UP, EYE));
+    }
+    // DiffuseSpecular takes f_l = 1 (decision 16): the same as the lights without cones or
+    // attenuation.
+    let bare = [
+        Light::point(Vec3::new(0.0, 0.0, 4.0), Rgb::splat(1.0), Attenuation::NONE).unwrap(),
+        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE).unwrap(),
+    ];
+    let plain = Scene::new(Rgb::splat(0.5), &bare).unwrap();
+    for &p in &points {
+        let a = scene
+            .shader(&m)
+            .effects::<DiffuseSpecular>()
+            .shade(p, UP, EYE);
+        let b = plain
+            .shader(&m)
+            .effects::<DiffuseSpecular>()
+            .shade(p, UP, EYE);
+        assert_eq!(a, b, "{p:?}");
+    }
+}
+
+#[test]
+fn invalid_cones_are_refused_by_name() {
+    use phong::{Field, Problem};
+    let e = Cone::gl(Vec3::ZERO, 1.0_f32, 30.0).unwrap_err();
+    assert_eq!(e.field(), Field::SpotDirection);
+    let e = Cone::gl(-UP, 129.0, 30.0).unwrap_err();
+    assert_eq!(e.field(), Field::SpotExponent);
+    let e = Cone::gl(-UP, 1.0, 90.5).unwrap_err();
+    assert_eq!(
+        (e.field(), e.problem()),
+        (Field::SpotCutoff, Problem::NotACutoff)
+    );
+    let e = Cone::gl(-UP, 1.0, f32::NAN).unwrap_err();
+    assert_eq!(
+        (e.field(), e.problem()),
+        (Field::SpotCutoff, Problem::NotFinite)
+    );
+    let e = Cone::smooth(-UP, 0.0, 1.6).unwrap_err();
+    assert_eq!(e.field(), Field::ConeOuter);
+    let e = Cone::smooth(-UP, 0.7, 0.7).unwrap_err();
+    assert_eq!(e.field(), Field::ConeInner);
+    assert!(Cone::smooth(-UP, 0.0, core::f32::consts::FRAC_PI_2).is_ok());
+    // The fixed-point path has no cones yet: refused, not shaded without one.
+    let (lamp, _, _) = parts();
+    let lights = [lamp.with_cone(Cone::gl(-UP, 1.0, 30.0).unwrap())];
+    let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.3), 10.0).unwrap();
+    let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+    let e = phong::fixed::Shader::<3, 1>::new(&scene, &m).unwrap_err();
+    assert_eq!(
+        (e.field(), e.problem()),
+        (Field::SpotCutoff, Problem::Unsupported)
+    );
+}
