@@ -232,6 +232,18 @@ impl<T: Real> Cone<T> {
     }
 }
 
+impl<T: Real> Cone<T> {
+    /// [`factor`](Self::factor) for the unit direction `towards` from a point to the light,
+    /// never inlined: the kernel's spot lights call it once per lane, so that its power (an
+    /// `exp` and a `ln`, in software on a chip without an FPU) is one copy per scalar type
+    /// rather than one per kernel instance (without it the Cortex-M0 firmware grew by 44 kB and
+    /// no longer fit its 256 kB of flash).
+    #[inline(never)]
+    pub(crate) fn factor_towards(&self, towards: Vec3<T>) -> T {
+        self.factor(-towards.dot(self.axis))
+    }
+}
+
 /// The spot factor of `cone` for `cos = −r̂·â` (GL 2.1 §2.14.1's `spot_i`, or glTF's smooth
 /// angular attenuation): see [`ConeShape`] for each formula.
 ///

@@ -215,7 +215,7 @@ impl<T: Real, const N: usize> Light<T, N> {
     pub(crate) fn spot(&self, towards: Vec3<T>) -> T {
         match &self.cone {
             None => T::ONE,
-            Some(c) => c.factor(-towards.dot(c.axis())),
+            Some(c) => c.factor_towards(towards),
         }
     }
 

@@ -375,7 +375,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                     } else {
                         T::ONE
                     };
-                    let once = move |_: &lane::Found<T>| (spot, false);
+                    let once = move |_: usize, _: &lane::Found<T>| (spot, false);
                     self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, |_| to, once);
                 }
                 Source::Point {
@@ -383,31 +383,26 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                     attenuation,
                 } => {
                     let toward = |p: Vec3<T>| lane::toward::<T, R, ROBUST>(p, position);
-                    // A spot light's loop is its own, so that a light without a cone runs the
-                    // same straight line as before cones existed (one branch per light).
-                    match light.cone() {
-                        Some(&cone) if E::EFFECTS.attenuation => {
-                            let factor = move |to: &lane::Found<T>| {
-                                let (f, slow) = attenuation.factor_lane::<ROBUST>(to.len);
-                                (f * cone.factor(-to.dir.dot(cone.axis())), slow)
-                            };
-                            self.light::<L, ROBUST, O>(
-                                &mut st, &mut slow, &id, &is, toward, factor,
-                            );
-                        }
-                        _ => {
-                            let factor = |to: &lane::Found<T>| {
-                                if E::EFFECTS.attenuation {
-                                    attenuation.factor_lane::<ROBUST>(to.len)
-                                } else {
-                                    (T::ONE, false)
-                                }
-                            };
-                            self.light::<L, ROBUST, O>(
-                                &mut st, &mut slow, &id, &is, toward, factor,
-                            );
+                    // A spot light's factors come first, in a loop of their own (one call
+                    // per lane, out of line); the light's body is then one loop for every
+                    // positional light, multiplying by 1 without a cone. So a light without a
+                    // cone keeps the straight line the compiler vectorises, and the body is not
+                    // written out twice per kernel (which did not fit the Cortex-M0's flash).
+                    let mut spots = [T::ONE; L];
+                    if let (true, Some(cone)) = (E::EFFECTS.attenuation, light.cone()) {
+                        for (i, s) in spots.iter_mut().enumerate() {
+                            *s = cone.factor_towards(toward(st.p.get(i)).dir);
                         }
                     }
+                    let factor = |i: usize, to: &lane::Found<T>| {
+                        if E::EFFECTS.attenuation {
+                            let (f, slow) = attenuation.factor_lane::<ROBUST>(to.len);
+                            (f * spots[i], slow)
+                        } else {
+                            (T::ONE, false)
+                        }
+                    };
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, toward, factor);
                 }
             }
         }
@@ -428,8 +423,8 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     }
 
     /// Adds one light to every lane: `toward` finds the direction and distance from a lane's
-    /// point, `factor` the attenuation (times the spot factor) for that direction and distance
-    /// (and whether it needs the robust form).
+    /// point, `factor` the attenuation for that distance times lane `i`'s spot factor (and
+    /// whether it needs the robust form).
     #[inline(always)]
     fn light<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
@@ -438,7 +433,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         id: &[T; N],
         is: &[T; N],
         toward: impl Fn(Vec3<T>) -> lane::Found<T>,
-        factor: impl Fn(&lane::Found<T>) -> (T, bool),
+        factor: impl Fn(usize, &lane::Found<T>) -> (T, bool),
     ) {
         for (i, slow) in slow.iter_mut().enumerate() {
             let to = toward(st.p.get(i));
@@ -454,7 +449,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         st: &mut State<T, N, L>,
         i: usize,
         to: lane::Found<T>,
-        factor: &impl Fn(&lane::Found<T>) -> (T, bool),
+        factor: &impl Fn(usize, &lane::Found<T>) -> (T, bool),
         id: &[T; N],
         is: &[T; N],
     ) -> bool {
@@ -475,7 +470,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             st.v_done = true;
             slow |= st.eye_direction::<R, ROBUST>(i);
         }
-        let (f, f_slow) = factor(&to);
+        let (f, f_slow) = factor(i, &to);
         slow |= f_slow & to.found;
         let (v, v_ok) = (st.v.get(i), st.v_ok[i]);
         let lambert = cosine_factor(n_dot_r);
