@@ -371,7 +371,9 @@ pub fn check_bounds<T: Real, const N: usize>(
 /// that underflows (a fuzzer finding: a light at 10¹⁸ whose factor `1/(c2·d²)` is subnormal):
 /// each carries up to `η/2`, which the light's `I·R` multiplies afterwards (and the power's
 /// also `f`); `B`'s own factor is rounded once more, and another normaliser's distance may round
-/// it the other way, so twice the `(1 + f)·η·I·R` of `Shader::tolerance`.
+/// it the other way, so twice the `(1 + f)·η·I·R` of `Shader::tolerance`. With `relative`
+/// (another normaliser's directions), a spot light's whole share `max(f_l)·I_l·(R_d + R_w)`
+/// may also switch at its cone's edge, which `B` takes with the exact direction.
 ///
 /// # Panics
 /// Where `out` breaks the rule: the message names `what`, the band and both values.
@@ -400,7 +402,22 @@ pub fn check_bound<T: Real, const N: usize>(
                 2.0 * (1.0 + f_max) * eta::<T>() * l.intensity()[i].to_f64() * r
             })
             .sum();
-        let tol = relative * b + ulps * (eps::<T>() * b + eta::<T>() * f_max) + underflow;
+        // An approximate normaliser's direction may put the point on the other side of a
+        // spot light's cone edge than `B`'s exact one (a fuzzer finding: `B` = 0 outside a
+        // cone, `FastInvSqrt`'s output lit inside it), so with `relative` a spot light's
+        // whole share may switch.
+        let cones: f64 = lights
+            .iter()
+            .filter(|l| relative > 0.0 && l.cone().is_some())
+            .map(|l| {
+                let r = rd[i].to_f64() + rw[i].to_f64();
+                l.max_factor().to_f64() * l.intensity()[i].to_f64() * r
+            })
+            .sum();
+        let tol = relative * (b + cones)
+            + ulps * (eps::<T>() * (b + cones) + eta::<T>() * f_max)
+            + underflow
+            + cones;
         assert!(
             o <= b + tol,
             "{what}: band {i} = {o:e} exceeds the bound {b:e}"
