@@ -305,6 +305,7 @@ fn rigid_motion<T: Real>(
     let n = unit64(case.normal);
     let v = unit64(sub64(case.eye, case.point));
     let mut d_min = len64(sub64(case.eye, case.point));
+    let mut spot_slope: f64 = 0.0;
     let mut magnitude = len64(case.point)
         .max(len64(case.eye))
         .max(len64(moved.point))
@@ -325,6 +326,37 @@ fn rigid_motion<T: Real>(
                 r
             }
         };
+        // A spot light's cone turns with the scene. Its edge is a second discontinuity
+        // (decision 16), its factor as steep as the exponent or smooth scale make it: keep
+        // a hundredth away from the edge, and count the steepness in `spot_slope` below.
+        if let Some(cone) = &mut l.cone {
+            let c = -dot64(r, cone.axis());
+            let (edge, slope) = match *cone {
+                support::ConeSpec::Gl {
+                    cutoff, exponent, ..
+                } => {
+                    // c^e: slope e, or e·c^(e−1) for e < 1 away from c = 0.
+                    let slope = if exponent < 1.0 && c > 0.0 {
+                        exponent * c.powf(exponent - 1.0)
+                    } else {
+                        exponent
+                    };
+                    ((c - cutoff.to_radians().cos()).abs(), slope)
+                }
+                support::ConeSpec::Smooth { inner, outer, .. } => {
+                    let scale = 1.0 / (inner.cos() - outer.cos()).max(phong::SMOOTH_EDGE_FLOOR);
+                    let near = (c - outer.cos()).abs().min((c - inner.cos()).abs());
+                    (near, 2.0 * scale)
+                }
+            };
+            prop_assume!(edge >= 1e-2, "ill-conditioned: a point at a cone's edge");
+            spot_slope = spot_slope.max(slope);
+            match cone {
+                support::ConeSpec::Gl { axis, .. } | support::ConeSpec::Smooth { axis, .. } => {
+                    *axis = rot(*axis);
+                }
+            }
+        }
         // The model is discontinuous where a light grazes (the highlight switches off at
         // n·r = 0) and Blinn–Phong's half vector is undefined at r = −v: keep away from both.
         let half = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
@@ -339,7 +371,8 @@ fn rigid_motion<T: Real>(
     );
     // Rounding the moved coordinates to T shifts each direction by about ε·magnitude/d_min;
     // normalising adds UNIT_ULPS. Lambert and attenuation carry that through a few times
-    // (≤ 8×), the highlight's base (v·s, three directions) 4× and the power max(ν, 1)× more.
+    // (≤ 8×), the highlight's base (v·s, three directions) 4× and the power max(ν, 1)× more,
+    // a spot factor its slope in the cosine (twice: the axis turns too).
     let delta = eps::<T>() * (UNIT_ULPS + 4.0 * magnitude / d_min);
     let nu = case.material.shininess.max(1.0);
     with_scene::<T, _>(case, |scene, m| {
@@ -350,7 +383,7 @@ fn rigid_motion<T: Real>(
                 &format!("band {i} after a rigid motion"),
                 c[i],
                 a[i],
-                b[i] * delta * (8.0 + 4.0 * nu),
+                b[i] * delta * (8.0 + 4.0 * nu + 2.0 * spot_slope),
             )?;
         }
         Ok(())

@@ -138,7 +138,11 @@ pub fn batch_case<T: Real, const N: usize>(
         .map(|l| {
             let three = l.build::<T>();
             let i: [f64; 3] = sp64(three.intensity());
-            Light::from_source(*three.source(), widen(i)).unwrap()
+            let light = Light::from_source(*three.source(), widen(i)).unwrap();
+            match three.cone() {
+                Some(&cone) => light.with_cone(cone),
+                None => light,
+            }
         })
         .collect();
     let Ok(scene) = Scene::new(widen(case.ambient), &lights) else {

@@ -486,12 +486,39 @@ pub fn light() -> impl Strategy<Value = LightSpec> {
     (
         prop_oneof![2 => point, 1 => none, 1 => directional],
         bands_or_zero(2.0),
+        proptest::option::weighted(0.2, cone()),
     )
-        .prop_map(|(source, intensity)| LightSpec {
+        .prop_map(|(source, intensity, cone)| LightSpec {
             source,
             intensity,
-            cone: None,
+            cone,
         })
+}
+
+/// A spot light's cone (decision 16), along a unit axis: OpenGL's (exponent 0, 128 or in
+/// between; cutoff 90 or in `[0, 90]`) or glTF's smooth one (outer in `(0, π/2]`, inner
+/// below it, 0 in a fifth).
+pub fn cone() -> impl Strategy<Value = ConeSpec> {
+    let exponent = prop_oneof![1 => Just(0.0), 1 => Just(128.0), 3 => 0.0..=128.0f64];
+    let cutoff = prop_oneof![1 => Just(90.0), 4 => 0.0..=90.0f64];
+    let gl = (unit(), exponent, cutoff).prop_map(|(axis, exponent, cutoff)| ConeSpec::Gl {
+        axis,
+        exponent,
+        cutoff,
+    });
+    let smooth = (
+        unit(),
+        1e-3..=core::f64::consts::FRAC_PI_2,
+        0.0..1.0f64,
+        any::<bool>(),
+    )
+        .prop_map(|(axis, outer, k, zero)| ConeSpec::Smooth {
+            axis,
+            // Below the outer angle by at least a part in 10⁶, so that f32 keeps them apart.
+            inner: if zero { 0.0 } else { outer * k * (1.0 - 1e-6) },
+            outer,
+        });
+    prop_oneof![3 => gl, 2 => smooth]
 }
 
 pub fn material() -> impl Strategy<Value = MaterialSpec> {
