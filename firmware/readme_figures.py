@@ -44,6 +44,7 @@ COST_ROWS = {
 SIZE_ROWS = {
     "f32, ambient only (`AmbientOnly`)": "ambient-only",
     "f32, diffuse only (`DiffuseOnly`)": "diffuse-only",
+    "f32, every term but spot lights' cones (`Terms<true, true, true, true, true>`)": "no-cones",
     "f32, every term (`Full`)": "full",
     "fixed point, ambient only": "fixed-ambient-only",
     "fixed point, diffuse only": "fixed-diffuse-only",

@@ -155,9 +155,12 @@
 //! 16. **Spot lights** ([`Light::with_cone`], [`Cone`]): a light may have a cone, which the
 //!     lecture does not have. Its spot factor ([`spot`]) for `c = −r̂_l·â` (`â` the cone's
 //!     unit axis, from the light into the scene) multiplies the attenuation factor, so that
-//!     `f_l(P) = att(d_l)·spot(c)` everywhere `f_l` appears, including the bound `B`; a
-//!     compile-time set without attenuation ([`DiffuseSpecular`], …) takes `f_l = 1` and so
-//!     ignores cones too. OpenGL's cone (GL 2.1 §2.14.1): `spot = c^e` where `c ≥ cos(cutoff)`,
+//!     `f_l(P) = att(d_l)·spot(c)` everywhere `f_l` appears, including the bound `B`. The cone
+//!     is its own term ([`Effects::spot`]): a scene whose lights have no cone computes
+//!     nothing for it (one branch per light), and a compile-time [`Terms`] set leaves it out
+//!     (`spot = 1`) unless its sixth flag is on ([`Full`] has it); a set with it and without
+//!     attenuation takes `f_l = spot(c)`, one without both ([`DiffuseSpecular`], …) `f_l = 1`.
+//!     OpenGL's cone (GL 2.1 §2.14.1): `spot = c^e` where `c ≥ cos(cutoff)`,
 //!     else 0 — the test is `≥` against `cos(cutoff)` rounded to `T` once at construction,
 //!     `c⁰ = 1` even for `c = 0` (GL §2.1.1), exponent in `[0, 128]`, cutoff in `[0, 90]` or
 //!     180; cutoff 180 is "no cone" (factor 1 whatever the exponent) and a light built with it
@@ -167,7 +170,6 @@
 //!     (glTF's `c·scale + offset` with `offset = −cos(outer)·scale`, in the form that does not
 //!     cancel at the edge), `scale` and `cos(outer)` rounded to `T` once;
 //!     `0 ≤ inner < outer ≤ π/2` (π/2 rounded up to [`MAX_OUTER_ANGLE`]).
-//!     A scene whose lights have no cone computes nothing for cones (one branch per light).
 //!     The fixed-point path refuses spot lights ([`Problem::Unsupported`]).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the

@@ -165,7 +165,10 @@ fn terms_report_the_selection() {
     let scene = Scene::new(Spectrum::splat(0.1), &l.lights).unwrap();
     let s = scene.shader(&l.material);
     // Every term but the emission, which the material has not.
-    assert_eq!(s.terms(), Effects::ALL.with_emission(false));
+    assert_eq!(
+        s.terms(),
+        Effects::ALL.with_emission(false).with_spot(false)
+    );
     assert_eq!(
         s.effects::<DiffuseOnly>().terms(),
         Effects::NONE.with_diffuse(true)

@@ -1064,21 +1064,26 @@ fn messages_switch_to_exponent_form_below_one_ten_thousandth() {
 #[test]
 fn effects_containment_and_compile_time_terms() {
     use phong::{AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full};
-    let all: Vec<Effects> = (0..16u8)
+    let all: Vec<Effects> = (0..64u8)
         .map(|b| {
             Effects::NONE
                 .with_ambient(b & 1 != 0)
                 .with_diffuse(b & 2 != 0)
                 .with_specular(b & 4 != 0)
                 .with_attenuation(b & 8 != 0)
+                .with_emission(b & 16 != 0)
+                .with_spot(b & 32 != 0)
         })
         .collect();
+    assert_eq!(all[63], Effects::ALL);
     for a in &all {
         for b in &all {
             let implied = (!b.ambient || a.ambient)
                 && (!b.diffuse || a.diffuse)
                 && (!b.specular || a.specular)
-                && (!b.attenuation || a.attenuation);
+                && (!b.attenuation || a.attenuation)
+                && (!b.emission || a.emission)
+                && (!b.spot || a.spot);
             assert_eq!(a.contains(*b), implied, "{a:?} ⊇ {b:?}");
         }
     }

@@ -6,8 +6,8 @@
 //! cones); this file holds the semantics.
 
 use phong::{
-    Attenuation, Cone, ConeShape, DiffuseSpecular, Light, Material, Rgb, Scene, Spectrum, Vec3,
-    spot,
+    Attenuation, Cone, ConeShape, DiffuseSpecular, Light, Material, Normalizer, Power, Rgb, Scene,
+    Selection, Shader, Spectrum, Terms, Vec3, spot,
 };
 
 /// A lamp 4 above the origin shining down, a grey material and a few points and normals on the
@@ -125,17 +125,19 @@ fn a_directional_spot_has_one_factor_everywhere() {
 }
 
 #[test]
-fn every_path_agrees_and_a_set_without_attenuation_ignores_cones() {
+fn every_path_agrees_and_the_cone_is_its_own_term() {
     let (lamp, m, points) = parts();
-    let lights = [
-        lamp.with_cone(Cone::gl(-UP, 5.0, 35.0).unwrap()),
-        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE)
-            .unwrap()
-            .with_cone(Cone::smooth(Vec3::new(-1.0, 0.0, -1.0), 0.2, 0.9).unwrap()),
-    ];
+    let spot_lamp = lamp.with_cone(Cone::gl(-UP, 5.0, 35.0).unwrap());
+    let second = Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE)
+        .unwrap()
+        .with_cone(Cone::smooth(Vec3::new(-1.0, 0.0, -1.0), 0.2, 0.9).unwrap());
+    let lights = [spot_lamp, second];
     let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
-    // A cone counts as attenuation in the scene's effects, even without a distance term.
-    assert!(scene.effects(&m).attenuation);
+    assert!(scene.effects(&m).spot && scene.effects(&m).attenuation);
+    // A cone is its own term: the second light alone has a cone and no attenuation.
+    let one = [second];
+    let effects = Scene::new(Rgb::splat(0.5), &one).unwrap().effects(&m);
+    assert!(effects.spot && !effects.attenuation, "{effects:?}");
     let shader = scene.shader(&m);
     let normals = vec![UP; points.len()];
     let mut out = vec![Spectrum::ZERO; points.len()];
@@ -146,24 +148,60 @@ fn every_path_agrees_and_a_set_without_attenuation_ignores_cones() {
         assert_eq!(out[k], shader.shade(p, UP, EYE), "batch at {p:?}");
         assert_eq!(out[k], scene.shade(&m, p, UP, EYE));
     }
-    // DiffuseSpecular takes f_l = 1 (decision 16): the same as the lights without cones or
-    // attenuation.
-    let bare = [
-        Light::point(Vec3::new(0.0, 0.0, 4.0), Rgb::splat(1.0), Attenuation::NONE).unwrap(),
-        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE).unwrap(),
-    ];
-    let plain = Scene::new(Rgb::splat(0.5), &bare).unwrap();
+    // A set without the spot term takes spot = 1 (decision 16): the same lights without their
+    // cones; one without attenuation takes att = 1: the same lights without attenuation; one
+    // without either (`DiffuseSpecular`) f_l = 1.
+    let gl = Cone::gl(-UP, 5.0, 35.0).unwrap();
+    let at = Vec3::new(0.0, 0.0, 4.0);
+    let unattenuated = Light::point(at, Rgb::splat(1.0), Attenuation::NONE).unwrap();
+    let second_bare =
+        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE).unwrap();
+    let lights_of = (
+        [lamp, second_bare],
+        [unattenuated.with_cone(gl), second],
+        [unattenuated, second_bare],
+    );
+    let other = |ls| Scene::new(Rgb::splat(0.5), ls).unwrap();
+    let (no_cones, no_attenuation, bare) = (
+        other(&lights_of.0),
+        other(&lights_of.1),
+        other(&lights_of.2),
+    );
+    let e = no_attenuation.effects(&m);
+    assert!(!e.attenuation && e.spot, "{e:?}");
+    type NoSpot = Terms<true, true, true, true, true>;
+    type SpotOnly = Terms<true, true, true, false, true, true>;
+    let (no_spot, spot_only, neither) = (
+        shader.effects::<NoSpot>(),
+        shader.effects::<SpotOnly>(),
+        shader.effects::<DiffuseSpecular>(),
+    );
     for &p in &points {
-        let a = scene
+        let want = no_cones.shade(&m, p, UP, EYE);
+        assert_eq!(no_spot.shade(p, UP, EYE), want, "{p:?}");
+        let want = no_attenuation.shade(&m, p, UP, EYE);
+        assert_eq!(spot_only.shade(p, UP, EYE), want, "{p:?}");
+        let want = bare
             .shader(&m)
             .effects::<DiffuseSpecular>()
             .shade(p, UP, EYE);
-        let b = plain
-            .shader(&m)
-            .effects::<DiffuseSpecular>()
-            .shade(p, UP, EYE);
-        assert_eq!(a, b, "{p:?}");
+        assert_eq!(neither.shade(p, UP, EYE), want, "{p:?}");
     }
+    // The batch of each set is its one point, bit for bit.
+    fn batch_is_one_point<P: Power<f32>, R: Normalizer<f32>, E: Selection>(
+        s: &Shader<'_, f32, 3, P, R, E>,
+        points: &[Vec3<f32>],
+    ) {
+        let normals = vec![UP; points.len()];
+        let mut out = vec![Spectrum::ZERO; points.len()];
+        s.shade_batch(points, &normals, EYE, &mut out).unwrap();
+        for (k, &p) in points.iter().enumerate() {
+            assert_eq!(out[k], s.shade(p, UP, EYE), "batch at {p:?}");
+        }
+    }
+    batch_is_one_point(&no_spot, &points);
+    batch_is_one_point(&spot_only, &points);
+    batch_is_one_point(&neither, &points);
 }
 
 #[test]

@@ -380,6 +380,13 @@ mod probe {
 
     pub fn run() -> ! {
         let mut frame: scene::Frame = [[0; 3]; scene::LEDS];
+        // Firmware without spot lights: every term but the cones (which `Full` has).
+        #[cfg(feature = "size-no-cones")]
+        {
+            let leds = black_box(scene::leds());
+            type NoCones = phong::Terms<true, true, true, true, true>;
+            scene::shade_leds::<NoCones>(black_box(1), &leds, &mut frame);
+        }
         probes!(
             frame,
             scene::leds(),

@@ -27,6 +27,11 @@ pub struct Effects {
     /// product: it costs nothing per point.
     #[cfg_attr(feature = "serde", serde(default))]
     pub emission: bool,
+    /// Spot lights' cones ([decision 16](crate#decisions-where-the-lecture-is-silent)): a
+    /// light's spot factor `spot(c)` multiplies its `f_l`. Without it every cone is ignored
+    /// (`spot = 1`); with it and without [`attenuation`](Self::attenuation), `f_l = spot(c)`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub spot: bool,
 }
 
 impl Effects {
@@ -37,6 +42,7 @@ impl Effects {
         specular: true,
         attenuation: true,
         emission: true,
+        spot: true,
     };
     /// No term: the result is 0.
     pub const NONE: Self = Self {
@@ -45,6 +51,7 @@ impl Effects {
         specular: false,
         attenuation: false,
         emission: false,
+        spot: false,
     };
 
     /// `self` with the ambient term on or off (the struct is `#[non_exhaustive]`, so that a new
@@ -100,6 +107,12 @@ impl Effects {
         }
     }
 
+    /// `self` with spot lights' cones on or off.
+    #[must_use]
+    pub const fn with_spot(self, on: bool) -> Self {
+        Self { spot: on, ..self }
+    }
+
     /// `true` when every term of `other` is also in `self`.
     #[must_use]
     pub const fn contains(self, other: Self) -> bool {
@@ -108,6 +121,7 @@ impl Effects {
             && (self.specular || !other.specular)
             && (self.attenuation || !other.attenuation)
             && (self.emission || !other.emission)
+            && (self.spot || !other.spot)
     }
 }
 
@@ -119,8 +133,8 @@ pub trait EffectSet {
 }
 
 /// The compile-time effect set with the given terms on: the lecture's four in its order,
-/// then the material's emission (off unless named, so that a set written before it existed
-/// keeps its meaning).
+/// then the material's emission and spot lights' cones (each off unless named, so that a set
+/// written before it existed keeps its meaning).
 ///
 /// ```
 /// use phong::{EffectSet, Light, Material, Rgb, Scene, Spectrum, Terms, Vec3};
@@ -140,10 +154,11 @@ pub struct Terms<
     const SPECULAR: bool,
     const ATTENUATION: bool,
     const EMISSION: bool = false,
+    const SPOT: bool = false,
 >;
 
-impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool> EffectSet
-    for Terms<A, D, S, F, M>
+impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool, const C: bool>
+    EffectSet for Terms<A, D, S, F, M, C>
 {
     const EFFECTS: Effects = Effects {
         ambient: A,
@@ -151,6 +166,7 @@ impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool> 
         specular: S,
         attenuation: F,
         emission: M,
+        spot: C,
     };
 }
 
@@ -160,5 +176,5 @@ pub type AmbientOnly = Terms<true, false, false, false>;
 pub type DiffuseOnly = Terms<false, true, false, false>;
 /// Diffuse and specular reflection (7.2.2, 7.2.3), unattenuated.
 pub type DiffuseSpecular = Terms<false, true, true, false>;
-/// Every term (7.2.1–7.2.4, and the material's emission).
-pub type Full = Terms<true, true, true, true, true>;
+/// Every term (7.2.1–7.2.4, the material's emission and spot lights' cones).
+pub type Full = Terms<true, true, true, true, true, true>;

@@ -311,9 +311,8 @@ impl<T: Real, const N: usize> Light<T, N> {
         }
     }
 
-    /// `true` when the light's attenuation can differ from 1 somewhere.
+    /// `true` when the light's attenuation (without its cone) can differ from 1 somewhere.
     pub(crate) fn attenuates(&self) -> bool {
-        self.cone.is_some()
-            || matches!(&self.source, Source::Point { attenuation, .. } if !attenuation.is_none())
+        matches!(&self.source, Source::Point { attenuation, .. } if !attenuation.is_none())
     }
 }

@@ -31,7 +31,7 @@ pub struct Material<T, const N: usize> {
     /// Which of the three coefficients have a non-zero band, settled in [`new`](Self::new) so
     /// that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a scan of
     /// the spectra per shaded point.
-    /// The terms its coefficients can make non-zero (never attenuation: that is the lights').
+    /// The terms its coefficients can make non-zero (never attenuation or cones: those are the lights').
     terms: Effects,
 }
 
@@ -87,6 +87,7 @@ impl<T: Real, const N: usize> Material<T, N> {
             specular: !specular.is_zero(),
             attenuation: false,
             emission: false,
+            spot: false,
         };
         Ok(Self {
             ambient,

@@ -26,7 +26,8 @@ pub struct Scene<'a, T, const N: usize> {
     lights: &'a [Light<T, N>],
     /// The terms the scene's light can make non-zero: `ambient` where some ambient band is
     /// non-zero, `diffuse` and `specular` where some light has a non-zero band, `attenuation`
-    /// where some emitting point light has an attenuation that is not identically 1.
+    /// where some emitting point light has an attenuation that is not identically 1, `spot`
+    /// where some emitting light has a cone.
     terms: Effects,
 }
 
@@ -66,19 +67,23 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
                 }
             }
         }
-        let emitting = || lights.iter().filter(|l| !l.intensity().is_zero());
+        // What the emitting lights call for, in one pass.
+        let (mut emits, mut attenuation, mut spot) = (false, false, false);
+        for light in lights.iter().filter(|l| !l.intensity().is_zero()) {
+            emits = true;
+            attenuation |= light.attenuates();
+            spot |= light.cone().is_some();
+        }
         Ok(Self {
             ambient,
             lights,
-            terms: {
-                let emits = emitting().next().is_some();
-                Effects {
-                    ambient: !ambient.is_zero(),
-                    diffuse: emits,
-                    specular: emits,
-                    attenuation: emitting().any(Light::attenuates),
-                    emission: false,
-                }
+            terms: Effects {
+                ambient: !ambient.is_zero(),
+                diffuse: emits,
+                specular: emits,
+                attenuation,
+                emission: false,
+                spot,
             },
         })
     }
@@ -109,15 +114,20 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
 }
 
 /// The terms that can be non-zero where the scene's light makes the terms `s` non-zero and a
-/// material's coefficients the terms `m`: a term needs both, attenuation needs a lit term,
-/// emission only the material.
+/// material's coefficients the terms `m`: a term needs both, attenuation and cones need a lit
+/// term, emission only the material.
+#[inline(always)]
 pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
-    let (diffuse, specular) = (s.diffuse && m.diffuse, s.specular && m.specular);
+    // `&` and `|`, not `&&` and `||`: straight-line code (the firmware's `scene.shade` binds
+    // per LED).
+    let (diffuse, specular) = (s.diffuse & m.diffuse, s.specular & m.specular);
+    let lit = diffuse | specular;
     Effects {
-        ambient: s.ambient && m.ambient,
+        ambient: s.ambient & m.ambient,
         diffuse,
         specular,
-        attenuation: s.attenuation && (diffuse || specular),
+        attenuation: s.attenuation & lit,
         emission: m.emission,
+        spot: s.spot & lit,
     }
 }

@@ -552,20 +552,23 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             let Some(seen) = light.reach(point) else {
                 continue; // a light at P adds nothing
             };
-            let (r, f) = if on.attenuation {
-                (seen.direction, seen.factor.to_f64())
-            } else {
-                (seen.direction, 1.0)
+            // The attenuation alone, where it is on (1 for a directional light).
+            let att = match (*light.source(), seen.distance) {
+                (Source::Point { attenuation, .. }, Some(d)) if on.attenuation => {
+                    attenuation.factor(d).to_f64()
+                }
+                _ => 1.0,
+            };
+            // f = att·spot (decision 16), each where it is on; `reach` gives the product.
+            let r = seen.direction;
+            let f = match (on.attenuation, on.spot) {
+                (true, true) => seen.factor.to_f64(),
+                (false, true) => light.spot(r).to_f64(),
+                _ => att,
             };
             // A cone's error, as a fraction of the light's unspotted share `att·I·(R_d + R_w)`.
             let (spot_error, att) = match light.cone() {
-                Some(cone) if on.attenuation => {
-                    let att = match (*light.source(), seen.distance) {
-                        (Source::Point { attenuation, .. }, Some(d)) => {
-                            attenuation.factor(d).to_f64()
-                        }
-                        _ => 1.0,
-                    };
+                Some(cone) if on.spot => {
                     // In f64 from `T`'s vectors, so that the edge test does not depend on
                     // how `T` rounds the dot product.
                     let cos = -seen.direction.to_f64().dot(cone.axis().to_f64());

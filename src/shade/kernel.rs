@@ -370,7 +370,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                     };
                     // A directional light's spot factor is the same at every point
                     // (decision 16): 1 without a cone, found once with one.
-                    let spot = if E::EFFECTS.attenuation && light.cone().is_some() {
+                    let spot = if E::EFFECTS.spot && light.cone().is_some() {
                         light.spot(towards_light)
                     } else {
                         T::ONE
@@ -389,18 +389,18 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                     // cone keeps the straight line the compiler vectorises, and the body is not
                     // written out twice per kernel (which did not fit the Cortex-M0's flash).
                     let mut spots = [T::ONE; L];
-                    if let (true, Some(cone)) = (E::EFFECTS.attenuation, light.cone()) {
+                    if let (true, Some(cone)) = (E::EFFECTS.spot, light.cone()) {
                         for (i, s) in spots.iter_mut().enumerate() {
                             *s = cone.factor_towards(toward(st.p.get(i)).dir);
                         }
                     }
                     let factor = |i: usize, to: &lane::Found<T>| {
-                        if E::EFFECTS.attenuation {
-                            let (f, slow) = attenuation.factor_lane::<ROBUST>(to.len);
-                            (f * spots[i], slow)
+                        let (f, slow) = if E::EFFECTS.attenuation {
+                            attenuation.factor_lane::<ROBUST>(to.len)
                         } else {
                             (T::ONE, false)
-                        }
+                        };
+                        (if E::EFFECTS.spot { f * spots[i] } else { f }, slow)
                     };
                     self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, toward, factor);
                 }
@@ -485,7 +485,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         };
         // The per-light factors, all in [0, 1] (or up to 1/c0 for OpenGL attenuation); a lane
         // without the light gets 0 by a select (its f may be NaN).
-        let (w_diffuse, w_specular) = if fx.attenuation {
+        let (w_diffuse, w_specular) = if fx.attenuation || fx.spot {
             (f * lambert, f * spec)
         } else {
             (lambert, spec)

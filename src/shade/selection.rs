@@ -26,7 +26,10 @@ pub trait Selection {
 /// are bit-identical to evaluating every term.
 ///
 /// The choice is made among seven kernels: no light term (the constant part only), or Lambert
-/// with no specular term, Phong or Blinn–Phong, each with or without attenuation. The constant
+/// with no specular term, Phong or Blinn–Phong, each with or without attenuation and spot
+/// lights (one dimension: a kernel with them runs a light without attenuation at `f = 1`
+/// exactly, and one without a cone at `spot = 1`, so two more dimensions would add code
+/// without changing a bit; a light without a cone costs one branch per light). The constant
 /// part (the ambient product and the emission, summed once per binding) and the diffuse term
 /// cost nothing to leave on (a constant, and one product per band next to the specular one),
 /// so they are not kernel dimensions.
@@ -43,7 +46,7 @@ pub enum Plan {
     Lit {
         /// `None`: no specular term.
         specular: Option<Specular>,
-        /// Distance attenuation on.
+        /// Distance attenuation and spot lights' cones on.
         attenuation: bool,
     },
 }
@@ -67,7 +70,7 @@ impl Selection for FromData {
         if data.diffuse || data.specular {
             Plan::Lit {
                 specular: data.specular.then_some(model),
-                attenuation: data.attenuation,
+                attenuation: data.attenuation || data.spot,
             }
         } else {
             Plan::Unlit
@@ -76,11 +79,12 @@ impl Selection for FromData {
 
     #[inline(always)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output {
-        /// The lit kernel with specular term `S`, lobe `L` and attenuation as the plan says.
+        /// The lit kernel with specular term `S`, lobe `L` and attenuation and cones as the
+        /// plan says.
         #[inline(always)]
         fn lit<C: Call, const S: bool, L: Lobe>(attenuation: bool, call: C) -> C::Output {
             if attenuation {
-                call.call::<Terms<true, true, S, true, true>, L>()
+                call.call::<Terms<true, true, S, true, true, true>, L>()
             } else {
                 call.call::<Terms<true, true, S, false, true>, L>()
             }

@@ -324,9 +324,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// With a compile-time set, the terms outside it are left out even where the data would
     /// make them non-zero, and their code is never compiled in; the result equals the
     /// run-time selection whenever the set contains [`Scene::effects`]. Leaving out
-    /// *attenuation* means `f_l = 1` for every light: the result is then the unattenuated
-    /// light and can exceed [decision 9](crate#decisions-where-the-lecture-is-silent)'s bound for the scene's own attenuation (it stays
-    /// within the bound with `f_l = 1`). Leaving out the other terms only removes light.
+    /// *attenuation* means an attenuation factor of 1 for every light, leaving out *cones*
+    /// ([`Effects::spot`](crate::Effects::spot)) a spot factor of 1: the result is then the
+    /// unattenuated or unspotted light and can exceed [decision 9](crate#decisions-where-the-lecture-is-silent)'s
+    /// bound for the scene's own factors (it stays within the bound with those factors 1, which
+    /// [`bound`](Self::bound) of this shader gives). Leaving out the other terms only removes
+    /// light.
     #[must_use]
     #[inline(always)]
     pub fn effects<F: Selection>(self) -> Shader<'a, T, N, P, R, F> {

@@ -194,7 +194,7 @@ pub fn every_knob<T: Real, const N: usize>(
     )
 }
 
-/// Each knob's every value once, the others at their defaults (16 shaders): every power
+/// Each knob's every value once, the others at their defaults (17 shaders): every power
 /// strategy with the run-time selection, the other normalisers, and every compile-time effect
 /// set. `tests/batch.rs` runs it; the pairs of non-default knobs are [`every_knob`]'s.
 pub fn each_knob<T: Real, const N: usize>(
@@ -225,6 +225,7 @@ pub fn each_knob<T: Real, const N: usize>(
         "DiffuseOnly": shader.effects::<DiffuseOnly>(),
         "DiffuseSpecular": shader.effects::<DiffuseSpecular>(),
         "Terms<false, false, true, true>": shader.effects::<Terms<false, false, true, true>>(),
+        "cones without attenuation": shader.effects::<Terms<true, true, true, false, true, true>>(),
     );
     Ok(())
 }

@@ -52,6 +52,10 @@ macro_rules! for_each_compile_time_effect_set {
         $m!(::phong::DiffuseSpecular, "DiffuseSpecular" $(, $extra)*);
         $m!(::phong::Full, "Full" $(, $extra)*);
         $m!(::phong::Terms<true, true, true, true>, "the lecture's four terms" $(, $extra)*);
+        $m!(
+            ::phong::Terms<true, true, true, false, true, true>,
+            "cones without attenuation" $(, $extra)*
+        );
     };
 }
 
