@@ -39,6 +39,11 @@ COST_ROWS = {
     "f32, `FastInvSqrt`": "per shaded LED with FastInvSqrt (Shader)",
     "f64": "per shaded LED (the same in f64)",
     "fixed point, the ring's own scene (two lights, attenuation, ambient, output step)": "per shaded LED (the ring: two lights, attenuation, ambient, output step; fixed point)",
+    "fixed point, the ring, its point light an OpenGL spot light (exponent 8, cutoff 60°)": "per shaded LED (the ring, its point light an OpenGL spot light; fixed point)",
+    "fixed point, the ring, its point light a smooth spot light (inner 0.5, outer 1 rad)": "per shaded LED (the ring, its point light a smooth spot light; fixed point)",
+    "f32, the ring's own scene, bound once (no output step)": "per shaded LED (the ring: two lights, attenuation, ambient; f32, Shader)",
+    "f32, the ring, its point light an OpenGL spot light": "per shaded LED (the ring, its point light an OpenGL spot light; f32, Shader)",
+    "f32, the ring, its point light a smooth spot light": "per shaded LED (the ring, its point light a smooth spot light; f32, Shader)",
     "fixed point: binding the shader (once per frame, floating point)": "to bind the fixed-point shader (once per frame)",
 }
 SIZE_ROWS = {
@@ -48,6 +53,7 @@ SIZE_ROWS = {
     "f32, every term (`Full`)": "full",
     "fixed point, ambient only": "fixed-ambient-only",
     "fixed point, diffuse only": "fixed-diffuse-only",
+    "fixed point, every term but spot lights' cones": "fixed-no-cones",
     "fixed point, every term": "fixed-full",
 }
 

@@ -170,7 +170,9 @@
 //!     (glTF's `c·scale + offset` with `offset = −cos(outer)·scale`, in the form that does not
 //!     cancel at the edge), `scale` and `cos(outer)` rounded to `T` once;
 //!     `0 ≤ inner < outer ≤ π/2` (π/2 rounded up to [`MAX_OUTER_ANGLE`]).
-//!     The fixed-point path refuses spot lights ([`Problem::Unsupported`]).
+//!     The fixed-point path shades both cones in integer arithmetic (OpenGL's exponent must
+//!     then be an integer, [`Problem::NotInteger`]; its error is stated on
+//!     [`fixed::Shader::shade`]).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

@@ -231,6 +231,24 @@ fn the_fuzz_oracle_holds_on_random_bytes() {
     );
 }
 
+/// The `fixed` fuzz target's first finding with cones (2026-12-23), kept as its input: a
+/// directional light with an OpenGL cone of cutoff 0 (`cos = 1`) whose direction is 2·10⁻¹⁰
+/// off the axis, unlit in f64 (so `B` is the other light's alone) and lit in fixed point,
+/// whose Q28 cosine rounds to 1. The oracle now lets a cone's share switch within 2⁻²⁰ of its
+/// edge; with this input it held the shade above `B`.
+#[test]
+fn the_oracle_allows_a_cone_to_switch_at_its_edge() {
+    let bytes = [
+        227, 1, 208, 107, 66, 1, 48, 0, 0, 0, 0, 0, 103, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255,
+        255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 1, 159, 0, 0, 52, 37, 127, 224, 37, 37,
+        5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+        5, 5, 5, 1, 0, 0, 0, 0, 0, 0, 2, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+        5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 42, 5, 5, 5, 5, 255, 255, 255, 255, 5, 5, 255, 5, 5,
+    ];
+    let checked = phong_testkit::fixed_oracle::run(&mut arbitrary::Unstructured::new(&bytes));
+    assert_eq!(checked, Ok(true), "the case binds and is checked");
+}
+
 /// A coordinate is limited after rounding to Q8.24: `64 − 2⁻²⁶` rounds to `2³⁰` units and is
 /// refused with its own value; `64 − 2⁻²⁴` is the largest point (`2³⁰ − 1` units). Points from
 /// raw units obey the same limit, and their error names the value in units of 1.

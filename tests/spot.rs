@@ -226,14 +226,102 @@ fn invalid_cones_are_refused_by_name() {
     let e = Cone::smooth(-UP, 0.7, 0.7).unwrap_err();
     assert_eq!(e.field(), Field::ConeInner);
     assert!(Cone::smooth(-UP, 0.0, core::f32::consts::FRAC_PI_2).is_ok());
-    // The fixed-point path has no cones yet: refused, not shaded without one.
+    // The fixed-point path's power is repeated squaring: an OpenGL exponent must be an
+    // integer there (as ν), and is refused by name, with the light, otherwise.
     let (lamp, _, _) = parts();
-    let lights = [lamp.with_cone(Cone::gl(-UP, 1.0, 30.0).unwrap())];
     let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.3), 10.0).unwrap();
+    let lights = [lamp, lamp.with_cone(Cone::gl(-UP, 1.5, 30.0).unwrap())];
     let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
-    let e = phong::fixed::Shader::<3, 1>::new(&scene, &m).unwrap_err();
+    let e = phong::fixed::Shader::<3, 2>::new(&scene, &m).unwrap_err();
     assert_eq!(
-        (e.field(), e.problem()),
-        (Field::SpotCutoff, Problem::Unsupported)
+        (e.field(), e.problem(), e.light(), e.value()),
+        (Field::SpotExponent, Problem::NotInteger, Some(1), 1.5)
     );
+    let lights = [lamp.with_cone(Cone::gl(-UP, 2.0, 30.0).unwrap())];
+    let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+    assert!(phong::fixed::Shader::<3, 1>::new(&scene, &m).is_ok());
+}
+
+/// The fixed-point path shades spot lights (decision 16; the fixed-point `Shader::shade`
+/// docs state its error): one ulp-scale step inside an OpenGL cone's edge is lit and one
+/// outside is the constant part alone, as in f64; inside, both cones and a directional spot
+/// light agree with f64 within the stated bound; a set without cones is the scene without
+/// them, bit for bit.
+#[test]
+fn the_fixed_point_path_shades_cones() {
+    use phong::fixed::{Direction, Point, Shader};
+    let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.3), 10.0).unwrap();
+    let at = Vec3::new(0.0_f64, 0.0, 1.0);
+    let plain = Light::point(at, Rgb::splat(1.0), Attenuation::NONE).unwrap();
+    let q = |x: f64| x * f64::from(phong::fixed::ONE);
+    let (up, eye) = (Direction::from_raw([0, 0, 1]), Vec3::new(0.3, 0.2, 3.0));
+    let fixed_eye = Point::new(eye).unwrap();
+    // Points on z = 0 at cosine c to the lamp's axis −z: x = √(1/c² − 1).
+    let at_cosine = |c: f64| Vec3::new((1.0 / (c * c) - 1.0).sqrt(), 0.0, 0.0);
+    // cos 60° = 0.5: 10⁻⁴ either side, far beyond the kernel's cosine error (below 2⁻²²)
+    // and far inside the f64 rounding of the cutoff's cosine.
+    let gl = plain.with_cone(Cone::gl(Vec3::new(0.0, 0.0, -1.0), 5.0, 60.0).unwrap());
+    let smooth = plain.with_cone(Cone::smooth(Vec3::new(0.0, 0.0, -1.0), 0.3, 0.9).unwrap());
+    let sun = Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::splat(1.0))
+        .unwrap()
+        .with_cone(Cone::gl(Vec3::new(0.3, -0.6, -0.8), 3.0, 30.0).unwrap());
+    let scale = match *smooth.cone().unwrap().shape() {
+        ConeShape::Smooth { scale, .. } => scale,
+        _ => unreachable!("a smooth cone"),
+    };
+    for (light, sigma, cosines) in [
+        // The spot error of the fixed-point docs, as a fraction of the light's share.
+        (
+            gl,
+            5.0 * 2f64.powi(-21) + 2f64.powi(-20),
+            [0.5001, 0.7, 0.95],
+        ),
+        (
+            smooth,
+            scale * 2f64.powi(-20) + 2f64.powi(-18),
+            [0.65, 0.8, 0.97],
+        ),
+        (sun, 3.0 * 2f64.powi(-21) + 2f64.powi(-20), [0.5, 0.7, 0.95]),
+    ] {
+        let lights = [light];
+        let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+        let shader = Shader::<3, 1>::new(&scene, &m).unwrap();
+        for c in cosines {
+            let p = at_cosine(c);
+            let got = shader.shade(Point::new(p).unwrap(), up, fixed_eye);
+            let exact = scene.shade(&m, p, Vec3::Z, eye);
+            let b = scene.shader(&m).bound(p);
+            for k in 0..3 {
+                // B·(2⁻²⁰ + ν·2⁻²¹) + 7 units of 2⁻²⁴ (one light) + the cone's σ·I·(R_d + R_w).
+                let tol = b[k] * (2f64.powi(-20) + 10.0 * 2f64.powi(-21))
+                    + 7.0 * 2f64.powi(-24)
+                    + sigma * 0.9;
+                let diff = (f64::from(got[k]) - q(exact[k])).abs() / q(1.0);
+                assert!(
+                    diff <= tol,
+                    "c = {c}: {got:?} vs {exact:?} ({diff:e} > {tol:e})"
+                );
+                assert!(exact[k] > 0.05 + 1e-3, "c = {c}: lit");
+            }
+        }
+    }
+    // Just outside the OpenGL edge: the constant part alone, in both paths.
+    let lights = [gl];
+    let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
+    let p = at_cosine(0.4999);
+    let got = Shader::<3, 1>::new(&scene, &m)
+        .unwrap()
+        .shade(Point::new(p).unwrap(), up, fixed_eye);
+    assert_eq!(got, [q(0.05).round() as u32; 3]);
+    assert_eq!(scene.shade(&m, p, Vec3::Z, eye), Spectrum::splat(0.05));
+    // A set without cones ignores them: the scene without the cone, bit for bit.
+    let bare = [plain];
+    let bare = Shader::<3, 1>::new(&Scene::new(Rgb::splat(0.5), &bare).unwrap(), &m).unwrap();
+    let coned = Shader::<3, 1>::new(&scene, &m)
+        .unwrap()
+        .effects::<Terms<true, true, true, true, true>>();
+    for c in [0.3, 0.4999, 0.7] {
+        let p = Point::new(at_cosine(c)).unwrap();
+        assert_eq!(coned.shade(p, up, fixed_eye), bare.shade(p, up, fixed_eye));
+    }
 }

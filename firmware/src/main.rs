@@ -70,7 +70,9 @@ fn main() -> ! {
 #[cfg(not(probe))]
 mod check {
     use super::*;
-    use phong::{Attenuation, DiffuseSpecular, Full, Light, Material, Rgb, Scene, Spectrum, fixed};
+    use phong::{
+        Attenuation, Cone, DiffuseSpecular, Full, Light, Material, Rgb, Scene, Spectrum, fixed,
+    };
     use platform::Counter;
     use scene::{Frame, GOLDEN_FRAMES, GOLDEN_LEN, LEDS};
 
@@ -266,10 +268,66 @@ mod check {
             "(the ring: two lights, attenuation, ambient, output step; fixed point)",
             t,
         );
+        cone_costs(&counter, &leds, &fixed_leds, eye, &out, lights, &report);
 
         let ok = mismatches == 0 && baseline_is_linear(&counter, &leds);
         say!("{}", if ok { "PASS" } else { "FAIL" });
         platform::exit(ok)
+    }
+
+    /// What a cone costs when it is on: the ring with its moving light a spot light aimed at
+    /// the ring's centre (decision 16), OpenGL's and glTF's, in fixed point and in f32, beside
+    /// the ring without one in f32.
+    #[inline(never)]
+    fn cone_costs(
+        counter: &Counter,
+        leds: &[(phong::Vec3<f32>, phong::Vec3<f32>)],
+        fixed_leds: &[(fixed::Point, fixed::Direction)],
+        eye: fixed::Point,
+        out: &fixed::Output,
+        lights: [Light<f32, 3>; 2],
+        report: &impl Fn(&str, (u64, usize)),
+    ) {
+    // The same with the moving light a spot light aimed at the ring's centre (decision
+    // 16): what a cone costs when it is on, OpenGL's and glTF's.
+    let aim = -scene::moving_light(5);
+    let cones = [
+        (
+            "(the ring, its point light an OpenGL spot light; fixed point)",
+            "(the ring, its point light an OpenGL spot light; f32, Shader)",
+            Cone::gl(aim, 8.0, 60.0).unwrap(),
+        ),
+        (
+            "(the ring, its point light a smooth spot light; fixed point)",
+            "(the ring, its point light a smooth spot light; f32, Shader)",
+            Cone::smooth(aim, 0.5, 1.0).unwrap(),
+        ),
+    ];
+    for (fixed_label, f32_label, cone) in cones {
+        let [spot, sun] = lights;
+        let spotted = [spot.with_cone(cone), sun];
+        let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &spotted).unwrap();
+        let shader = fixed::Shader::<3, 2>::new(&ring, &scene::material()).unwrap();
+        let t = net(counter, fixed_leds, |pt, n| {
+            u32::from(out.encode(shader.shade(pt, n, eye))[0])
+        });
+        report(fixed_label, t);
+        // And in f32, bound once (no output step), beside the ring without the cone.
+        let f32_shader = ring.shader(&scene::material());
+        let t = net(counter, leds, |pt, n| {
+            f32_shader.shade(pt, n, scene::EYE)[0].to_bits()
+        });
+        report(f32_label, t);
+    }
+    let plain = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
+    let f32_shader = plain.shader(&scene::material());
+    report(
+        "(the ring: two lights, attenuation, ambient; f32, Shader)",
+        net(counter, leds, |pt, n| {
+            f32_shader.shade(pt, n, scene::EYE)[0].to_bits()
+        }),
+    );
+
     }
 
     /// The loop every cost is measured in: each input through `black_box`, the result folded
@@ -287,7 +345,11 @@ mod check {
     }
 
     /// Instructions (in tenths) spent by `shade` over `leds`, net of the same loop with an
-    /// integer-only body that returns a constant, and the LED count.
+    /// integer-only body that returns a constant, and the LED count. Out of line, one copy per
+    /// measured closure: inlined into `run`, a measurement's code depended on the rest of
+    /// `run` (a new measurement elsewhere moved the M4F's bound `Shader` by 8 instructions per
+    /// LED).
+    #[inline(never)]
     fn net<P: Copy, N: Copy>(
         counter: &Counter,
         leds: &[(P, N)],
@@ -381,11 +443,17 @@ mod probe {
     pub fn run() -> ! {
         let mut frame: scene::Frame = [[0; 3]; scene::LEDS];
         // Firmware without spot lights: every term but the cones (which `Full` has).
+        #[cfg(any(feature = "size-no-cones", feature = "size-fixed-no-cones"))]
+        type NoCones = phong::Terms<true, true, true, true, true>;
         #[cfg(feature = "size-no-cones")]
         {
             let leds = black_box(scene::leds());
-            type NoCones = phong::Terms<true, true, true, true, true>;
             scene::shade_leds::<NoCones>(black_box(1), &leds, &mut frame);
+        }
+        #[cfg(feature = "size-fixed-no-cones")]
+        {
+            let leds = black_box(scene::fixed_leds());
+            scene::shade_leds_fixed::<NoCones>(black_box(1), &leds, &mut frame);
         }
         probes!(
             frame,

@@ -69,7 +69,8 @@
 //! `v·s = 2(n·r)(n·v) − r·v` (no cancellation issue: fixed point has uniform absolute
 //! resolution, 2⁻²⁸ here; its error is about 2⁻²²·³, from the three dot products'
 //! truncation); the power is repeated squaring (ν is an integer); the attenuation's
-//! reciprocal is the square of the inverse square root. The code
+//! reciprocal is the square of the inverse square root; a spot light's cosine is one more
+//! dot product, OpenGL's `c^e` the same repeated squaring, glTF's `t²` one square. The code
 //! is the definition: a Cortex-M0, a Cortex-M4F, an RV32IMC core and the host compute the
 //! same bits (the repository's `firmware/run` checks it on all three in QEMU).
 //!
@@ -92,6 +93,7 @@
 
 mod arith;
 mod output;
+mod spot;
 
 pub use output::Output;
 
@@ -103,6 +105,7 @@ use arith::{
     Coefficient, dot, falloff, mul_ss, mul_su, mul_uu, normalise, normalise_inline, power,
 };
 use core::marker::PhantomData;
+use spot::Spot;
 
 /// `1.0` of the shaded light [`Shader::shade`] returns (Q8.24).
 pub const ONE: u32 = 1 << 24;
@@ -317,6 +320,8 @@ struct Lamp<const N: usize> {
     /// `max(f_l)·I_l·R_d` and `max(f_l)·I_l·R_w` per band, Q7.25.
     diffuse: [i32; N],
     specular: [i32; N],
+    /// The light's cone, if it is a spot light.
+    spot: Spot,
 }
 
 /// A scene and a material bound in fixed point: per point, [`shade`](Self::shade) runs
@@ -351,9 +356,9 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// ([`Problem::NotInteger`]) or above [`SHININESS_LIMIT`]; an attenuation coefficient
     /// whose `c_i·max(f_l)` reaches 256 ([`Field::AttenuationLinear`] and its siblings); a
     /// band whose most reflected light exceeds [`LIGHT_LIMIT`] ([`Field::FixedLight`], with the
-    /// band and the light that took it over); a spot light (one with a
-    /// [`Cone`](crate::Cone)): [`Field::SpotCutoff`], [`Problem::Unsupported`], with the light
-    /// (the fixed-point path has no cone yet).
+    /// band and the light that took it over); a positional spot light whose OpenGL cone has an
+    /// exponent that is not an integer ([`Field::SpotExponent`], [`Problem::NotInteger`], with
+    /// the light: the kernel's power is repeated squaring, as for ν).
     ///
     /// ```
     /// use phong::fixed::Shader;
@@ -409,14 +414,11 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }; 3],
             diffuse: [0; N],
             specular: [0; N],
+            spot: Spot::None,
         };
         let mut lamps = [dark; L];
         for (l, (light, lamp)) in lights.iter().zip(&mut lamps).enumerate() {
-            if light.cone().is_some() {
-                // Not yet shaded here: refused by name rather than shaded without its cone.
-                let e = Error::new(Field::SpotCutoff, None, 0.0, Problem::Unsupported);
-                return Err(e.of_light(l));
-            }
+            lamp.spot = Spot::of(light.cone()).map_err(|e| e.of_light(l))?;
             let mut m = 1.0;
             match *light.source() {
                 Source::Point {
@@ -611,7 +613,20 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
     /// multiplies by up to ν; each light's two band products truncate by up to three units of
     /// the output's 2⁻²⁴; the ambient product and the emission are rounded to nearest, half a
     /// unit each), plus for each attenuated light the distance's resolution: `d` is
-    /// rounded to Q8.24, which moves `f_l` by up to `f_l²·(c1 + 2c2·d)·2⁻²⁵`. The
+    /// rounded to Q8.24, which moves `f_l` by up to `f_l²·(c1 + 2c2·d)·2⁻²⁵`; and for each
+    /// spot light ([decision 16](crate#decisions-where-the-lecture-is-silent)) its unspotted
+    /// share `f_l·I_l·(R_d + R_w)` (attenuation alone) times `σ`: for OpenGL's cone
+    /// `σ = e·2⁻²¹ + 2⁻²⁰` (`c^e` by the same repeated squaring as `t^ν`, and the cosine
+    /// `c = −r̂·â` within 2⁻²² moves it by up to `e` times that; the exponent must be an
+    /// integer), for glTF's smooth cone `σ = scale·2⁻²⁰ + 2⁻¹⁸` (its `t` moves by `scale` times
+    /// the cosine's error plus its Q20 step, which the square doubles), a directional
+    /// light's cone the same; well-posed also means no point
+    /// within 10⁻³ of an OpenGL cone's edge, where the factor may switch (within the
+    /// cosine's 2⁻²² of the edge either way, so that there the light's whole share may be
+    /// above or below [decision 9](crate#decisions-where-the-lecture-is-silent)'s `B`,
+    /// which is itself discontinuous at the edge). Outside a cone a
+    /// light adds nothing, as in floating point; a compile-time set without cones
+    /// ([`Effects::spot`](crate::Effects::spot)) ignores them. The
     /// repository's `fixed` fuzz target checks this bound; see the module docs for what it
     /// means after 8-bit quantisation.
     ///
@@ -667,6 +682,16 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
             if n_dot_r <= 0 {
                 continue; // behind or grazing: no light at all (decision 1)
             }
+            // The spot factor (decision 16), where the set has cones and the light one;
+            // outside the cone no light at all.
+            let spot = if fx.spot && !matches!(lamp.spot, Spot::None) {
+                match lamp.spot.factor(r) {
+                    0 => continue,
+                    s => Some(s),
+                }
+            } else {
+                None
+            };
             #[expect(clippy::cast_sign_loss, reason = "positive")]
             let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31
             let eye = if specular {
@@ -692,6 +717,10 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
                 let g = falloff(d, lamp.c);
                 lambert = mul_uu(lambert, g) << 1;
                 highlight = mul_uu(highlight, g) << 1;
+            }
+            if let Some(s) = spot {
+                lambert = mul_uu(lambert, s) << 1;
+                highlight = mul_uu(highlight, s) << 1;
             }
             #[allow(clippy::needless_range_loop, reason = "three arrays, one band index")]
             for b in 0..N {

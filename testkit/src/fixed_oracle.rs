@@ -19,7 +19,7 @@ use arbitrary::{Arbitrary, Unstructured};
 
 use phong::fixed::{self, Direction, Point};
 use phong::led::{Gamma, LedOutput};
-use phong::{Attenuation, Light, Material, Scene, Spectrum, Vec3};
+use phong::{Attenuation, Cone, ConeShape, Light, Material, Scene, Spectrum, Vec3};
 
 const ONE: f64 = 16_777_216.0; // 2²⁴
 
@@ -58,6 +58,55 @@ fn spectrum(u: &mut Unstructured<'_>, max: f64) -> arbitrary::Result<Spectrum<f6
     ]))
 }
 
+/// A cone along a drawn axis, or an error where the drawn numbers make none.
+fn cone(u: &mut Unstructured<'_>) -> arbitrary::Result<Result<Cone<f64>, phong::Error>> {
+    let axis = v(raw_point(u)?);
+    Ok(if bool::arbitrary(u)? {
+        let exponent = match u.int_in_range(0..=7)? {
+            0 => 0.0,
+            1 => 128.0,
+            2 => unit(u, 128.0)?, // mostly not an integer
+            _ => f64::from(u.int_in_range(1u32..=40)?),
+        };
+        let cutoff = if u.ratio(1, 8)? {
+            180.0
+        } else {
+            unit(u, 90.0)?
+        };
+        Cone::gl(axis, exponent, cutoff)
+    } else {
+        let outer = unit(u, core::f64::consts::FRAC_PI_2)?;
+        Cone::smooth(axis, unit(u, 1.0)? * outer, outer)
+    })
+}
+
+/// A spot light's error in the fixed-point kernel, as a fraction of its unspotted share
+/// `att·I·(R_d + R_w)` (the fixed-point `Shader::shade` docs): OpenGL's `c^e` moves by
+/// `e·δc` for the cosine's error `δc` (below 2⁻²², like the mirror cosine's), so `e·2⁻²¹`
+/// with the margin the ν term has, plus 2⁻²⁰ for the factor's own truncation; the smooth
+/// cone's `t` by `scale·δc` plus its Q20 step, doubled by the square, with the same margin:
+/// `scale·2⁻²⁰ + 2⁻¹⁸`; a directional light's cone the same. The
+/// second value is the distance from the point's cosine to an OpenGL cone's edge (∞ for the
+/// others), where the factor may switch.
+fn spot_error(light: &Light<f64, 3>, to_light: Vec3<f64>) -> (f64, f64) {
+    let Some(cone) = light.cone() else {
+        return (0.0, f64::INFINITY);
+    };
+    let c = -to_light.dot(cone.axis());
+    match *cone.shape() {
+        ConeShape::Gl {
+            exponent,
+            cos_cutoff,
+            ..
+        } => (
+            exponent * 2f64.powi(-21) + 2f64.powi(-20),
+            (c - cos_cutoff).abs(),
+        ),
+        ConeShape::Smooth { scale, .. } => (scale * 2f64.powi(-20) + 2f64.powi(-18), f64::INFINITY),
+        _ => unimplemented!("a cone shape this code does not know"),
+    }
+}
+
 #[allow(clippy::needless_range_loop, reason = "several arrays, one band index")]
 /// Draws one scene from `u`, binds it, shades it and checks the oracle (panics on a
 /// violation). `Ok(true)` when the checks ran, `Ok(false)` where the bytes give no bindable
@@ -77,6 +126,12 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
             Light::point(v(raw_point(u)?), i, a)
         } else {
             Light::directional(v(raw_point(u)?), i)
+        };
+        // A cone in a third of the lights (decision 16): OpenGL's with an integer exponent
+        // (now and then not one, which binding must refuse), cutoff 180 among them, or glTF's.
+        let light = match light {
+            Ok(l) if u.ratio(1, 3)? => cone(u)?.map(|c| l.with_cone(c)),
+            other => other,
         };
         if let Ok(l) = light {
             lights.push(l);
@@ -131,6 +186,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
     let bound = scene.shader(&m).bound(pf);
     let mut well_posed = nu <= 1000.0 && (ef - pf).length() >= 1.0 / 1024.0;
     let mut distance = [0.0f64; 3];
+    let (mut spots, mut switchable) = ([0.0f64; 3], [0.0f64; 3]);
     for l in &lights {
         let r = match *l.source() {
             phong::Source::Point {
@@ -151,6 +207,28 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
             phong::Source::Directional { towards_light } => towards_light,
             _ => unimplemented!("a light kind this code does not know"),
         };
+        // The cone's error, of the light's unspotted share; its edge is a discontinuity.
+        let (sigma, edge) = spot_error(l, r);
+        well_posed &= edge >= 1e-3;
+        let att = match *l.source() {
+            phong::Source::Point {
+                position,
+                attenuation: a,
+            } => a.factor((position - pf).length()),
+            _ => 1.0,
+        };
+        // Within the kernel's cosine error of an OpenGL cone's edge (2⁻²², and the cutoff's
+        // cosine rounded to 2⁻²⁹; here 2⁻²⁰ for margin) the spot factor may switch: B itself
+        // is discontinuous there (a fuzz finding: cutoff 0, whose cosine 1 the Q28 cosine of a
+        // direction 2·10⁻¹⁰ off the axis also reaches), so the light's whole share may too.
+        let switches = edge < 2f64.powi(-20);
+        for b in 0..3 {
+            let share = att * l.intensity()[b] * (m.diffuse()[b] + m.specular()[b]);
+            spots[b] += sigma * share;
+            if switches {
+                switchable[b] += share;
+            }
+        }
         well_posed &= nf.length() == 0.0 || nf.normalize().dot(r).abs() >= 1e-3;
         // Blinn–Phong's half vector is ill-conditioned where light and eye are nearly opposite.
         well_posed &= m.specular_model() == phong::Specular::Phong
@@ -166,10 +244,12 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
         let units = 6.0 * lights.len() as f64 + 1.0;
         let tol = bound[b] * (2f64.powi(-20) + nu * 2f64.powi(-21))
             + units * 2f64.powi(-24)
-            + distance[b];
-        // The exact value is at most B (decision 9), so the fixed one is within tol of it.
+            + distance[b]
+            + spots[b];
+        // The exact value is at most B (decision 9), so the fixed one is within tol of it (and
+        // of a switching cone's share).
         assert!(
-            x <= bound[b] + tol,
+            x <= bound[b] + tol + switchable[b],
             "band {b}: {x} above B = {} (tol {tol:e}), nu {nu}, exact {} in p {pf:?} n {nf:?} e {ef:?} lights {lights:?} m {m:?}",
             bound[b],
             exact[b]
