@@ -325,3 +325,47 @@ fn the_fixed_point_path_shades_cones() {
         assert_eq!(coned.shade(p, up, fixed_eye), bare.shade(p, up, fixed_eye));
     }
 }
+
+/// The cone test is `c ≥ cos(cutoff)` (GL 2.1 §2.14.1): with cutoff 0 only the axis is lit,
+/// and a point exactly on it is, in floating point and in fixed point (whose axis-aligned unit
+/// vectors are exact); a set without cones ignores a directional light's cone as a positional
+/// light's.
+#[test]
+fn the_cone_test_includes_its_edge_and_a_set_without_cones_ignores_every_cone() {
+    use phong::fixed::{Direction, Point, Shader};
+    let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.0), 1.0).unwrap();
+    let lamp = Light::point(
+        Vec3::new(0.0_f32, 0.0, 1.0),
+        Rgb::splat(1.0),
+        Attenuation::NONE,
+    )
+    .unwrap()
+    .with_cone(Cone::gl(-UP, 1.0, 0.0).unwrap());
+    let lights = [lamp];
+    let scene = Scene::new(Rgb::splat(0.0), &lights).unwrap();
+    assert_eq!(scene.shade(&m, Vec3::ZERO, UP, EYE), Spectrum::splat(0.5));
+    let o = Point::new(Vec3::<f32>::ZERO).unwrap();
+    let fixed = Shader::<3, 1>::new(&scene, &m).unwrap();
+    let up = Direction::from_raw([0, 0, 1]);
+    assert_eq!(fixed.shade(o, up, Point::new(EYE).unwrap()), [1 << 23; 3]);
+    // Off the axis: dark in both.
+    let off = Vec3::new(0.01, 0.0, 0.0);
+    assert_eq!(scene.shade(&m, off, UP, EYE), Spectrum::ZERO);
+    let fixed_off = Point::new(off).unwrap();
+    assert_eq!(fixed.shade(fixed_off, up, Point::new(EYE).unwrap()), [0; 3]);
+    // A directional light whose cone leaves every point dark, under a set without cones:
+    // the bare light.
+    let sun = Light::directional(UP, Rgb::splat(1.0)).unwrap();
+    let coned = [sun.with_cone(Cone::gl(Vec3::X, 1.0, 10.0).unwrap())];
+    let coned = Scene::new(Rgb::splat(0.0), &coned).unwrap();
+    assert_eq!(coned.shade(&m, Vec3::ZERO, UP, EYE), Spectrum::ZERO);
+    type NoCones = Terms<true, true, true, true, true>;
+    let bare = coned
+        .shader(&m)
+        .effects::<NoCones>()
+        .shade(Vec3::ZERO, UP, EYE);
+    assert_eq!(bare, Spectrum::splat(0.5));
+    let fixed = Shader::<3, 1>::new(&coned, &m).unwrap();
+    assert_eq!(fixed.shade(o, up, o), [0; 3]);
+    assert_eq!(fixed.effects::<NoCones>().shade(o, up, o), [1 << 23; 3]);
+}

@@ -321,7 +321,7 @@ struct Lamp<const N: usize> {
     diffuse: [i32; N],
     specular: [i32; N],
     /// The light's cone, if it is a spot light.
-    spot: Spot,
+    spot: Option<Spot>,
 }
 
 /// A scene and a material bound in fixed point: per point, [`shade`](Self::shade) runs
@@ -414,7 +414,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }; 3],
             diffuse: [0; N],
             specular: [0; N],
-            spot: Spot::None,
+            spot: None,
         };
         let mut lamps = [dark; L];
         for (l, (light, lamp)) in lights.iter().zip(&mut lamps).enumerate() {
@@ -684,13 +684,12 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
             }
             // The spot factor (decision 16), where the set has cones and the light one;
             // outside the cone no light at all.
-            let spot = if fx.spot && !matches!(lamp.spot, Spot::None) {
-                match lamp.spot.factor(r) {
+            let spot = match lamp.spot {
+                Some(cone) if fx.spot => match cone.factor(r) {
                     0 => continue,
                     s => Some(s),
-                }
-            } else {
-                None
+                },
+                _ => None,
             };
             #[expect(clippy::cast_sign_loss, reason = "positive")]
             let mut lambert = (n_dot_r.min(1 << 28) as u32) << 3; // Q31

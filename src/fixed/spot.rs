@@ -10,8 +10,6 @@ use crate::{Cone, ConeShape, Real};
 /// the cone's axis and the direction from the light to the point, in Q28.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Spot {
-    /// No cone: factor 1.
-    None,
     /// OpenGL's cone: `c^e` where `c ≥ cos(cutoff)`, else 0.
     Gl {
         /// The unit axis, Q30.
@@ -33,14 +31,14 @@ pub(super) enum Spot {
 }
 
 impl Spot {
-    /// `cone`, if any, in fixed point.
+    /// `cone`, if any, in fixed point (`None` without one).
     ///
     /// # Errors
     /// An OpenGL cone whose exponent is not an integer: [`Field::SpotExponent`],
     /// [`Problem::NotInteger`] (the kernel's power is repeated squaring, as for ν).
-    pub(super) fn of<T: Real>(cone: Option<&Cone<T>>) -> Result<Self, Error> {
+    pub(super) fn of<T: Real>(cone: Option<&Cone<T>>) -> Result<Option<Self>, Error> {
         let Some(cone) = cone else {
-            return Ok(Self::None);
+            return Ok(None);
         };
         // The stored unit axis, through the fixed-point normalisation (finite: validated).
         let axis = Direction::new(cone.axis())?.raw();
@@ -68,15 +66,15 @@ impl Spot {
                         Problem::NotInteger,
                     ));
                 }
-                Ok(Self::Gl {
+                Ok(Some(Self::Gl {
                     axis,
                     cos_cutoff: cosine(cos_cutoff),
                     exponent: n,
-                })
+                }))
             }
             ConeShape::Smooth {
                 scale, cos_outer, ..
-            } => Ok(Self::Smooth {
+            } => Ok(Some(Self::Smooth {
                 axis,
                 cos_outer: cosine(cos_outer),
                 // At most 1/0.001 (rounded): below 2³² in Q22.
@@ -86,7 +84,7 @@ impl Spot {
                     reason = "scale in [1, 1000]: below 2³² in Q22"
                 )]
                 scale: super::to_q(scale.to_f64(), 22) as u32,
-            }),
+            })),
         }
     }
 
@@ -95,7 +93,6 @@ impl Spot {
     #[inline(never)]
     pub(super) fn factor(self, r: [i32; 3]) -> u32 {
         match self {
-            Self::None => 1 << 31,
             Self::Gl {
                 axis,
                 cos_cutoff,
