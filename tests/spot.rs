@@ -211,6 +211,49 @@ fn invalid_cones_are_refused_by_name() {
     assert_eq!(e.field(), Field::SpotDirection);
     let e = Cone::gl(-UP, 129.0, 30.0).unwrap_err();
     assert_eq!(e.field(), Field::SpotExponent);
+    let e = Cone::gl(-UP, -0.5, 30.0).unwrap_err();
+    assert_eq!(e.problem(), Problem::Negative);
+    // GL's ranges are closed: exponent 0 and 128, cutoff 0 and 90 (and 180) are taken.
+    for (exponent, cutoff) in [(0.0, 0.0), (128.0, 90.0), (128.0, 180.0)] {
+        assert!(
+            Cone::gl(-UP, exponent, cutoff).is_ok(),
+            "{exponent}, {cutoff}"
+        );
+    }
+    // Cutoff 180 made directly (not through `Light::with_cone`, which drops it) is a cone whose
+    // factor is 1 for every cosine, whatever the exponent.
+    let open = Cone::gl(-UP, 7.0, 180.0).unwrap();
+    assert!(open.is_open());
+    for c in [-1.0, -0.3, 0.0, 0.4, 1.0] {
+        assert_eq!(open.factor(c), 1.0, "cos {c}");
+    }
+    // cos(90°) is exactly 0 (not cos of a rounded π/2, 6·10⁻¹⁷): with cutoff 90 and exponent 0
+    // a point at 90° from the axis is inside, with factor 0⁰ = 1, one just beyond it dark;
+    // `spot` is the cone's `factor`.
+    let half = Cone::gl(-UP, 0.0_f32, 90.0).unwrap();
+    let ConeShape::Gl { cos_cutoff, .. } = *half.shape() else {
+        unreachable!("an OpenGL cone")
+    };
+    assert_eq!(cos_cutoff.to_bits(), 0);
+    for (c, want) in [(0.0, 1.0), (-1e-30, 0.0), (0.5, 1.0)] {
+        assert_eq!((half.factor(c), spot(&half, c)), (want, want), "cos {c}");
+    }
+    let gl = Cone::gl(-UP, 2.0_f32, 60.0).unwrap();
+    assert_eq!((spot(&gl, 0.75), spot(&gl, 0.25)), (0.5625, 0.0));
+    // A −0 parameter is stored as +0 (what a file written back says), for both cones.
+    let zero = Cone::gl(-UP, -0.0_f32, -0.0).unwrap();
+    let ConeShape::Gl {
+        exponent, cutoff, ..
+    } = *zero.shape()
+    else {
+        unreachable!("an OpenGL cone")
+    };
+    assert!(exponent.is_sign_positive() && cutoff.is_sign_positive());
+    let smooth = Cone::smooth(-UP, -0.0_f32, 0.5).unwrap();
+    let ConeShape::Smooth { inner, .. } = *smooth.shape() else {
+        unreachable!("a smooth cone")
+    };
+    assert!(inner.is_sign_positive());
     let e = Cone::gl(-UP, 1.0, 90.5).unwrap_err();
     assert_eq!(
         (e.field(), e.problem()),
