@@ -6,9 +6,10 @@
 //! cones); this file holds the semantics.
 
 use phong::{
-    Attenuation, Cone, ConeShape, DiffuseSpecular, Light, Material, Normalizer, Power, Rgb, Scene,
-    Selection, Shader, Spectrum, Terms, Vec3, spot,
+    Attenuation, Cone, ConeShape, DiffuseSpecular, Light, Material, Rgb, Scene, Spectrum, Terms,
+    Vec3, spot,
 };
+use phong_testkit::batch::batch_matches;
 
 /// A lamp 4 above the origin shining down, a grey material and a few points and normals on the
 /// plane z = 0 at increasing angles from the axis (0°, 14°, 27°, 37°, 45°, 63°).
@@ -127,11 +128,11 @@ fn a_directional_spot_has_one_factor_everywhere() {
 #[test]
 fn every_path_agrees_and_the_cone_is_its_own_term() {
     let (lamp, m, points) = parts();
-    let spot_lamp = lamp.with_cone(Cone::gl(-UP, 5.0, 35.0).unwrap());
-    let second = Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE)
-        .unwrap()
-        .with_cone(Cone::smooth(Vec3::new(-1.0, 0.0, -1.0), 0.2, 0.9).unwrap());
-    let lights = [spot_lamp, second];
+    let gl = Cone::gl(-UP, 5.0, 35.0).unwrap();
+    let second_bare =
+        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE).unwrap();
+    let second = second_bare.with_cone(Cone::smooth(Vec3::new(-1.0, 0.0, -1.0), 0.2, 0.9).unwrap());
+    let lights = [lamp.with_cone(gl), second];
     let scene = Scene::new(Rgb::splat(0.5), &lights).unwrap();
     assert!(scene.effects(&m).spot && scene.effects(&m).attenuation);
     // A cone is its own term: the second light alone has a cone and no attenuation.
@@ -140,22 +141,16 @@ fn every_path_agrees_and_the_cone_is_its_own_term() {
     assert!(effects.spot && !effects.attenuation, "{effects:?}");
     let shader = scene.shader(&m);
     let normals = vec![UP; points.len()];
-    let mut out = vec![Spectrum::ZERO; points.len()];
-    shader
-        .shade_batch(&points, &normals, EYE, &mut out)
-        .unwrap();
-    for (k, &p) in points.iter().enumerate() {
-        assert_eq!(out[k], shader.shade(p, UP, EYE), "batch at {p:?}");
-        assert_eq!(out[k], scene.shade(&m, p, UP, EYE));
+    // The batch (and the light sums' batch) of each selection is its one point, bit for bit.
+    batch_matches("FromData", &shader, &points, &normals, EYE).unwrap();
+    for &p in &points {
+        assert_eq!(shader.shade(p, UP, EYE), scene.shade(&m, p, UP, EYE));
     }
     // A set without the spot term takes spot = 1 (decision 16): the same lights without their
     // cones; one without attenuation takes att = 1: the same lights without attenuation; one
     // without either (`DiffuseSpecular`) f_l = 1.
-    let gl = Cone::gl(-UP, 5.0, 35.0).unwrap();
-    let at = Vec3::new(0.0, 0.0, 4.0);
-    let unattenuated = Light::point(at, Rgb::splat(1.0), Attenuation::NONE).unwrap();
-    let second_bare =
-        Light::point(Vec3::new(3.0, 0.0, 3.0), Rgb::splat(0.7), Attenuation::NONE).unwrap();
+    let unattenuated =
+        Light::point(Vec3::new(0.0, 0.0, 4.0), Rgb::splat(1.0), Attenuation::NONE).unwrap();
     let lights_of = (
         [lamp, second_bare],
         [unattenuated.with_cone(gl), second],
@@ -187,21 +182,9 @@ fn every_path_agrees_and_the_cone_is_its_own_term() {
             .shade(p, UP, EYE);
         assert_eq!(neither.shade(p, UP, EYE), want, "{p:?}");
     }
-    // The batch of each set is its one point, bit for bit.
-    fn batch_is_one_point<P: Power<f32>, R: Normalizer<f32>, E: Selection>(
-        s: &Shader<'_, f32, 3, P, R, E>,
-        points: &[Vec3<f32>],
-    ) {
-        let normals = vec![UP; points.len()];
-        let mut out = vec![Spectrum::ZERO; points.len()];
-        s.shade_batch(points, &normals, EYE, &mut out).unwrap();
-        for (k, &p) in points.iter().enumerate() {
-            assert_eq!(out[k], s.shade(p, UP, EYE), "batch at {p:?}");
-        }
-    }
-    batch_is_one_point(&no_spot, &points);
-    batch_is_one_point(&spot_only, &points);
-    batch_is_one_point(&neither, &points);
+    batch_matches("no cones", &no_spot, &points, &normals, EYE).unwrap();
+    batch_matches("cones only", &spot_only, &points, &normals, EYE).unwrap();
+    batch_matches("DiffuseSpecular", &neither, &points, &normals, EYE).unwrap();
 }
 
 #[test]

@@ -218,14 +218,8 @@ mod check {
         report("(the same in f64)", t);
 
         // The same scene in fixed point: bound once (as per frame), then integers per LED.
-        let mut bound = None;
-        let t_bind = counter.tenths(|| {
-            bound = Some(fixed::Shader::<3, 1>::new(
-                black_box(&cost_scene),
-                black_box(&m),
-            ));
-        });
-        let shader = bound.unwrap().unwrap().effects::<DiffuseSpecular>();
+        let (t_bind, bound) = bind_cost(&counter, &cost_scene, &m);
+        let shader = bound.unwrap().effects::<DiffuseSpecular>();
         let eye = fixed::Point::new(scene::EYE).unwrap();
         // The same LEDs in the same order (facing first), in fixed point.
         let fixed_leds: [_; LEDS] = core::array::from_fn(|i| {
@@ -256,78 +250,74 @@ mod check {
             "cost: {} instructions to bind the fixed-point shader (once per frame)",
             t_bind / 10
         );
-        // The ring's own scene (two lights, attenuation, ambient) with the output step.
-        let lights = scene::lights(5);
-        let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
-        let shader = fixed::Shader::<3, 2>::new(&ring, &scene::material()).unwrap();
-        let out = fixed::Output::new(&scene::output()).unwrap();
-        let t = net(&counter, &fixed_leds, |pt, n| {
-            u32::from(out.encode(shader.shade(pt, n, eye))[0])
-        });
-        report(
-            "(the ring: two lights, attenuation, ambient, output step; fixed point)",
-            t,
-        );
-        cone_costs(&counter, &leds, &fixed_leds, eye, &out, lights, &report);
+        ring_costs(&counter, &leds, &fixed_leds, eye, &report);
 
         let ok = mismatches == 0 && baseline_is_linear(&counter, &leds);
         say!("{}", if ok { "PASS" } else { "FAIL" });
         platform::exit(ok)
     }
 
-    /// What a cone costs when it is on: the ring with its moving light a spot light aimed at
-    /// the ring's centre (decision 16), OpenGL's and glTF's, in fixed point and in f32, beside
-    /// the ring without one in f32.
+    /// The ring's own scene (two lights, attenuation, ambient), and what a cone costs when it
+    /// is on: the same with its moving light a spot light aimed at the ring's centre
+    /// (decision 16), OpenGL's and glTF's; each in fixed point with the output step and in
+    /// f32 bound once (no output step).
     #[inline(never)]
-    fn cone_costs(
+    fn ring_costs(
         counter: &Counter,
         leds: &[(phong::Vec3<f32>, phong::Vec3<f32>)],
         fixed_leds: &[(fixed::Point, fixed::Direction)],
         eye: fixed::Point,
-        out: &fixed::Output,
-        lights: [Light<f32, 3>; 2],
         report: &impl Fn(&str, (u64, usize)),
     ) {
-    // The same with the moving light a spot light aimed at the ring's centre (decision
-    // 16): what a cone costs when it is on, OpenGL's and glTF's.
-    let aim = -scene::moving_light(5);
-    let cones = [
-        (
-            "(the ring, its point light an OpenGL spot light; fixed point)",
-            "(the ring, its point light an OpenGL spot light; f32, Shader)",
-            Cone::gl(aim, 8.0, 60.0).unwrap(),
-        ),
-        (
-            "(the ring, its point light a smooth spot light; fixed point)",
-            "(the ring, its point light a smooth spot light; f32, Shader)",
-            Cone::smooth(aim, 0.5, 1.0).unwrap(),
-        ),
-    ];
-    for (fixed_label, f32_label, cone) in cones {
-        let [spot, sun] = lights;
-        let spotted = [spot.with_cone(cone), sun];
-        let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &spotted).unwrap();
-        let shader = fixed::Shader::<3, 2>::new(&ring, &scene::material()).unwrap();
-        let t = net(counter, fixed_leds, |pt, n| {
-            u32::from(out.encode(shader.shade(pt, n, eye))[0])
-        });
-        report(fixed_label, t);
-        // And in f32, bound once (no output step), beside the ring without the cone.
-        let f32_shader = ring.shader(&scene::material());
-        let t = net(counter, leds, |pt, n| {
-            f32_shader.shade(pt, n, scene::EYE)[0].to_bits()
-        });
-        report(f32_label, t);
+        let [moving, sun] = scene::lights(5);
+        let aim = -scene::moving_light(5);
+        let rings = [
+            (
+                "(the ring: two lights, attenuation, ambient, output step; fixed point)",
+                "(the ring: two lights, attenuation, ambient; f32, Shader)",
+                moving,
+            ),
+            (
+                "(the ring, its point light an OpenGL spot light; fixed point)",
+                "(the ring, its point light an OpenGL spot light; f32, Shader)",
+                moving.with_cone(Cone::gl(aim, 8.0, 60.0).unwrap()),
+            ),
+            (
+                "(the ring, its point light a smooth spot light; fixed point)",
+                "(the ring, its point light a smooth spot light; f32, Shader)",
+                moving.with_cone(Cone::smooth(aim, 0.5, 1.0).unwrap()),
+            ),
+        ];
+        let out = fixed::Output::new(&scene::output()).unwrap();
+        for (fixed_label, f32_label, moving) in rings {
+            let lights = [moving, sun];
+            let ring = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
+            let shader = fixed::Shader::<3, 2>::new(&ring, &scene::material()).unwrap();
+            let t = net(counter, fixed_leds, |pt, n| {
+                u32::from(out.encode(shader.shade(pt, n, eye))[0])
+            });
+            report(fixed_label, t);
+            let shader = ring.shader(&scene::material());
+            let t = net(counter, leds, |pt, n| {
+                shader.shade(pt, n, scene::EYE)[0].to_bits()
+            });
+            report(f32_label, t);
+        }
     }
-    let plain = Scene::new(Spectrum::splat(scene::AMBIENT), &lights).unwrap();
-    let f32_shader = plain.shader(&scene::material());
-    report(
-        "(the ring: two lights, attenuation, ambient; f32, Shader)",
-        net(counter, leds, |pt, n| {
-            f32_shader.shade(pt, n, scene::EYE)[0].to_bits()
-        }),
-    );
 
+    /// Instructions (in tenths) to bind the fixed-point shader, and the binding. Out of line,
+    /// as [`net`]: the figure does not depend on the rest of `run`.
+    #[inline(never)]
+    fn bind_cost(
+        counter: &Counter,
+        scene: &Scene<'_, f32, 3>,
+        m: &Material<f32, 3>,
+    ) -> (u64, Result<fixed::Shader<3, 1>, phong::Error>) {
+        let mut bound = None;
+        let t = counter.tenths(|| {
+            bound = Some(fixed::Shader::<3, 1>::new(black_box(scene), black_box(m)));
+        });
+        (t, bound.expect("the timed closure ran"))
     }
 
     /// The loop every cost is measured in: each input through `black_box`, the result folded

@@ -418,6 +418,9 @@ impl<const N: usize, const L: usize> Shader<N, L> {
         };
         let mut lamps = [dark; L];
         for (l, (light, lamp)) in lights.iter().zip(&mut lamps).enumerate() {
+            // A directional light's cone too is evaluated per point (its factor is the same
+            // everywhere): found here, its code would be in every binding, also of the sets
+            // without cones, and the spot factor of a cone is one call per lit light.
             lamp.spot = Spot::of(light.cone()).map_err(|e| e.of_light(l))?;
             let mut m = 1.0;
             match *light.source() {

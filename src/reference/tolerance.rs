@@ -566,15 +566,14 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 (false, true) => light.spot(r).to_f64(),
                 _ => att,
             };
-            // A cone's error, as a fraction of the light's unspotted share `att·I·(R_d + R_w)`.
-            let (spot_error, att) = match light.cone() {
+            // A cone's error, as a fraction of the light's unspotted share `att·I·(R_d + R_w)`;
+            // the cosine in f64 from `T`'s vectors, so that the edge test does not depend on
+            // how `T` rounds the dot product.
+            let spot_error = match light.cone() {
                 Some(cone) if on.spot => {
-                    // In f64 from `T`'s vectors, so that the edge test does not depend on
-                    // how `T` rounds the dot product.
-                    let cos = -seen.direction.to_f64().dot(cone.axis().to_f64());
-                    (cone_error(cone, cos, grazing), att)
+                    cone_error(cone, -r.to_f64().dot(cone.axis().to_f64()), grazing)
                 }
-                _ => (0.0, 0.0),
+                _ => 0.0,
             };
             let r = r.to_f64();
             // How much of this light's highlight the rounding may switch, as a fraction (of an

@@ -369,7 +369,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                         slow: false,
                     };
                     // A directional light's spot factor is the same at every point
-                    // (decision 16): 1 without a cone, found once with one.
+                    // (decision 16): 1 without a cone, found once per call (per block in a
+                    // batch) with one; the binding borrows the lights and has nowhere to keep
+                    // a factor per light.
                     let spot = if E::EFFECTS.spot && light.cone().is_some() {
                         light.spot(towards_light)
                     } else {

@@ -188,7 +188,8 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
     let mut distance = [0.0f64; 3];
     let (mut spots, mut switchable) = ([0.0f64; 3], [0.0f64; 3]);
     for l in &lights {
-        let r = match *l.source() {
+        // The direction towards the light and its attenuation alone.
+        let (r, att) = match *l.source() {
             phong::Source::Point {
                 position,
                 attenuation: a,
@@ -202,21 +203,14 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
                 for b in 0..3 {
                     distance[b] += df * l.intensity()[b] * (m.diffuse()[b] + m.specular()[b]);
                 }
-                (position - pf).normalize()
+                ((position - pf).normalize(), f)
             }
-            phong::Source::Directional { towards_light } => towards_light,
+            phong::Source::Directional { towards_light } => (towards_light, 1.0),
             _ => unimplemented!("a light kind this code does not know"),
         };
         // The cone's error, of the light's unspotted share; its edge is a discontinuity.
         let (sigma, edge) = spot_error(l, r);
         well_posed &= edge >= 1e-3;
-        let att = match *l.source() {
-            phong::Source::Point {
-                position,
-                attenuation: a,
-            } => a.factor((position - pf).length()),
-            _ => 1.0,
-        };
         // Within the kernel's cosine error of an OpenGL cone's edge (2⁻²², and the cutoff's
         // cosine rounded to 2⁻²⁹; here 2⁻²⁰ for margin) the spot factor may switch: B itself
         // is discontinuous there (a fuzz finding: cutoff 0, whose cosine 1 the Q28 cosine of a

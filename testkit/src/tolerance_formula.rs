@@ -118,21 +118,19 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             },
             _ => unimplemented!("a light kind this code does not know"),
         };
-        // f = att·spot (decision 16), each where it is on (`reach` gives the product, `T`'s
-        // spot factor alone is `reach`'s for a light without attenuation); the cone's error K.
+        // f = att·spot (decision 16), each where it is on: `reach` gives the product, and the
+        // cone's `factor` of `T`'s cosine the spot factor alone, as the kernel finds it; the
+        // cone's error K.
         let (f, cone) = match light.cone() {
             Some(cone) if on.spot => {
                 let cos = -dot64(r, v64(cone.axis()));
+                let seen = light.reach(c.point).expect("reaches");
                 let spotted = if on.attenuation {
-                    light.reach(c.point).expect("reaches").factor.to_f64()
+                    seen.factor
                 } else {
-                    unattenuated(light)
-                        .reach(c.point)
-                        .expect("reaches")
-                        .factor
-                        .to_f64()
+                    cone.factor(-seen.direction.dot(cone.axis()))
                 };
-                (spotted, att * spot_error::<T>(cone, cos, grazing))
+                (spotted.to_f64(), att * spot_error::<T>(cone, cos, grazing))
             }
             _ => (att, 0.0),
         };
@@ -298,21 +296,6 @@ pub fn compare_each<T: Real>(c: &Parts<T>, what: &str) {
         };
     }
     crate::for_each_compile_time_effect_set!(with_set);
-}
-
-/// `light` with the same source, intensity and cone but no attenuation.
-fn unattenuated<T: Real>(light: &Light<T, 3>) -> Light<T, 3> {
-    match *light.source() {
-        Source::Point { position, .. } => {
-            let bare = Light::point(position, light.intensity(), phong::Attenuation::NONE)
-                .expect("a valid light");
-            match light.cone() {
-                Some(cone) => bare.with_cone(*cone),
-                None => bare,
-            }
-        }
-        _ => *light,
-    }
 }
 
 /// A unit vector in the plane of `n` and the x axis at the given cosine to `n` = +z.
