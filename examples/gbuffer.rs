@@ -11,28 +11,28 @@
 //! and, for comparison, the same pass with `Shader::shade` per pixel on one thread. Every
 //! pass's pixels are checked to be bit-identical.
 
+#[path = "support/gbuffer.rs"]
+mod gbuffer;
 #[path = "support/mod.rs"]
 mod support;
 
+use gbuffer::{Camera, GBuffer, Sphere};
 use phong::{Attenuation, Light, Material, Rgb, Scene, Shader, Spectrum, Vec3};
 use rayon::prelude::*;
 use std::time::Instant;
 
 const WIDTH: usize = 1920;
 const HEIGHT: usize = 1080;
-const EYE: Vec3<f32> = Vec3::new(0.0, 1.6, 7.5);
-const SKY: [f32; 3] = [0.08, 0.09, 0.12];
+const CAMERA: Camera = Camera {
+    eye: Vec3::new(0.0, 1.6, 7.5),
+    half: 0.42,
+    tilt: 0.12,
+    floor: 60.0,
+};
+const SKY: Rgb<f32> = Spectrum([0.08, 0.09, 0.12]);
 
-/// What the geometry pass leaves per pixel.
-struct GBuffer {
-    points: Vec<Vec3<f32>>,
-    normals: Vec<Vec3<f32>>,
-    /// 0: sky; `k ≥ 1`: material `k − 1`.
-    material: Vec<u8>,
-}
-
-/// Spheres `(centre, radius, material)` on the floor `y = 0` (material 0).
-const SPHERES: [([f32; 3], f32, u8); 6] = [
+/// Spheres on the floor `y = 0` (material 0).
+const SPHERES: [Sphere; 6] = [
     ([0.0, 1.0, 0.0], 1.0, 1),
     ([-2.4, 0.7, 0.8], 0.7, 2),
     ([2.3, 0.8, 0.6], 0.8, 3),
@@ -41,87 +41,10 @@ const SPHERES: [([f32; 3], f32, u8); 6] = [
     ([3.6, 1.2, -2.5], 1.2, 1),
 ];
 
-fn geometry_pass() -> GBuffer {
-    let n = WIDTH * HEIGHT;
-    let mut g = GBuffer {
-        points: vec![Vec3::ZERO; n],
-        normals: vec![Vec3::ZERO; n],
-        material: vec![0; n],
-    };
-    let aspect = WIDTH as f32 / HEIGHT as f32;
-    let half = 0.42f32;
-    for y in 0..HEIGHT {
-        for x in 0..WIDTH {
-            let u = ((x as f32 + 0.5) / WIDTH as f32 * 2.0 - 1.0) * half * aspect;
-            let v = (1.0 - (y as f32 + 0.5) / HEIGHT as f32 * 2.0) * half - 0.12;
-            let d = Vec3::new(u, v, -1.0).normalize();
-            let mut best = (f32::INFINITY, Vec3::ZERO, Vec3::ZERO, 0u8);
-            for (c, r, m) in SPHERES {
-                let c = Vec3::from(c);
-                let oc = EYE - c;
-                let b = oc.dot(d);
-                let disc = b * b - (oc.dot(oc) - r * r);
-                if disc > 0.0 {
-                    let t = -b - disc.sqrt();
-                    if t > 0.0 && t < best.0 {
-                        let p = EYE + d * t;
-                        // The unnormalised normal, as a G-buffer may hold it.
-                        best = (t, p, (p - c) * 3.0, m + 1);
-                    }
-                }
-            }
-            if d.y < 0.0 {
-                let t = -EYE.y / d.y;
-                if t < best.0 && t < 60.0 {
-                    best = (t, EYE + d * t, Vec3::Y, 1);
-                }
-            }
-            let i = y * WIDTH + x;
-            (g.points[i], g.normals[i], g.material[i]) = (best.1, best.2, best.3);
-        }
-    }
-    g
-}
-
-/// Shades one row: every run of pixels with the same material in one `shade_batch` call.
-fn shade_row(
-    shaders: &[Shader<'_, f32, 3>],
-    g: &GBuffer,
-    y: usize,
-    out: &mut [Rgb<f32>],
-    batch: bool,
-) {
-    let row = y * WIDTH..(y + 1) * WIDTH;
-    let (ids, pts, nrm) = (
-        &g.material[row.clone()],
-        &g.points[row.clone()],
-        &g.normals[row],
-    );
-    let mut x = 0;
-    while x < WIDTH {
-        let id = ids[x];
-        let end = x + ids[x..].iter().take_while(|&&m| m == id).count();
-        if id == 0 {
-            out[x..end].fill(Spectrum::from(SKY));
-        } else {
-            let s = &shaders[usize::from(id - 1)];
-            if batch {
-                s.shade_batch(&pts[x..end], &nrm[x..end], EYE, &mut out[x..end])
-                    .expect("equal lengths");
-            } else {
-                for ((o, &p), &n) in out[x..end].iter_mut().zip(&pts[x..end]).zip(&nrm[x..end]) {
-                    *o = s.shade(p, n, EYE);
-                }
-            }
-        }
-        x = end;
-    }
-}
-
 fn pass(shaders: &[Shader<'_, f32, 3>], g: &GBuffer, out: &mut [Rgb<f32>], batch: bool) {
     out.par_chunks_mut(WIDTH)
         .enumerate()
-        .for_each(|(y, row)| shade_row(shaders, g, y, row, batch));
+        .for_each(|(y, row)| g.shade_row(shaders, CAMERA.eye, SKY, y, row, batch));
 }
 
 /// Best Mpixel/s of `runs` passes in the given pool.
@@ -200,7 +123,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     let shaders: Vec<Shader<'_, f32, 3>> = materials.iter().map(|m| scene.shader(m)).collect();
 
-    let g = geometry_pass();
+    let g = GBuffer::cast(WIDTH, HEIGHT, &CAMERA, &SPHERES);
     let mut image = vec![Spectrum::ZERO; WIDTH * HEIGHT];
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
@@ -235,11 +158,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err("batch and per-pixel shading differ".into());
     }
 
-    let mut rgb = Vec::with_capacity(WIDTH * HEIGHT * 3);
-    for px in &image {
-        rgb.extend(px.bands().map(phong::srgb::encode_u8));
-    }
-    support::write_png(&out_path, WIDTH, HEIGHT, &rgb)?;
+    support::write_png(
+        &out_path,
+        WIDTH,
+        HEIGHT,
+        &gbuffer::to_srgb(&image, WIDTH, 1),
+    )?;
     println!("wrote {out_path}");
     Ok(())
 }
