@@ -313,42 +313,78 @@ fn group_f64(w: &Workload) {
     report("f64, box, 1 light", &mut passes, &PEERS);
 }
 
-/// What a cone costs (decision 16): the same scene without cones, with OpenGL's cones and
-/// with glTF's smooth ones, each light's cone aimed at the box's centre (OpenGL: cutoff 30°,
-/// exponent 8; smooth: inner 15°, outer 30°, so that some points lie outside, some on the
-/// edge, some inside), against phong's own passes without cones in the same process.
-fn spot_group(name: &str, w: &Workload, count: usize) {
+/// A light's variant for [`variant_group`]: its name (a prefix of its passes) and how it
+/// changes a positional light.
+type Variant<'a> = (
+    &'a str,
+    &'a dyn Fn(&Light<f32, 3>, Vec3<f32>) -> Light<f32, 3>,
+);
+
+/// What a light's extra costs: the same scene with every positional light changed as each
+/// variant says (given the light and its position), against phong's own passes of the first
+/// variant in the same process.
+fn variant_group(name: &str, w: &Workload, count: usize, variants: &[Variant<'_>]) {
     let s = setup(count, w.nu);
-    let aimed = |make: &dyn Fn(Vec3<f32>) -> phong::Cone<f32>| -> Vec<Light<f32, 3>> {
-        s.lights
-            .iter()
-            .map(|l| match *l.source() {
-                phong::Source::Point { position, .. } => l.with_cone(make(-position)),
-                _ => *l,
-            })
-            .collect()
-    };
-    let gl = aimed(&|axis| phong::Cone::gl(axis, 8.0, 30.0).unwrap());
-    let smooth =
-        aimed(&|axis| phong::Cone::smooth(axis, 15f32.to_radians(), 30f32.to_radians()).unwrap());
     let ia = Spectrum::from(IA);
-    let scenes = [
-        ("no cone: ", Scene::new(ia, &s.lights).unwrap()),
-        ("gl cone: ", Scene::new(ia, &gl).unwrap()),
-        ("smooth cone: ", Scene::new(ia, &smooth).unwrap()),
-    ];
+    let lights: Vec<(&str, Vec<Light<f32, 3>>)> = variants
+        .iter()
+        .map(|(prefix, change)| {
+            let changed = s
+                .lights
+                .iter()
+                .map(|l| match *l.source() {
+                    phong::Source::Point { position, .. } => change(l, position),
+                    _ => *l,
+                })
+                .collect();
+            (*prefix, changed)
+        })
+        .collect();
     let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
     let mut passes = Vec::new();
-    for (prefix, scene) in &scenes {
+    for (prefix, lights) in &lights {
+        let scene = Scene::new(ia, lights).unwrap();
         let shader = scene.shader(&s.material);
         passes.extend(shader_passes(prefix, shader, pts.clone(), nrm.clone(), eye));
     }
-    let against = [
-        "no cone: shade, per call",
-        "no cone: shade, loop",
-        "no cone: shade_batch",
-    ];
+    let first = variants[0].0;
+    let against = ["shade, per call", "shade, loop", "shade_batch"].map(|f| format!("{first}{f}"));
+    let against: Vec<&str> = against.iter().map(String::as_str).collect();
     report(name, &mut passes, &against);
+}
+
+/// What a cone costs (decision 16): the same scene without cones, with OpenGL's cones and
+/// with glTF's smooth ones, each light's cone aimed at the box's centre (OpenGL: cutoff 30°,
+/// exponent 8; smooth: inner 15°, outer 30°, so that some points lie outside, some on the
+/// edge, some inside).
+fn spot_group(name: &str, w: &Workload, count: usize) {
+    let gl =
+        |l: &Light<f32, 3>, at: Vec3<f32>| l.with_cone(phong::Cone::gl(-at, 8.0, 30.0).unwrap());
+    let smooth = |l: &Light<f32, 3>, at: Vec3<f32>| {
+        l.with_cone(phong::Cone::smooth(-at, 15f32.to_radians(), 30f32.to_radians()).unwrap())
+    };
+    let variants: [Variant<'_>; 3] = [
+        ("no cone: ", &|l, _| *l),
+        ("gl cone: ", &gl),
+        ("smooth cone: ", &smooth),
+    ];
+    variant_group(name, w, count, &variants);
+}
+
+/// What glTF's range costs (decision 17): the same scene without ranges and with each light's
+/// range at its distance from the box's centre (the box's far half beyond it, the window
+/// falling across the near half).
+fn range_group(name: &str, w: &Workload, count: usize) {
+    let ranged = |l: &Light<f32, 3>, at: Vec3<f32>| match *l.source() {
+        phong::Source::Point { attenuation, .. } => {
+            let a = attenuation.with_range(at.length()).unwrap();
+            let light = Light::point(at, l.intensity(), a).unwrap();
+            l.cone().map_or(light, |c| light.with_cone(*c))
+        }
+        _ => *l,
+    };
+    let variants: [Variant<'_>; 2] = [("no range: ", &|l, _| *l), ("range: ", &ranged)];
+    variant_group(name, w, count, &variants);
 }
 
 fn main() {
@@ -380,6 +416,11 @@ fn main() {
     for (name, count) in [("spot, box, 1 light", 1), ("spot, box, 4 lights", 4)] {
         if wanted(name) {
             spot_group(name, &boxed, count);
+        }
+    }
+    for (name, count) in [("range, box, 1 light", 1), ("range, box, 4 lights", 4)] {
+        if wanted(name) {
+            range_group(name, &boxed, count);
         }
     }
 }

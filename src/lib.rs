@@ -100,7 +100,8 @@
 //!    and every per-band sum of a scene's light is limited to [`value_limit`] (`√MAX/4`) so
 //!    that no product can overflow, and OpenGL attenuation needs `c0 ≥ 1/value_limit` (not
 //!    just `c0 > 0`) so that `1/c0` is finite and bounded.
-//! 8. **Output** is not clamped: values above 1 are legal (high dynamic range).
+//! 8. **Output** is not clamped: values above 1 are legal (high dynamic range); OpenGL's clamp
+//!    is [`Spectrum::saturate`] (decision 18).
 //! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
 //!    and at most `B = E + I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
 //!    [`FastInvSqrt`] up to its error, as its docs say).
@@ -173,6 +174,31 @@
 //!     The fixed-point path shades both cones in integer arithmetic (OpenGL's exponent must
 //!     then be an integer, [`Problem::NotInteger`]; its error is stated on
 //!     [`fixed::Shader::shade`]).
+//! 17. **glTF's lights** ([`gltf`], [`Attenuation::with_range`]): a positional light may have
+//!     a range `r > 0` (`KHR_lights_punctual`), which the lecture does not have. Its window
+//!     `clamp(1 − (d/r)⁴, 0, 1)` ([`Attenuation::window`]) multiplies the attenuation factor,
+//!     `f_l = att(d)·window(d)·spot(c)`, with either falloff. It is glTF's formula as its
+//!     specification recommends it, not the squared window some engines use. The window is
+//!     part of the attenuation term ([`Effects::attenuation`]: a light with a range
+//!     attenuates; a set without attenuation ignores ranges); a light without a range
+//!     computes nothing for it (one branch per light). A directional light has no range (glTF
+//!     defines none for it). glTF's `1/d²` is unbounded at the light, which no validated scene
+//!     may be (decision 10's bound on `Σ max(f_l)·I_l`): [`gltf::PunctualLight::light`] makes
+//!     it `min(1/d², 1/near²)` with `near` = [`gltf::NEAR`], as the lecture's clamped inverse
+//!     square with `c2 = 1/near²` and the intensity divided by `near²` (both exact, `near`
+//!     being a power of two): glTF's value wherever `d ≥ near`, and that of `d = near` inside.
+//!     The fixed-point path refuses a range by name ([`Field::AttenuationRange`],
+//!     [`Problem::Unsupported`]).
+//! 18. **OpenGL's semantics** (GL 2.1 §2.14.1) where they differ from the lecture's text, each
+//!     as phong has it: `0⁰ = 1` (GL §2.1.1) for ν = 0, also where the highlight's cosine is
+//!     `≤ 0` (decision 3: `clamp(v·s, 0, 1)⁰ = 1`, for Blinn–Phong `clamp(n·h, 0, 1)⁰ = 1`),
+//!     so that an attenuated or spot light with ν = 0 adds `f·I·R_w` wherever it reaches the
+//!     point from in front — not `(n·VP)^(n·VP)·R_w` as Mesa's fixed-function vertex program
+//!     gives (its `LIT` takes the exponent from the replicated dot product); specular light
+//!     only where `n·VP > 0` (decision 1); attenuation only for positional lights
+//!     (decision 4); the cone test `c ≥ cos(cutoff)` (decision 16); GL's final clamp of the
+//!     colour to `[0, 1]` only where the caller asks for it ([`Spectrum::saturate`]; decision
+//!     8 keeps values above 1).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -182,8 +208,8 @@
 //!
 //! [`Scene::effects`] settles from the data which terms can be non-zero (no specular
 //! coefficient: no eye vector, no mirror direction, no power; no emitting positional light
-//! with a non-trivial [`Attenuation`]: no distance polynomial; no light term at all: ambient
-//! only). [`Scene::shade`] and [`Shader`] run a kernel compiled for exactly that set
+//! with a non-trivial [`Attenuation`]: no distance polynomial, and no range window unless a
+//! light has a range; no light term at all: ambient only). [`Scene::shade`] and [`Shader`] run a kernel compiled for exactly that set
 //! ([`FromData`]); [`Shader::effects`] takes the set as a type instead ([`AmbientOnly`],
 //! [`DiffuseOnly`], [`DiffuseSpecular`], [`Full`], or any [`Terms`]) so that unused terms never
 //! reach a firmware binary. Results are bit-identical to evaluating every term.
@@ -325,7 +351,7 @@ pub mod precision;
 mod reference;
 mod shade;
 
-pub use formats::mtl;
+pub use formats::{gltf, mtl};
 pub use math::normalizer::{ExactSqrt, FastInvSqrt, Normalizer, Reciprocal};
 pub use math::power::{
     Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,

@@ -127,6 +127,10 @@ pub(crate) mod figures {
     pub(crate) const FAST_INV_SQRT: [f64; 2] = row("`FastInvSqrt` normalisation");
     /// `Reciprocal`: each component of a unit vector, in ε.
     pub(crate) const RECIPROCAL: [f64; 2] = row("`Reciprocal` normalisation");
+    /// `Vec3::length`: relative, in ε.
+    pub(crate) const LENGTH: [f64; 2] = row("`Vec3::length`");
+    /// `Attenuation::window`: absolute, in ε.
+    pub(crate) const WINDOW: [f64; 2] = row("`Attenuation::window`");
     /// `lambert`: the cosine, in ε.
     pub(crate) const LAMBERT: [f64; 2] = row("`lambert`");
     /// The evaluator at the reference grade on well-posed random scenes, per band relative to

@@ -56,7 +56,12 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
                 }
                 let f = 1.0 / (a.constant() + a.linear() * d + a.quadratic() * d * d);
                 let clamp = a.falloff() == Falloff::Clamped && flaw != Flaw::NoMin;
-                (to / d, if clamp { f.min(1.0) } else { f })
+                let f = if clamp { f.min(1.0) } else { f };
+                // glTF's range window (decision 17), as its specification writes it.
+                let w = a
+                    .range()
+                    .map_or(1.0, |r| (1.0 - (d / r).powi(4)).clamp(0.0, 1.0));
+                (to / d, f * w)
             }
             _ => unimplemented!("a light kind this code does not know"),
         };
@@ -121,6 +126,17 @@ fn peer_error(case: &Case<f32, 3>) -> f64 {
             _ => unimplemented!("a light kind this code does not know"),
         };
         grazing |= n.dot(r).abs() < 1e-5;
+        // A range's window: a distance error of 64 ε becomes 4·64 ε in `1 − (d/r)⁴`, relative
+        // to a window `w` that may be near 0 at the boundary.
+        if let Source::Point {
+            position,
+            attenuation,
+        } = *l.source()
+            && let Some(range) = attenuation.range()
+        {
+            let t = f64::from((g(position) - g(case.point())).length() / range);
+            e += 256.0 / (1.0 - t.powi(4)).max(1e-9);
+        }
         // A cone: a cosine error of 64 ε becomes e·64 ε in `c^e` and 2·scale·64 ε in the smooth
         // `t²`; within 10⁻⁵ of OpenGL's cutoff the light may switch.
         if let Some(cone) = l.cone() {
@@ -317,10 +333,16 @@ fn from_message(message: &str) -> Case<f32, 3> {
             } else {
                 Attenuation::clamped(x[6], x[7], x[8]).unwrap()
             };
+            let ranged = l.contains(".with_range(");
+            let a = if ranged {
+                a.with_range(x[9]).unwrap()
+            } else {
+                a
+            };
             let rest = if l.contains("Attenuation::NONE") {
                 6
             } else {
-                9
+                9 + usize::from(ranged)
             };
             lights.push(coned(
                 l,

@@ -793,6 +793,7 @@ fn fuzzer_finding_subnormal_intermediate() {
                 position: [0.0, 3.587_324e-43, -3.522_870_9e-9],
                 c: [8.0, 4.591_788_8e-40, 0.0],
                 opengl: false,
+                range: None,
             },
             intensity: [8.688_050_5e-44, 9.803_429e-19, 1.479_771_2e-42],
             cone: None,
@@ -844,6 +845,7 @@ fn fuzzer_finding_underflowing_oracle() {
                 ],
                 c: [2.0, 1.903_925e-317, 0.0],
                 opengl: true,
+                range: None,
             },
             intensity: [5e-324, 0.0, 6.4758e-319],
             cone: None,
@@ -1026,7 +1028,7 @@ fn is_none_is_exactly_a_constant_factor_of_one() {
 }
 
 /// Every `Field`'s name is a distinct path as code spells it (`Type::parameter`, from the
-/// crate root: `fixed::…` for the fixed-point types).
+/// crate root: `fixed::…` for the fixed-point types, `gltf::…` for glTF's).
 #[test]
 fn field_names_are_distinct_paths() {
     let fields = phong::Field::ALL;
@@ -1036,7 +1038,10 @@ fn field_names_are_distinct_paths() {
     let words: std::collections::BTreeSet<String> = fields.iter().map(|f| f.to_string()).collect();
     assert_eq!(words.len(), fields.len(), "{words:?}");
     for n in names {
-        let path = n.strip_prefix("fixed::").unwrap_or(n);
+        let path = ["fixed::", "gltf::"]
+            .iter()
+            .find_map(|m| n.strip_prefix(m))
+            .unwrap_or(n);
         let (ty, param) = path
             .split_once("::")
             .unwrap_or_else(|| panic!("{n:?} is not a path"));

@@ -113,6 +113,7 @@ fn reference_model_closed_forms() {
             position: [0.0, 0.0, 2.0],
             c: [1.0; 3],
             opengl: false,
+            range: None,
         },
         intensity: [1.0; 3],
         cone: None,
@@ -302,6 +303,40 @@ fn measure_attenuation<T: Real>(rng: &mut Rng, opengl: bool) -> Worst {
         w.see(err_eps::<T>(a.factor(d).to_f64(), want, b), || {
             format!("{a:?} d={d}")
         });
+    }
+    w
+}
+
+/// `Attenuation::window` against `clamp(1 − (d/r)⁴, 0, 1)` in dd on the given `d` and `r`,
+/// absolute (the window is at most 1): `r` log-uniform in `[10⁻³, 10³]`, `d` uniform in
+/// `[0, 1.2·r]`, so that a sixth of the samples lie beyond the range (window 0) and the rest
+/// cover its whole fall, the boundary included.
+fn measure_window<T: Real>(rng: &mut Rng) -> Worst {
+    let mut w = Worst::default();
+    for _ in 0..samples(SAMPLES) {
+        let r = T::from_f64(10f64.powf(rng.range(-3.0, 3.0)));
+        let d = T::from_f64(rng.range(0.0, 1.2) * r.to_f64());
+        let a = Attenuation::NONE.with_range(r).unwrap();
+        let want = reference::window(Dd::from(r.to_f64()), Dd::from(d.to_f64()));
+        w.see(err_eps::<T>(a.window(d).to_f64(), want, 1.0), || {
+            format!("r={r} d={d}")
+        });
+    }
+    w
+}
+
+/// glTF's point-light falloff as phong maps it ([`phong::gltf::PunctualLight::falloff`]:
+/// the stored intensity scaling times the factor) against glTF's own `1/d²` in dd, relative:
+/// `d` log-uniform in `[NEAR, 10⁶]`, where the two are the same function.
+fn measure_gltf<T: Real>(rng: &mut Rng) -> Worst {
+    let mut w = Worst::default();
+    let near = phong::gltf::NEAR.log10();
+    for _ in 0..samples(SAMPLES) {
+        let d = T::from_f64(10f64.powf(rng.range(near, 6.0)));
+        let dd = Dd::from(d.to_f64());
+        let want = Dd::ONE / (dd * dd);
+        let got = phong::gltf::PunctualLight::<T>::falloff(d).to_f64();
+        w.see(err_eps::<T>(got, want, want.to_f64()), || format!("d={d}"));
     }
     w
 }
@@ -571,6 +606,20 @@ fn table<T: Real>(column: usize, name: &str) {
     enforce("`LightSums::apply`, random scenes", column, name, &apply);
     enforce("`LightSums`, hard cases", column, name, &sums_hard);
     enforce("`LightSums::apply`, hard cases", column, name, &apply_hard);
+    // glTF's range (decision 17), from a stream of its own: the rows above keep theirs.
+    let mut rng = Rng(0x7261_6e67_6521);
+    enforce(
+        "`gltf::PunctualLight::falloff`",
+        column,
+        name,
+        &measure_gltf::<T>(&mut rng),
+    );
+    enforce(
+        "`Attenuation::window`",
+        column,
+        name,
+        &measure_window::<T>(&mut rng),
+    );
 }
 
 #[test]

@@ -527,3 +527,52 @@ fn emission_is_optional_written_only_when_set_and_checked() {
         "{e}"
     );
 }
+
+#[test]
+fn a_range_is_read_written_and_checked_as_written() {
+    // Decision 17: glTF's range, an optional key of the attenuation, written only where there
+    // is one.
+    let gltf = Attenuation::<f32>::clamped(0.0, 0.0, 1.0)
+        .unwrap()
+        .with_range(7.5)
+        .unwrap();
+    round_trip(gltf);
+    round_trip(
+        Attenuation::<f64>::clamped(1.0, 0.0, 0.5)
+            .unwrap()
+            .with_range(1e-3)
+            .unwrap(),
+    );
+    let lamp = Light::point(Vec3::new(0.0_f32, 1.0, 0.0), Rgb::splat(1.0), gltf).unwrap();
+    round_trip(lamp);
+    let json = serde_json::to_string(&Attenuation::<f32>::NONE).unwrap();
+    assert!(!json.contains("range"), "{json}");
+    let json = serde_json::to_string(&gltf).unwrap();
+    assert!(json.ends_with(r#""range":7.5}"#), "{json}");
+    let read: Attenuation<f32> =
+        serde_json::from_str(r#"{"constant": 1, "linear": 0, "quadratic": 0, "range": 2}"#)
+            .unwrap();
+    assert_eq!(
+        (read.range(), read.window(1.0)),
+        (Some(2.0), 1.0 - 1.0 / 16.0)
+    );
+    // Not above 0, as written (1e-50 is positive but 0 in f32), and beyond f32 (1e39).
+    let at = |r: &str| {
+        error::<Attenuation<f32>>(&format!(
+            r#"{{"constant": 1, "linear": 0, "quadratic": 0, "range": {r}}}"#
+        ))
+    };
+    for (r, written) in [("0", "0"), ("-2", "-2"), ("1e-50", "1e-50")] {
+        let e = at(r);
+        // The value as written, not the 0 it rounds to in f32.
+        let start = format!("the light's range (glTF range) is {written}, but it must be above 0");
+        assert!(e.starts_with(&start), "{r}: {e}");
+    }
+    let e = at("1e39");
+    assert!(e.contains("1e39") && e.contains("rounds to ±∞"), "{e}");
+    // f64 takes both.
+    let read: Attenuation<f64> =
+        serde_json::from_str(r#"{"constant": 1, "linear": 0, "quadratic": 0, "range": 1e39}"#)
+            .unwrap();
+    assert_eq!(read.range(), Some(1e39));
+}

@@ -395,3 +395,38 @@ fn the_cone_test_includes_its_edge_and_a_set_without_cones_ignores_every_cone() 
     assert_eq!(fixed.shade(o, up, o), [0; 3]);
     assert_eq!(fixed.effects::<NoCones>().shade(o, up, o), [1 << 23; 3]);
 }
+
+/// Decision 18: with ν = 0 an attenuated spot light adds `f·I·R_w` of specular light wherever
+/// it reaches the point from in front, whatever the highlight's cosine (GL's `0⁰ = 1`), for
+/// Phong and Blinn–Phong alike — Mesa's fixed-function vertex program gives
+/// `(n·VP)^(n·VP)·R_w` here instead. Exact: λ, f and the power are each exactly representable.
+#[test]
+fn shininess_zero_under_an_attenuated_spot_light_is_gl_s_zero_to_the_zero() {
+    // The light straight above at distance 2 (n·VP = 1), f = 1/(1 + 0·2 + 0.25·4) = ½, inside
+    // its cone's axis (spot = 1 for any exponent); the eye below the surface, so that v·s < 0
+    // and n·h < 0: the highlight's cosine is clamped to 0 and 0⁰ = 1.
+    let lamp = Light::point(
+        Vec3::new(0.0_f32, 0.0, 2.0),
+        Rgb::splat(1.0),
+        Attenuation::opengl(1.0, 0.0, 0.25).unwrap(),
+    )
+    .unwrap()
+    .with_cone(Cone::gl(-UP, 16.0, 30.0).unwrap());
+    let lights = [lamp];
+    let scene = Scene::new(Rgb::splat(0.0), &lights).unwrap();
+    let below = Vec3::new(0.0, 0.0, -5.0);
+    for model in [phong::Specular::Phong, phong::Specular::BlinnPhong] {
+        let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.25), Rgb::splat(0.5), 0.0)
+            .unwrap()
+            .with_specular_model(model);
+        let got = scene.shade(&m, Vec3::ZERO, UP, below);
+        // f·I·(R_d·λ + R_w·0⁰) = ½·(0.25·1 + 0.5·1).
+        assert_eq!(got, Rgb::splat(0.375), "{model:?}");
+        // A light behind the surface gives no specular light, even with 0⁰ = 1 (n·VP ≤ 0).
+        let back = scene.shade(&m, Vec3::ZERO, -UP, below);
+        assert_eq!(back, Rgb::splat(0.0), "{model:?}");
+        // GL's final clamp only where asked for.
+        let bright = got * 4.0;
+        assert_eq!(bright.saturate(), Rgb::splat(1.0));
+    }
+}

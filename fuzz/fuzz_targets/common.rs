@@ -53,7 +53,9 @@ impl Bytes<'_> {
 
 /// Every constructor, fed decoded values: each returns `Ok` or `Err` and never panics. The
 /// kind byte's bits 0–1 choose the light, bit 2 gives it a cone (decision 16: OpenGL's where
-/// bit 3 is clear, glTF's smooth one where it is set; an invalid cone leaves none).
+/// bit 3 is clear, glTF's smooth one where it is set; an invalid cone leaves none), bit 4 a
+/// positional light glTF's range (decision 17: read after the coefficients; an invalid range
+/// leaves none).
 pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
     let count = b.byte() % 5;
     (0..count)
@@ -68,8 +70,15 @@ pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
                     0 => Ok(Attenuation::NONE),
                     1 => Attenuation::clamped(c0, c1, c2),
                     _ => Attenuation::opengl(c0, c1, c2),
+                }
+                .ok()?;
+                let attenuation = if kind & 16 == 0 {
+                    attenuation
+                } else {
+                    let r = b.real::<T>();
+                    attenuation.with_range(r).unwrap_or(attenuation)
                 };
-                Light::point(p, i, attenuation.ok()?).ok()?
+                Light::point(p, i, attenuation).ok()?
             };
             if kind & 4 == 0 {
                 return Some(light);

@@ -29,6 +29,7 @@ const SEEDS: &[&str] = &[
     include_str!("../seeds/json/bands.json"),
     include_str!("../seeds/json/spot.json"),
     include_str!("../seeds/json/cone.json"),
+    include_str!("../seeds/json/range.json"),
 ];
 
 const WORDS: &[&str] = &[
@@ -47,6 +48,7 @@ const WORDS: &[&str] = &[
     "\"intensity\": ",
     "\"attenuation\": ",
     "\"cone\": ",
+    "\"range\": ",
     "\"gl\": ",
     "\"smooth\": ",
     "\"direction\": ",
@@ -156,11 +158,19 @@ impl<T: Real> Checked for Attenuation<T> {
     type F32 = Attenuation<f32>;
     fn again(&self) -> Self {
         let c = [self.constant(), self.linear(), self.quadratic()];
-        attenuation(self.falloff(), c).expect("an accepted attenuation passes again")
+        let a = attenuation(self.falloff(), c).expect("an accepted attenuation passes again");
+        match self.range() {
+            Some(r) => a.with_range(r).expect("an accepted range passes again"),
+            None => a,
+        }
     }
     fn narrowed(&self) -> Option<Attenuation<f32>> {
         let c = [self.constant(), self.linear(), self.quadratic()].map(|x| x.to_f64() as f32);
-        attenuation(self.falloff(), c)
+        let a = attenuation(self.falloff(), c)?;
+        match self.range() {
+            Some(r) => a.with_range(r.to_f64() as f32).ok(),
+            None => Some(a),
+        }
     }
 }
 
@@ -227,6 +237,7 @@ const F32_ONLY: &[&str] = &[
     "but a direction needs a non-zero length",
     "but the three coefficients must not all be 0",
     "but it must be at least 2.168404e-19",
+    "but it must be above 0",
 ];
 
 /// The f32 and f64 reads of `text` as `A` (f32) and `B` (f64) agree. With `exact`, f32's read

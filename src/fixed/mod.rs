@@ -358,7 +358,9 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// band whose most reflected light exceeds [`LIGHT_LIMIT`] ([`Field::FixedLight`], with the
     /// band and the light that took it over); a positional spot light whose OpenGL cone has an
     /// exponent that is not an integer ([`Field::SpotExponent`], [`Problem::NotInteger`], with
-    /// the light: the kernel's power is repeated squaring, as for ν).
+    /// the light: the kernel's power is repeated squaring, as for ν); a light with glTF's range
+    /// ([`Field::AttenuationRange`], [`Problem::Unsupported`], with the light: the window has
+    /// no integer form here).
     ///
     /// ```
     /// use phong::fixed::Shader;
@@ -431,6 +433,16 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                     lamp.at = Point::in_field(position, Field::LightPosition)
                         .map_err(|e| e.of_light(l))?
                         .raw();
+                    // glTF's range window (decision 17) has no integer form here.
+                    if let Some(r) = attenuation.range() {
+                        return Err(Error::new(
+                            Field::AttenuationRange,
+                            None,
+                            r.to_f64(),
+                            Problem::Unsupported,
+                        )
+                        .of_light(l));
+                    }
                     lamp.positional = true;
                     lamp.falls = !attenuation.is_none();
                     m = attenuation.max_factor().to_f64();

@@ -1,7 +1,8 @@
 //! Layer `formats`: the model's data in other people's formats — Wavefront material files
-//! ([`mtl`](crate::mtl)), `serde`, and conversions to `mint` and `approx`. Everything read goes
+//! ([`mtl`](crate::mtl)), glTF's punctual lights ([`gltf`](crate::gltf)), `serde`, and conversions to `mint` and `approx`. Everything read goes
 //! through the `model` constructors.
 
+pub mod gltf;
 #[cfg(any(feature = "mint", feature = "approx"))]
 mod interop;
 pub mod mtl;

@@ -7,7 +7,8 @@
 //!   "model": "phong" | "blinn_phong", "emission": […]}` (`model` optional, Phong by default;
 //!   `emission` optional, none by default, and written only where a band is not 0);
 //! - `Attenuation`: `{"falloff": "clamped" | "opengl", "constant": c0, "linear": c1,
-//!   "quadratic": c2}` (`falloff` optional, clamped by default);
+//!   "quadratic": c2, "range": r}` (`falloff` optional, clamped by default; glTF's `range`
+//!   optional, none without it, written only where there is one);
 //! - `Light`: `{"point": {"position": […], "intensity": […], "attenuation": {…}, "cone": {…}}}`
 //!   (attenuation optional: none) or `{"directional": {"towards_light": […], "intensity": […],
 //!   "cone": {…}}}`; `cone` optional (none: not a spot light), written only where there is one;
@@ -177,10 +178,12 @@ struct RawAttenuation<T: Real> {
     constant: Num<T>,
     linear: Num<T>,
     quadratic: Num<T>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    range: Option<Num<T>>,
 }
 
 /// The keys of an attenuation, in [`RawAttenuation`]'s order.
-const ATTENUATION: &[&str] = &["falloff", "constant", "linear", "quadratic"];
+const ATTENUATION: &[&str] = &["falloff", "constant", "linear", "quadratic", "range"];
 
 impl<T: Real> Serialize for Attenuation<T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -189,6 +192,7 @@ impl<T: Real> Serialize for Attenuation<T> {
             constant: Num(self.constant()),
             linear: Num(self.linear()),
             quadratic: Num(self.quadratic()),
+            range: self.range().map(Num),
         }
         .serialize(s)
     }
@@ -650,11 +654,12 @@ seed!(MaterialAt[T, N] => Material<T, N>, "Material", MATERIAL, |at, map| {
 });
 
 seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| {
-    let (mut falloff, mut c) = (None, [None; 3]);
+    let (mut falloff, mut c) = (None, [None; 4]);
     let fields = [
         Field::AttenuationConstant,
         Field::AttenuationLinear,
         Field::AttenuationQuadratic,
+        Field::AttenuationRange,
     ];
     entries(&mut map, ATTENUATION, |k, map| {
         let here = at.key(ATTENUATION[k]);
@@ -672,6 +677,10 @@ seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| 
         Falloff::Clamped => Attenuation::clamped(c0, c1, c2),
         Falloff::OpenGl => Attenuation::opengl(c0, c1, c2),
     }
+    .and_then(|a| match c[3] {
+        Some(r) => a.with_range(r),
+        None => Ok(a),
+    })
     .map_err(|e| at.sentence(e))
 });
 

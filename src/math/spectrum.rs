@@ -72,6 +72,24 @@ impl<T: Real, const N: usize> Spectrum<T, N> {
         self.0.iter().fold(T::ZERO, |m, &b| m.max(b))
     }
 
+    /// Every band clamped to `[0, 1]`: OpenGL's final clamp of a lit colour (GL 2.1 §2.14.6,
+    /// "Clamping or Masking"),
+    /// which phong's own output does not have ([decision
+    /// 18](crate#decisions-where-the-lecture-is-silent); values above 1 are light, decision
+    /// 8). A NaN band gives 0.
+    ///
+    /// ```
+    /// use phong::Spectrum;
+    /// let hdr = Spectrum::from([1.7_f32, 0.25, -0.0]);
+    /// assert_eq!(hdr.saturate(), Spectrum::from([1.0, 0.25, 0.0]));
+    /// assert_eq!(Spectrum::from([f64::NAN]).saturate()[0], 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn saturate(self) -> Self {
+        self.map(|b| b.clamp(T::ZERO, T::ONE))
+    }
+
     /// `true` when every band is exactly 0.
     #[inline]
     #[must_use]

@@ -1,4 +1,5 @@
-//! 7.2.4 distance attenuation, in the lecture's clamped variant and OpenGL's.
+//! 7.2.4 distance attenuation, in the lecture's clamped variant and OpenGL's, and glTF's range
+//! window ([decision 17](crate#decisions-where-the-lecture-is-silent)).
 
 use crate::Real;
 use crate::model::error::{Error, Field, Problem, check_coefficient, value_limit};
@@ -41,6 +42,9 @@ pub struct Attenuation<T> {
     /// 1 for [`Falloff::Clamped`], `MAX` for [`Falloff::OpenGl`]: the lecture's min,
     /// applied branch-free (for OpenGL the factor never exceeds `1/c0 ≤ value_limit < MAX`).
     cap: T,
+    /// glTF's range `r` (`KHR_lights_punctual`), if the light has one: the factor is then
+    /// multiplied by the window `clamp(1 − (d/r)⁴, 0, 1)`.
+    range: Option<T>,
 }
 
 /// Widening, exact, with the same [`Falloff`] (valid: f64's limits are wider).
@@ -58,6 +62,7 @@ impl From<Attenuation<f32>> for Attenuation<f64> {
             linear: f64::from(a.linear),
             quadratic: f64::from(a.quadratic),
             cap: if a.cap == 1.0 { 1.0 } else { f64::MAX },
+            range: a.range.map(f64::from),
         }
     }
 }
@@ -69,6 +74,7 @@ impl<T: Real> Attenuation<T> {
         linear: T::ZERO,
         quadratic: T::ZERO,
         cap: T::ONE,
+        range: None,
     };
 
     /// The inverse-square law (7.1) with the lecture's clamp: `c = (0, 0, 1)`, `min(1/d², 1)`.
@@ -77,6 +83,7 @@ impl<T: Real> Attenuation<T> {
         linear: T::ZERO,
         quadratic: T::ONE,
         cap: T::ONE,
+        range: None,
     };
 
     /// The lecture's clamped factor `min(1/(c0 + c1·d + c2·d²), 1)`.
@@ -125,7 +132,73 @@ impl<T: Real> Attenuation<T> {
             linear,
             quadratic,
             cap,
+            range: None,
         })
+    }
+
+    /// This attenuation with glTF's range `range` (`KHR_lights_punctual`'s `range`): the
+    /// factor is multiplied by the window `clamp(1 − (d/r)⁴, 0, 1)` ([`window`](Self::window)),
+    /// which is 1 at the light, falls smoothly and is 0 from `d = r` on. The window applies to
+    /// either falloff (glTF's lights, [`gltf`](crate::gltf), take the lecture's inverse square),
+    /// replacing any range it had
+    /// ([decision 17](crate#decisions-where-the-lecture-is-silent)).
+    ///
+    /// # Errors
+    /// A range that is NaN or ±∞ ([`Problem::NotFinite`]) or not above 0
+    /// ([`Problem::NotPositive`]), as [`Field::AttenuationRange`].
+    ///
+    /// ```
+    /// use phong::{Attenuation, Field, Problem};
+    /// let a = Attenuation::clamped(1.0_f64, 0.0, 0.0)?.with_range(2.0)?;
+    /// assert_eq!((a.factor(0.0), a.factor(1.0), a.factor(2.0)), (1.0, 1.0 - 1.0 / 16.0, 0.0));
+    /// assert!(!a.is_none()); // the window lowers it
+    /// let e = Attenuation::<f32>::NONE.with_range(0.0).unwrap_err();
+    /// assert_eq!((e.field(), e.problem()), (Field::AttenuationRange, Problem::NotPositive));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn with_range(self, range: T) -> Result<Self, Error> {
+        let problem = if !range.is_finite() {
+            Some(Problem::NotFinite)
+        } else if !(range > T::ZERO) {
+            Some(Problem::NotPositive)
+        } else {
+            None
+        };
+        if let Some(problem) = problem {
+            return Err(Error::new(
+                Field::AttenuationRange,
+                None,
+                range.to_f64(),
+                problem,
+            ));
+        }
+        Ok(Self {
+            range: Some(range),
+            ..self
+        })
+    }
+
+    /// glTF's range, if this attenuation has one ([`with_range`](Self::with_range)).
+    #[must_use]
+    pub const fn range(&self) -> Option<T> {
+        self.range
+    }
+
+    /// glTF's range window at distance `d`: `clamp(1 − (d/r)⁴, 0, 1)`, evaluated as
+    /// `1 − t²·t²` with `t = d/r`; 1 without a range. Total like [`factor`](Self::factor): a
+    /// negative or NaN `d` is taken as 0, a `d/r` that overflows gives 0.
+    ///
+    /// Accuracy: absolute, the [precision table](crate::precision)'s `Attenuation::window`
+    /// row (`t` and its two squares rounded once each, `t⁴ ≤ 1` wherever the window is not
+    /// 0, and the subtraction); the window is continuous, 0 at `d = r`, so a distance off by a
+    /// relative `δ` moves it by at most `4δ`.
+    #[inline]
+    #[must_use]
+    pub fn window(&self, distance: T) -> T {
+        match self.range {
+            Some(r) => window(distance, r),
+            None => T::ONE,
+        }
     }
 
     /// `c_{l,0}`.
@@ -154,22 +227,26 @@ impl<T: Real> Attenuation<T> {
         }
     }
 
-    /// `true` when the factor is exactly 1 at every distance (`c1 = c2 = 0` and the constant
-    /// term cannot lower it), so the evaluator can leave attenuation out.
+    /// `true` when the factor is exactly 1 at every distance (`c1 = c2 = 0`, the constant
+    /// term cannot lower it and there is no range), so the evaluator can leave attenuation
+    /// out.
     #[must_use]
     pub fn is_none(&self) -> bool {
-        self.linear == T::ZERO
+        self.range.is_none()
+            && self.linear == T::ZERO
             && self.quadratic == T::ZERO
             && (self.constant == T::ONE || (self.cap == T::ONE && self.constant <= T::ONE))
     }
 
-    /// The largest value the factor takes: 1 for the clamped variant, `1/c0` for OpenGL's.
+    /// The largest value the factor takes: 1 for the clamped variant, `1/c0` for OpenGL's (a
+    /// range's window, at most 1, does not raise it).
     #[must_use]
     pub fn max_factor(&self) -> T {
         (T::ONE / self.constant).min(self.cap)
     }
 
-    /// The attenuation factor `f_l` at distance `d = ‖P − L_l‖₂` (7.2.4).
+    /// The attenuation factor `f_l` at distance `d = ‖P − L_l‖₂` (7.2.4), times the range's
+    /// [`window`](Self::window) if it has one.
     ///
     /// Precondition: `d ≥ 0`. Total for every input all the same: a negative or NaN `d` is
     /// taken as 0, `+∞` as `MAX`.
@@ -182,14 +259,26 @@ impl<T: Real> Attenuation<T> {
     ///   evaluated scaled by `ε²`, so the result is the correctly scaled tiny (possibly
     ///   subnormal) factor instead of 0.
     ///
-    /// Accuracy: within 3 ulp of the exact factor for the given `d` where the result is normal.
+    /// Accuracy: within 3 ulp of the exact factor for the given `d` where the result is normal;
+    /// with a range, the window's error ([`window`](Self::window)) times the factor besides.
     #[inline]
     #[must_use]
     pub fn factor(&self, distance: T) -> T {
+        let f = self.unwindowed(distance);
+        match self.range {
+            Some(r) => f * window(distance, r),
+            None => f,
+        }
+    }
+
+    /// The factor without the range's window ([`factor`](Self::factor) for an attenuation
+    /// without a range).
+    #[inline]
+    pub(crate) fn unwindowed(&self, distance: T) -> T {
         self.factor_lane::<true>(distance).0
     }
 
-    /// The factor in the lane protocol of `crate::math::lane`: `(f, slow)`. `ROBUST = false`:
+    /// The factor without the range's window in the lane protocol of `crate::math::lane`: `(f, slow)`. `ROBUST = false`:
     /// the direct form only, straight-line; `slow` where its denominator overflowed (the robust
     /// path must decide). `ROBUST = true`: [`factor`](Self::factor), never `slow`. Same bits
     /// where both decide.
@@ -215,6 +304,15 @@ impl<T: Real> Attenuation<T> {
         let den = self.constant * s + d * (self.linear * s + self.quadratic * s * d);
         s / den
     }
+}
+
+/// glTF's range window `clamp(1 − (d/r)⁴, 0, 1)` for `r > 0` ([`Attenuation::window`]);
+/// straight-line, so that the kernel's loop of a light with a range vectorises.
+#[inline]
+pub(crate) fn window<T: Real>(distance: T, range: T) -> T {
+    let t = distance.max(T::ZERO).min(T::MAX) / range;
+    let t2 = t * t;
+    (T::ONE - t2 * t2).max(T::ZERO)
 }
 
 /// The attenuation factor `f_l(P)` of `attenuation` at `distance` (7.2.4); the same as

@@ -20,7 +20,8 @@ pub struct Effects {
     pub diffuse: bool,
     /// 7.2.3: `S_l·I_l·R_w` (needs the eye vector, the mirror or half vector and the power).
     pub specular: bool,
-    /// 7.2.4: `f_l(P)` for positional lights (needs the distance polynomial and a division).
+    /// 7.2.4: `f_l(P)` for positional lights (needs the distance polynomial and a division),
+    /// with glTF's range window where a light has a range (decision 17).
     pub attenuation: bool,
     /// The material's emission `E` (OpenGL's `e_cm`, MTL's `Ke`; [decision 15](crate#decisions-where-the-lecture-is-silent)): light the
     /// surface gives off itself, added unchanged. A constant per binding, like the ambient

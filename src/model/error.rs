@@ -41,6 +41,8 @@ pub enum Problem {
     },
     /// Neither in `[0, 90]` nor 180 (OpenGL's spot cutoff in degrees).
     NotACutoff,
+    /// Not above 0 (glTF's light range).
+    NotPositive,
     /// Not within `[min, max]`, or at an end the range excludes (glTF's cone angles,
     /// `0 ≤ inner < outer ≤ π/2`).
     NotBetween {
@@ -139,6 +141,9 @@ fields! {
     /// An [`Attenuation`](crate::Attenuation)'s quadratic coefficient `c2`.
     AttenuationQuadratic => "Attenuation::quadratic",
         "the attenuation's quadratic coefficient c2";
+    /// An [`Attenuation`](crate::Attenuation)'s range ([`Attenuation::with_range`](crate::Attenuation::with_range), glTF's `range`).
+    AttenuationRange => "Attenuation::range",
+        "the light's range (glTF range)";
     /// [`Light::point`](crate::Light::point)'s `position`.
     LightPosition => "Light::position",
         "the light's position";
@@ -164,6 +169,14 @@ fields! {
     /// glTF's outer cone angle ([`Cone::smooth`](crate::Cone::smooth), `outerConeAngle`).
     ConeOuter => "Cone::outer",
         "the outer cone angle (outerConeAngle)";
+    /// A glTF light's `color` ([`gltf::PunctualLight`](crate::gltf::PunctualLight), linear RGB in
+    /// `[0, 1]`).
+    GltfColor => "gltf::PunctualLight::color",
+        "the glTF light's color";
+    /// A glTF light's `intensity` ([`gltf::PunctualLight`](crate::gltf::PunctualLight): candela,
+    /// or lux for a directional light; at least 0).
+    GltfIntensity => "gltf::PunctualLight::intensity",
+        "the glTF light's intensity";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
     SceneAmbient => "Scene::ambient",
         "the scene's ambient light I_a";
@@ -336,6 +349,7 @@ impl fmt::Display for Error {
                 Short(max)
             ),
             Problem::NotACutoff => f.write_str("it must be in [0, 90] or exactly 180"),
+            Problem::NotPositive => f.write_str("it must be above 0"),
             Problem::NotBetween { min, max } => write!(
                 f,
                 "it must lie in [{}, {}] (0 ≤ inner < outer ≤ π/2)",
@@ -390,7 +404,7 @@ pub fn value_limit<T: Real>() -> T {
 /// Why a coefficient `x` is refused against `limit`, if it is: NaN or ±∞, negative, or
 /// above `limit`. The one rule behind [`check_coefficient`] (in `T`) and [`narrow`] (on the
 /// `f64` a file wrote, against `T`'s limit).
-fn coefficient_problem<U: Real>(x: U, limit: U) -> Option<Problem> {
+pub(crate) fn coefficient_problem<U: Real>(x: U, limit: U) -> Option<Problem> {
     if !x.is_finite() {
         Some(Problem::NotFinite)
     } else if x < U::ZERO {
@@ -423,17 +437,24 @@ pub(crate) fn check_coefficient<T: Real>(
 /// position and direction) a negative value is [`Problem::Negative`] even where it would round
 /// to −0 in `T`, and a value above `value_limit::<T>()` is [`Problem::TooLarge`] with the value
 /// written (not the ∞ it rounds to); for a position or a direction, a value that rounds to ±∞
-/// in `T` is [`Problem::OutOfRange`]. The result then passes the constructor's own checks
-/// again. The same input is thus rejected in f32 and f64 alike, except for a value between
+/// in `T` is [`Problem::OutOfRange`]; for a range (glTF's, which must be above 0 and has no
+/// upper limit), a value not above 0 or rounding to 0 in `T` is [`Problem::NotPositive`], one
+/// that rounds to ∞ [`Problem::OutOfRange`]. The result then passes the constructor's own
+/// checks again. The same input is thus rejected in f32 and f64 alike, except for a value between
 /// the two types' limits.
 pub(crate) fn narrow<T: Real>(field: Field, index: Option<usize>, x: f64) -> Result<T, Error> {
     let t = T::from_f64(x);
     let problem = if matches!(
         field,
-        Field::LightPosition | Field::LightDirection | Field::SpotDirection
+        Field::LightPosition
+            | Field::LightDirection
+            | Field::SpotDirection
+            | Field::AttenuationRange
     ) {
         if !x.is_finite() {
             Some(Problem::NotFinite)
+        } else if field == Field::AttenuationRange && !(t > T::ZERO) {
+            Some(Problem::NotPositive)
         } else if !t.is_finite() {
             Some(Problem::OutOfRange {
                 max: T::MAX.to_f64(),

@@ -31,7 +31,9 @@
 //! `[200, 10⁴)` log-uniform (15 %), `[10⁻³, 1)` (5 %) or 0 (10 %) outside the highlight region;
 //! Blinn–Phong 30 %; an emission `E` in `[0, 1)` per band 30 % (drawn last); a cone on 20 %
 //! of the lights (drawn after the emission, as `coned` says: OpenGL's or glTF's, the point at
-//! the cone's edge in 40 % of them, with exponents 0 and 128 and cutoffs 90 and 180 on purpose); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! the cone's edge in 40 % of them, with exponents 0 and 128 and cutoffs 90 and 180 on purpose); glTF's
+//! range on 15 % of the positional lights (drawn after the cones, as `ranged` says: the point
+//! at the range's boundary in 40 % of them); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
@@ -119,7 +121,9 @@ impl Draw for Words<'_> {
 }
 
 /// How many words a [`Case`] may consume (64 lights of at most 15 words and their cones of at
-/// most 14, and the rest).
+/// most 14, and the rest). Ranges come last and read what is left: a case of many lights may
+/// run out of words for them (a word of 0 draws no range), which keeps every case drawn before
+/// ranges existed the same, with ranges on top.
 #[cfg(feature = "proptest")]
 pub(crate) const CASE_WORDS: usize = 2048;
 
@@ -417,12 +421,53 @@ fn light_at<T: Real, const N: usize>(
     made.unwrap_or_else(|_| unreachable!())
 }
 
-/// A light anywhere near the origin, seen from it; a spot light as [`coned`] draws it.
+/// A light anywhere near the origin, seen from it; a spot light as [`coned`] draws it, a range
+/// as [`ranged`] does.
 pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Draw) -> Light<T, N> {
     let d = direction(s);
-    let position = d * s.range(0.5, 20.0);
-    let light = light_at(s, position, d);
-    coned(s, light, d)
+    let distance = s.range(0.5, 20.0);
+    let light = light_at(s, d * distance, d);
+    let light = coned(s, light, d);
+    ranged(s, light, distance)
+}
+
+/// `light` as it was (85 %, and every directional light) or, for a positional light at
+/// `distance` from the point, with glTF's range (decision 17) placed against that distance:
+/// at the range's boundary (40 %: `r = d·(1 + x)`, `x` up to ±4·10⁻⁷, 0 in a quarter of
+/// them), with the point inside it (30 %: `r` in `(d, 4d]`), or anywhere (30 %:
+/// log-uniform in `d·[10⁻², 10²)`).
+pub(crate) fn ranged<T: Real, const N: usize>(
+    s: &mut impl Draw,
+    light: Light<T, N>,
+    distance: f64,
+) -> Light<T, N> {
+    let crate::Source::Point {
+        position,
+        attenuation,
+    } = *light.source()
+    else {
+        return light;
+    };
+    if !s.chance(15) {
+        return light;
+    }
+    let r = match s.pick(&[40, 30, 30]) {
+        0 => {
+            let nudge = if s.chance(25) { 0.0 } else { s.signed() * 4e-7 };
+            distance * (1.0 + nudge)
+        }
+        1 => distance * (1.0 + 3.0 * (1.0 - s.unit())),
+        _ => distance * s.log_range(1e-2, 1e2),
+    };
+    let ranged = attenuation
+        .with_range(T::from_f64(r))
+        .and_then(|a| Light::point(position, light.intensity(), a));
+    // Valid by construction (a range rounding to 0 or ∞ in `T` keeps the light as it was).
+    match (ranged, light.cone()) {
+        (Ok(l), Some(cone)) => l.with_cone(*cone),
+        (Ok(l), None) => l,
+        (Err(_), _) => light,
+    }
 }
 
 /// `light` as it was (80 %) or a spot light (decision 16) whose cone is placed against the
@@ -519,6 +564,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     };
     let mut lights = Vec::with_capacity(count);
     let mut directions = Vec::with_capacity(count);
+    let mut distances = Vec::with_capacity(count);
     let mut first = Vec3::Z;
     for i in 0..count {
         let mut r = direction(s);
@@ -550,6 +596,7 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
         let position = point + r * distance;
         lights.push(light_at(s, position * scale, r));
         directions.push(r);
+        distances.push(distance * scale);
     }
     let to_eye = if region == Region::Highlight {
         // Mirror direction of the first light, tilted by θ ≈ √(x/ν), x in [0, 4): the flank.
@@ -564,6 +611,10 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     // Cones last too, so that a stream draws the same case as before cones, with cones on top.
     for (light, &r) in lights.iter_mut().zip(&directions) {
         *light = coned(s, *light, r);
+    }
+    // And ranges after them, for the same reason.
+    for (light, &d) in lights.iter_mut().zip(&distances) {
+        *light = ranged(s, *light, d);
     }
     Case {
         ambient,

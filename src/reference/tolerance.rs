@@ -181,6 +181,9 @@ impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
                         Lit(c1),
                         Lit(c2)
                     )?;
+                    if let Some(r) = a.range() {
+                        write!(f, ".with_range({})?", Lit(r))?;
+                    }
                 }
                 f.write_str(")?")?;
             }
@@ -329,6 +332,7 @@ struct Budget<const N: usize> {
     amplified: [f64; N],
     underflow: [f64; N],
     cone: [f64; N],
+    window: [f64; N],
 }
 
 impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
@@ -356,7 +360,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// Phong's own error bound for [`shade`](Self::shade)`(point, normal, eye)`, per band,
     /// absolute: the exact model on these very inputs is within it of phong's value.
     ///
-    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C + U + K`, every figure read from the
+    /// It is `ε·B·k·(S + H(ν)) + ε·k·H(ν)·A + e_P(ν)·Σ f·I·R_w + C + U + K + W`, every figure read from the
     /// [`precision`](crate::precision) page (the figures the repository's reference test
     /// enforces against a double-double evaluation):
     ///
@@ -389,7 +393,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   may switch either way, like grazing), else `s(e, c) + e_Exact(e)` inside and 0 outside,
     ///   with `s = e·δ` for `e ≥ 1`, 0 for `e = 0` and, for `0 < e < 1` where `c^e` is steep
     ///   near 0, `e·δ·(c − δ)^(e−1)` (Hölder's `δ^e` within `2δ` of 0); for
-    ///   the smooth cone `e_spot = 2·(scale·δ + ε) + ε`.
+    ///   the smooth cone `e_spot = 2·(scale·δ + ε) + ε`;
+    /// - `W = Σ_l (f_l/w_l)·I_l·(R_d + R_w)·e_w` over the lights with a range ([decision
+    ///   17](crate#decisions-where-the-lecture-is-silent)), `f_l/w_l` the factor without its
+    ///   window: `e_w = (F_w + 4·(k·F_len + ½))·ε` with `F_w` the window's figure and `F_len`
+    ///   the length's (the window's own rounding, and a distance off by `k·F_len + ½` ε
+    ///   relative moving it by at most four times that).
     ///
     /// For validated data. Non-finite geometry leaves what [decision
     /// 5](crate#decisions-where-the-lecture-is-silent) says (a non-finite eye removes the
@@ -510,6 +519,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 + budget.switchable[i]
                 + budget.underflow[i]
                 + budget.cone[i]
+                + budget.window[i]
                 + tiny
         });
         (tolerance, budget.bound)
@@ -529,6 +539,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             amplified: [0.0; N],
             underflow: [0.0; N],
             cone: [0.0; N],
+            window: [0.0; N],
         };
         let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
         let (n, v) = geometry.map_or((None, None), |(n, e)| {
@@ -548,22 +559,31 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         } else {
             0.0
         };
+        // A range's window (decision 17): its own rounding, and a distance off by a relative
+        // `k·LENGTH + ½` ε (the difference vector's rounding, the normaliser's length) moving
+        // it by at most 4 times that.
+        let window_error = eps * (figures::WINDOW[col] + 4.0 * (k * figures::LENGTH[col] + 0.5));
         for light in b.lights {
             let Some(seen) = light.reach(point) else {
                 continue; // a light at P adds nothing
             };
-            // The attenuation alone, where it is on (1 for a directional light).
-            let att = match (*light.source(), seen.distance) {
-                (Source::Point { attenuation, .. }, Some(d)) if on.attenuation => {
-                    attenuation.factor(d).to_f64()
-                }
-                _ => 1.0,
+            // The attenuation alone, where it is on (1 for a directional light), and the part
+            // of it a range's window does not touch (the factor a window error multiplies).
+            let (att, unwindowed) = match (*light.source(), seen.distance) {
+                (Source::Point { attenuation, .. }, Some(d)) if on.attenuation => (
+                    attenuation.factor(d).to_f64(),
+                    attenuation
+                        .range()
+                        .map(|_| attenuation.unwindowed(d).to_f64()),
+                ),
+                _ => (1.0, None),
             };
             // f = att·spot (decision 16), each where it is on; `reach` gives the product.
             let r = seen.direction;
+            let spot = if on.spot { light.spot(r).to_f64() } else { 1.0 };
             let f = match (on.attenuation, on.spot) {
                 (true, true) => seen.factor.to_f64(),
-                (false, true) => light.spot(r).to_f64(),
+                (false, true) => spot,
                 _ => att,
             };
             // A cone's error, as a fraction of the light's unspotted share `att·I·(R_d + R_w)`;
@@ -603,6 +623,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 }
                 None => 0.0,
             };
+            // The factor without the window: a window error multiplies it.
+            let windowed = unwindowed.map_or(0.0, |a| a * spot);
             let il = light.intensity();
             for i in 0..N {
                 let il = il.0[i].to_f64();
@@ -613,6 +635,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 budget.amplified[i] += il * rw[i] * f * extra;
                 budget.underflow[i] += (1.0 + f) * (1.0 + il * (rd[i] + rw[i])) * eta;
                 budget.cone[i] += il * (rd[i] + rw[i]) * att * spot_error;
+                budget.window[i] += il * (rd[i] + rw[i]) * windowed * window_error;
             }
         }
         budget

@@ -5,6 +5,7 @@ use super::selection::Call;
 use crate::math::lane;
 use crate::math::normalizer::Normalizer;
 use crate::math::power::Power;
+use crate::model::attenuation::window;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
@@ -390,17 +391,46 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                     // positional light, multiplying by 1 without a cone. So a light without a
                     // cone keeps the straight line the compiler vectorises, and the body is not
                     // written out twice per kernel (which did not fit the Cortex-M0's flash).
-                    let mut spots = [T::ONE; L];
-                    if let (true, Some(cone)) = (E::EFFECTS.spot, light.cone()) {
-                        for (i, s) in spots.iter_mut().enumerate() {
-                            *s = cone.factor_towards(toward(st.p.get(i)).dir);
+                    // glTF's range window (decision 17, part of the attenuation term) is found
+                    // in the same pre-pass in a batch, from the same distance, so that the body
+                    // stays straight line; one point at a time it comes from the body's own
+                    // distance (a branch per light: the chips' flash has no room for a second
+                    // distance). The same distance either way, so the same bits;
+                    // `f = (att·window)·spot`, as `Attenuation::factor` and `Light::reach`. A
+                    // light without a cone or a range computes nothing for them.
+                    let cone = light.cone().filter(|_| E::EFFECTS.spot);
+                    let range = attenuation.range().filter(|_| E::EFFECTS.attenuation);
+                    let (mut spots, mut windows) = ([T::ONE; L], [T::ONE; L]);
+                    match (cone, range.filter(|_| L > 1)) {
+                        (Some(cone), Some(r)) => {
+                            for i in 0..L {
+                                let to = toward(st.p.get(i));
+                                (spots[i], windows[i]) =
+                                    (cone.factor_towards(to.dir), window(to.len, r));
+                            }
                         }
+                        (Some(cone), None) => {
+                            for (i, s) in spots.iter_mut().enumerate() {
+                                *s = cone.factor_towards(toward(st.p.get(i)).dir);
+                            }
+                        }
+                        (None, Some(r)) => {
+                            for (i, w) in windows.iter_mut().enumerate() {
+                                *w = window(toward(st.p.get(i)).len, r);
+                            }
+                        }
+                        (None, None) => {}
                     }
                     let factor = |i: usize, to: &lane::Found<T>| {
                         let (f, slow) = if E::EFFECTS.attenuation {
                             attenuation.factor_lane::<ROBUST>(to.len)
                         } else {
                             (T::ONE, false)
+                        };
+                        let f = match range {
+                            Some(r) if L == 1 => f * window(to.len, r),
+                            Some(_) => f * windows[i],
+                            None => f,
                         };
                         (if E::EFFECTS.spot { f * spots[i] } else { f }, slow)
                     };

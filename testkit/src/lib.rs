@@ -11,6 +11,7 @@
 pub mod batch;
 pub mod dd;
 pub mod fixed_oracle;
+pub mod gltf_reference;
 pub mod knobs;
 pub mod reference;
 pub mod scene_set;
@@ -133,6 +134,8 @@ pub enum SourceSpec {
         position: [f64; 3],
         c: [f64; 3],
         opengl: bool,
+        /// glTF's range (decision 17), if the light has one.
+        range: Option<f64>,
     },
     Directional {
         towards: [f64; 3],
@@ -214,12 +217,17 @@ impl LightSpec {
                 position,
                 c,
                 opengl,
+                range,
             } => {
                 let [c0, c1, c2] = c.map(T::from_f64);
                 let a = if opengl {
                     Attenuation::opengl(c0, c1, c2)
                 } else {
                     Attenuation::clamped(c0, c1, c2)
+                };
+                let a = match range {
+                    Some(r) => a.and_then(|a| a.with_range(T::from_f64(r))),
+                    None => a,
                 };
                 Light::point(v(position), sp(self.intensity), a.unwrap()).unwrap()
             }
@@ -373,7 +381,9 @@ pub fn check_bounds<T: Real, const N: usize>(
 /// also `f`); `B`'s own factor is rounded once more, and another normaliser's distance may round
 /// it the other way, so twice the `(1 + f)·η·I·R` of `Shader::tolerance`. With `relative`
 /// (another normaliser's directions), a spot light's whole share `max(f_l)·I_l·(R_d + R_w)`
-/// may also switch at its cone's edge, which `B` takes with the exact direction.
+/// may also switch at its cone's edge, which `B` takes with the exact direction, and a ranged
+/// light's window (decision 17) may be up to `4·relative/8` above `B`'s, times its share
+/// `max(f_l)·I_l·(R_d + R_w)`.
 ///
 /// # Panics
 /// Where `out` breaks the rule: the message names `what`, the band and both values.
@@ -414,10 +424,26 @@ pub fn check_bound<T: Real, const N: usize>(
                 l.max_factor().to_f64() * l.intensity()[i].to_f64() * r
             })
             .sum();
+        // A range's window (decision 17) is continuous, but absolute: a distance off by the
+        // relative `relative/8` moves it by up to 4 times that, also where `B`'s window is 0
+        // (just beyond the range), so with `relative` a ranged light adds that much of its
+        // unwindowed share.
+        let windows: f64 = lights
+            .iter()
+            .filter(|l| {
+                relative > 0.0
+                    && matches!(*l.source(), phong::Source::Point { attenuation, .. } if attenuation.range().is_some())
+            })
+            .map(|l| {
+                let r = rd[i].to_f64() + rw[i].to_f64();
+                relative / 2.0 * l.max_factor().to_f64() * l.intensity()[i].to_f64() * r
+            })
+            .sum();
         let tol = relative * (b + cones)
             + ulps * (eps::<T>() * (b + cones) + eta::<T>() * f_max)
             + underflow
-            + cones;
+            + cones
+            + windows;
         assert!(
             o <= b + tol,
             "{what}: band {i} = {o:e} exceeds the bound {b:e}"
@@ -453,6 +479,17 @@ pub fn bands_or_zero(max: f64) -> impl Strategy<Value = [f64; 3]> {
     prop_oneof![1 => Just([0.0; 3]), 3 => bands(max)]
 }
 
+/// `a` without glTF's range (decision 17): the same coefficients and falloff, rebuilt through
+/// the public constructors, for the factor a range's window multiplies.
+pub fn without_range<T: Real>(a: Attenuation<T>) -> Attenuation<T> {
+    let (c0, c1, c2) = (a.constant(), a.linear(), a.quadratic());
+    match a.falloff() {
+        phong::Falloff::OpenGl => Attenuation::opengl(c0, c1, c2),
+        _ => Attenuation::clamped(c0, c1, c2),
+    }
+    .expect("the coefficients of a valid attenuation")
+}
+
 /// Attenuation coefficients from a draw, the one rule both generators use: OpenGL needs
 /// `c0 > 0`, kept away from 0 (`0.1 + c0`) so factors stay moderate (≤ 10); clamped
 /// attenuation may not be all zero (then it is none: `(1, 0, 0)`).
@@ -467,13 +504,17 @@ fn coefficients(c: [f64; 3], c0: f64, opengl: bool) -> [f64; 3] {
 }
 
 pub fn light() -> impl Strategy<Value = LightSpec> {
-    let point = (vec_in(10.0), bands(1.0), 0.0..=2.0f64, any::<bool>()).prop_map(
-        |(position, c, c0, opengl)| {
+    // glTF's range (decision 17) on a sixth of the attenuated lights, from 0.5 to 40: most
+    // lights of a case are then inside it, some beyond, some near its boundary.
+    let range = proptest::option::weighted(1.0 / 6.0, 0.5..=40.0f64);
+    let point = (vec_in(10.0), bands(1.0), 0.0..=2.0f64, any::<bool>(), range).prop_map(
+        |(position, c, c0, opengl, range)| {
             let c = coefficients(c, c0, opengl);
             SourceSpec::Point {
                 position,
                 c,
                 opengl,
+                range,
             }
         },
     );
@@ -481,6 +522,7 @@ pub fn light() -> impl Strategy<Value = LightSpec> {
         position,
         c: [1.0, 0.0, 0.0],
         opengl: false,
+        range: None,
     });
     let directional = unit().prop_map(|towards| SourceSpec::Directional { towards });
     (
@@ -662,12 +704,14 @@ impl Rng {
                     position,
                     c,
                     opengl,
+                    range: None,
                 }
             }
             2 => SourceSpec::Point {
                 position: self.vec_in(10.0),
                 c: [1.0, 0.0, 0.0],
                 opengl: false,
+                range: None,
             },
             _ => SourceSpec::Directional {
                 towards: self.unit_vec(),
@@ -731,6 +775,7 @@ fn white_point(position: [f64; 3], c: [f64; 3], opengl: bool) -> LightSpec {
             position,
             c,
             opengl,
+            range: None,
         },
         intensity: [1.0; 3],
         cone: None,
@@ -893,6 +938,7 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
                         position: [a.cos() * 3.0, a.sin() * 3.0, zc * 3.0 + 0.1],
                         c: [1.0, 0.1, 0.01],
                         opengl: false,
+                        range: None,
                     },
                     intensity: [1.0 / count as f64; 3],
                     cone: None,

@@ -33,6 +33,16 @@ pub fn attenuation(c: [Dd; 3], opengl: bool, d: Dd) -> Dd {
     }
 }
 
+/// glTF's range window `clamp(1 − (d/r)⁴, 0, 1)` in dd (decision 17).
+pub fn window(r: Dd, d: Dd) -> Dd {
+    let t = d / r;
+    if t.hi >= 1.0 {
+        return Dd::ZERO; // also where t⁴ would overflow
+    }
+    let t2 = t * t;
+    Dd::ONE - t2 * t2
+}
+
 /// `clamp(cos, 0, 1)^ν` with `x⁰ = 1`.
 pub fn power(cos: Dd, nu: Dd) -> Dd {
     cos.clamp01().powf(nu)
@@ -125,8 +135,15 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
                 position,
                 c,
                 opengl,
+                range,
             } => match dd::normalize(dd::vsub(exact_v::<T>(position), p)) {
-                Some((r, d)) => (Some(r), attenuation(c.map(exact::<T>), opengl, d)),
+                Some((r, d)) => {
+                    let f = attenuation(c.map(exact::<T>), opengl, d);
+                    (
+                        Some(r),
+                        range.map_or(f, |range| f * window(exact::<T>(range), d)),
+                    )
+                }
                 None => (None, Dd::ZERO),
             },
         };

@@ -93,7 +93,8 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     let e = used(c.material.emission(), on.emission);
     let mut bound: [f64; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-    let (mut underflow, mut cones) = ([0.0; 3], [0.0; 3]);
+    let (mut underflow, mut cones, mut windows) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    let window_error = window_error::<T>(k);
     let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
     let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
@@ -106,18 +107,34 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         0.0
     };
     for light in &c.lights {
-        let (r, att) = match *light.source() {
-            Source::Directional { towards_light } => (v64(towards_light), 1.0),
+        // `bare`: the attenuation without a range's window, where the light has a range (the
+        // same coefficients and falloff, rebuilt without it).
+        let (r, att, bare) = match *light.source() {
+            Source::Directional { towards_light } => (v64(towards_light), 1.0, None),
             Source::Point {
                 position,
                 attenuation,
             } => match c.point.direction_to(position) {
                 None => continue, // a light at P adds nothing
-                Some((r, d)) if on.attenuation => (v64(r), attenuation.factor(d).to_f64()),
-                Some((r, _)) => (v64(r), 1.0),
+                Some((r, d)) if on.attenuation => {
+                    let bare = attenuation
+                        .range()
+                        .map(|_| crate::without_range(attenuation).factor(d).to_f64());
+                    (v64(r), attenuation.factor(d).to_f64(), bare)
+                }
+                Some((r, _)) => (v64(r), 1.0, None),
             },
             _ => unimplemented!("a light kind this code does not know"),
         };
+        // The spot factor alone, where it is on (for the window's term W).
+        let spot = match light.cone() {
+            Some(cone) if on.spot => {
+                let seen = light.reach(c.point).expect("reaches");
+                cone.factor(-seen.direction.dot(cone.axis())).to_f64()
+            }
+            _ => 1.0,
+        };
+        let window = bare.map_or(0.0, |bare| bare * spot * window_error);
         // f = att·spot (decision 16), each where it is on: `reach` gives the product, and the
         // cone's `factor` of `T`'s cosine the spot factor alone, as the kernel finds it; the
         // cone's error K.
@@ -167,6 +184,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             // (1 + f)·(1 + I·(R_d + R_w)) spacings of subnormals per light.
             underflow[i] += (1.0 + f) * (1.0 + il[i] * (rd[i] + rw[i])) * eta;
             cones[i] += il[i] * (rd[i] + rw[i]) * cone;
+            windows[i] += il[i] * (rd[i] + rw[i]) * window;
         }
     }
     // The spacing of subnormals, 4 + 4L times.
@@ -181,9 +199,20 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             + switchable[i]
             + underflow[i]
             + cones[i]
+            + windows[i]
             + tiny
     });
     [tolerance, bound]
+}
+
+/// A range window's absolute error `e_w` (decision 17) as `Shader::tolerance` documents it,
+/// for the normaliser factor `k`: the window's figure, and four times a distance's relative
+/// error `k·F_len + ½` ε (the difference vector's rounding and the normaliser's length).
+pub fn window_error<T: Real>(k: f64) -> f64 {
+    let col = usize::from(T::EPSILON.to_f64() < 1e-10); // the page's f32 or f64 column
+    let figure = |key: &str| documented(key)[col];
+    T::EPSILON.to_f64()
+        * (figure("`Attenuation::window`") + 4.0 * (k * figure("`Vec3::length`") + 0.5))
 }
 
 /// The spot factor's absolute error `e_spot` as `Shader::tolerance` documents it, for a cone

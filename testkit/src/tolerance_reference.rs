@@ -28,6 +28,7 @@ pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
                         position: v64(position),
                         c: [a.constant(), a.linear(), a.quadratic()].map(Real::to_f64),
                         opengl: a.falloff() == Falloff::OpenGl,
+                        range: a.range().map(Real::to_f64),
                     },
                     Source::Directional { towards_light } => SourceSpec::Directional {
                         towards: v64(towards_light),
@@ -117,7 +118,9 @@ pub fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
         let lights = case.lights().iter();
         let underflow: f64 = lights.clone().map(|l| eta * (4.0 + share(l))).sum();
         let cones: f64 = lights
-            .map(|l| share(l) * cone_allowance(l, case.point()))
+            .map(|l| {
+                share(l) * (cone_allowance(l, case.point()) + window_allowance(l, case.point()))
+            })
             .sum();
         // The relative part applies to the crate's own B, which a cone's edge may put `cones`
         // above the exact one.
@@ -144,6 +147,26 @@ fn cone_allowance<T: Real>(light: &phong::Light<T, 3>, point: phong::Vec3<T>) ->
     let delta = 2.0 * T::EPSILON.to_f64() * crate::documented("`lambert`")[col];
     let cos = -crate::dot64(v64(seen.direction), v64(cone.axis()));
     att * crate::tolerance_formula::spot_error::<T>(cone, cos, delta)
+}
+
+/// A light's share of `B` with a range may differ from the exact one by its window's error
+/// (decision 17), as `Shader::tolerance` states it with the exact normaliser (`k = 1`): the
+/// window's figure and four times a distance's relative error (`Vec3::length`'s figure and
+/// the difference vector's ½ ε), times the factor without the window.
+fn window_allowance<T: Real>(light: &phong::Light<T, 3>, point: phong::Vec3<T>) -> f64 {
+    let (Source::Point { attenuation, .. }, Some(seen)) = (*light.source(), light.reach(point))
+    else {
+        return 0.0;
+    };
+    let (Some(_), Some(d)) = (attenuation.range(), seen.distance) else {
+        return 0.0;
+    };
+    let e_w = crate::tolerance_formula::window_error::<T>(1.0);
+    let bare = crate::without_range(attenuation).factor(d).to_f64();
+    let spot = light
+        .cone()
+        .map_or(1.0, |c| c.factor(-seen.direction.dot(c.axis())).to_f64());
+    bare * spot * e_w
 }
 
 /// Cases per scalar for the tolerance check (10⁵ with `PHONG_FULL`, a tenth without).
