@@ -149,7 +149,7 @@ fn shader_passes<'a, T: phong::Real, P: Power<T> + 'a, R: Normalizer<T> + 'a>(
     shader: phong::Shader<'a, T, 3, P, R>,
     pts: Vec<Vec3<T>>,
     nrm: Vec<Vec3<T>>,
-    eye: Vec3<T>,
+    eye: impl phong::View<T> + 'a,
 ) -> Vec<Pass<'a>> {
     let mut passes = Vec::from(two_forms!(
         format!("{prefix}shade"),
@@ -387,6 +387,30 @@ fn range_group(name: &str, w: &Workload, count: usize) {
     variant_group(name, w, count, &variants);
 }
 
+/// What OpenGL's infinite viewer costs (decision 19): the same scene and material seen by the
+/// eye at `EYE` and by a viewer at infinity in the direction of `EYE` (from the box's centre,
+/// the origin), against the local viewer's passes in the same process.
+fn viewer_group(name: &str, w: &Workload, count: usize) {
+    let s = setup(count, w.nu);
+    let scene = Scene::new(Spectrum::from(IA), &s.lights).unwrap();
+    let shader = scene.shader(&s.material);
+    let (pts, nrm, eye) = (v3(&w.points), v3(&w.normals), Vec3::from(EYE));
+    let mut passes = shader_passes("local: ", shader, pts.clone(), nrm.clone(), eye);
+    passes.extend(shader_passes(
+        "infinite: ",
+        shader,
+        pts,
+        nrm,
+        phong::Viewer::Infinite(eye),
+    ));
+    let against = [
+        "local: shade, per call",
+        "local: shade, loop",
+        "local: shade_batch",
+    ];
+    report(name, &mut passes, &against);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -421,6 +445,11 @@ fn main() {
     for (name, count) in [("range, box, 1 light", 1), ("range, box, 4 lights", 4)] {
         if wanted(name) {
             range_group(name, &boxed, count);
+        }
+    }
+    for (name, count) in [("viewer, box, 1 light", 1), ("viewer, box, 4 lights", 4)] {
+        if wanted(name) {
+            viewer_group(name, &boxed, count);
         }
     }
 }

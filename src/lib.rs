@@ -21,7 +21,7 @@
 //! | `P` | surface point | `point` |
 //! | `n_P` | unit surface normal | `normal` (any length; normalised by the evaluator) |
 //! | `r_l` | unit vector from `P` towards light `l` | `to_light` |
-//! | `v` | unit vector from `P` towards the eye | `to_eye` (the evaluator takes the eye's position) |
+//! | `v` | unit vector from `P` towards the eye | `to_eye` (the evaluator takes the eye's position, or a [`Viewer`]: decision 19) |
 //! | `s_l` | mirror direction | [`mirror`]`(normal, to_light)` |
 //! | `I_a`, `I_l` | ambient and light intensities | [`Scene::ambient`], [`Light::intensity`] |
 //! | `R_{k,a}`, `R_{k,d}`, `R_{k,w}` | reflection coefficients | [`Material::ambient`], [`Material::diffuse`], [`Material::specular`] |
@@ -199,6 +199,18 @@
 //!     (decision 4); the cone test `c ≥ cos(cutoff)` (decision 16); GL's final clamp of the
 //!     colour to `[0, 1]` only where the caller asks for it ([`Spectrum::saturate`]; decision
 //!     8 keeps values above 1).
+//! 19. **The viewer** ([`Viewer`]): every shading call takes the eye's position (a [`Vec3`], the
+//!     lecture's viewer: `v = normalize(eye − P)`) or a [`Viewer`]: [`Viewer::Local`] is the
+//!     same, [`Viewer::Infinite`]`(d)` a viewer at infinity in direction `d`, so that
+//!     `v = normalize(d)` at every point — OpenGL's infinite viewer
+//!     (`GL_LIGHT_MODEL_LOCAL_VIEWER` false, its default; `d = (0, 0, 1)` in eye coordinates,
+//!     [`Viewer::GL_INFINITE`]). `d` is normalised once per call, not validated: a zero or
+//!     non-finite `d` is a degenerate viewer as in decision 5 (no specular light). Only the
+//!     specular term reads `v`, so nothing else changes; the kernel is compiled per viewer type,
+//!     so a call with a position carries no code for a viewer at infinity. The error is that of
+//!     a local viewer or less (`d` is normalised as given; `eye − P` is rounded first), and the
+//!     tolerance and the double-double reference take the same `v`. The fixed-point path
+//!     ([`fixed`]) keeps its eye's position (an LED strip's viewer is near).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -376,6 +388,7 @@ pub use model::mirror::mirror;
 pub use model::mirror::reflect;
 pub use model::scene::Scene;
 pub use model::specular::{Specular, blinn_phong, phong};
+pub use model::viewer::{View, Viewer};
 pub use output::{led, srgb};
 #[cfg(any(feature = "proptest", feature = "arbitrary"))]
 pub use reference::case;

@@ -9,7 +9,7 @@ use phong_testkit as support;
 
 use glam::Vec3 as G;
 use phong::case::{Case, Region};
-use phong::{ConeShape, Falloff, Source, Spectrum, Specular, Vec3, strategy};
+use phong::{ConeShape, Falloff, Source, Spectrum, Specular, Vec3, Viewer, strategy};
 use proptest::prelude::*;
 use proptest::test_runner::{TestCaseError, TestError, TestRunner};
 
@@ -40,7 +40,12 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
     let m = case.material();
     let p = g(case.point());
     let n = g(case.normal()).normalize_or_zero();
-    let v = (g(case.eye()) - p).normalize_or_zero();
+    // Towards the eye, or a viewer at infinity's direction (the crate docs' decision 19).
+    let v = match case.eye() {
+        Viewer::Local(e) => g(e) - p,
+        Viewer::Infinite(d) => g(d),
+    }
+    .normalize_or_zero();
     let mut out = gs(m.emission()) + gs(case.ambient()) * gs(m.ambient());
     for light in case.lights() {
         let (r, f) = match *light.source() {
@@ -357,15 +362,14 @@ fn from_message(message: &str) -> Case<f32, 3> {
     if m.contains("Specular::BlinnPhong") {
         material = material.with_specular_model(Specular::BlinnPhong);
     }
-    let x = numbers(line("let (point, normal, eye)"));
-    let case = Case::new(
-        ambient,
-        lights,
-        material,
-        v(&x[0..3]),
-        v(&x[3..6]),
-        v(&x[6..9]),
-    );
+    let geometry = line("let (point, normal, eye)");
+    let x = numbers(geometry);
+    let eye = if geometry.contains("Viewer::Infinite(") {
+        Viewer::Infinite(v(&x[6..9]))
+    } else {
+        Viewer::Local(v(&x[6..9]))
+    };
+    let case = Case::new(ambient, lights, material, v(&x[0..3]), v(&x[3..6]), eye);
     case.unwrap()
 }
 

@@ -809,6 +809,7 @@ fn fuzzer_finding_subnormal_intermediate() {
         point: [-2.997_226e-18, 1.219_129_7e-43, 2.870_772_3e35],
         normal: [2.592_801_8e-6, 2.715_166_8e-6, -1.342_929e22],
         eye: [4.536_283_4e-41, 0.0, 0.0],
+        infinite: false,
     };
     let got = case.shade::<f32>();
     let (want, _) = support::reference::shade::<f32>(&case);
@@ -861,6 +862,7 @@ fn fuzzer_finding_underflowing_oracle() {
         point: [2.730_509e-317, 0.0, 0.0],
         normal: [0.0, 7.291_122_019_556_398e-304, 3.149_837_5e-315],
         eye: [5.776_624_326_883_596e-275, -8.109_562_212_591_617e298, 0.0],
+        infinite: false,
     };
     let got = case.shade::<f64>();
     let (want, bound) = support::reference::shade::<f64>(&case);

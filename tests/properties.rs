@@ -192,11 +192,11 @@ fn ambient_invariants<T: Real>(case: &Case, other: &Case) -> Result<(), TestCase
         let expected = ambient(scene.ambient(), m.ambient());
         // Moving P, turning n, moving the eye: the ambient part stays the same, exactly.
         for g in [case, other] {
-            let out =
-                scene
-                    .shader(m)
-                    .effects::<AmbientOnly>()
-                    .shade(v(g.point), v(g.normal), v(g.eye));
+            let out = scene.shader(m).effects::<AmbientOnly>().shade(
+                v(g.point),
+                v(g.normal),
+                g.viewer::<T>(),
+            );
             prop_assert_eq!(out, expected);
         }
         // Adding lights: an ambient-only material shades to I_a·R_a whatever the lights.
@@ -208,7 +208,12 @@ fn ambient_invariants<T: Real>(case: &Case, other: &Case) -> Result<(), TestCase
             .chain(other.lights::<T>())
             .collect();
         if let Ok(bigger) = Scene::new(scene.ambient(), &more) {
-            let out = bigger.shade(&only_ambient, v(other.point), v(other.normal), v(other.eye));
+            let out = bigger.shade(
+                &only_ambient,
+                v(other.point),
+                v(other.normal),
+                other.viewer::<T>(),
+            );
             prop_assert_eq!(out, expected);
         }
         Ok(())
@@ -220,7 +225,7 @@ fn diffuse_ignores_eye<T: Real>(case: &Case, eye: [f64; 3]) -> Result<(), TestCa
         let matte = Material::new(m.ambient(), m.diffuse(), Spectrum::ZERO, m.shininess()).unwrap();
         let (p, n) = (v(case.point), v(case.normal));
         prop_assert_eq!(
-            scene.shade(&matte, p, n, v(case.eye)),
+            scene.shade(&matte, p, n, case.viewer::<T>()),
             scene.shade(&matte, p, n, v(eye))
         );
         Ok(())
@@ -230,7 +235,7 @@ fn diffuse_ignores_eye<T: Real>(case: &Case, eye: [f64; 3]) -> Result<(), TestCa
 fn linearity<T: Real>(case: &Case, k: f64) -> Result<(), TestCaseError> {
     let lights = case.lights::<T>();
     let m = case.material.build::<T>();
-    let (p, n, e) = (v(case.point), v(case.normal), v(case.eye));
+    let (p, n, e) = (v(case.point), v(case.normal), case.viewer::<T>());
     let scene = Scene::new(sp(case.ambient), &lights).unwrap();
     // The result is the constant part (the emission plus the ambient product, summed once:
     // decision 15) plus the sum of single contributions, in light order; a single light's
@@ -300,16 +305,25 @@ fn rigid_motion<T: Real>(
     };
     let mut moved = case.clone();
     moved.point = mov(case.point);
-    moved.eye = mov(case.eye);
+    // A viewer at infinity (decision 19) turns with the scene and does not move.
+    moved.eye = if case.infinite {
+        rot(case.eye)
+    } else {
+        mov(case.eye)
+    };
     moved.normal = rot(case.normal);
     let n = unit64(case.normal);
-    let v = unit64(sub64(case.eye, case.point));
-    let mut d_min = len64(sub64(case.eye, case.point));
+    let v = unit64(case.to_eye());
+    let mut d_min = if case.infinite {
+        f64::INFINITY
+    } else {
+        len64(case.to_eye())
+    };
     let mut spot_slope: f64 = 0.0;
-    let mut magnitude = len64(case.point)
-        .max(len64(case.eye))
-        .max(len64(moved.point))
-        .max(len64(moved.eye));
+    let mut magnitude = len64(case.point).max(len64(moved.point));
+    if !case.infinite {
+        magnitude = magnitude.max(len64(case.eye)).max(len64(moved.eye));
+    }
     for l in &mut moved.lights {
         let r = match &mut l.source {
             support::SourceSpec::Point { position, .. } => {
@@ -393,7 +407,7 @@ fn rigid_motion<T: Real>(
 fn bounds<T: Real>(case: &Case) -> Result<(), TestCaseError> {
     with_scene::<T, _>(case, |scene, m| {
         let p = v(case.point);
-        let out = scene.shade(m, p, v(case.normal), v(case.eye));
+        let out = scene.shade(m, p, v(case.normal), case.viewer::<T>());
         check_bounds("random case", out, scene, m, p);
         Ok(())
     })
@@ -401,7 +415,7 @@ fn bounds<T: Real>(case: &Case) -> Result<(), TestCaseError> {
 
 fn only_needed_effects<T: Real>(case: &Case) -> Result<(), TestCaseError> {
     with_scene::<T, _>(case, |scene, m| {
-        let (p, n, e) = (v(case.point), v(case.normal), v(case.eye));
+        let (p, n, e) = (v(case.point), v(case.normal), case.viewer::<T>());
         let all = scene.shader(m).effects::<Full>().shade(p, n, e);
         prop_assert_eq!(scene.shade(m, p, n, e), all);
         prop_assert_eq!(scene.shader(m).shade(p, n, e), all);

@@ -93,6 +93,7 @@ fn reference_model_closed_forms() {
         point: [0.0; 3],
         normal: z,
         eye,
+        infinite: false,
     };
     let (out, _) = reference::shade::<f64>(&lambert_only(
         LightSpec {

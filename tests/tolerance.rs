@@ -9,7 +9,7 @@ use phong_testkit as support;
 use phong_testkit::{tolerance_formula, tolerance_reference};
 
 use phong::case::Region;
-use phong::{Falloff, Light, Material, Real, Rgb, Scene, Source, Vec3, strategy};
+use phong::{Falloff, Light, Material, Real, Rgb, Scene, Source, Vec3, Viewer, strategy};
 use support::{dot64, draw, runner, v64};
 
 /// Draws per strategy in the validity test (the 10⁵).
@@ -71,7 +71,10 @@ fn all_construct<T: Real, const N: usize>() {
         let scene = Scene::new(case.ambient(), case.lights()).expect("drawn scene is valid");
         case.lights().iter().for_each(reconstruct);
         reconstruct_material(case.material());
-        assert!(case.point().is_finite() && case.normal().is_finite() && case.eye().is_finite());
+        let eye = match case.eye() {
+            Viewer::Local(e) | Viewer::Infinite(e) => e,
+        };
+        assert!(case.point().is_finite() && case.normal().is_finite() && eye.is_finite());
         // The whole case shades within decision 9, the property every draw must keep.
         let out = scene.shade(case.material(), case.point(), case.normal(), case.eye());
         let b = scene.shader(case.material()).bound(case.point());
@@ -315,7 +318,22 @@ fn cases_draw_the_documented_distributions() {
             .scene()
             .shade(case.material(), case.point(), case.normal(), case.eye());
         assert_eq!(case.shade(), shaded, "Case::shade is its scene's");
-        let (p, n, e) = (v64(case.point()), v64(case.normal()), v64(case.eye()));
+        // The vector towards the viewer: to the eye, or a viewer at infinity's direction.
+        let (p, n) = (v64(case.point()), v64(case.normal()));
+        let to_eye = match case.eye() {
+            Viewer::Local(e) => {
+                let e = v64(e);
+                [e[0] - p[0], e[1] - p[1], e[2] - p[2]]
+            }
+            Viewer::Infinite(d) => v64(d),
+        };
+        if region != Region::ManyLights {
+            // Drawn last: a case of many lights may run out of words before it.
+            s.flag(
+                "a viewer at infinity",
+                matches!(case.eye(), Viewer::Infinite(_)),
+            );
+        }
         let n_hat = n.map(|x| x / norm(n));
         let m = case.material();
         let nu = m.shininess();
@@ -362,7 +380,6 @@ fn cases_draw_the_documented_distributions() {
         if !scaled {
             s.add("ln |normal|", ln(norm(n)));
             p.iter().for_each(|&x| s.add("point coordinates", x));
-            let to_eye = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
             s.add("eye distance", norm(to_eye));
         } else {
             // |normal| = 10^k · 10^(±2), k uniform in ±305 for f64.
@@ -445,7 +462,7 @@ fn cases_draw_the_documented_distributions() {
                 // The eye leaves the mirror direction at tan θ = √(x/ν), x uniform in [0, 4).
                 let mirror = n_hat.map(|x| 2.0 * cos * x);
                 let mirror = [mirror[0] - r[0], mirror[1] - r[1], mirror[2] - r[2]];
-                let v = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
+                let v = to_eye;
                 assert!(dot64(v, mirror) > 0.0, "the eye is on the mirror side");
                 let tan = norm(cross(v, mirror)) / dot64(v, mirror);
                 s.add("ν·tan²θ of the eye, highlight region", nu * tan * tan);
@@ -504,6 +521,7 @@ fn cases_draw_the_documented_distributions() {
         get(zero).share(zero, 0.10);
         get(bands).continuous(bands, 0.0, hi);
     }
+    get("a viewer at infinity").share("a viewer at infinity", 0.1);
     for what in ["the case's material emits", "material() emits"] {
         get(what).share(what, 0.3 * 0.9);
     }
@@ -630,7 +648,10 @@ fn check_accepts_within_both_tolerances_and_names_the_first_band_outside() {
         "{wrong:?}"
     );
     assert_eq!(wrong.their_error, their_error);
-    assert_eq!((wrong.point, wrong.normal, wrong.eye), (p, n, e));
+    assert_eq!(
+        (wrong.point, wrong.normal, wrong.eye),
+        (p, n, Viewer::Local(e))
+    );
     let said = wrong.to_string();
     assert!(said.starts_with("band 1 differs: phong "), "{said}");
     assert!(

@@ -2,7 +2,7 @@
 // Each target includes this module and uses a part of it.
 #![allow(dead_code)]
 
-use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3};
+use phong::{Attenuation, Light, Material, Power, Real, Scene, Spectrum, Specular, Vec3, Viewer};
 
 use phong_testkit::{check_bound, for_each_effect_set, for_each_power_and_normalizer};
 
@@ -45,6 +45,16 @@ impl Bytes<'_> {
     }
     pub fn vec<T: FromBits>(&mut self) -> Vec3<T> {
         Vec3::new(self.real(), self.real(), self.real())
+    }
+    /// A vector, then a byte: odd makes it a viewer at infinity's direction (decision 19),
+    /// even an eye's position.
+    pub fn viewer<T: FromBits>(&mut self) -> Viewer<T> {
+        let v = self.vec();
+        if self.byte() % 2 == 1 {
+            Viewer::Infinite(v)
+        } else {
+            Viewer::Local(v)
+        }
     }
     pub fn spectrum<T: FromBits>(&mut self) -> Spectrum<T, 3> {
         Spectrum::from([self.real(), self.real(), self.real()])
@@ -119,7 +129,7 @@ pub fn shade_all<T: FromBits>(b: &mut Bytes<'_>) {
         return;
     };
     let Some(m) = material::<T>(b) else { return };
-    let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.vec::<T>());
+    let (p, n, e) = (b.vec::<T>(), b.vec::<T>(), b.viewer::<T>());
     let full = scene.shade(&m, p, n, e);
     let bound = scene.shader(&m).bound(p);
     check_bound("default", full, bound, scene.lights(), &m, 0.0);
@@ -269,7 +279,7 @@ fn batch_matches<T: Real, P: Power<T>, R: phong::Normalizer<T>, E: phong::Select
     s: &phong::Shader<'_, T, 3, P, R, E>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 ) -> Vec<Spectrum<T, 3>> {
     let mut out = vec![Spectrum::ZERO; points.len()];
     s.shade_batch(points, normals, eye, &mut out)
@@ -308,7 +318,7 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         return;
     };
     let Some(m) = material::<T>(b) else { return };
-    let eye = b.vec::<T>();
+    let eye = b.viewer::<T>();
     let count = usize::from(b.byte());
     let (points, normals): (Vec<_>, Vec<_>) = (0..count)
         .map(|_| (batch_vec::<T>(b), batch_vec::<T>(b)))

@@ -7,7 +7,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use phong::case::Case;
-use phong::{FastPow, Light, Material, Scene, Spectrum, Vec3};
+use phong::{FastPow, Light, Material, Scene, Spectrum, Vec3, Viewer};
 
 fuzz_target!(|case: Case<f32, 3>| {
     let m = case.material();
@@ -16,7 +16,7 @@ fuzz_target!(|case: Case<f32, 3>| {
     let scene64 = Scene::new(case.ambient().into(), &lights64).unwrap();
     let scene = case.scene();
     let (p, n, e) = (case.point(), case.normal(), case.eye());
-    let (p64, n64, e64): (Vec3<f64>, Vec3<f64>, Vec3<f64>) = (p.into(), n.into(), e.into());
+    let (p64, n64, e64): (Vec3<f64>, Vec3<f64>, Viewer<f64>) = (p.into(), n.into(), e.into());
     let exact = scene64.shader(&m64);
     let near = exact.shade(p64, n64, e64);
     let tol64 = exact.tolerance(p64, n64, e64);

@@ -16,3 +16,4 @@ pub(crate) mod material;
 pub(crate) mod mirror;
 pub(crate) mod scene;
 pub(crate) mod specular;
+pub(crate) mod viewer;

@@ -33,13 +33,17 @@
 //! of the lights (drawn after the emission, as `coned` says: OpenGL's or glTF's, the point at
 //! the cone's edge in 40 % of them, with exponents 0 and 128 and cutoffs 90 and 180 on purpose); glTF's
 //! range on 15 % of the positional lights (drawn after the cones, as `ranged` says: the point
-//! at the range's boundary in 40 % of them); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! at the range's boundary in 40 % of them); a viewer at infinity in 10 % of the cases (drawn
+//! last: its direction the vector from the point to the eye the case would have had, so that the
+//! highlight region keeps its flank); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
 //! `tan θ = √(x/ν)`, `x` uniform in `[0, 4)`, in any direction.
 
-use crate::{Attenuation, Error, Light, Material, Real, Scene, Spectrum, Specular, Vec3};
+use crate::{
+    Attenuation, Error, Light, Material, Real, Scene, Spectrum, Specular, Vec3, View, Viewer,
+};
 
 /// A stream of random 32-bit words.
 pub(crate) trait Draw {
@@ -161,7 +165,7 @@ const REGIONS: [(Region, u32); 7] = [
     (Region::ManyLights, 10),
 ];
 
-/// One whole shading case: a scene's data and the point, normal and eye to shade, valid by
+/// One whole shading case: a scene's data and the point, normal and viewer to shade, valid by
 /// construction (every value passed the crate's constructors) and immutable.
 ///
 /// Draw one with the `proptest` strategy [`strategy::case`](crate::strategy::case) or, for
@@ -173,13 +177,14 @@ pub struct Case<T, const N: usize> {
     material: Material<T, N>,
     point: Vec3<T>,
     normal: Vec3<T>,
-    eye: Vec3<T>,
+    eye: Viewer<T>,
     region: Region,
 }
 
 impl<T: Real, const N: usize> Case<T, N> {
     /// A case from its parts, as a [`Mismatch`](crate::Mismatch) report prints them: the
-    /// scene's ambient light and lights, the material, and the point, normal and eye; its
+    /// scene's ambient light and lights, the material, and the point, normal and viewer (the
+    /// eye's position or a [`Viewer`]); its
     /// [`region`](Self::region) is [`Region::Given`].
     ///
     /// # Errors
@@ -205,7 +210,7 @@ impl<T: Real, const N: usize> Case<T, N> {
         material: Material<T, N>,
         point: Vec3<T>,
         normal: Vec3<T>,
-        eye: Vec3<T>,
+        eye: impl View<T>,
     ) -> Result<Self, Error> {
         Scene::new(ambient, &lights)?;
         Ok(Self {
@@ -214,7 +219,7 @@ impl<T: Real, const N: usize> Case<T, N> {
             material,
             point,
             normal,
-            eye,
+            eye: eye.viewer(),
             region: Region::Given,
         })
     }
@@ -244,9 +249,10 @@ impl<T: Real, const N: usize> Case<T, N> {
     pub const fn normal(&self) -> Vec3<T> {
         self.normal
     }
-    /// The eye's position.
+    /// The viewer: the eye's position ([`Viewer::Local`]) or a viewer at infinity
+    /// ([`Viewer::Infinite`]).
     #[must_use]
-    pub const fn eye(&self) -> Vec3<T> {
+    pub const fn eye(&self) -> Viewer<T> {
         self.eye
     }
     /// The region this case was drawn to reach.
@@ -616,13 +622,19 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     for (light, &d) in lights.iter_mut().zip(&distances) {
         *light = ranged(s, *light, d);
     }
+    // And the viewer at infinity after them (decision 19), in the direction of the eye.
+    let eye = if s.chance(10) {
+        Viewer::Infinite(to_t((eye - point) * scale))
+    } else {
+        Viewer::Local(to_t(eye * scale))
+    };
     Case {
         ambient,
         lights,
         material,
         point: to_t(point * scale),
         normal: to_t(normal * scale),
-        eye: to_t(eye * scale),
+        eye,
         region,
     }
 }

@@ -10,7 +10,7 @@ use crate::Selection;
 use crate::precision::{column, figures};
 use crate::{
     Attenuation, ConeShape, Falloff, Light, Normalizer, Power, Real, Shader, Source, Spectrum,
-    Specular, Vec3,
+    Specular, Vec3, View, Viewer,
 };
 use core::fmt;
 
@@ -95,8 +95,8 @@ pub struct Mismatch<'a, T, const N: usize> {
     pub point: Vec3<T>,
     /// The normal.
     pub normal: Vec3<T>,
-    /// The eye.
-    pub eye: Vec3<T>,
+    /// The viewer: the eye's position, or a direction towards a viewer at infinity.
+    pub eye: Viewer<T>,
 }
 
 /// A number as a Rust literal of `T`: the shortest decimal that reads back to the same bits
@@ -130,6 +130,18 @@ impl<T: Real> fmt::Display for VecCode<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let v = self.0;
         write!(f, "Vec3::new({}, {}, {})", Lit(v.x), Lit(v.y), Lit(v.z))
+    }
+}
+
+/// The eye's position as `Vec3::new(x, y, z)`, or `Viewer::Infinite(Vec3::new(x, y, z))`.
+struct ViewerCode<T>(Viewer<T>);
+
+impl<T: Real> fmt::Display for ViewerCode<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Viewer::Local(e) => write!(f, "{}", VecCode(e)),
+            Viewer::Infinite(d) => write!(f, "Viewer::Infinite({})", VecCode(d)),
+        }
     }
 }
 
@@ -315,7 +327,7 @@ impl<T: Real, const N: usize> fmt::Display for Mismatch<'_, T, N> {
              phong::case::Case::new(ambient, lights.to_vec(), material, point, normal, eye)?",
             VecCode(self.point),
             VecCode(self.normal),
-            VecCode(self.eye)
+            ViewerCode(self.eye)
         )
     }
 }
@@ -400,9 +412,13 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   the length's (the window's own rounding, and a distance off by `k·F_len + ½` ε
     ///   relative moving it by at most four times that).
     ///
+    /// A viewer at infinity ([decision 19](crate#decisions-where-the-lecture-is-silent)) takes
+    /// the same formula: its `v̂` is its direction normalised, within the error the figures
+    /// allow for `normalize(eye − P)` (one rounding fewer).
+    ///
     /// For validated data. Non-finite geometry leaves what [decision
-    /// 5](crate#decisions-where-the-lecture-is-silent) says (a non-finite eye removes the
-    /// specular term, a non-finite point every positional light and the specular term, a
+    /// 5](crate#decisions-where-the-lecture-is-silent) says (a non-finite eye, or a viewer at
+    /// infinity with a zero or non-finite direction, removes the specular term, a non-finite point every positional light and the specular term, a
     /// non-finite normal every light's terms) and the tolerance covers the terms that are left. Checked over 10⁵ cases of the
     /// crate's proptest strategies per scalar and strategy (the repository's
     /// `tests/tolerance.rs`), which also reports how tight it is.
@@ -421,8 +437,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// # Ok::<(), phong::Error>(())
     /// ```
     #[must_use]
-    pub fn tolerance(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        Spectrum(self.errors(point, normal, eye).0.map(T::from_f64))
+    pub fn tolerance(&self, point: Vec3<T>, normal: Vec3<T>, eye: impl View<T>) -> Spectrum<T, N> {
+        Spectrum(self.errors(point, normal, eye.viewer()).0.map(T::from_f64))
     }
 
     /// Compares another implementation's result for `(point, normal, eye)` with
@@ -454,10 +470,11 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         &self,
         point: Vec3<T>,
         normal: Vec3<T>,
-        eye: Vec3<T>,
+        eye: impl View<T>,
         theirs: Spectrum<T, N>,
         their_error: f64,
     ) -> Result<(), Mismatch<'a, T, N>> {
+        let eye = eye.viewer();
         let ours = self.shade(point, normal, eye);
         let (tolerance, bound) = self.errors(point, normal, eye);
         let unit = |b: f64| T::EPSILON.to_f64() * b;
@@ -500,7 +517,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     }
 
     /// Phong's tolerance and `B` per band, both in f64, from one pass over the lights.
-    fn errors(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> ([f64; N], [f64; N]) {
+    fn errors(&self, point: Vec3<T>, normal: Vec3<T>, eye: Viewer<T>) -> ([f64; N], [f64; N]) {
         let eps = T::EPSILON.to_f64();
         // The spacing of subnormals, once per operation of a band's sum.
         #[expect(clippy::cast_precision_loss, reason = "a light count, far below 2⁵³")]
@@ -526,7 +543,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     }
 
     /// `B` per band and, given the normal and the eye, the specular parts for the tolerance.
-    fn budget(&self, point: Vec3<T>, geometry: Option<(Vec3<T>, Vec3<T>)>) -> Budget<N> {
+    fn budget(&self, point: Vec3<T>, geometry: Option<(Vec3<T>, Viewer<T>)>) -> Budget<N> {
         let b = &self.bound;
         let on = self.terms();
         let eps = T::EPSILON.to_f64();
@@ -543,7 +560,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         };
         let unit = |v: Vec3<T>| v.normalize_and_length().map(|(u, _)| u.to_f64());
         let (n, v) = geometry.map_or((None, None), |(n, e)| {
-            (unit(n), point.direction_to(e).map(|(v, _)| v.to_f64()))
+            (unit(n), e.toward(point).map(|(v, _)| v.to_f64()))
         });
         let k = normaliser_factor::<T, R>();
         let col = column::<T>();

@@ -9,7 +9,7 @@ use crate::model::attenuation::window;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
-use crate::{EffectSet, LightSums, Real, Spectrum, Vec3};
+use crate::{EffectSet, LightSums, Real, Spectrum, Vec3, View, Viewer};
 use core::marker::PhantomData;
 
 /// What the kernel gives per point: the model's total ([`Spectrum`]), or the light sums
@@ -71,16 +71,16 @@ const LANES: usize = 64;
 
 /// One point: the lane kernel for `L = 1`, redone by its robust form where needed; `O` is
 /// what it gives.
-pub(super) struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O> {
+pub(super) struct One<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O, V> {
     pub(super) bound: &'s Bound<'a, T, N, P>,
     pub(super) point: Vec3<T>,
     pub(super) normal: Vec3<T>,
-    pub(super) eye: Vec3<T>,
+    pub(super) eye: V,
     pub(super) knob: PhantomData<(R, O)>,
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Call
-    for One<'_, '_, T, N, P, R, O>
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>, V: View<T>> Call
+    for One<'_, '_, T, N, P, R, O, V>
 {
     type Output = O;
 
@@ -95,17 +95,17 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Ca
 }
 
 /// A buffer of points.
-pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O> {
+pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O, V> {
     pub(super) bound: &'s Bound<'a, T, N, P>,
     pub(super) points: &'s [Vec3<T>],
     pub(super) normals: &'s [Vec3<T>],
-    pub(super) eye: Vec3<T>,
+    pub(super) eye: V,
     pub(super) out: &'s mut [O],
     pub(super) knob: PhantomData<R>,
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Call
-    for Batch<'_, '_, T, N, P, R, O>
+impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>, V: View<T>> Call
+    for Batch<'_, '_, T, N, P, R, O, V>
 {
     type Output = ();
 
@@ -121,18 +121,34 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>> Ca
 /// The inputs of one point as nine scalars, for the out-of-line robust form: a `Vec3` passed
 /// by value is copied through the stack as an 8- and a 4-byte integer, and the fast path then
 /// read its components back from that copy at other offsets, with a store-forwarding stall
-/// on every call. Stored and loaded as scalars, nothing is re-split.
-struct Inputs<T>([T; 9]);
+/// on every call. Stored and loaded as scalars, nothing is re-split. The viewer's vector is
+/// the third, with whether it is a direction (a viewer at infinity); the robust form rebuilds
+/// the caller's [`View`] from them.
+struct Inputs<T>([T; 9], bool);
 
 impl<T: Real> Inputs<T> {
     #[inline(always)]
-    fn new(p: Vec3<T>, n: Vec3<T>, e: Vec3<T>) -> Self {
-        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z])
+    fn new(p: Vec3<T>, n: Vec3<T>, eye: impl View<T>) -> Self {
+        let (e, infinite) = match eye.viewer() {
+            Viewer::Local(e) => (e, false),
+            Viewer::Infinite(d) => (d, true),
+        };
+        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z], infinite)
     }
 
     #[inline(always)]
     fn get(&self, k: usize) -> Vec3<T> {
         Vec3::new(self.0[3 * k], self.0[3 * k + 1], self.0[3 * k + 2])
+    }
+
+    #[inline(always)]
+    fn eye<V: View<T>>(&self) -> V {
+        let e = self.get(2);
+        V::rebuild(if self.1 {
+            Viewer::Infinite(e)
+        } else {
+            Viewer::Local(e)
+        })
     }
 }
 
@@ -162,9 +178,11 @@ impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Copy for Kernel<'_, '_, T, 
 /// For `L = 1` the eye's direction is found only when a light first reaches the point from in
 /// front (`v_done`): a point that no light faces never needs it. Its arithmetic is the same
 /// whenever it runs, so the bits are those of the batch, which finds it for every lane first.
-struct State<T, const N: usize, const L: usize> {
+/// A viewer at infinity ([`Viewer::Infinite`]) gives every lane the same direction, its
+/// vector normalised.
+struct State<T, const N: usize, const L: usize, V> {
     p: Soa<T, L>,
-    eye: Vec3<T>,
+    eye: V,
     n: Soa<T, L>,
     v: Soa<T, L>,
     v_ok: [bool; L],
@@ -179,15 +197,15 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// One point: the direct form, redone by the robust form where needed; a point that every
     /// light certainly faces away from ([`unlit`](Self::unlit)) is its ambient part at once.
     #[inline(always)]
-    fn one<O: Gather<T, N>>(self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> O {
+    fn one<O: Gather<T, N>, V: View<T>>(self, point: Vec3<T>, normal: Vec3<T>, eye: V) -> O {
         let fx = E::EFFECTS;
         if (fx.diffuse || fx.specular) && self.unlit(point, normal) {
             return O::unlit(self.ambient());
         }
         let mut out = [O::ZERO; 1];
-        let slow = self.lanes::<1, false, O>(move |_| point, move |_| normal, eye, &mut out);
+        let slow = self.lanes::<1, false, O, V>(move |_| point, move |_| normal, eye, &mut out);
         if slow[0] {
-            self.robust(&Inputs::new(point, normal, eye))
+            self.robust::<O, V>(&Inputs::new(point, normal, eye))
         } else {
             out[0]
         }
@@ -244,19 +262,19 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// The robust form for one point, out of line: the rare case.
     #[cold]
     #[inline(never)]
-    fn robust<O: Gather<T, N>>(self, inputs: &Inputs<T>) -> O {
+    fn robust<O: Gather<T, N>, V: View<T>>(self, inputs: &Inputs<T>) -> O {
         let mut out = [O::ZERO; 1];
-        let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.get(2));
-        self.lanes::<1, true, O>(move |_| point, move |_| normal, eye, &mut out);
+        let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.eye::<V>());
+        self.lanes::<1, true, O, V>(move |_| point, move |_| normal, eye, &mut out);
         out[0]
     }
 
     /// A buffer, in blocks of [`LANES`] points; lanes that need it are redone one by one.
-    fn batch<O: Gather<T, N>>(
+    fn batch<O: Gather<T, N>, V: View<T>>(
         self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
-        eye: Vec3<T>,
+        eye: V,
         out: &mut [O],
     ) {
         let mut start = 0;
@@ -274,7 +292,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                 return; // never: the lengths were checked equal
             };
             let mut block = [O::ZERO; LANES];
-            let slow = self.lanes::<LANES, false, O>(
+            let slow = self.lanes::<LANES, false, O, V>(
                 |i| points[at(i)],
                 |i| normals[at(i)],
                 eye,
@@ -284,7 +302,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
             for (((o, r), slow), (&p, &n)) in lanes {
                 *o = if slow {
-                    self.robust(&Inputs::new(p, n, eye))
+                    self.robust::<O, V>(&Inputs::new(p, n, eye))
                 } else {
                     r
                 };
@@ -309,11 +327,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         clippy::needless_range_loop,
         reason = "lane loops index several arrays in step"
     )]
-    fn lanes<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
+    fn lanes<const L: usize, const ROBUST: bool, O: Gather<T, N>, V: View<T>>(
         self,
         points: impl Fn(usize) -> Vec3<T>,
         normals: impl Fn(usize) -> Vec3<T>,
-        eye: Vec3<T>,
+        eye: V,
         out: &mut [O; L],
     ) -> [bool; L] {
         let (b, fx) = (self.b, E::EFFECTS);
@@ -325,7 +343,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         }
         // The point, the unit normal and, with a specular term, the unit vector towards the
         // eye, per lane (for one point, the eye's direction when a light first needs it).
-        let mut st = State::<T, N, L> {
+        let mut st = State::<T, N, L, V> {
             p: Soa::ZERO,
             eye,
             n: Soa::ZERO,
@@ -460,7 +478,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     #[inline(always)]
     fn light<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
-        st: &mut State<T, N, L>,
+        st: &mut State<T, N, L, impl View<T>>,
         slow: &mut [bool; L],
         id: &[T; N],
         is: &[T; N],
@@ -478,7 +496,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     #[inline(always)]
     fn add<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
-        st: &mut State<T, N, L>,
+        st: &mut State<T, N, L, impl View<T>>,
         i: usize,
         to: lane::Found<T>,
         factor: &impl Fn(usize, &lane::Found<T>) -> (T, bool),
@@ -548,11 +566,16 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     }
 }
 
-impl<T: Real, const N: usize, const L: usize> State<T, N, L> {
-    /// Finds lane `i`'s unit vector towards the eye; returns whether it needs the robust form.
+impl<T: Real, const N: usize, const L: usize, V: View<T>> State<T, N, L, V> {
+    /// Finds lane `i`'s unit vector towards the viewer (decision 19: from the point to the
+    /// eye, or the direction of a viewer at infinity); returns whether it needs the robust
+    /// form.
     #[inline(always)]
     fn eye_direction<R: Normalizer<T>, const ROBUST: bool>(&mut self, i: usize) -> bool {
-        let e = lane::toward::<T, R, ROBUST>(self.p.get(i), self.eye);
+        let e = match self.eye.viewer() {
+            Viewer::Local(eye) => lane::toward::<T, R, ROBUST>(self.p.get(i), eye),
+            Viewer::Infinite(d) => lane::unit::<T, R, ROBUST>(d),
+        };
         self.v.set(i, e.dir);
         self.v_ok[i] = e.found;
         e.slow

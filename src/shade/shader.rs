@@ -5,7 +5,7 @@ use super::selection::{FromData, Plan, Selection};
 use crate::math::normalizer::{ExactSqrt, Normalizer};
 use crate::math::power::{Exact, FastPow, Power};
 use crate::model::error::{Error, Field, Problem};
-use crate::{Effects, Light, LightSums, Material, Real, Scene, Spectrum, Specular, Vec3};
+use crate::{Effects, Light, LightSums, Material, Real, Scene, Spectrum, Specular, Vec3, View};
 use core::marker::PhantomData;
 
 /// A batch's three lengths, equal, or [`Problem::LengthMismatch`] with all three.
@@ -82,14 +82,14 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 
     /// One point through the kernel that `plan` names, giving `O`.
     #[inline(always)]
-    fn run_one<R: Normalizer<T>, E: Selection, O: Gather<T, N>>(
+    fn run_one<R: Normalizer<T>, E: Selection, O: Gather<T, N>, V: View<T>>(
         &self,
         plan: Plan,
         point: Vec3<T>,
         normal: Vec3<T>,
-        eye: Vec3<T>,
+        eye: V,
     ) -> O {
-        let call = One::<'_, '_, T, N, P, R, O> {
+        let call = One::<'_, '_, T, N, P, R, O, V> {
             bound: self,
             point,
             normal,
@@ -100,16 +100,16 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
     }
 
     /// A buffer through the kernel that `plan` names, after the lengths' check.
-    fn run_batch<R: Normalizer<T>, E: Selection, O: Gather<T, N>>(
+    fn run_batch<R: Normalizer<T>, E: Selection, O: Gather<T, N>, V: View<T>>(
         &self,
         plan: Plan,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
-        eye: Vec3<T>,
+        eye: V,
         out: &mut [O],
     ) -> Result<(), Error> {
         same_lengths(points.len(), normals.len(), out.len())?;
-        let call = Batch::<'_, '_, T, N, P, R, O> {
+        let call = Batch::<'_, '_, T, N, P, R, O, V> {
             bound: self,
             points,
             normals,
@@ -351,12 +351,13 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         E::terms(self.bound.data)
     }
 
-    /// The light leaving `point` towards `eye`, per band; see [`Scene::shade`] for the
-    /// contract (it holds for every knob).
+    /// The light leaving `point` towards `eye` (the eye's position, or a [`Viewer`](crate::Viewer)),
+    /// per band; see [`Scene::shade`] for the contract (it holds for every knob).
     #[inline]
     #[must_use]
-    pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> Spectrum<T, N> {
-        self.bound.run_one::<R, E, _>(self.plan, point, normal, eye)
+    pub fn shade(&self, point: Vec3<T>, normal: Vec3<T>, eye: impl View<T>) -> Spectrum<T, N> {
+        self.bound
+            .run_one::<R, E, _, _>(self.plan, point, normal, eye)
     }
 
     /// Shades a buffer: `out[i] = self.shade(points[i], normals[i], eye)` for every `i`, with
@@ -397,11 +398,11 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         &self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
-        eye: Vec3<T>,
+        eye: impl View<T>,
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
         self.bound
-            .run_batch::<R, E, _>(self.plan, points, normals, eye, out)
+            .run_batch::<R, E, _, _>(self.plan, points, normals, eye, out)
     }
 
     /// The light that reaches `point` ([`LightSums`]): `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`
@@ -427,9 +428,14 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// ```
     #[inline]
     #[must_use]
-    pub fn light_sums(&self, point: Vec3<T>, normal: Vec3<T>, eye: Vec3<T>) -> LightSums<T, N> {
+    pub fn light_sums(
+        &self,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: impl View<T>,
+    ) -> LightSums<T, N> {
         let sums = self.bound.for_sums(&self.parts);
-        sums.run_one::<R, E, _>(E::plan(sums.data, sums.model), point, normal, eye)
+        sums.run_one::<R, E, _, _>(E::plan(sums.data, sums.model), point, normal, eye)
     }
 
     /// [`light_sums`](Self::light_sums) for a buffer, with exactly those bits, at the speed of
@@ -461,11 +467,11 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         &self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
-        eye: Vec3<T>,
+        eye: impl View<T>,
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
         let sums = self.bound.for_sums(&self.parts);
-        sums.run_batch::<R, E, _>(E::plan(sums.data, sums.model), points, normals, eye, out)
+        sums.run_batch::<R, E, _, _>(E::plan(sums.data, sums.model), points, normals, eye, out)
     }
 }
 
@@ -474,7 +480,10 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
 impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// The light leaving `point` towards `eye`, per band (the model's total).
     ///
-    /// `normal` need not have unit length; `eye` is the eye's position. Evaluates only the
+    /// `normal` need not have unit length; `eye` is the eye's position (a [`Vec3`]), or a
+    /// [`Viewer`](crate::Viewer): [`Viewer::Infinite`](crate::Viewer::Infinite) for a viewer at
+    /// infinity in a fixed direction (OpenGL's infinite viewer, [decision
+    /// 19](crate#decisions-where-the-lecture-is-silent)). Evaluates only the
     /// terms of [`effects`](Self::effects), with the default knobs; the result is identical to
     /// evaluating every term, and to `self.shader(material).shade(point, normal, eye)`. To
     /// shade many points with one material, bind it once with [`shader`](Self::shader) and
@@ -483,8 +492,8 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// Never panics, never allocates, never returns NaN or ∞: for finite geometry every band
     /// is in `[0, E + I_a·R_a + Σ f_l·I_l·(R_d + R_w)]`. Degenerate geometry ([decision 5](crate#decisions-where-the-lecture-is-silent)): a
     /// zero or non-finite normal leaves only the constant part (`E + I_a·R_a`); a light at the point
-    /// contributes nothing; an eye at the point, or a non-finite one, removes the specular
-    /// part; a non-finite point keeps only the constant part and directional lights' diffuse
+    /// contributes nothing; an eye at the point, or a non-finite one (or a viewer at infinity
+    /// with a zero or non-finite direction), removes the specular part; a non-finite point keeps only the constant part and directional lights' diffuse
     /// light.
     #[inline]
     #[must_use]
@@ -493,7 +502,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         material: &Material<T, N>,
         point: Vec3<T>,
         normal: Vec3<T>,
-        eye: Vec3<T>,
+        eye: impl View<T>,
     ) -> Spectrum<T, N> {
         self.shader(material).shade(point, normal, eye)
     }

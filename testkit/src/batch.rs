@@ -8,7 +8,7 @@ use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
     IntegerPower, Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal,
-    Scene, Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3,
+    Scene, Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3, View, Viewer,
 };
 use proptest::prelude::*;
 
@@ -53,7 +53,7 @@ pub fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: 
     shader: &Shader<'_, T, N, P, R, E>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: impl View<T>,
 ) -> Result<(), TestCaseError> {
     let mut out = vec![Spectrum::splat(T::from_f64(-1.0)); points.len()];
     shader
@@ -93,7 +93,7 @@ pub fn every_strategy<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E:
     base: Shader<'_, T, N, P, R, E>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 ) -> Result<(), TestCaseError> {
     macro_rules! each {
         ($($name:literal: $p:ty),* $(,)?) => {$(
@@ -120,7 +120,7 @@ pub fn every_strategy<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E:
 /// [`default_knobs`] (each a set of kernel instantiations, and instantiations are what a test
 /// binary's build time is made of).
 pub type Knobs<T, const N: usize> =
-    fn(Shader<'_, T, N>, &[Vec3<T>], &[Vec3<T>], Vec3<T>) -> Result<(), TestCaseError>;
+    fn(Shader<'_, T, N>, &[Vec3<T>], &[Vec3<T>], Viewer<T>) -> Result<(), TestCaseError>;
 
 /// The case's scene with `N` bands (band `k` takes the case's band `k mod 3`), shaded in a
 /// batch of the drawn inputs through the shaders of `knobs`.
@@ -170,7 +170,7 @@ pub fn batch_case<T: Real, const N: usize>(
         .iter()
         .map(|i| geometry::<T>(i, case.eye, first_light))
         .unzip();
-    knobs(scene.shader(&m), &points, &normals, v(case.eye))
+    knobs(scene.shader(&m), &points, &normals, case.viewer::<T>())
 }
 
 /// Every effect selection × every power strategy × both normalisers (84 shaders): the matrix
@@ -179,7 +179,7 @@ pub fn every_knob<T: Real, const N: usize>(
     shader: Shader<'_, T, N>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 ) -> Result<(), TestCaseError> {
     every_strategy(shader, points, normals, eye)?; // FromData, the default
     every_strategy(shader.effects::<Full>(), points, normals, eye)?;
@@ -201,7 +201,7 @@ pub fn each_knob<T: Real, const N: usize>(
     shader: Shader<'_, T, N>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 ) -> Result<(), TestCaseError> {
     macro_rules! each {
         ($($name:literal: $s:expr),* $(,)?) => {$(
@@ -235,7 +235,7 @@ pub fn default_knobs<T: Real, const N: usize>(
     shader: Shader<'_, T, N>,
     points: &[Vec3<T>],
     normals: &[Vec3<T>],
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 ) -> Result<(), TestCaseError> {
     batch_matches("default", &shader, points, normals, eye)
 }

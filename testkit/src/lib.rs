@@ -19,7 +19,9 @@ pub mod tolerance_formula;
 pub mod tolerance_reference;
 pub mod workloads;
 
-use phong::{Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3};
+use phong::{
+    Attenuation, Falloff, Light, Material, Real, Rgb, Scene, Spectrum, Specular, Vec3, Viewer,
+};
 use proptest::prelude::*;
 
 // ---------------------------------------------------------------------------------------
@@ -280,12 +282,33 @@ pub struct Case {
     pub material: MaterialSpec,
     pub point: [f64; 3],
     pub normal: [f64; 3],
+    /// The eye's position, or with `infinite` the direction towards a viewer at infinity.
     pub eye: [f64; 3],
+    /// A viewer at infinity in direction `eye` (decision 19) instead of an eye at `eye`.
+    pub infinite: bool,
 }
 
 impl Case {
     pub fn lights<T: Real>(&self) -> Vec<Light<T, 3>> {
         self.lights.iter().map(LightSpec::build).collect()
+    }
+
+    /// The case's viewer in `T`.
+    pub fn viewer<T: Real>(&self) -> Viewer<T> {
+        if self.infinite {
+            Viewer::Infinite(v(self.eye))
+        } else {
+            Viewer::Local(v(self.eye))
+        }
+    }
+
+    /// The vector from the point towards the viewer, in f64 (not normalised).
+    pub fn to_eye(&self) -> [f64; 3] {
+        if self.infinite {
+            self.eye
+        } else {
+            sub64(self.eye, self.point)
+        }
     }
 
     /// Shades the case in `T` with the default knobs (`Scene::shade`).
@@ -304,7 +327,7 @@ impl Case {
         let lights = self.lights::<T>();
         let scene = Scene::new(sp(self.ambient), &lights).unwrap();
         let material = self.material.build();
-        let (p, n, e) = (v(self.point), v(self.normal), v(self.eye));
+        let (p, n, e) = (v(self.point), v(self.normal), self.viewer::<T>());
         let s = scene.shader(&material).light_sums(p, n, e);
         let applied = s.apply(&phong::Coefficients::of(&material));
         (
@@ -317,7 +340,7 @@ impl Case {
         let lights = self.lights::<T>();
         let scene = Scene::new(sp(self.ambient), &lights).unwrap();
         let material = self.material.build();
-        let (p, n, e) = (v(self.point), v(self.normal), v(self.eye));
+        let (p, n, e) = (v(self.point), v(self.normal), self.viewer::<T>());
         sp64(if reference {
             scene.shader(&material).reference().shade(p, n, e)
         } else {
@@ -592,15 +615,19 @@ pub fn case() -> impl Strategy<Value = Case> {
         vec_in(5.0),
         vec_in(1.0).prop_filter("normal too short", |n| len64(*n) > 1e-3),
         vec_in(20.0),
+        proptest::bool::weighted(0.1),
     )
-        .prop_map(|(ambient, lights, material, point, normal, eye)| Case {
-            ambient,
-            lights,
-            material,
-            point,
-            normal,
-            eye,
-        })
+        .prop_map(
+            |(ambient, lights, material, point, normal, eye, infinite)| Case {
+                ambient,
+                lights,
+                material,
+                point,
+                normal,
+                eye,
+                infinite,
+            },
+        )
 }
 
 /// The proptest configuration of every property: a fixed seed source (the file's regressions
@@ -751,6 +778,7 @@ impl Rng {
             point: self.vec_in(5.0),
             normal,
             eye: self.vec_in(20.0),
+            infinite: false,
         }
     }
     /// `case` emitting `E` with bands uniform in `[0, 1)`, drawn from a side stream that
@@ -804,6 +832,7 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
         point: [0.0; 3],
         normal,
         eye,
+        infinite: false,
     };
     let z = [0.0, 0.0, 1.0];
     let mut cases = vec![
@@ -947,6 +976,40 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
             .collect();
         cases.push(("many lights", base(lights, 40.0, z, [0.3, 0.0, 2.0])));
     }
+    // A viewer at infinity (decision 19): the same direction at every point, on and just off
+    // a sharp highlight, from a far point (where an eye's `eye − P` would cancel), behind the
+    // surface, and degenerate (no specular light).
+    let infinite = |mut c: Case| {
+        c.infinite = true;
+        c
+    };
+    let lamp = || vec![white_point([1.0, 0.0, 1.0], none, false)];
+    cases.extend([
+        (
+            "viewer at infinity, ν = 10⁴ on the mirror direction",
+            infinite(base(lamp(), 1e4, z, [-1.0, 0.0, 1.0])),
+        ),
+        (
+            "viewer at infinity, ν = 10⁴ just off it",
+            infinite(base(lamp(), 1e4, z, [-1.0, 1e-3, 1.0])),
+        ),
+        (
+            "viewer at infinity, a point far from the origin",
+            infinite(Case {
+                point: [1e7, -3e6, 0.0],
+                lights: vec![white_point([1e7 + 1.0, -3e6, 1.0], none, false)],
+                ..base(vec![], 40.0, z, [-1.0, 0.0, 1.0])
+            }),
+        ),
+        (
+            "viewer at infinity behind the surface",
+            infinite(base(lamp(), 5.0, z, [-1.0, 0.0, -0.1])),
+        ),
+        (
+            "viewer at infinity, zero direction",
+            infinite(base(lamp(), 5.0, z, [0.0; 3])),
+        ),
+    ]);
     cases
 }
 
@@ -964,7 +1027,7 @@ impl Case {
     /// no half vector is shorter than [`HALF_VECTOR`] (directions from the f64 descriptors).
     pub fn is_well_posed(&self) -> bool {
         let n = unit64(self.normal);
-        let v = sub64(self.eye, self.point);
+        let v = self.to_eye();
         let v = if len64(v) > 0.0 {
             Some(unit64(v))
         } else {

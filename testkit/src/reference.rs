@@ -122,7 +122,13 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
     let nu = exact::<T>(m.shininess);
     let p = exact_v::<T>(case.point);
     let normal = dd::normalize(exact_v::<T>(case.normal)).map(|(n, _)| n);
-    let to_eye = dd::normalize(dd::vsub(exact_v::<T>(case.eye), p)).map(|(e, _)| e);
+    // Decision 19: towards the eye, or the direction of a viewer at infinity.
+    let to_eye = if case.infinite {
+        exact_v::<T>(case.eye)
+    } else {
+        dd::vsub(exact_v::<T>(case.eye), p)
+    };
+    let to_eye = dd::normalize(to_eye).map(|(e, _)| e);
     let mut out = Vec::new();
     for light in &case.lights {
         let il = light.intensity.map(exact::<T>);

@@ -9,7 +9,7 @@ use crate::{documented, dot64, draw, runner, v64};
 use phong::case::Case;
 use phong::{
     Effects, Exact, ExactSqrt, FastInvSqrt, FromData, Highlight, Light, Material, Normalizer,
-    Power, Real, Rgb, Scene, Source, Specular, Vec3, strategy,
+    Power, Real, Rgb, Scene, Source, Specular, Vec3, Viewer, strategy,
 };
 
 // ---------------------------------------------------------------------------------------
@@ -23,7 +23,7 @@ pub struct Parts<T> {
     material: Material<T, 3>,
     point: Vec3<T>,
     normal: Vec3<T>,
-    eye: Vec3<T>,
+    eye: Viewer<T>,
 }
 
 impl<T: Real> Parts<T> {
@@ -97,7 +97,12 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     let window_error = window_error::<T>(k);
     let eta = (T::MIN_POSITIVE * T::EPSILON).to_f64();
     let n = c.normal.normalize_and_length().map(|(n, _)| v64(n));
-    let v = c.point.direction_to(c.eye).map(|(v, _)| v64(v));
+    // Towards the eye, or a viewer at infinity's direction (decision 19).
+    let v = match c.eye {
+        Viewer::Local(e) => c.point.direction_to(e),
+        Viewer::Infinite(d) => d.normalize_and_length(),
+    }
+    .map(|(v, _)| v64(v));
     // Within this of grazing the highlight may switch; for 0 < ν < 1 a cosine error of ε·k·S
     // becomes (ε·k·S)^ν.
     let grazing = 2.0 * k * eps * figure("`lambert`");
@@ -371,7 +376,7 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
         material: m,
         point: Vec3::ZERO,
         normal: v([0.0, 0.0, 2.0]),
-        eye: v(eye),
+        eye: Viewer::Local(v(eye)),
     };
     let mirror = |r: [f64; 3]| [-r[0], -r[1], r[2]]; // about n = +z
     let front = at_cosine(0.6);
@@ -452,7 +457,7 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
                     .unwrap(),
                 point: Vec3::ZERO,
                 normal: Vec3::Z,
-                eye: Vec3::Z,
+                eye: Viewer::Local(Vec3::Z),
             },
         ),
     ]
@@ -521,9 +526,37 @@ fn hand_cases<T: Real>() -> Vec<(String, Parts<T>)> {
             match bad {
                 0 => c.point = broken,
                 1 => c.normal = broken,
-                _ => c.eye = broken,
+                _ => c.eye = Viewer::Local(broken),
             }
             cases.push((format!("a {x} in the {which}"), c));
+        }
+    }
+    // A viewer at infinity (decision 19): on the mirror direction (the whole highlight), off
+    // it, and degenerate (zero, non-finite: no specular light).
+    for (which, d) in [
+        ("on the mirror direction", v(mirror(front))),
+        ("off the mirror direction", v([0.3, -0.2, 1.0])),
+        ("with a zero direction", Vec3::ZERO),
+        (
+            "with an infinite direction",
+            Vec3::new(T::ONE, T::from_f64(f64::INFINITY), T::ONE),
+        ),
+        (
+            "with a NaN direction",
+            Vec3::new(T::ONE, T::from_f64(f64::NAN), T::ONE),
+        ),
+    ] {
+        for blinn in [false, true] {
+            let mut c = parts(
+                vec![sun(front), lamp([1.0, 1.0, 1.0], [1.0, 1.0, 0.0], false)],
+                material(40.0, blinn),
+                mirror(front),
+            );
+            c.eye = Viewer::Infinite(d);
+            cases.push((
+                format!("a viewer at infinity {which}, Blinn–Phong {blinn}"),
+                c,
+            ));
         }
     }
     cases

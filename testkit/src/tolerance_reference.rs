@@ -49,7 +49,10 @@ pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
         },
         point: v64(case.point()),
         normal: v64(case.normal()),
-        eye: v64(case.eye()),
+        eye: match case.eye() {
+            phong::Viewer::Local(e) | phong::Viewer::Infinite(e) => v64(e),
+        },
+        infinite: matches!(case.eye(), phong::Viewer::Infinite(_)),
     }
 }
 

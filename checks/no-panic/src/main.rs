@@ -20,7 +20,7 @@ use core::panic::PanicInfo;
 use phong::{
     AmbientOnly, Attenuation, Coefficients, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full,
     Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader,
-    Spectrum, Specular, Vec3, attenuation, blinn_phong, lambert, mirror, phong,
+    Spectrum, Specular, Vec3, Viewer, attenuation, blinn_phong, lambert, mirror, phong,
 };
 
 unsafe extern "C" {
@@ -32,6 +32,16 @@ unsafe extern "C" {
 fn panic(_: &PanicInfo<'_>) -> ! {
     // SAFETY: never runs; the symbol does not exist, which is the point.
     unsafe { phong_evaluation_path_can_panic() }
+}
+
+/// A viewer the optimiser cannot see: local or at infinity (decision 19), so that both arms
+/// of the kernel's viewer are linked.
+fn viewer<T: Real>() -> Viewer<T> {
+    if black_box(true) {
+        Viewer::Local(v())
+    } else {
+        Viewer::Infinite(v())
+    }
 }
 
 fn v<T: Real>() -> Vec3<T> {
@@ -72,8 +82,9 @@ fn exercise<T: Real, const N: usize>() -> T {
         return acc;
     };
     let blinn = m.with_specular_model(Specular::BlinnPhong);
-    let (p, n, e) = (v::<T>(), v::<T>(), v::<T>());
+    let (p, n, e) = (v::<T>(), v::<T>(), viewer::<T>());
     let outs = [
+        scene.shade(&m, p, n, v::<T>()),
         scene.shade(&m, p, n, e),
         scene.shade(&blinn, p, n, e),
         scene.shader(&m).shade(p, n, e),
@@ -210,18 +221,18 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     let normals = black_box([v::<T>(); 70]);
     let short = black_box([v::<T>(); 69]);
     let mut out = [Spectrum::ZERO; 70];
-    let ok = shader.shade_batch(&points, &normals, v(), &mut out).is_ok();
+    let ok = shader.shade_batch(&points, &normals, viewer(), &mut out).is_ok();
     let err = shader.shade_batch(&points, &short, v(), &mut out).is_err();
     black_box((ok, err));
     // The light sums: the batch, one point, and applied to checked and trusted coefficients.
     let mut sums = [LightSums::ZERO; 70];
     let ok = shader
-        .light_sums_batch(&points, &normals, v(), &mut sums)
+        .light_sums_batch(&points, &normals, viewer(), &mut sums)
         .is_ok();
     let err = shader
         .light_sums_batch(&points, &short, v(), &mut sums)
         .is_err();
-    sums[0] = shader.light_sums(v(), v(), v());
+    sums[0] = shader.light_sums(v(), v(), viewer());
     let s = || Spectrum::splat(black_box(T::HALF));
     let texel =
         Coefficients::new(s(), s(), s(), s()).unwrap_or(Coefficients::trusted(s(), s(), s(), s()));
