@@ -206,7 +206,7 @@ mod check {
         let scene64 = Scene::new(Spectrum::ZERO, &light64).unwrap();
         let m64 = Material::<f64, 3>::from(m);
         let leds64 = leds.map(|(pt, n)| (pt.into(), n.into()));
-        let eye64 = scene::EYE.into();
+        let eye64: phong::Vec3<f64> = scene::EYE.into();
         let t = net(&counter, &leds64, |pt, n| {
             let out = scene64
                 .shader(&m64)
