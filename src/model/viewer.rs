@@ -103,10 +103,19 @@ pub trait View<T: Real>: Copy + sealed::Sealed {
     /// The viewer this value stands for.
     fn viewer(self) -> Viewer<T>;
 
-    /// The same kind of value with the vector of `viewer` (the kernel's robust form carries
-    /// the vector as scalars and rebuilds the value): for a [`Vec3`], the vector alone.
+    /// What the value holds beside its vector: nothing for a [`Vec3`], whether it is at
+    /// infinity for a [`Viewer`] (the kernel's robust form carries the vector as scalars and
+    /// this beside them, so that a position costs it nothing more).
     #[doc(hidden)]
-    fn rebuild(viewer: Viewer<T>) -> Self;
+    type Tag: Copy;
+
+    /// The vector and the tag.
+    #[doc(hidden)]
+    fn split(self) -> (Vec3<T>, Self::Tag);
+
+    /// The value back from [`split`](Self::split)'s parts.
+    #[doc(hidden)]
+    fn join(vector: Vec3<T>, tag: Self::Tag) -> Self;
 }
 
 impl<T: Real> View<T> for Vec3<T> {
@@ -115,11 +124,16 @@ impl<T: Real> View<T> for Vec3<T> {
         Viewer::Local(self)
     }
 
+    type Tag = ();
+
     #[inline(always)]
-    fn rebuild(viewer: Viewer<T>) -> Self {
-        match viewer {
-            Viewer::Local(v) | Viewer::Infinite(v) => v,
-        }
+    fn split(self) -> (Vec3<T>, ()) {
+        (self, ())
+    }
+
+    #[inline(always)]
+    fn join(vector: Vec3<T>, (): ()) -> Self {
+        vector
     }
 }
 
@@ -129,9 +143,24 @@ impl<T: Real> View<T> for Viewer<T> {
         self
     }
 
+    /// Whether the viewer is at infinity.
+    type Tag = bool;
+
     #[inline(always)]
-    fn rebuild(viewer: Viewer<T>) -> Self {
-        viewer
+    fn split(self) -> (Vec3<T>, bool) {
+        match self {
+            Self::Local(e) => (e, false),
+            Self::Infinite(d) => (d, true),
+        }
+    }
+
+    #[inline(always)]
+    fn join(vector: Vec3<T>, infinite: bool) -> Self {
+        if infinite {
+            Self::Infinite(vector)
+        } else {
+            Self::Local(vector)
+        }
     }
 }
 

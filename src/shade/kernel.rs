@@ -122,18 +122,15 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>, V:
 /// by value is copied through the stack as an 8- and a 4-byte integer, and the fast path then
 /// read its components back from that copy at other offsets, with a store-forwarding stall
 /// on every call. Stored and loaded as scalars, nothing is re-split. The viewer's vector is
-/// the third, with whether it is a direction (a viewer at infinity); the robust form rebuilds
-/// the caller's [`View`] from them.
-struct Inputs<T>([T; 9], bool);
+/// the third, its tag beside (nothing for an eye's position, whether it is at infinity for a
+/// [`Viewer`]); the robust form rebuilds the caller's [`View`] from them.
+struct Inputs<T: Real, V: View<T>>([T; 9], V::Tag);
 
-impl<T: Real> Inputs<T> {
+impl<T: Real, V: View<T>> Inputs<T, V> {
     #[inline(always)]
-    fn new(p: Vec3<T>, n: Vec3<T>, eye: impl View<T>) -> Self {
-        let (e, infinite) = match eye.viewer() {
-            Viewer::Local(e) => (e, false),
-            Viewer::Infinite(d) => (d, true),
-        };
-        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z], infinite)
+    fn new(p: Vec3<T>, n: Vec3<T>, eye: V) -> Self {
+        let (e, tag) = eye.split();
+        Self([p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z], tag)
     }
 
     #[inline(always)]
@@ -142,13 +139,8 @@ impl<T: Real> Inputs<T> {
     }
 
     #[inline(always)]
-    fn eye<V: View<T>>(&self) -> V {
-        let e = self.get(2);
-        V::rebuild(if self.1 {
-            Viewer::Infinite(e)
-        } else {
-            Viewer::Local(e)
-        })
+    fn eye(&self) -> V {
+        V::join(self.get(2), self.1)
     }
 }
 
@@ -262,9 +254,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// The robust form for one point, out of line: the rare case.
     #[cold]
     #[inline(never)]
-    fn robust<O: Gather<T, N>, V: View<T>>(self, inputs: &Inputs<T>) -> O {
+    fn robust<O: Gather<T, N>, V: View<T>>(self, inputs: &Inputs<T, V>) -> O {
         let mut out = [O::ZERO; 1];
-        let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.eye::<V>());
+        let (point, normal, eye) = (inputs.get(0), inputs.get(1), inputs.eye());
         self.lanes::<1, true, O, V>(move |_| point, move |_| normal, eye, &mut out);
         out[0]
     }
