@@ -129,10 +129,11 @@ fn exercise<T: Real, const N: usize>() -> T {
     acc += T::from_f64(f64::from(
         fixed_point(&scene, &m) + fixed_point(&scene, &blinn),
     ));
-    acc += mirror(n, e).x
-        + lambert(n, e)
-        + phong(n, e, p, black_box(T::TWO))
-        + blinn_phong(n, e, p, T::ONE);
+    let w = v::<T>();
+    acc += mirror(n, w).x
+        + lambert(n, w)
+        + phong(n, w, p, black_box(T::TWO))
+        + blinn_phong(n, w, p, T::ONE);
     acc + attenuation(&att, black_box(T::TWO)) + p.normalize().x + p.length()
 }
 
@@ -221,7 +222,9 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     let normals = black_box([v::<T>(); 70]);
     let short = black_box([v::<T>(); 69]);
     let mut out = [Spectrum::ZERO; 70];
-    let ok = shader.shade_batch(&points, &normals, viewer(), &mut out).is_ok();
+    let ok = shader
+        .shade_batch(&points, &normals, viewer(), &mut out)
+        .is_ok();
     let err = shader.shade_batch(&points, &short, v(), &mut out).is_err();
     black_box((ok, err));
     // The light sums: the batch, one point, and applied to checked and trusted coefficients.
