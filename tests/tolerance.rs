@@ -777,3 +777,54 @@ fn a_subnormal_attenuation_factor_is_within_the_tolerance() {
         );
     }
 }
+
+/// The `reference` fuzz target's finding (2026-12-23, b9ef796): an OpenGL spot light with
+/// cutoff 0 (`cos = 1`, lit only on its axis) and a point just off the axis, which f64 finds
+/// inside the cone and f32 outside, so the f32 result is 0 and the f64 one the whole term
+/// `I·R_w` (ν = 0; the cone's edge is decision 16's switchable share). The f32 tolerance is
+/// that term computed in f64 and was rounded to nearest f32, half a spacing *below* it, so
+/// f32's value was outside f32's plus f64's tolerance by 7·10⁻⁹. `Shader::tolerance` now
+/// rounds up. The input is the fuzzer's bytes through `Case::arbitrary`, checked as the target
+/// checks it.
+#[test]
+fn a_tolerance_in_t_is_never_below_its_f64_figure() {
+    use arbitrary::Arbitrary;
+    let bytes = [
+        205, 205, 204, 204, 76, 138, 138, 10, 129, 170, 239, 129, 129, 129, 138, 138, 53, 51, 51,
+        179, 138, 129, 0, 0, 0, 0, 10, 239, 168, 168, 168, 168, 168, 168, 168, 168, 168, 168, 168,
+        168, 168, 168, 168, 129, 129, 129, 138, 138, 49, 129, 109, 239, 10, 196, 255, 255, 255,
+        255, 255, 255, 255, 42, 35, 255, 255, 255, 48, 255, 129, 193, 129, 138, 138, 10, 129, 138,
+        129, 0, 0, 0, 192, 192, 192, 192, 192, 192, 192, 192, 192, 0, 58, 255, 255, 255, 42, 35,
+        255, 255, 255, 48, 255, 72, 193, 129, 138, 138, 10, 129, 138, 129, 0, 0, 0, 0, 0, 0, 0, 0,
+        0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255, 129, 129, 129, 129, 129, 129, 129, 129, 129,
+        122, 204, 204, 76, 138, 138, 10, 129, 170, 239, 129, 128, 129, 138, 138, 138, 10, 129, 138,
+        129, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255, 129, 129, 129,
+        129, 129, 129, 129, 129, 129, 122, 129,
+    ];
+    let case = phong::case::Case::<f32, 3>::arbitrary(&mut arbitrary::Unstructured::new(&bytes))
+        .expect("the fuzzer's input decodes");
+    let m64 = Material::<f64, 3>::from(*case.material());
+    let lights64: Vec<Light<f64, 3>> = case.lights().iter().map(|&l| l.into()).collect();
+    let scene64 = Scene::new(case.ambient().into(), &lights64).unwrap();
+    let (p, n, e) = (case.point(), case.normal(), case.eye());
+    let exact = scene64.shader(&m64);
+    let (p64, n64, e64): (Vec3<f64>, Vec3<f64>, Viewer<f64>) = (p.into(), n.into(), e.into());
+    let (near, tol64) = (exact.shade(p64, n64, e64), exact.tolerance(p64, n64, e64));
+    let scene = case.scene();
+    let shader = scene.shader(case.material());
+    let (out, tol) = (shader.shade(p, n, e), shader.tolerance(p, n, e));
+    // The case as found: the cone's edge switches band 0 between 0 and its whole term.
+    assert_eq!(out[0], 0.0, "{case:?}");
+    assert!(near[0] > 0.2, "{case:?}");
+    for i in 0..3 {
+        let d = (f64::from(out[i]) - near[i]).abs();
+        assert!(
+            d <= f64::from(tol[i]) + tol64[i],
+            "band {i}: f32 {} vs f64 {}: {d:e} > {:e} + {:e}",
+            out[i],
+            near[i],
+            tol[i],
+            tol64[i]
+        );
+    }
+}

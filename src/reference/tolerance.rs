@@ -334,6 +334,26 @@ impl<T: Real, const N: usize> fmt::Display for Mismatch<'_, T, N> {
 
 impl<T: Real, const N: usize> core::error::Error for Mismatch<'_, T, N> {}
 
+/// `x ≥ 0` in `T`, never below `x`: nearest, or where that rounded down, `x·(1 + ε)` rounded
+/// (then within 1.5 ε above `x`). A tolerance is a bound: rounded down by half a spacing it
+/// would not hold where the error is a whole switchable term (a `reference` fuzz finding: a
+/// cone with cutoff 0, lit in f64 and dark in f32, the f32 tolerance the term rounded down).
+fn rounded_up<T: Real>(x: f64) -> T {
+    let t = T::from_f64(x);
+    if t.to_f64() < x {
+        // x·ε is at least one spacing of `T` at x (x ≥ its binade's start), so the nearest
+        // `T` of x·(1 + ε) is above x; a subnormal x gets one subnormal spacing more.
+        let up = T::from_f64(x + x * T::EPSILON.to_f64());
+        if up.to_f64() < x {
+            t + T::MIN_POSITIVE * T::EPSILON
+        } else {
+            up
+        }
+    } else {
+        t
+    }
+}
+
 /// Per band: `B`, the specular part `Σ f·I·R_w`, the specular part of the lights whose
 /// highlight the rounding may switch (the ill-conditioned ones), and the Blinn–Phong lights'
 /// specular part times their half vector's extra amplification `2/‖r̂ + v̂‖ − 1`, all in f64.
@@ -412,6 +432,9 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   the length's (the window's own rounding, and a distance off by `k·F_len + ½` ε
     ///   relative moving it by at most four times that).
     ///
+    /// Summed in f64 and rounded *up* to `T` (at most 1.5 ε above the f64 figure), so that the
+    /// value returned is a bound too.
+    ///
     /// A viewer at infinity ([decision 19](crate#decisions-where-the-lecture-is-silent)) takes
     /// the same formula: its `v̂` is its direction normalised, within the error the figures
     /// allow for `normalize(eye − P)` (one rounding fewer).
@@ -438,7 +461,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     /// ```
     #[must_use]
     pub fn tolerance(&self, point: Vec3<T>, normal: Vec3<T>, eye: impl View<T>) -> Spectrum<T, N> {
-        Spectrum(self.errors(point, normal, eye.viewer()).0.map(T::from_f64))
+        Spectrum(self.errors(point, normal, eye.viewer()).0.map(rounded_up))
     }
 
     /// Compares another implementation's result for `(point, normal, eye)` with

@@ -258,13 +258,15 @@ pub fn spot_error<T: Real>(cone: &phong::Cone<T>, cos: f64, delta: f64) -> f64 {
     }
 }
 
-/// The crate rounds its f64 figures to `T` (½ ε) after summing them in another order (at most
-/// 64 lights, 2⁻⁵³ each, far below ε of f32 and within 2ε of f64 for the few terms of a band),
-/// its constant part `E + I_a·R_a` is summed in `T` once per binding (½ ε more of `B`, which
-/// every figure scales), and the products of a light that underflow may round differently:
-/// 2.5ε relative and one subnormal spacing.
-fn same_figure<T: Real>(what: &str, got: T, want: f64) {
-    let slack = 2.5 * T::EPSILON.to_f64() * want.abs() + (T::MIN_POSITIVE * T::EPSILON).to_f64();
+/// The crate rounds its f64 figures to `T` (½ ε; a tolerance upwards, at most 1.5 ε above)
+/// after summing them in another order (at most 64 lights, 2⁻⁵³ each, far below ε of f32 and
+/// within 2ε of f64 for the few terms of a band), its constant part `E + I_a·R_a` is summed in
+/// `T` once per binding (½ ε more of `B`, which every figure scales), and the products of a
+/// light that underflow may round differently: `B` within 2.5ε relative, a tolerance within
+/// 3.5ε, and one subnormal spacing more each (two for a tolerance rounded up from a subnormal).
+fn same_figure<T: Real>(what: &str, got: T, want: f64, rounding: f64, spacings: f64) {
+    let spacing = (T::MIN_POSITIVE * T::EPSILON).to_f64();
+    let slack = (2.0 + rounding) * T::EPSILON.to_f64() * want.abs() + spacings * spacing;
     crate::assert_close(what, got.to_f64(), want, slack);
 }
 
@@ -281,8 +283,14 @@ fn compare<T: Real, P: Power<T>, R: Normalizer<T>, E: phong::Selection>(c: &Part
         shader.bound(c.point),
     );
     for i in 0..3 {
-        same_figure(&format!("{name}: B[{i}]"), got_b[i], bound[i]);
-        same_figure(&format!("{name}: tolerance[{i}]"), got_t[i], tolerance[i]);
+        same_figure(&format!("{name}: B[{i}]"), got_b[i], bound[i], 0.5, 1.0);
+        same_figure(
+            &format!("{name}: tolerance[{i}]"),
+            got_t[i],
+            tolerance[i],
+            1.5,
+            2.0,
+        );
     }
 }
 

@@ -225,7 +225,9 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     let ok = shader
         .shade_batch(&points, &normals, viewer(), &mut out)
         .is_ok();
-    let err = shader.shade_batch(&points, &short, v(), &mut out).is_err();
+    let err = shader
+        .shade_batch(&points, &short, viewer(), &mut out)
+        .is_err();
     black_box((ok, err));
     // The light sums: the batch, one point, and applied to checked and trusted coefficients.
     let mut sums = [LightSums::ZERO; 70];
@@ -233,7 +235,7 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
         .light_sums_batch(&points, &normals, viewer(), &mut sums)
         .is_ok();
     let err = shader
-        .light_sums_batch(&points, &short, v(), &mut sums)
+        .light_sums_batch(&points, &short, viewer(), &mut sums)
         .is_err();
     sums[0] = shader.light_sums(v(), v(), viewer());
     let s = || Spectrum::splat(black_box(T::HALF));
