@@ -264,11 +264,8 @@ impl<T: Real> Attenuation<T> {
     #[inline]
     #[must_use]
     pub fn factor(&self, distance: T) -> T {
-        let f = self.unwindowed(distance);
-        match self.range {
-            Some(r) => f * window(distance, r),
-            None => f,
-        }
+        // Without a range the window is 1, and `f·1 = f` exactly.
+        self.unwindowed(distance) * self.window(distance)
     }
 
     /// The factor without the range's window ([`factor`](Self::factor) for an attenuation
