@@ -12,6 +12,8 @@
 //! ```text
 //! I(P) = E + I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )
 //!
+//! (with OpenGL's colours apart, decision 20: f_l·(a_l·R_a + d_l·R_d·max(0, n·r_l) + s_l·R_w·S_l))
+//!
 //! S_l  = clamp(v·s_l, 0, 1)^ν  if n·r_l > 0, else 0         s_l = 2(n·r_l)n − r_l
 //! f_l  = min(1/(c0 + c1·d + c2·d²), 1)  (lecture) or  1/(c0 + c1·d + c2·d²)  (OpenGL)
 //! ```
@@ -24,6 +26,7 @@
 //! | `v` | unit vector from `P` towards the eye | `to_eye` (the evaluator takes the eye's position, or a [`Viewer`]: decision 19) |
 //! | `s_l` | mirror direction | [`mirror`]`(normal, to_light)` |
 //! | `I_a`, `I_l` | ambient and light intensities | [`Scene::ambient`], [`Light::intensity`] |
+//! | — | OpenGL's `a_cl`, `d_cl`, `s_cl` per light (not in the lecture: [decision 20](#decisions-where-the-lecture-is-silent); `0`, `I_l`, `I_l` unless set) | [`Light::with_colors`] |
 //! | `R_{k,a}`, `R_{k,d}`, `R_{k,w}` | reflection coefficients | [`Material::ambient`], [`Material::diffuse`], [`Material::specular`] |
 //! | `ν_k` | specular exponent | [`Material::shininess`] |
 //! | — | the material's emission `E` (not in the lecture: [decision 15](#decisions-where-the-lecture-is-silent); 0 unless set) | [`Material::emission`] |
@@ -104,7 +107,8 @@
 //!    is [`Spectrum::saturate`] (decision 18).
 //! 9. **Guarantee**: for validated data and finite geometry, every band is finite, `≥ 0`,
 //!    and at most `B = E + I_a·R_a + Σ_l f_l·I_l·(R_d + R_w)` (up to rounding; with
-//!    [`FastInvSqrt`] up to its error, as its docs say).
+//!    [`FastInvSqrt`] up to its error, as its docs say); for a light with OpenGL's colours
+//!    apart (decision 20) its share is `f_l·(a_l·R_a + I_l·R_d + s_l·R_w)`.
 //! 10. **Fixed point** ([`fixed`]): the same model in integers for chips without an FPU, on
 //!     validated ranges — points in Q8.24 with every coordinate below 64 in magnitude, ν an
 //!     integer up to 65 535, every band's `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
@@ -211,6 +215,29 @@
 //!     a local viewer or less (`d` is normalised as given; `eye − P` is rounded first), and the
 //!     tolerance and the double-double reference take the same `v`. The fixed-point path
 //!     ([`fixed`]) keeps its eye's position (an LED strip's viewer is near).
+//! 20. **A light's colours** ([`Light::with_colors`]): OpenGL gives each light an ambient, a
+//!     diffuse and a specular intensity (`a_cl`, `d_cl`, `s_cl`; GL 2.1 §2.14.1), the lecture
+//!     one `I_l`. A light may have all three: its diffuse term takes `d_cl` (which is then
+//!     [`Light::intensity`]), its specular term `s_cl` ([`Light::specular_intensity`]), and it
+//!     adds an ambient part `f_l(P)·a_cl·R_a` ([`Light::ambient_intensity`]) — attenuated and
+//!     spotted as GL says, with no cosine: a light behind the surface, or grazing it, still
+//!     gives it. The lecture's constructors make `a_cl = 0` and `d_cl = s_cl = I_l`, and such a
+//!     light's result is the same bits as before colours existed. The ambient part belongs to
+//!     the ambient term ([`Effects::ambient`]: a set without it leaves the lights' ambient
+//!     parts out as it leaves `I_a·R_a` out; [`AmbientOnly`], which has neither attenuation
+//!     nor cones, adds `a_cl·R_a` per light), and a binding whose lights have none (or whose
+//!     `R_a` is 0) computes nothing for it (one branch per call); with one, a light without
+//!     an ambient part costs one branch. Where GL has no such case: a light that has no
+//!     direction at the point (a positional light at `P`, or seen from a non-finite point)
+//!     and a point without a normal (decision 5) give no ambient part either, as no other
+//!     light term. The ambient part is added with the light's other terms, one addition per
+//!     light (`(a·R_a)·f + ((I·R_d)·(f·λ) + (s·R_w)·(f·S))`), so that a light's share is the
+//!     same alone and among others. The light sums take it into `A`
+//!     ([`LightSums::ambient`] `= I_a + Σ f_l·a_cl`). [`Scene::new`] limits
+//!     `I_a + Σ max(f_l)·(max(d_cl, s_cl) + a_cl)` per band (decision 7's sum, which is
+//!     `Σ max(f_l)·I_l` for the lecture's lights). The fixed-point path binds `s_cl` into its
+//!     products (no cost per point) and refuses an ambient part by name
+//!     ([`Field::LightAmbient`], [`Problem::Unsupported`]).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and

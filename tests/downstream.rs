@@ -90,11 +90,16 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
                 _ => unimplemented!("a cone this code does not know"),
             }
         });
+        // OpenGL's light colours (the crate docs' decision 20): the light's ambient part
+        // `att·spot·a_cl·a_cm` needs no cosine, only a surface (a normal) to land on.
+        if n != G::ZERO {
+            out += f * gs(light.ambient_intensity()) * gs(m.ambient());
+        }
         let ndr = n.dot(r);
         if ndr <= 0.0 && flaw != Flaw::BackFaceSpecular {
             continue;
         }
-        let mut reflected = gs(m.diffuse()) * ndr.clamp(0.0, 1.0);
+        let mut reflected = gs(light.intensity()) * gs(m.diffuse()) * ndr.clamp(0.0, 1.0);
         if v != G::ZERO && n != G::ZERO {
             let blinn = m.specular_model() == Specular::BlinnPhong || flaw == Flaw::HalfVector;
             let cos = if blinn {
@@ -102,9 +107,11 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
             } else {
                 v.dot(2.0 * ndr * n - r)
             };
-            reflected += gs(m.specular()) * cos.clamp(0.0, 1.0).powf(m.shininess());
+            reflected += gs(light.specular_intensity())
+                * gs(m.specular())
+                * cos.clamp(0.0, 1.0).powf(m.shininess());
         }
-        out += f * gs(light.intensity()) * reflected;
+        out += f * reflected;
     }
     Spectrum(out.to_array())
 }
@@ -209,7 +216,10 @@ fn caught(flaw: Flaw) {
             let emitting = minimal
                 .lights()
                 .iter()
-                .filter(|l| !l.intensity().is_zero())
+                .filter(|l| {
+                    let colours = [l.intensity(), l.specular_intensity(), l.ambient_intensity()];
+                    colours.iter().any(|c| !c.is_zero())
+                })
                 .count();
             assert!(
                 emitting == 1,
@@ -291,10 +301,17 @@ fn numbers(text: &str) -> Vec<f32> {
         .collect()
 }
 
-/// `light` with the cone a report's light line `line` ends with, from its numbers `x` after
-/// the light's own.
+/// `light` with the colours and the cone a report's light line `line` ends with, from its
+/// numbers `x` after the light's own.
 fn coned(line: &str, x: &[f32], light: phong::Light<f32, 3>) -> phong::Light<f32, 3> {
     use phong::Cone;
+    let s = |b: &[f32]| Spectrum([b[0], b[1], b[2]]);
+    let (light, x) = if line.contains(".with_colors(") {
+        let colored = light.with_colors(s(&x[0..3]), s(&x[3..6]), s(&x[6..9]));
+        (colored.unwrap(), &x[9..])
+    } else {
+        (light, x)
+    };
     let axis = || Vec3::new(x[0], x[1], x[2]);
     if line.contains("Cone::gl(") {
         light.with_cone(Cone::gl(axis(), x[3], x[4]).unwrap())

@@ -796,6 +796,7 @@ fn fuzzer_finding_subnormal_intermediate() {
                 range: None,
             },
             intensity: [8.688_050_5e-44, 9.803_429e-19, 1.479_771_2e-42],
+            colors: None,
             cone: None,
         }],
         material: MaterialSpec {
@@ -849,6 +850,7 @@ fn fuzzer_finding_underflowing_oracle() {
                 range: None,
             },
             intensity: [5e-324, 0.0, 6.4758e-319],
+            colors: None,
             cone: None,
         }],
         material: MaterialSpec {

@@ -187,7 +187,17 @@ fn with_scene<T: Real, R>(
     check(&scene, &case.material.build())
 }
 
+/// `case` with the lecture's lights: OpenGL's colours (decision 20) taken away.
+fn lecture(case: &Case) -> Case {
+    let mut c = case.clone();
+    c.lights.iter_mut().for_each(|l| l.colors = None);
+    c
+}
+
+/// The scene's ambient part ignores the geometry and the lights — for the lecture's lights,
+/// whose ambient parts are 0 (`tests/colors.rs` has theirs).
 fn ambient_invariants<T: Real>(case: &Case, other: &Case) -> Result<(), TestCaseError> {
+    let (case, other) = (&lecture(case), &lecture(other));
     with_scene::<T, _>(case, |scene, m| {
         let expected = ambient(scene.ambient(), m.ambient());
         // Moving P, turning n, moving the eye: the ambient part stays the same, exactly.
@@ -265,10 +275,13 @@ fn bands_independent<T: Real>(case: &Case, band: usize, scale: f64) -> Result<()
     let mut changed = case.clone();
     let poke = |s: &mut [f64; 3]| s[band] *= scale;
     poke(&mut changed.ambient);
-    changed
-        .lights
-        .iter_mut()
-        .for_each(|l| poke(&mut l.intensity));
+    changed.lights.iter_mut().for_each(|l| {
+        poke(&mut l.intensity);
+        if let Some([a, s]) = &mut l.colors {
+            poke(a);
+            poke(s);
+        }
+    });
     poke(&mut changed.material.ambient);
     poke(&mut changed.material.diffuse);
     poke(&mut changed.material.specular);

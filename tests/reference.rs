@@ -99,6 +99,7 @@ fn reference_model_closed_forms() {
         LightSpec {
             source: SourceSpec::Directional { towards: at_4_5 },
             intensity: [1.0; 3],
+            colors: None,
             cone: None,
         },
         z,
@@ -117,6 +118,7 @@ fn reference_model_closed_forms() {
             range: None,
         },
         intensity: [1.0; 3],
+        colors: None,
         cone: None,
     };
     let (out, bound) = reference::shade::<f64>(&lambert_only(lamp.clone(), z));
@@ -463,9 +465,9 @@ fn light_sums_error<T: Real>(case: &Case) -> [f64; 2] {
     [sums, apply]
 }
 
-/// `samples(SAMPLES)` well-posed random scenes, each given to `see` emitting and then as
-/// drawn (decision 15; the emission comes from a side stream, so the scenes are the ones
-/// drawn without it).
+/// `samples(SAMPLES)` well-posed random scenes, each given to `see` emitting, with OpenGL's
+/// colours on every light, and then as drawn (decisions 15 and 20; the emission and the
+/// colours come from side streams, so the scenes are the ones drawn without them).
 fn each_random_scene(rng: &mut Rng, mut see: impl FnMut(&Case)) {
     let mut seen = 0;
     while seen < samples(SAMPLES) {
@@ -473,6 +475,7 @@ fn each_random_scene(rng: &mut Rng, mut see: impl FnMut(&Case)) {
         if case.is_well_posed() {
             seen += 1;
             see(&rng.glowing(&case));
+            see(&rng.colored(&case));
             see(&case);
         }
     }

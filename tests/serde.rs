@@ -576,3 +576,60 @@ fn a_range_is_read_written_and_checked_as_written() {
             .unwrap();
     assert_eq!(read.range(), Some(1e39));
 }
+
+#[test]
+fn light_colours_are_optional_written_only_when_apart_and_checked() {
+    // Decision 20: OpenGL's colours apart, two optional keys of either light kind.
+    let sun = Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0)).unwrap();
+    let json = serde_json::to_string(&sun).unwrap();
+    assert!(
+        !json.contains("specular") && !json.contains("ambient"),
+        "{json}"
+    );
+    let apart = sun
+        .with_colors(
+            Rgb::from([0.25, 0.0, 0.0]),
+            Rgb::splat(1.0),
+            Rgb::splat(0.5),
+        )
+        .unwrap();
+    let json = serde_json::to_string(&apart).unwrap();
+    assert!(
+        json.ends_with(r#""specular":[0.5,0.5,0.5],"ambient":[0.25,0.0,0.0]}}"#),
+        "{json}"
+    );
+    round_trip(apart);
+    // The specular intensity alone: no ambient key.
+    let specular = sun
+        .with_colors(Spectrum::ZERO, Rgb::splat(1.0), Rgb::splat(0.0))
+        .unwrap();
+    let json = serde_json::to_string(&specular).unwrap();
+    assert!(
+        json.contains(r#""specular":[0.0,0.0,0.0]"#) && !json.contains("ambient"),
+        "{json}"
+    );
+    round_trip(specular);
+    // Read: a missing `specular` is the intensity, a missing `ambient` 0.
+    let read: Light<f32, 3> = serde_json::from_str(
+        r#"{"point": {"position": [0, 0, 1], "intensity": [1, 1, 1], "ambient": [0.5, 0, 0]}}"#,
+    )
+    .unwrap();
+    assert_eq!(read.specular_intensity(), read.intensity());
+    assert_eq!(<[f32; 3]>::from(read.ambient_intensity()), [0.5, 0.0, 0.0]);
+    let e = error::<Light<f32, 3>>(
+        r#"{"directional": {"towards_light": [0, 0, 1], "intensity": [1, 1, 1], "specular": [0, -2, 0]}}"#,
+    );
+    assert!(
+        e.starts_with(
+            "the light's specular intensity in band 1 is -2, but it must not be negative"
+        ),
+        "{e}"
+    );
+    let e = error::<Light<f32, 3>>(
+        r#"{"directional": {"towards_light": [0, 0, 1], "intensity": [1, 1, 1], "ambient": [0, 0, "NaN"]}}"#,
+    );
+    assert!(
+        e.contains("the light's ambient intensity in band 2 is NaN"),
+        "{e}"
+    );
+}

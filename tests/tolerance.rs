@@ -392,6 +392,17 @@ fn cases_draw_the_documented_distributions() {
                 "intensity bands",
                 l.intensity(),
             );
+            // OpenGL's colours (decision 20), drawn last: a case of many lights may run out
+            // of words before them.
+            let (a, sp) = (l.ambient_intensity(), l.specular_intensity());
+            let apart = !a.is_zero() || sp != l.intensity();
+            if region != Region::ManyLights {
+                s.flag("a light's colours apart", apart);
+                if apart {
+                    spectrum_sample(&mut s, "a_cl all zero", "a_cl bands", a);
+                    spectrum_sample(&mut s, "s_cl all zero", "s_cl bands", sp);
+                }
+            }
             let r = match *l.source() {
                 Source::Directional { towards_light } => v64(towards_light),
                 Source::Point {
@@ -522,6 +533,16 @@ fn cases_draw_the_documented_distributions() {
         get(bands).continuous(bands, 0.0, hi);
     }
     get("a viewer at infinity").share("a viewer at infinity", 0.1);
+    // Colours are apart unless both drawn spectra are zero and the intensity too (then the
+    // light is the lecture's): 0.2·(1 − 0.1·0.1·0.1).
+    get("a light's colours apart").share("a light's colours apart", 0.2 * (1.0 - 1e-3));
+    for (zero, bands, hi) in [
+        ("a_cl all zero", "a_cl bands", 0.5),
+        ("s_cl all zero", "s_cl bands", 2.0),
+    ] {
+        get(zero).share(zero, 0.10);
+        get(bands).continuous(bands, 0.0, hi);
+    }
     for what in ["the case's material emits", "material() emits"] {
         get(what).share(what, 0.3 * 0.9);
     }

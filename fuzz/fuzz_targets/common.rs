@@ -65,7 +65,9 @@ impl Bytes<'_> {
 /// kind byte's bits 0–1 choose the light, bit 2 gives it a cone (decision 16: OpenGL's where
 /// bit 3 is clear, glTF's smooth one where it is set; an invalid cone leaves none), bit 4 a
 /// positional light glTF's range (decision 17: read after the coefficients; an invalid range
-/// leaves none).
+/// leaves none), bit 5 OpenGL's colours apart (decision 20: an ambient and a specular
+/// spectrum read after the light's own values, before the cone's; invalid ones leave the
+/// light's colours as they were).
 pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
     let count = b.byte() % 5;
     (0..count)
@@ -89,6 +91,12 @@ pub fn lights<T: FromBits>(b: &mut Bytes<'_>) -> Vec<Light<T, 3>> {
                     attenuation.with_range(r).unwrap_or(attenuation)
                 };
                 Light::point(p, i, attenuation).ok()?
+            };
+            let light = if kind & 32 == 0 {
+                light
+            } else {
+                let (a, s) = (b.spectrum::<T>(), b.spectrum::<T>());
+                light.with_colors(a, i, s).unwrap_or(light)
             };
             if kind & 4 == 0 {
                 return Some(light);

@@ -360,7 +360,11 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// exponent that is not an integer ([`Field::SpotExponent`], [`Problem::NotInteger`], with
     /// the light: the kernel's power is repeated squaring, as for ν); a light with glTF's range
     /// ([`Field::AttenuationRange`], [`Problem::Unsupported`], with the light: the window has
-    /// no integer form here).
+    /// no integer form here); a light with an ambient part ([`Light::with_colors`](crate::Light::with_colors),
+    /// [`Field::LightAmbient`], [`Problem::Unsupported`], with the light and the first non-zero
+    /// band: it would be one more attenuated term per light and point, which the chips' flash
+    /// has no room for). A light's separate specular intensity is supported: it only changes
+    /// the products bound here.
     ///
     /// ```
     /// use phong::fixed::Shader;
@@ -424,6 +428,17 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             // everywhere): found here, its code would be in every binding, also of the sets
             // without cones, and the spot factor of a cone is one call per lit light.
             lamp.spot = Spot::of(light.cone()).map_err(|e| e.of_light(l))?;
+            // A light's ambient part (decision 20) has no term here.
+            let a = light.ambient_intensity();
+            if let Some(b) = (0..N).find(|&b| a[b] != T::ZERO) {
+                return Err(Error::new(
+                    Field::LightAmbient,
+                    Some(b),
+                    a[b].to_f64(),
+                    Problem::Unsupported,
+                )
+                .of_light(l));
+            }
             let mut m = 1.0;
             match *light.source() {
                 Source::Point {
@@ -476,10 +491,14 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }
             #[allow(clippy::needless_range_loop, reason = "four arrays, one band index")]
             for b in 0..N {
-                let i = m * light.intensity()[b].to_f64();
+                // OpenGL's d_cl and s_cl (decision 20): the same for the lecture's light.
+                let (id, is) = (
+                    m * light.intensity()[b].to_f64(),
+                    m * light.specular_intensity()[b].to_f64(),
+                );
                 let (kd, kw) = (
-                    i * material.diffuse()[b].to_f64(),
-                    i * material.specular()[b].to_f64(),
+                    id * material.diffuse()[b].to_f64(),
+                    is * material.specular()[b].to_f64(),
                 );
                 sums[b] += kd + kw;
                 checked_q(sums[b], 24, b, Some(l))?;

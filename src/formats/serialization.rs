@@ -12,6 +12,10 @@
 //! - `Light`: `{"point": {"position": […], "intensity": […], "attenuation": {…}, "cone": {…}}}`
 //!   (attenuation optional: none) or `{"directional": {"towards_light": […], "intensity": […],
 //!   "cone": {…}}}`; `cone` optional (none: not a spot light), written only where there is one;
+//!   OpenGL's colours apart ([`Light::with_colors`](crate::Light::with_colors)) as optional
+//!   `"specular": […]` (`s_cl`; `intensity` without it, written only where it differs) and
+//!   `"ambient": […]` (`a_cl`; 0 without it, written only where a band is not 0), in either
+//!   kind;
 //! - `Cone`: `{"gl": {"direction": […], "exponent": e, "cutoff": degrees}}` or
 //!   `{"smooth": {"direction": […], "inner": radians, "outer": radians}}` (the arguments of
 //!   [`Cone::gl`](crate::Cone::gl) and [`Cone::smooth`](crate::Cone::smooth); `direction` is
@@ -208,23 +212,40 @@ enum RawLight<T: Real, const N: usize> {
         attenuation: Attenuation<T>,
         #[serde(skip_serializing_if = "Option::is_none")]
         cone: Option<Cone<T>>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        specular: Option<Spectrum<T, N>>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        ambient: Option<Spectrum<T, N>>,
     },
     Directional {
         towards_light: Vec3<T>,
         intensity: Spectrum<T, N>,
         #[serde(skip_serializing_if = "Option::is_none")]
         cone: Option<Cone<T>>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        specular: Option<Spectrum<T, N>>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        ambient: Option<Spectrum<T, N>>,
     },
 }
 
 /// The kinds of light and their keys, in [`RawLight`]'s order.
 const LIGHT: &[&str] = &["point", "directional"];
-const POINT: &[&str] = &["position", "intensity", "attenuation", "cone"];
-const DIRECTIONAL: &[&str] = &["towards_light", "intensity", "cone"];
+const POINT: &[&str] = &[
+    "position",
+    "intensity",
+    "attenuation",
+    "cone",
+    "specular",
+    "ambient",
+];
+const DIRECTIONAL: &[&str] = &["towards_light", "intensity", "cone", "specular", "ambient"];
 
 impl<T: Real, const N: usize> Serialize for Light<T, N> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let (intensity, cone) = (self.intensity(), self.cone().copied());
+        let specular = Some(self.specular_intensity()).filter(|&s| s != intensity);
+        let ambient = Some(self.ambient_intensity()).filter(|a| !a.is_zero());
         match *self.source() {
             Source::Point {
                 position,
@@ -234,11 +255,15 @@ impl<T: Real, const N: usize> Serialize for Light<T, N> {
                 intensity,
                 attenuation,
                 cone,
+                specular,
+                ambient,
             },
             Source::Directional { towards_light } => RawLight::Directional {
                 towards_light,
                 intensity,
                 cone,
+                specular,
+                ambient,
             },
         }
         .serialize(s)
@@ -685,47 +710,100 @@ seed!(AttenuationAt[T] => Attenuation<T>, "Attenuation", ATTENUATION, |at, map| 
 });
 
 seed!(PointAt[T, N] => Light<T, N>, "point", POINT, |at, map| {
-    let (mut position, mut intensity, mut attenuation, mut cone) = (None, None, None, None);
+    let (mut position, mut intensity, mut attenuation) = (None, None, None);
+    let mut extra = Extra::default();
     entries(&mut map, POINT, |k, map| {
         let here = at.key(POINT[k]);
         match k {
             0 => position = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightPosition))?),
             1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?),
             2 => attenuation = Some(map.next_value_seed(AttenuationAt::<T>(here, PhantomData))?),
-            _ => cone = Some(map.next_value_seed(ConeAt::<T>(here, PhantomData))?),
+            _ => extra.read(k - 3, here, map)?,
         }
         Ok(())
     })?;
     let [x, y, z] = required(position, "position")?;
     let intensity = Spectrum(required(intensity, "intensity")?);
     Light::point(Vec3::new(x, y, z), intensity, attenuation.unwrap_or(Attenuation::NONE))
-        .map(|l| with_cone(l, cone))
+        .and_then(|l| extra.apply(l))
         .map_err(|e| at.sentence(e))
 });
 
 seed!(DirectionalAt[T, N] => Light<T, N>, "directional", DIRECTIONAL, |at, map| {
-    let (mut towards, mut intensity, mut cone) = (None, None, None);
+    let (mut towards, mut intensity) = (None, None);
+    let mut extra = Extra::default();
     entries(&mut map, DIRECTIONAL, |k, map| {
         let here = at.key(DIRECTIONAL[k]);
         match k {
             0 => towards = Some(map.next_value_seed(BandsAt::<T, 3>::new(here, Field::LightDirection))?),
             1 => intensity = Some(map.next_value_seed(BandsAt::<T, N>::new(here, Field::LightIntensity))?),
-            _ => cone = Some(map.next_value_seed(ConeAt::<T>(here, PhantomData))?),
+            _ => extra.read(k - 2, here, map)?,
         }
         Ok(())
     })?;
     let [x, y, z] = required(towards, "towards_light")?;
     let intensity = Spectrum(required(intensity, "intensity")?);
     Light::directional_stored(Vec3::new(x, y, z), intensity)
-        .map(|l| with_cone(l, cone))
+        .and_then(|l| extra.apply(l))
         .map_err(|e| at.sentence(e))
 });
 
-/// `light` with `cone`, if the file gave one.
-fn with_cone<T: Real, const N: usize>(light: Light<T, N>, cone: Option<Cone<T>>) -> Light<T, N> {
-    match cone {
-        Some(cone) => light.with_cone(cone),
-        None => light,
+/// A light's optional keys after its kind's own, in both kinds' order: `cone`, `specular`,
+/// `ambient`.
+struct Extra<T, const N: usize> {
+    cone: Option<Cone<T>>,
+    specular: Option<[T; N]>,
+    ambient: Option<[T; N]>,
+}
+
+impl<T, const N: usize> Default for Extra<T, N> {
+    fn default() -> Self {
+        Self {
+            cone: None,
+            specular: None,
+            ambient: None,
+        }
+    }
+}
+
+impl<T: Real, const N: usize> Extra<T, N> {
+    /// Reads the value of the `k`-th optional key.
+    fn read<'de, A: MapAccess<'de>>(
+        &mut self,
+        k: usize,
+        here: At<'_>,
+        map: &mut A,
+    ) -> Result<(), A::Error> {
+        match k {
+            0 => self.cone = Some(map.next_value_seed(ConeAt::<T>(here, PhantomData))?),
+            1 => {
+                let seed = BandsAt::<T, N>::new(here, Field::LightSpecular);
+                self.specular = Some(map.next_value_seed(seed)?);
+            }
+            _ => {
+                let seed = BandsAt::<T, N>::new(here, Field::LightAmbient);
+                self.ambient = Some(map.next_value_seed(seed)?);
+            }
+        }
+        Ok(())
+    }
+
+    /// `light` with the cone and the colours the file gave (decision 20: a missing
+    /// `specular` is the intensity, a missing `ambient` 0), checked by
+    /// [`Light::with_colors`].
+    fn apply(self, light: Light<T, N>) -> Result<Light<T, N>, Error> {
+        let light = match (self.specular, self.ambient) {
+            (None, None) => light,
+            (s, a) => light.with_colors(
+                a.map_or(Spectrum::ZERO, Spectrum),
+                light.intensity(),
+                s.map_or(light.intensity(), Spectrum),
+            )?,
+        };
+        Ok(match self.cone {
+            Some(cone) => light.with_cone(cone),
+            None => light,
+        })
     }
 }
 

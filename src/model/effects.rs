@@ -14,7 +14,8 @@
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub struct Effects {
-    /// 7.2.1: `I_a·R_a`.
+    /// 7.2.1: `I_a·R_a`, and the lights' ambient parts `Σ f_l·a_l·R_a` where lights have
+    /// OpenGL's colours apart ([decision 20](crate#decisions-where-the-lecture-is-silent)).
     pub ambient: bool,
     /// 7.2.2: `max(0, n·r_l)·I_l·R_d`.
     pub diffuse: bool,

@@ -154,6 +154,12 @@ fields! {
     /// [`Light::directional`](crate::Light::directional), [`Light::scaled`](crate::Light::scaled)).
     LightIntensity => "Light::intensity",
         "the light's intensity";
+    /// A light's specular intensity `s_cl` ([`Light::with_colors`](crate::Light::with_colors), OpenGL's `GL_SPECULAR`).
+    LightSpecular => "Light::specular_intensity",
+        "the light's specular intensity";
+    /// A light's ambient intensity `a_cl` ([`Light::with_colors`](crate::Light::with_colors), OpenGL's `GL_AMBIENT`).
+    LightAmbient => "Light::ambient_intensity",
+        "the light's ambient intensity";
     /// A spot cone's axis ([`Cone::gl`](crate::Cone::gl), [`Cone::smooth`](crate::Cone::smooth); OpenGL's `GL_SPOT_DIRECTION`).
     SpotDirection => "Cone::axis",
         "the spot direction";

@@ -46,6 +46,8 @@ impl<const N: usize> From<Light<f32, N>> for Light<f64, N> {
                 },
             },
             intensity: l.intensity.into(),
+            specular: l.specular.into(),
+            ambient: l.ambient.into(),
             cone: l.cone.map(Into::into),
         }
     }
@@ -80,7 +82,12 @@ pub struct Reach<T> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light<T, const N: usize> {
     source: Source<T>,
+    /// `I_l`, the diffuse intensity `d_cl` where the colours are set apart.
     intensity: Spectrum<T, N>,
+    /// `s_cl`: `I_l` unless set apart.
+    specular: Spectrum<T, N>,
+    /// `a_cl`: 0 unless set.
+    ambient: Spectrum<T, N>,
     cone: Option<Cone<T>>,
 }
 
@@ -100,7 +107,22 @@ impl<T: Real, const N: usize> Light<T, N> {
                 position: check_point(Field::LightPosition, position)?,
                 attenuation,
             },
-            intensity: check_spectrum(Field::LightIntensity, intensity)?,
+            ..Self::lecture(intensity)?
+        })
+    }
+
+    /// The lecture's light with intensity `intensity` (checked): the same `I_l` for the
+    /// diffuse and the specular term, no ambient part; its source a placeholder that the
+    /// constructors replace.
+    fn lecture(intensity: Spectrum<T, N>) -> Result<Self, Error> {
+        let intensity = check_spectrum(Field::LightIntensity, intensity)?;
+        Ok(Self {
+            source: Source::Directional {
+                towards_light: Vec3::Z,
+            },
+            intensity,
+            specular: intensity,
+            ambient: Spectrum::ZERO,
             cone: None,
         })
     }
@@ -143,8 +165,7 @@ impl<T: Real, const N: usize> Light<T, N> {
         ))?;
         Ok(Self {
             source: Source::Directional { towards_light: dir },
-            intensity: check_spectrum(Field::LightIntensity, intensity)?,
-            cone: None,
+            ..Self::lecture(intensity)?
         })
     }
 
@@ -225,22 +246,102 @@ impl<T: Real, const N: usize> Light<T, N> {
         &self.source
     }
 
-    /// `I_l`, per band.
+    /// `I_l`, per band: the intensity the light was made with, which the diffuse term
+    /// multiplies (OpenGL's `d_cl` where [`with_colors`](Self::with_colors) set the colours
+    /// apart).
     #[must_use]
     pub const fn intensity(&self) -> Spectrum<T, N> {
         self.intensity
     }
 
-    /// This light with every band of its intensity multiplied by `k` (for linearity checks and
-    /// dimmers).
+    /// The intensity the specular term multiplies (OpenGL's `s_cl`): [`intensity`](Self::intensity)
+    /// unless [`with_colors`](Self::with_colors) set it apart.
+    #[must_use]
+    pub const fn specular_intensity(&self) -> Spectrum<T, N> {
+        self.specular
+    }
+
+    /// The light's ambient intensity (OpenGL's `a_cl`): 0 unless
+    /// [`with_colors`](Self::with_colors) set it.
+    #[must_use]
+    pub const fn ambient_intensity(&self) -> Spectrum<T, N> {
+        self.ambient
+    }
+
+    /// This light with OpenGL's three colours apart ([decision
+    /// 20](crate#decisions-where-the-lecture-is-silent)): `ambient` (`a_cl`, `GL_AMBIENT`),
+    /// `diffuse` (`d_cl`, `GL_DIFFUSE`, which becomes [`intensity`](Self::intensity)) and
+    /// `specular` (`s_cl`, `GL_SPECULAR`). A point then receives, per band,
+    ///
+    /// `f_l(P)·(a_cl·R_a + d_cl·R_d·max(0, n̂·r̂_l) + s_cl·R_w·S_l)`
+    ///
+    /// (GL 2.1 §2.14.1): the ambient part is attenuated and spotted like the rest but needs
+    /// no cosine — a light behind the surface still gives it — and belongs to the ambient term
+    /// ([`Effects::ambient`](crate::Effects::ambient)). The lecture's light is
+    /// `with_colors(0, I_l, I_l)`: the constructors' `intensity` is both `d_cl` and `s_cl`,
+    /// and its result is the same bits as before the colours existed.
     ///
     /// # Errors
-    /// As for the constructors, for the scaled intensity.
+    /// A band of any of the three as for the constructors' intensity, naming
+    /// [`Field::LightAmbient`](crate::Field::LightAmbient),
+    /// [`Field::LightIntensity`](crate::Field::LightIntensity) or
+    /// [`Field::LightSpecular`](crate::Field::LightSpecular).
+    ///
+    /// ```
+    /// use phong::{Field, Light, Material, Mono, Scene, Vec3};
+    /// let sun = Light::directional(Vec3::Z, Mono::splat(1.0_f64))?
+    ///     .with_colors(Mono::splat(0.25), Mono::splat(0.5), Mono::splat(2.0))?;
+    /// assert_eq!(sun.intensity()[0], 0.5);
+    /// let lights = [sun];
+    /// let scene = Scene::new(Mono::splat(0.0), &lights)?;
+    /// let m = Material::new(Mono::splat(0.4), Mono::splat(1.0), Mono::splat(0.5), 1.0)?;
+    /// let (eye, p) = (Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO);
+    /// // a·R_a + d·R_d·1 + s·R_w·1 facing the sun, a·R_a alone facing away.
+    /// assert_eq!(scene.shade(&m, p, Vec3::Z, eye)[0], 0.25 * 0.4 + 0.5 + 2.0 * 0.5);
+    /// assert_eq!(scene.shade(&m, p, -Vec3::Z, eye)[0], 0.25 * 0.4);
+    /// let e = sun.with_colors(Mono::splat(-1.0), Mono::splat(0.0), Mono::splat(0.0)).unwrap_err();
+    /// assert_eq!(e.field(), Field::LightAmbient);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn with_colors(
+        self,
+        ambient: Spectrum<T, N>,
+        diffuse: Spectrum<T, N>,
+        specular: Spectrum<T, N>,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            ambient: check_spectrum(Field::LightAmbient, ambient)?,
+            intensity: check_spectrum(Field::LightIntensity, diffuse)?,
+            specular: check_spectrum(Field::LightSpecular, specular)?,
+            ..self
+        })
+    }
+
+    /// This light with every band of its intensities multiplied by `k` (for linearity checks
+    /// and dimmers): `I_l` and, where [`with_colors`](Self::with_colors) set them, the
+    /// specular and ambient intensities.
+    ///
+    /// # Errors
+    /// As for the constructors and [`with_colors`](Self::with_colors), for the scaled
+    /// intensities.
     pub fn scaled(&self, k: T) -> Result<Self, Error> {
         Ok(Self {
             intensity: check_spectrum(Field::LightIntensity, self.intensity * k)?,
+            specular: check_spectrum(Field::LightSpecular, self.specular * k)?,
+            ambient: check_spectrum(Field::LightAmbient, self.ambient * k)?,
             ..*self
         })
+    }
+
+    /// The most light any one band can carry to a term, per band: `max(I_l, s_cl) + a_cl`
+    /// (`I_l` for the lecture's light), which [`Scene::new`](crate::Scene::new) limits.
+    pub(crate) fn peak(&self, band: usize) -> T {
+        self.intensity[band].max(self.specular[band]) + self.ambient[band]
+    }
+
+    /// Whether the light gives any band anything (its ambient part included).
+    pub(crate) fn emits(&self) -> bool {
+        !(self.intensity.is_zero() && self.specular.is_zero() && self.ambient.is_zero())
     }
 
     /// The light as the point `point` sees it: the unit vector `r_l` towards it, the distance

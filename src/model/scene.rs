@@ -10,6 +10,10 @@ use crate::{Effects, Light, Material, Real, Spectrum};
 ///
 /// `I(P) = E + I_a·R_a + Σ_l f_l(P) · I_l · ( R_d·max(0, n·r_l) + R_w·S_l )`
 ///
+/// where a light with OpenGL's colours apart ([`Light::with_colors`], [decision
+/// 20](crate#decisions-where-the-lecture-is-silent)) gives `f_l(P)·(a_l·R_a +
+/// d_l·R_d·max(0, n·r_l) + s_l·R_w·S_l)` instead.
+///
 /// ```
 /// use phong::{Rgb, Light, Material, Scene, Spectrum, Vec3};
 /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0)).unwrap()];
@@ -24,11 +28,15 @@ use crate::{Effects, Light, Material, Real, Spectrum};
 pub struct Scene<'a, T, const N: usize> {
     ambient: Spectrum<T, N>,
     lights: &'a [Light<T, N>],
-    /// The terms the scene's light can make non-zero: `ambient` where some ambient band is
-    /// non-zero, `diffuse` and `specular` where some light has a non-zero band, `attenuation`
+    /// The terms the scene's light can make non-zero: `ambient` where some ambient band or
+    /// some light's ambient part is non-zero, `diffuse` where some light's intensity has a
+    /// non-zero band, `specular` where some light's specular intensity does, `attenuation`
     /// where some emitting point light has an attenuation that is not identically 1, `spot`
     /// where some emitting light has a cone.
     terms: Effects,
+    /// Whether some light has an ambient part (decision 20): the ambient term then varies
+    /// per point.
+    lamps: bool,
 }
 
 impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
@@ -36,7 +44,8 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     ///
     /// # Errors
     /// An ambient band that is NaN, ±∞, negative or above [`value_limit`]; a band where
-    /// `I_a + Σ_l max(f_l)·I_l` (the most light that can arrive) exceeds [`value_limit`]:
+    /// `I_a + Σ_l max(f_l)·I_l` (the most light that can arrive; with a light's colours
+    /// apart its `max(d_l, s_l) + a_l` in place of `I_l`) exceeds [`value_limit`]:
     /// [`Field::SceneLights`](crate::Field::SceneLights), `index()` the band and `light()` the
     /// index of the light whose addition took the sum over the limit.
     ///
@@ -54,7 +63,7 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
             // The running sum, so that the error can name the light that took it over.
             let mut total = ambient[band];
             for (l, light) in lights.iter().enumerate() {
-                total += light.max_factor() * light.intensity()[band];
+                total += light.max_factor() * light.peak(band);
                 if !(total <= value_limit()) {
                     let limit = value_limit::<T>().to_f64();
                     return Err(Error::new(
@@ -68,9 +77,12 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
             }
         }
         // What the emitting lights call for, in one pass.
-        let (mut emits, mut attenuation, mut spot) = (false, false, false);
-        for light in lights.iter().filter(|l| !l.intensity().is_zero()) {
-            emits = true;
+        let (mut diffuse, mut specular, mut lamps) = (false, false, false);
+        let (mut attenuation, mut spot) = (false, false);
+        for light in lights.iter().filter(|l| l.emits()) {
+            diffuse |= !light.intensity().is_zero();
+            specular |= !light.specular_intensity().is_zero();
+            lamps |= !light.ambient_intensity().is_zero();
             attenuation |= light.attenuates();
             spot |= light.cone().is_some();
         }
@@ -78,13 +90,14 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
             ambient,
             lights,
             terms: Effects {
-                ambient: !ambient.is_zero(),
-                diffuse: emits,
-                specular: emits,
+                ambient: !ambient.is_zero() || lamps,
+                diffuse,
+                specular,
                 attenuation,
                 emission: false,
                 spot,
             },
+            lamps,
         })
     }
 
@@ -104,30 +117,38 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        reachable(self.terms, material.terms())
+        reachable(self.terms, material.terms(), self.lamps).0
     }
 
     /// The terms the scene's light can make non-zero (before any material).
     pub(crate) const fn light_terms(&self) -> Effects {
         self.terms
     }
+
+    /// Whether some light has an ambient part (decision 20).
+    pub(crate) const fn lamps(&self) -> bool {
+        self.lamps
+    }
 }
 
 /// The terms that can be non-zero where the scene's light makes the terms `s` non-zero and a
-/// material's coefficients the terms `m`: a term needs both, attenuation and cones need a lit
-/// term, emission only the material.
+/// material's coefficients the terms `m`, and whether the lights' ambient parts reach the
+/// material (`lamps`: some light has one, decision 20): a term needs both, attenuation and
+/// cones need a lit term or a light's ambient part, emission only the material.
 #[inline(always)]
-pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
+pub(crate) fn reachable(s: Effects, m: Effects, lamps: bool) -> (Effects, bool) {
     // `&` and `|`, not `&&` and `||`: straight-line code (the firmware's `scene.shade` binds
     // per LED).
     let (diffuse, specular) = (s.diffuse & m.diffuse, s.specular & m.specular);
-    let lit = diffuse | specular;
-    Effects {
+    let lamps = lamps & m.ambient;
+    let lit = diffuse | specular | lamps;
+    let terms = Effects {
         ambient: s.ambient & m.ambient,
         diffuse,
         specular,
         attenuation: s.attenuation & lit,
         emission: m.emission,
         spot: s.spot & lit,
-    }
+    };
+    (terms, lamps)
 }

@@ -34,8 +34,10 @@
 //! the cone's edge in 40 % of them, with exponents 0 and 128 and cutoffs 90 and 180 on purpose); glTF's
 //! range on 15 % of the positional lights (drawn after the cones, as `ranged` says: the point
 //! at the range's boundary in 40 % of them); a viewer at infinity in 10 % of the cases (drawn
-//! last: its direction the vector from the point to the eye the case would have had, so that the
-//! highlight region keeps its flank); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
+//! after the ranges: its direction the vector from the point to the eye the case would have had, so that the
+//! highlight region keeps its flank); OpenGL's colours apart on 20 % of the lights (drawn last,
+//! as `colored` says: an ambient part in `[0, 0.5)` and a specular intensity in `[0, 2)`; with
+//! the back-facing region's first light, a light that gives its ambient part alone); normals of length `10⁻²…10²` (log-uniform); the point in `[−10, 10)³`,
 //! the lights at `0.5…20` from it (log-uniform `10⁻⁴…10⁶` in the near-far region) and the eye
 //! at `0.5…50` before any scaling; 1–4 lights (uniform) outside the many-lights region. In the
 //! highlight region ν is log-uniform and the eye leaves the mirror direction at
@@ -125,9 +127,9 @@ impl Draw for Words<'_> {
 }
 
 /// How many words a [`Case`] may consume (64 lights of at most 15 words and their cones of at
-/// most 14, and the rest). Ranges come last and read what is left: a case of many lights may
-/// run out of words for them (a word of 0 draws no range), which keeps every case drawn before
-/// ranges existed the same, with ranges on top.
+/// most 14, and the rest). Ranges, the viewer and the lights' colours come last and read what
+/// is left: a case of many lights may run out of words for them (a word of 0 draws no range
+/// and no colours), which keeps every case drawn before them the same, with them on top.
 #[cfg(feature = "proptest")]
 pub(crate) const CASE_WORDS: usize = 2048;
 
@@ -434,7 +436,8 @@ pub(crate) fn light<T: Real, const N: usize>(s: &mut impl Draw) -> Light<T, N> {
     let distance = s.range(0.5, 20.0);
     let light = light_at(s, d * distance, d);
     let light = coned(s, light, d);
-    ranged(s, light, distance)
+    let light = ranged(s, light, distance);
+    colored(s, light)
 }
 
 /// `light` as it was (85 %, and every directional light) or, for a positional light at
@@ -474,6 +477,25 @@ pub(crate) fn ranged<T: Real, const N: usize>(
         (Ok(l), None) => l,
         (Err(_), _) => light,
     }
+}
+
+/// `light` as it was (80 %) or with OpenGL's colours apart (decision 20): its intensity as
+/// `d_cl`, an ambient part `a_cl` with bands uniform in `[0, 0.5)` and a specular intensity
+/// `s_cl` with bands uniform in `[0, 2)`, each all zero in 10 % as every spectrum (a zero
+/// `s_cl` is GL's default for its lights other than the first).
+pub(crate) fn colored<T: Real, const N: usize>(
+    s: &mut impl Draw,
+    light: Light<T, N>,
+) -> Light<T, N> {
+    if !s.chance(20) {
+        return light;
+    }
+    let ambient = spectrum(s, 0.5);
+    let specular = spectrum(s, 2.0);
+    // Valid: every band in [0, 2).
+    light
+        .with_colors(ambient, light.intensity(), specular)
+        .unwrap_or_else(|_| unreachable!())
 }
 
 /// `light` as it was (80 %) or a spot light (decision 16) whose cone is placed against the
@@ -628,6 +650,10 @@ fn draw_case<T: Real, const N: usize>(s: &mut impl Draw) -> Case<T, N> {
     } else {
         Viewer::Local(to_t(eye * scale))
     };
+    // And OpenGL's colours after that (decision 20).
+    for light in &mut lights {
+        *light = colored(s, *light);
+    }
     Case {
         ambient,
         lights,

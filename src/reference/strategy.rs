@@ -72,17 +72,20 @@ pub fn attenuation<T: Real>() -> impl Strategy<Value = Attenuation<T>> {
 
 /// Lights: positional (70 %, at 0.5–20 from the origin, any attenuation) or directional,
 /// intensities in `[0, 2)`; 20 % of them spot lights, the cone placed against the direction
-/// from the origin (the module [`case`](crate::case)'s table).
+/// from the origin, 15 % of the positional ones with glTF's range, 20 % with OpenGL's colours
+/// apart (the module [`case`](crate::case)'s table).
 pub fn light<T: Real, const N: usize>() -> impl Strategy<Value = Light<T, N>> {
-    from_words(LIGHT_WORDS + N, |s| case::light(s))
+    from_words(LIGHT_WORDS + 3 * N, |s| case::light(s))
 }
 
-/// The words a light takes besides its bands: 15, and at most 14 for a cone.
-const LIGHT_WORDS: usize = 29;
+/// The words a light takes besides its three spectra (the intensity, and the ambient and
+/// specular ones of its colours, a word more each where it is all zero): 15, at most 14 for a
+/// cone, 4 for a range and 3 for the colours.
+const LIGHT_WORDS: usize = 36;
 
 /// Between `0` and `max` lights, as [`light`] draws them.
 pub fn lights<T: Real, const N: usize>(max: usize) -> impl Strategy<Value = Vec<Light<T, N>>> {
-    from_words(1 + max * (LIGHT_WORDS + N), move |s| {
+    from_words(1 + max * (LIGHT_WORDS + 3 * N), move |s| {
         let count = (s.word() as usize) % (max + 1);
         (0..count).map(|_| case::light(s)).collect()
     })

@@ -200,6 +200,16 @@ impl<T: Real, const N: usize> fmt::Display for LightCode<'_, T, N> {
                 f.write_str(")?")?;
             }
         }
+        // OpenGL's colours apart (decision 20), before the cone.
+        let (ambient, specular) = (self.0.ambient_intensity(), self.0.specular_intensity());
+        if !ambient.is_zero() || specular != self.0.intensity() {
+            write!(
+                f,
+                ".with_colors({}, {intensity}, {})?",
+                BandsCode(ambient),
+                BandsCode(specular)
+            )?;
+        }
         match self.0.cone().map(|c| (c.axis(), *c.shape())) {
             Some((
                 axis,
@@ -370,7 +380,9 @@ struct Budget<const N: usize> {
 impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     Shader<'a, T, N, P, R, E>
 {
-    /// Decision 9's bound `B = E + I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band,
+    /// Decision 9's bound `B = E + I_a·R_a + Σ_l f_l(P)·I_l·(R_d + R_w)` at `point`, per band
+    /// (a light with OpenGL's colours apart adds `f_l(P)·(a_l·R_a + I_l·R_d + s_l·R_w)`,
+    /// decision 20),
     /// over the terms this shader evaluates (`f_l = 1` where attenuation is left out; a light exactly
     /// at `point` adds nothing). The unit of every error figure of the crate.
     ///
@@ -431,6 +443,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   window: `e_w = (F_w + 4·(k·F_len + ½))·ε` with `F_w` the window's figure and `F_len`
     ///   the length's (the window's own rounding, and a distance off by `k·F_len + ½` ε
     ///   relative moving it by at most four times that).
+    ///
+    /// With a light's colours apart ([decision 20](crate#decisions-where-the-lecture-is-silent)),
+    /// its `I_l·(R_d + R_w)` above reads `a_l·R_a + I_l·R_d + s_l·R_w` (its share of `B`) and
+    /// its `I·R_w` reads `s_l·R_w`: the ambient part is one more product and sum per light,
+    /// within the evaluator's figure `S` (its random scenes give every light colours in a
+    /// third of the draws).
     ///
     /// Summed in f64 and rounded *up* to `T` (at most 1.5 ε above the f64 figure), so that the
     /// value returned is a bound too.
@@ -572,6 +590,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         let eps = T::EPSILON.to_f64();
         let band = |s: Spectrum<T, N>, used: bool| s.0.map(|x| if used { x.to_f64() } else { 0.0 });
         let (rd, rw) = (band(b.diffuse, on.diffuse), band(b.specular, on.specular));
+        // The lights' ambient parts (decision 20), where the binding adds them.
+        let ra = band(b.ambient_coefficient, b.lamps);
         let mut budget = Budget {
             bound: band(b.ambient, on.ambient || on.emission),
             specular: [0.0; N],
@@ -665,17 +685,24 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
             };
             // The factor without the window: a window error multiplies it.
             let windowed = unwindowed.map_or(0.0, |a| a * spot);
-            let il = light.intensity();
+            let (il, is, ia) = (
+                light.intensity(),
+                light.specular_intensity(),
+                light.ambient_intensity(),
+            );
             for i in 0..N {
-                let il = il.0[i].to_f64();
-                // I·R first: f·I may underflow where the product does not.
-                budget.bound[i] += il * (rd[i] + rw[i]) * f;
-                budget.specular[i] += il * rw[i] * f;
-                budget.switchable[i] += il * rw[i] * f * switch;
-                budget.amplified[i] += il * rw[i] * f * extra;
-                budget.underflow[i] += (1.0 + f) * (1.0 + il * (rd[i] + rw[i])) * eta;
-                budget.cone[i] += il * (rd[i] + rw[i]) * att * spot_error;
-                budget.window[i] += il * (rd[i] + rw[i]) * windowed * window_error;
+                // The light's unattenuated share of B, `a·R_a + I·R_d + s·R_w`, and its
+                // specular part `s·R_w` (I·R first: f·I may underflow where the product does
+                // not).
+                let specular = is.0[i].to_f64() * rw[i];
+                let share = ia.0[i].to_f64() * ra[i] + il.0[i].to_f64() * rd[i] + specular;
+                budget.bound[i] += share * f;
+                budget.specular[i] += specular * f;
+                budget.switchable[i] += specular * f * switch;
+                budget.amplified[i] += specular * f * extra;
+                budget.underflow[i] += (1.0 + f) * (1.0 + share) * eta;
+                budget.cone[i] += share * att * spot_error;
+                budget.window[i] += share * windowed * window_error;
             }
         }
         budget

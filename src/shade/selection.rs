@@ -13,9 +13,10 @@ use crate::{EffectSet, Effects, Specular, Terms};
 pub trait Selection {
     /// The terms evaluated when the data can make `data` non-zero.
     fn terms(data: Effects) -> Effects;
-    /// The kernel to run, settled once per binding.
+    /// The kernel to run, settled once per binding (`lamps`: the lights' ambient parts are
+    /// added, decision 20).
     #[doc(hidden)]
-    fn plan(data: Effects, model: Specular) -> Plan;
+    fn plan(data: Effects, lamps: bool, model: Specular) -> Plan;
     /// Runs `call` with the kernel's compile-time parameters for `plan`.
     #[doc(hidden)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output;
@@ -32,7 +33,10 @@ pub trait Selection {
 /// without changing a bit; a light without a cone costs one branch per light). The constant
 /// part (the ambient product and the emission, summed once per binding) and the diffuse term
 /// cost nothing to leave on (a constant, and one product per band next to the specular one),
-/// so they are not kernel dimensions.
+/// so they are not kernel dimensions. Nor are the lights' ambient parts (OpenGL's `a_cl`,
+/// [decision 20](crate#decisions-where-the-lecture-is-silent)): a lit kernel adds them where
+/// the binding has them (a flag settled once per binding, one branch per call), and a scene
+/// whose only light term they are runs the lit kernel (its diffuse term adds exact zeros).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct FromData;
 
@@ -66,8 +70,10 @@ impl Selection for FromData {
         data
     }
 
-    fn plan(data: Effects, model: Specular) -> Plan {
-        if data.diffuse || data.specular {
+    fn plan(data: Effects, lamps: bool, model: Specular) -> Plan {
+        // The lights' ambient parts vary per point: a lit kernel adds them (its diffuse term
+        // adds exact zeros where `R_d = 0`).
+        if data.diffuse || data.specular || lamps {
             Plan::Lit {
                 specular: data.specular.then_some(model),
                 attenuation: data.attenuation || data.spot,
@@ -109,7 +115,7 @@ impl<E: EffectSet> Selection for E {
         Self::EFFECTS
     }
 
-    fn plan(_data: Effects, model: Specular) -> Plan {
+    fn plan(_data: Effects, _lamps: bool, model: Specular) -> Plan {
         Plan::Lit {
             specular: Self::EFFECTS.specular.then_some(model),
             attenuation: Self::EFFECTS.attenuation,

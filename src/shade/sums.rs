@@ -9,10 +9,12 @@ use crate::{Error, Material, Real, Spectrum};
 ///
 /// With `r̂_l`, `f_l` and `S_l` as in the model (lecture sections 1–4):
 ///
-/// - `ambient` = `A = I_a`;
+/// - `ambient` = `A = I_a` (plus `Σ_l f_l·a_l`, the lights' ambient parts, where lights have
+///   OpenGL's colours apart: [decision 20](crate#decisions-where-the-lecture-is-silent));
 /// - `diffuse` = `D = Σ_l f_l·I_l·max(0, n̂·r̂_l)` (the cosine factor capped at 1, as Lambert's);
 /// - `specular` = `S = Σ_l f_l·I_l·S_l`, `S_l` the lobe of the binding's material (its ν and
-///   [`Specular`](crate::Specular) model; 0 where the light is behind the surface).
+///   [`Specular`](crate::Specular) model; 0 where the light is behind the surface), with a
+///   light's specular intensity `s_l` in place of `I_l` where its colours are apart.
 ///
 /// [`apply`](Self::apply) then gives `E + R_a·A + R_d·D + R_w·S` for a point's
 /// [`Coefficients`]: the model's total for those coefficients. Made by
@@ -39,7 +41,8 @@ use crate::{Error, Material, Real, Spectrum};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightSums<T, const N: usize> {
-    /// `A = I_a` (0 where the binding's terms leave the ambient term out).
+    /// `A = I_a + Σ_l f_l·a_l` (0 where the binding's terms leave the ambient term out;
+    /// `I_a` for the lecture's lights).
     pub ambient: Spectrum<T, N>,
     /// `D = Σ_l f_l·I_l·max(0, n̂·r̂_l)`.
     pub diffuse: Spectrum<T, N>,

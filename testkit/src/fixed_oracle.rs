@@ -133,6 +133,20 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
             Ok(l) if u.ratio(1, 3)? => cone(u)?.map(|c| l.with_cone(c)),
             other => other,
         };
+        // OpenGL's separate specular intensity in a quarter of the lights (decision 20; the
+        // fixed-point path binds it into its products), now and then an ambient part, which
+        // binding must refuse.
+        let light = match light {
+            Ok(l) if u.ratio(1, 4)? => {
+                let ambient = if u.ratio(1, 8)? {
+                    spectrum(u, 0.5)?
+                } else {
+                    Spectrum::ZERO
+                };
+                l.with_colors(ambient, i, spectrum(u, 2.0)?)
+            }
+            other => other,
+        };
         if let Ok(l) = light {
             lights.push(l);
         }
@@ -201,7 +215,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
                 let f = a.factor(d);
                 let df = f * f * (a.linear() + 2.0 * a.quadratic() * d) * 2f64.powi(-24);
                 for b in 0..3 {
-                    distance[b] += df * l.intensity()[b] * (m.diffuse()[b] + m.specular()[b]);
+                    distance[b] += df * crate::share(l, &m, b);
                 }
                 ((position - pf).normalize(), f)
             }
@@ -217,7 +231,7 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
         // direction 2·10⁻¹⁰ off the axis also reaches), so the light's whole share may too.
         let switches = edge < 2f64.powi(-20);
         for b in 0..3 {
-            let share = att * l.intensity()[b] * (m.diffuse()[b] + m.specular()[b]);
+            let share = att * crate::share(l, &m, b);
             spots[b] += sigma * share;
             if switches {
                 switchable[b] += share;

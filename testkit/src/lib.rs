@@ -208,11 +208,27 @@ impl ConeSpec {
 #[derive(Clone, Debug)]
 pub struct LightSpec {
     pub source: SourceSpec,
+    /// `I_l`, OpenGL's `d_cl` where `colors` sets the others apart.
     pub intensity: [f64; 3],
+    /// OpenGL's ambient and specular intensities `[a_cl, s_cl]` set apart (decision 20);
+    /// `None`: the lecture's light (`a = 0`, `s = I`).
+    pub colors: Option<[[f64; 3]; 2]>,
     pub cone: Option<ConeSpec>,
 }
 
 impl LightSpec {
+    /// A light's colours as `colors` holds them: `None` for the lecture's.
+    pub fn colors_of<T: Real, const N: usize>(l: &Light<T, N>) -> Option<[[f64; 3]; 2]> {
+        let three = |s: Spectrum<T, N>| core::array::from_fn(|i| s.0[i % N].to_f64());
+        let (a, s) = (l.ambient_intensity(), l.specular_intensity());
+        (s != l.intensity() || !a.is_zero()).then(|| [three(a), three(s)])
+    }
+
+    /// `[a_cl, s_cl]`: the set-apart colours, or the lecture's `[0, I]`.
+    pub fn ambient_specular(&self) -> [[f64; 3]; 2] {
+        self.colors.unwrap_or([[0.0; 3], self.intensity])
+    }
+
     pub fn build<T: Real>(&self) -> Light<T, 3> {
         let light = match self.source {
             SourceSpec::Point {
@@ -237,11 +253,23 @@ impl LightSpec {
                 Light::directional(v(towards), sp(self.intensity)).unwrap()
             }
         };
+        let light = match self.colors {
+            Some([a, s]) => light.with_colors(sp(a), sp(self.intensity), sp(s)).unwrap(),
+            None => light,
+        };
         match &self.cone {
             Some(cone) => light.with_cone(cone.build::<T>()),
             None => light,
         }
     }
+}
+
+/// A light's unattenuated share of `B` in band `i`: `a·R_a + I·R_d + s·R_w` (decision 20's
+/// colours; `I·(R_d + R_w)` for the lecture's light).
+pub fn share<T: Real, const N: usize>(l: &Light<T, N>, m: &Material<T, N>, i: usize) -> f64 {
+    l.ambient_intensity()[i].to_f64() * m.ambient()[i].to_f64()
+        + l.intensity()[i].to_f64() * m.diffuse()[i].to_f64()
+        + l.specular_intensity()[i].to_f64() * m.specular()[i].to_f64()
 }
 
 #[derive(Clone, Debug)]
@@ -423,17 +451,13 @@ pub fn check_bound<T: Real, const N: usize>(
         .iter()
         .map(|l| l.max_factor().to_f64())
         .fold(1.0, f64::max);
-    let (rd, rw) = (material.diffuse(), material.specular());
     for (i, (&o, &b)) in out.bands().iter().zip(bound.bands()).enumerate() {
         let (o, b) = (o.to_f64(), b.to_f64());
         assert!(o.is_finite(), "{what}: band {i} is {o}");
         assert!(o >= 0.0, "{what}: band {i} is negative: {o:e}");
         let underflow: f64 = lights
             .iter()
-            .map(|l| {
-                let r = rd[i].to_f64() + rw[i].to_f64();
-                2.0 * (1.0 + f_max) * eta::<T>() * l.intensity()[i].to_f64() * r
-            })
+            .map(|l| 2.0 * (1.0 + f_max) * eta::<T>() * share(l, material, i))
             .sum();
         // An approximate normaliser's direction may put the point on the other side of a
         // spot light's cone edge than `B`'s exact one (a fuzzer finding: `B` = 0 outside a
@@ -442,10 +466,7 @@ pub fn check_bound<T: Real, const N: usize>(
         let cones: f64 = lights
             .iter()
             .filter(|l| relative > 0.0 && l.cone().is_some())
-            .map(|l| {
-                let r = rd[i].to_f64() + rw[i].to_f64();
-                l.max_factor().to_f64() * l.intensity()[i].to_f64() * r
-            })
+            .map(|l| l.max_factor().to_f64() * share(l, material, i))
             .sum();
         // A range's window (decision 17) is continuous, but absolute: a distance off by the
         // relative `relative/8` moves it by up to 4 times that, also where `B`'s window is 0
@@ -457,10 +478,7 @@ pub fn check_bound<T: Real, const N: usize>(
                 relative > 0.0
                     && matches!(*l.source(), phong::Source::Point { attenuation, .. } if attenuation.range().is_some())
             })
-            .map(|l| {
-                let r = rd[i].to_f64() + rw[i].to_f64();
-                relative / 2.0 * l.max_factor().to_f64() * l.intensity()[i].to_f64() * r
-            })
+            .map(|l| relative / 2.0 * l.max_factor().to_f64() * share(l, material, i))
             .sum();
         let tol = relative * (b + cones)
             + ulps * (eps::<T>() * (b + cones) + eta::<T>() * f_max)
@@ -548,14 +566,19 @@ pub fn light() -> impl Strategy<Value = LightSpec> {
         range: None,
     });
     let directional = unit().prop_map(|towards| SourceSpec::Directional { towards });
+    // OpenGL's colours apart (decision 20) on a fifth of the lights: an ambient part and a
+    // specular intensity, each all zero in a quarter.
+    let colors = proptest::option::weighted(0.2, (bands_or_zero(0.5), bands_or_zero(2.0)));
     (
         prop_oneof![2 => point, 1 => none, 1 => directional],
         bands_or_zero(2.0),
         proptest::option::weighted(0.2, cone()),
+        colors,
     )
-        .prop_map(|(source, intensity, cone)| LightSpec {
+        .prop_map(|(source, intensity, cone, colors)| LightSpec {
             source,
             intensity,
+            colors: colors.map(|(a, s)| [a, s]),
             cone,
         })
 }
@@ -747,6 +770,7 @@ impl Rng {
         LightSpec {
             source,
             intensity: self.bands_or_zero(2.0),
+            colors: None,
             cone: None,
         }
     }
@@ -790,6 +814,17 @@ impl Rng {
         glowing.material.emission = side.bands(1.0);
         glowing
     }
+    /// `case` with OpenGL's colours apart on every light (decision 20: an ambient part in
+    /// `[0, 0.5)` and a specular intensity in `[0, 2)` per band), from a side stream of its
+    /// own, as [`glowing`](Self::glowing).
+    pub fn colored(&self, case: &Case) -> Case {
+        let mut side = Rng(self.0 ^ 0xbb67_ae85_84ca_a73b);
+        let mut colored = case.clone();
+        for light in &mut colored.lights {
+            light.colors = Some([side.bands(0.5), side.bands(2.0)]);
+        }
+        colored
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -806,6 +841,7 @@ fn white_point(position: [f64; 3], c: [f64; 3], opengl: bool) -> LightSpec {
             range: None,
         },
         intensity: [1.0; 3],
+        colors: None,
         cone: None,
     }
 }
@@ -970,6 +1006,7 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
                         range: None,
                     },
                     intensity: [1.0 / count as f64; 3],
+                    colors: None,
                     cone: None,
                 }
             })
@@ -1008,6 +1045,30 @@ pub fn hard_catalogue() -> Vec<(&'static str, Case)> {
         (
             "viewer at infinity, zero direction",
             infinite(base(lamp(), 5.0, z, [0.0; 3])),
+        ),
+    ]);
+    // OpenGL's colours apart (decision 20) on an attenuated light: behind the surface (its
+    // ambient part alone), on a sharp highlight with a specular intensity unlike the diffuse
+    // one, at the point, and over a zero normal (no light term, the ambient part neither).
+    let colored = |position: [f64; 3]| {
+        vec![LightSpec {
+            colors: Some([[0.25, 0.5, 1.0], [2.0, 0.0, 0.5]]),
+            ..white_point(position, [1.0, 0.25, 0.125], true)
+        }]
+    };
+    cases.extend([
+        (
+            "coloured light behind",
+            base(colored([1.0, 0.0, -1.0]), 5.0, z, [-1.0, 0.0, -1.0]),
+        ),
+        (
+            "coloured light, ν = 10⁴ on the mirror direction",
+            base(colored([1.0, 0.0, 1.0]), 1e4, z, [-1.0, 0.0, 1.0]),
+        ),
+        ("coloured light at P", base(colored([0.0; 3]), 5.0, z, z)),
+        (
+            "coloured light, zero normal",
+            base(colored([1.0, 0.0, 1.0]), 5.0, [0.0; 3], z),
         ),
     ]);
     cases

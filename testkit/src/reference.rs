@@ -108,11 +108,16 @@ pub fn spot<T: Real>(cone: &crate::ConeSpec, r: V) -> Dd {
     }
 }
 
-/// One light as a point sees it, in dd: its intensity, its factor `f_l`, and (where it
-/// reaches the point from in front) the cosine factor and the specular factor.
+/// One light as a point sees it, in dd: its intensities (`I_l` or OpenGL's `d_cl`, `s_cl`,
+/// `a_cl`), its factor `f_l`, whether it reaches the point at all (a direction and a normal
+/// exist), and (where it reaches the point from in front) the cosine factor and the specular
+/// factor.
 struct Seen {
     il: [Dd; 3],
+    is: [Dd; 3],
+    ia: [Dd; 3],
     f: Dd,
+    reaches: bool,
     lit: Option<(Dd, Dd)>,
 }
 
@@ -132,6 +137,8 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
     let mut out = Vec::new();
     for light in &case.lights {
         let il = light.intensity.map(exact::<T>);
+        // Decision 20: `s_cl` and `a_cl` set apart, or the lecture's `I_l` and 0.
+        let [ia, is] = light.ambient_specular().map(|b| b.map(exact::<T>));
         let (r, f) = match light.source {
             SourceSpec::Directional { towards } => match dd::normalize(exact_v::<T>(towards)) {
                 Some((r, _)) => (Some(r), Dd::ONE),
@@ -168,7 +175,17 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
             }
             _ => None,
         };
-        out.push(Seen { il, f, lit });
+        // GL 2.1 §2.14.1: the light's ambient part `att·spot·a_cl·a_cm` wherever it has a
+        // direction; decision 5 takes it away with the normal, as every light term.
+        let reaches = normal.is_some() && r.is_some();
+        out.push(Seen {
+            il,
+            is,
+            ia,
+            f,
+            reaches,
+            lit,
+        });
     }
     out
 }
@@ -186,32 +203,41 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
     // Decision 15: the emission E, added unchanged.
     let mut out: [Dd; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
     let mut bound = out;
-    for Seen { il, f, lit } in seen::<T>(case) {
+    for l in seen::<T>(case) {
+        let f = l.f;
         for i in 0..3 {
             // I·R first: double-double has f64's exponent range, so f·I can underflow
             // where the whole product does not.
-            bound[i] = bound[i] + il[i] * (rd[i] + rw[i]) * f;
+            bound[i] = bound[i] + (l.ia[i] * ra[i] + l.il[i] * rd[i] + l.is[i] * rw[i]) * f;
+            if l.reaches {
+                out[i] = out[i] + l.ia[i] * ra[i] * f;
+            }
         }
-        if let Some((lambert, s)) = lit {
+        if let Some((lambert, s)) = l.lit {
             for i in 0..3 {
-                out[i] = out[i] + (il[i] * rd[i] * lambert + il[i] * rw[i] * s) * f;
+                out[i] = out[i] + (l.il[i] * rd[i] * lambert + l.is[i] * rw[i] * s) * f;
             }
         }
     }
     (out, bound)
 }
 
-/// The light sums `A = I_a`, `D = Σ f·I·λ`, `S = Σ f·I·S` per band, in dd, for `case` as `T`
-/// sees it, and their bound `Σ f_l·I_l` (the largest value `D` and `S` can take).
+/// The light sums `A = I_a + Σ f·a_cl`, `D = Σ f·I·λ`, `S = Σ f·s_cl·S` per band, in dd, for
+/// `case` as `T` sees it, and their bound `Σ f_l·max(I_l, s_cl, a_cl)` (the largest value
+/// each light can add to any of them).
 pub fn light_sums<T: Real>(case: &Case) -> [[Dd; 3]; 4] {
-    let a = case.ambient.map(exact::<T>);
+    let mut a = case.ambient.map(exact::<T>);
     let (mut d, mut s, mut bound) = ([Dd::ZERO; 3], [Dd::ZERO; 3], [Dd::ZERO; 3]);
-    for Seen { il, f, lit } in seen::<T>(case) {
+    for l in seen::<T>(case) {
+        let f = l.f;
         for i in 0..3 {
-            bound[i] = bound[i] + il[i] * f;
-            if let Some((lambert, spec)) = lit {
-                d[i] = d[i] + il[i] * lambert * f;
-                s[i] = s[i] + il[i] * spec * f;
+            bound[i] = bound[i] + l.il[i].max(l.is[i]).max(l.ia[i]) * f;
+            if l.reaches {
+                a[i] = a[i] + l.ia[i] * f;
+            }
+            if let Some((lambert, spec)) = l.lit {
+                d[i] = d[i] + l.il[i] * lambert * f;
+                s[i] = s[i] + l.is[i] * spec * f;
             }
         }
     }

@@ -180,16 +180,24 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             }
             _ => 0.0,
         };
-        let il = used(light.intensity(), true);
+        // Decision 20's colours: the light's share `a·R_a + I·R_d + s·R_w` and its specular
+        // part `s·R_w`.
+        let (il, is, la) = (
+            used(light.intensity(), true),
+            used(light.specular_intensity(), true),
+            used(light.ambient_intensity(), true),
+        );
         for i in 0..3 {
-            bound[i] += f * il[i] * (rd[i] + rw[i]);
-            specular[i] += f * il[i] * rw[i];
-            switchable[i] += f * il[i] * rw[i] * switch;
-            amplified[i] += f * il[i] * rw[i] * extra;
-            // (1 + f)·(1 + I·(R_d + R_w)) spacings of subnormals per light.
-            underflow[i] += (1.0 + f) * (1.0 + il[i] * (rd[i] + rw[i])) * eta;
-            cones[i] += il[i] * (rd[i] + rw[i]) * cone;
-            windows[i] += il[i] * (rd[i] + rw[i]) * window;
+            let spec = is[i] * rw[i];
+            let share = la[i] * ra[i] + il[i] * rd[i] + spec;
+            bound[i] += f * share;
+            specular[i] += f * spec;
+            switchable[i] += f * spec * switch;
+            amplified[i] += f * spec * extra;
+            // (1 + f)·(1 + share) spacings of subnormals per light.
+            underflow[i] += (1.0 + f) * (1.0 + share) * eta;
+            cones[i] += share * cone;
+            windows[i] += share * window;
         }
     }
     // The spacing of subnormals, 4 + 4L times.

@@ -36,6 +36,7 @@ pub fn descriptor<T: Real>(case: &Case<T, 3>) -> crate::Case {
                     _ => unimplemented!("a light kind this code does not know"),
                 },
                 intensity: sp(l.intensity()),
+                colors: LightSpec::colors_of(l),
                 cone: l.cone().map(ConeSpec::of),
             })
             .collect(),
@@ -114,10 +115,8 @@ pub fn bound_matches<T: Real>(case: &Case<T, 3>, exact: &[Dd; 3]) {
     let eta = crate::eta::<T>();
     let m = case.material();
     for i in 0..3 {
-        let share = |l: &phong::Light<T, 3>| {
-            let r = m.diffuse()[i].to_f64() + m.specular()[i].to_f64();
-            l.intensity()[i].to_f64() * r
-        };
+        // Decision 20's colours: `a·R_a + I·R_d + s·R_w`.
+        let share = |l: &phong::Light<T, 3>| crate::share(l, m, i);
         let lights = case.lights().iter();
         let underflow: f64 = lights.clone().map(|l| eta * (4.0 + share(l))).sum();
         let cones: f64 = lights

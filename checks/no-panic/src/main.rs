@@ -66,7 +66,8 @@ fn exercise<T: Real, const N: usize>() -> T {
     let (Ok(a), Ok(b), Ok(c)) = (
         Light::point(v(), s::<T, N>(), att),
         Light::point(v(), s(), gl),
-        Light::directional(v(), s()),
+        // OpenGL's colours apart (decision 20): the lights' ambient parts are added.
+        Light::directional(v(), s()).and_then(|l| l.with_colors(s(), s(), s())),
     ) else {
         return acc;
     };
