@@ -387,6 +387,27 @@ fn range_group(name: &str, w: &Workload, count: usize) {
     variant_group(name, w, count, &variants);
 }
 
+/// What OpenGL's light colours cost (decision 20): the same scene with the lecture's lights,
+/// with each light's specular intensity set apart (half its intensity: bound into the same
+/// products, nothing per point) and with an ambient part besides (a tenth of its intensity:
+/// one more term per light and point).
+fn colors_group(name: &str, w: &Workload, count: usize) {
+    let specular = |l: &Light<f32, 3>, _: Vec3<f32>| {
+        let i = l.intensity();
+        l.with_colors(Spectrum::ZERO, i, i * 0.5).unwrap()
+    };
+    let ambient = |l: &Light<f32, 3>, _: Vec3<f32>| {
+        let i = l.intensity();
+        l.with_colors(i * 0.1, i, i * 0.5).unwrap()
+    };
+    let variants: [Variant<'_>; 3] = [
+        ("lecture: ", &|l, _| *l),
+        ("specular apart: ", &specular),
+        ("ambient part: ", &ambient),
+    ];
+    variant_group(name, w, count, &variants);
+}
+
 /// What OpenGL's infinite viewer costs (decision 19): the same scene and material seen by the
 /// eye at `EYE` and by a viewer at infinity in the direction of `EYE` (from the box's centre,
 /// the origin), against the local viewer's passes in the same process.
@@ -450,6 +471,11 @@ fn main() {
     for (name, count) in [("viewer, box, 1 light", 1), ("viewer, box, 4 lights", 4)] {
         if wanted(name) {
             viewer_group(name, &boxed, count);
+        }
+    }
+    for (name, count) in [("colors, box, 1 light", 1), ("colors, box, 4 lights", 4)] {
+        if wanted(name) {
+            colors_group(name, &boxed, count);
         }
     }
 }

@@ -227,12 +227,15 @@
 //!     parts out as it leaves `I_a·R_a` out; [`AmbientOnly`], which has neither attenuation
 //!     nor cones, adds `a_cl·R_a` per light), and a binding whose lights have none (or whose
 //!     `R_a` is 0) computes nothing for it (one branch per call); with one, a light without
-//!     an ambient part costs one branch. Where GL has no such case: a light that has no
-//!     direction at the point (a positional light at `P`, or seen from a non-finite point)
-//!     and a point without a normal (decision 5) give no ambient part either, as no other
-//!     light term. The ambient part is added with the light's other terms, one addition per
-//!     light (`(a·R_a)·f + ((I·R_d)·(f·λ) + (s·R_w)·(f·S))`), so that a light's share is the
-//!     same alone and among others. The light sums take it into `A`
+//!     an ambient part costs one branch. It needs no normal: a point with a zero or
+//!     non-finite normal, which decision 5 gives no diffuse and no specular light, keeps the
+//!     lights' ambient parts (GL's zero normal keeps them too); a light that has no direction
+//!     at the point (a positional light at `P`, or seen from a non-finite point) gives none,
+//!     as it gives no other term. The ambient parts are added after every light's other
+//!     terms, `(a_l·R_a)·f_l` one light after another (one point and a batch alike, out of
+//!     line: one copy per scalar and normaliser, which is what fits the Cortex-M0's flash),
+//!     so a light's share alone and among others may differ in the last bits of the sum.
+//!     The light sums take it into `A`
 //!     ([`LightSums::ambient`] `= I_a + Σ f_l·a_cl`). [`Scene::new`] limits
 //!     `I_a + Σ max(f_l)·(max(d_cl, s_cl) + a_cl)` per band (decision 7's sum, which is
 //!     `Σ max(f_l)·I_l` for the lecture's lights). The fixed-point path binds `s_cl` into its

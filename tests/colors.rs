@@ -96,9 +96,10 @@ fn the_ambient_part_is_attenuated_and_spotted_and_needs_no_cosine() {
 }
 
 #[test]
-fn a_light_without_a_direction_or_a_normal_gives_no_ambient_part() {
-    // Decision 5: a light at the point, and a point without a normal, give no light term —
-    // the ambient part is one.
+fn the_ambient_part_needs_a_direction_but_no_normal() {
+    // A light at the point has no direction and gives nothing; a point without a normal
+    // (decision 5: no diffuse, no specular light) keeps the ambient part, as GL's zero
+    // normal does: base + (a·R_a)·f, after the light's other terms (here none).
     let lights = [lamp(Some(([0.5; 3], [1.0; 3], [1.0; 3])))];
     let scene = Scene::new(Rgb::splat(0.25), &lights).unwrap();
     let m = material();
@@ -108,8 +109,16 @@ fn a_light_without_a_direction_or_a_normal_gives_no_ambient_part() {
         <[f32; 3]>::from(scene.shade(&m, at_light, Vec3::Z, EYE)),
         base
     );
+    let f = lights[0].reach(Vec3::ZERO).unwrap().factor;
     for n in [Vec3::ZERO, Vec3::new(f32::NAN, 0.0, 1.0)] {
-        assert_eq!(<[f32; 3]>::from(scene.shade(&m, Vec3::ZERO, n, EYE)), base);
+        let got = scene.shade(&m, Vec3::ZERO, n, EYE);
+        for b in 0..3 {
+            assert_eq!(
+                got[b],
+                base[b] + (0.5 * m.ambient()[b]) * f,
+                "band {b}, n {n:?}"
+            );
+        }
     }
 }
 
@@ -294,6 +303,23 @@ proptest! {
         let mut sums = [LightSums::ZERO; 2];
         shader.light_sums_batch(&[p; 2], &[n; 2], eye, &mut sums).unwrap();
         prop_assert!(sums.iter().all(|s| *s == shader.light_sums(p, n, eye)));
+        // Lights add up: the scene's value is the constant part plus each light's value
+        // alone, up to the order of the sum — each light's lit part and its ambient part are
+        // the same computed numbers either way; the scene adds them in one order, the test in
+        // another, 2L additions of non-negative numbers each, so each is within γ_{2L} ≤
+        // 2L·ε/2 of their exact sum S ≤ the result (f64: L ≤ 64 keeps 2L·ε far below 1):
+        // the two within 2L·ε·S.
+        let m = case.material();
+        let dark = m.with_emission(Spectrum::ZERO).unwrap();
+        let mut sum = m.emission() + phong::ambient(case.ambient(), m.ambient());
+        for light in case.lights() {
+            let alone = Scene::new(Spectrum::ZERO, core::slice::from_ref(light)).unwrap();
+            sum += alone.shade(&dark, p, n, eye);
+        }
+        let order = 2.0 * case.lights().len() as f64 * f64::EPSILON;
+        for b in 0..3 {
+            prop_assert!((out[b] - sum[b]).abs() <= order * sum[b], "band {b}: {} vs {}", out[b], sum[b]);
+        }
     }
 }
 

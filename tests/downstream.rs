@@ -91,10 +91,8 @@ fn peer(case: &Case<f32, 3>, flaw: Flaw) -> Spectrum<f32, 3> {
             }
         });
         // OpenGL's light colours (the crate docs' decision 20): the light's ambient part
-        // `att·spot·a_cl·a_cm` needs no cosine, only a surface (a normal) to land on.
-        if n != G::ZERO {
-            out += f * gs(light.ambient_intensity()) * gs(m.ambient());
-        }
+        // `att·spot·a_cl·a_cm` needs no cosine and no normal.
+        out += f * gs(light.ambient_intensity()) * gs(m.ambient());
         let ndr = n.dot(r);
         if ndr <= 0.0 && flaw != Flaw::BackFaceSpecular {
             continue;

@@ -242,7 +242,11 @@ fn diffuse_ignores_eye<T: Real>(case: &Case, eye: [f64; 3]) -> Result<(), TestCa
     })
 }
 
+/// Lights add up bit for bit in light order and scale — for the lecture's lights; a light's
+/// ambient part (decision 20) is added after every light's other terms, which
+/// `tests/colors.rs` checks within the rounding of the sum.
 fn linearity<T: Real>(case: &Case, k: f64) -> Result<(), TestCaseError> {
+    let case = &lecture(case);
     let lights = case.lights::<T>();
     let m = case.material.build::<T>();
     let (p, n, e) = (v(case.point), v(case.normal), case.viewer::<T>());

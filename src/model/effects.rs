@@ -132,6 +132,12 @@ impl Effects {
 pub trait EffectSet {
     /// The terms.
     const EFFECTS: Effects;
+    /// Whether a kernel of this set adds the lights' ambient parts where its terms and the
+    /// binding call for them ([decision 20](crate#decisions-where-the-lecture-is-silent)):
+    /// every set but the run-time selection's kernel without a light term, which it never runs
+    /// for them (crate-internal).
+    #[doc(hidden)]
+    const LAMPS: bool = true;
 }
 
 /// The compile-time effect set with the given terms on: the lecture's four in its order,

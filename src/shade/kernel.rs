@@ -23,9 +23,11 @@ pub(super) trait Gather<T: Real, const N: usize>: Copy {
     const ZERO: Self;
     /// A point that no light reaches: its ambient part only (`ambient`, or 0 without the term).
     fn unlit(ambient: Spectrum<T, N>) -> Self;
-    /// A lit point from its accumulators (for a total, `diffuse` holds it, the lights'
-    /// ambient parts included; for the sums, `ambient` holds `I_a` plus those parts).
+    /// A lit point from its accumulators (for a total, `diffuse` holds it).
     fn lit(ambient: Spectrum<T, N>, diffuse: [T; N], specular: [T; N]) -> Self;
+    /// `self` with the lights' ambient parts added by `add` (decision 20): to the total, or
+    /// to the sums' `A` (from 0, then added to `I_a`).
+    fn with_lamps(self, add: impl FnOnce([T; N]) -> [T; N]) -> Self;
 }
 
 impl<T: Real, const N: usize> Gather<T, N> for Spectrum<T, N> {
@@ -40,6 +42,11 @@ impl<T: Real, const N: usize> Gather<T, N> for Spectrum<T, N> {
     #[inline(always)]
     fn lit(_: Spectrum<T, N>, total: [T; N], _: [T; N]) -> Self {
         Spectrum(total)
+    }
+
+    #[inline(always)]
+    fn with_lamps(self, add: impl FnOnce([T; N]) -> [T; N]) -> Self {
+        Spectrum(add(self.0))
     }
 }
 
@@ -61,6 +68,15 @@ impl<T: Real, const N: usize> Gather<T, N> for LightSums<T, N> {
             ambient,
             diffuse: Spectrum(diffuse),
             specular: Spectrum(specular),
+        }
+    }
+
+    #[inline(always)]
+    fn with_lamps(self, add: impl FnOnce([T; N]) -> [T; N]) -> Self {
+        let lamps = add([T::ZERO; N]);
+        Self {
+            ambient: Spectrum(core::array::from_fn(|b| self.ambient[b] + lamps[b])),
+            ..self
         }
     }
 }
@@ -166,8 +182,7 @@ impl<T: Real, const N: usize, P: Power<T>, R, E, Lb> Copy for Kernel<'_, '_, T, 
 /// The per-lane state of one evaluation: the point, the unit normal and, with a specular
 /// term, the unit vector towards the eye (three arrays each, contiguous per component: packed
 /// loads, no shuffles), and the running total per band (for the light sums, the diffuse sum
-/// in `total` and the specular sum in `spec`, and the lights' ambient parts in `amb`; a total
-/// takes those into `total`).
+/// in `total` and the specular sum in `spec`).
 ///
 /// For `L = 1` the eye's direction is found only when a light first reaches the point from in
 /// front (`v_done`): a point that no light faces never needs it. Its arithmetic is the same
@@ -183,7 +198,6 @@ struct State<T, const N: usize, const L: usize, V> {
     v_done: bool,
     total: [[T; L]; N],
     spec: [[T; L]; N],
-    amb: [[T; L]; N],
 }
 
 impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
@@ -193,8 +207,15 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// light certainly faces away from ([`unlit`](Self::unlit)) is its ambient part at once.
     #[inline(always)]
     fn one<O: Gather<T, N>, V: View<T>>(self, point: Vec3<T>, normal: Vec3<T>, eye: V) -> O {
+        let out = self.one_lit(point, normal, eye);
+        self.with_lamps(out, point)
+    }
+
+    /// [`one`](Self::one) without the lights' ambient parts.
+    #[inline(always)]
+    fn one_lit<O: Gather<T, N>, V: View<T>>(self, point: Vec3<T>, normal: Vec3<T>, eye: V) -> O {
         let fx = E::EFFECTS;
-        if (fx.diffuse || fx.specular) && !self.lamps() && self.unlit(point, normal) {
+        if (fx.diffuse || fx.specular) && self.unlit(point, normal) {
             return O::unlit(self.ambient());
         }
         let mut out = [O::ZERO; 1];
@@ -219,10 +240,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     }
 
     /// Whether the lights' ambient parts are added (decision 20): a run-time flag of the
-    /// binding, `false` at compile time where `E` has no ambient term.
+    /// binding, `false` at compile time where `E` has no ambient term (or is the run-time
+    /// selection's constant kernel, which is never planned for them).
     #[inline(always)]
     fn lamps(self) -> bool {
-        E::EFFECTS.ambient && self.b.lamps
+        E::EFFECTS.ambient && E::LAMPS && self.b.lamps
     }
 
     /// Whether every light is behind the surface at `point` by a margin that no rounding of
@@ -303,11 +325,12 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             // The block's real lanes; those that need it are redone by the robust form.
             let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
             for (((o, r), slow), (&p, &n)) in lanes {
-                *o = if slow {
+                let r = if slow {
                     self.robust::<O, V>(&Inputs::new(p, n, eye))
                 } else {
                     r
                 };
+                *o = self.with_lamps(r, p);
             }
             start += count;
         }
@@ -339,7 +362,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         let (b, fx) = (self.b, E::EFFECTS);
         let ambient = self.ambient();
         let mut slow = [false; L];
-        if !(fx.diffuse || fx.specular || self.lamps()) {
+        if !(fx.diffuse || fx.specular) {
             *out = [O::unlit(ambient); L];
             return slow;
         }
@@ -354,7 +377,6 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             v_done: !fx.specular,
             total: [[T::ZERO; L]; N],
             spec: [[T::ZERO; L]; N],
-            amb: [[T::ZERO; L]; N],
         };
         let mut n_ok = [false; L];
         let mut n_slow = [false; L];
@@ -379,13 +401,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
             // an intermediate into the subnormal range, where it has lost relative accuracy,
             // and a large R would then carry that loss into a normal result (a fuzzer finding).
             let id: [T; N] = core::array::from_fn(|band| intensity[band] * b.diffuse[band]);
+            // OpenGL's specular intensity (decision 20): `I_l` for the lecture's light.
             let specular = light.specular_intensity();
             let is: [T; N] = core::array::from_fn(|band| specular[band] * b.specular[band]);
-            // The light's ambient part `a·R_a` (decision 20), where the binding adds them and
-            // this light has one: a light without one computes nothing for it.
-            let lamp = light.ambient_intensity();
-            let ia: Option<[T; N]> = (self.lamps() && !lamp.is_zero())
-                .then(|| core::array::from_fn(|band| lamp[band] * b.ambient_coefficient[band]));
             // The light kind is settled outside the lane loop, so that each loop is straight
             // line; the loop itself is written once.
             match *light.source() {
@@ -406,8 +424,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                         T::ONE
                     };
                     let once = move |_: usize, _: &lane::Found<T>| (spot, false);
-                    let terms = (&id, &is, ia.as_ref());
-                    self.light::<L, ROBUST, O>(&mut st, &mut slow, terms, |_| to, once);
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, |_| to, once);
                 }
                 Source::Point {
                     position,
@@ -462,22 +479,16 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                         };
                         (if E::EFFECTS.spot { f * spots[i] } else { f }, slow)
                     };
-                    let terms = (&id, &is, ia.as_ref());
-                    self.light::<L, ROBUST, O>(&mut st, &mut slow, terms, toward, factor);
+                    self.light::<L, ROBUST, O>(&mut st, &mut slow, &id, &is, toward, factor);
                 }
             }
         }
         for i in 0..L {
-            // decision 5: no normal, no diffuse, no specular (and no light's ambient part).
+            // decision 5: no normal, no diffuse, no specular.
             let diffuse = core::array::from_fn(|band| st.total[band][i]);
             let specular = core::array::from_fn(|band| st.spec[band][i]);
-            let sums_ambient = if O::SUMS && self.lamps() {
-                Spectrum(core::array::from_fn(|band| ambient[band] + st.amb[band][i]))
-            } else {
-                ambient
-            };
             out[i] = if n_ok[i] {
-                O::lit(sums_ambient, diffuse, specular)
+                O::lit(ambient, diffuse, specular)
             } else {
                 O::unlit(ambient)
             };
@@ -488,22 +499,35 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         slow
     }
 
+    /// `out` with the lights' ambient parts at `point` added (decision 20), where the binding
+    /// has them: after every light's other terms, for one point and for each lane of a batch
+    /// alike.
+    #[inline(always)]
+    fn with_lamps<O: Gather<T, N>>(self, out: O, point: Vec3<T>) -> O {
+        if self.lamps() {
+            let (b, fx) = (self.b, E::EFFECTS);
+            out.with_lamps(|sum| lamps::<T, N, R>(b.lights, &b.ambient_coefficient, point, fx, sum))
+        } else {
+            out
+        }
+    }
+
     /// Adds one light to every lane: `toward` finds the direction and distance from a lane's
     /// point, `factor` the attenuation for that distance times lane `i`'s spot factor (and
-    /// whether it needs the robust form); `terms` are the light's `I·R_d`, `I·R_w` and, if it
-    /// has one, its ambient part `a·R_a`.
+    /// whether it needs the robust form).
     #[inline(always)]
     fn light<const L: usize, const ROBUST: bool, O: Gather<T, N>>(
         self,
         st: &mut State<T, N, L, impl View<T>>,
         slow: &mut [bool; L],
-        terms: Terms<'_, T, N>,
+        id: &[T; N],
+        is: &[T; N],
         toward: impl Fn(Vec3<T>) -> lane::Found<T>,
         factor: impl Fn(usize, &lane::Found<T>) -> (T, bool),
     ) {
         for (i, slow) in slow.iter_mut().enumerate() {
             let to = toward(st.p.get(i));
-            *slow |= to.slow | self.add::<L, ROBUST, O>(st, i, to, &factor, terms);
+            *slow |= to.slow | self.add::<L, ROBUST, O>(st, i, to, &factor, id, is);
         }
     }
 
@@ -516,7 +540,8 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         i: usize,
         to: lane::Found<T>,
         factor: &impl Fn(usize, &lane::Found<T>) -> (T, bool),
-        (id, is, ia): Terms<'_, T, N>,
+        id: &[T; N],
+        is: &[T; N],
     ) -> bool {
         let fx = E::EFFECTS;
         let n = st.n.get(i);
@@ -526,18 +551,9 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         // One point at a time, a light that gives nothing is skipped (it would add +0) before
         // its attenuation factor and, for the first light, before the eye's direction; in a
         // batch the lanes run in step and select instead. Diffuse alone is not worth a branch
-        // (about half the lights of a curved surface are behind it, at random). A light with
-        // an ambient part gives it wherever it reaches the point (decision 20): that alone,
-        // which is what the full path adds there (then `+0`), the same bits.
+        // (about half the lights of a curved surface are behind it, at random).
         if L == 1 && !(if fx.specular { front } else { to.found }) {
-            return match ia {
-                Some(ia) if to.found => {
-                    let (f, f_slow) = factor(i, &to);
-                    st.add_ambient::<O>(i, ia, f);
-                    f_slow
-                }
-                _ => false,
-            };
+            return false;
         }
         let mut slow = false;
         if L == 1 && !st.v_done {
@@ -569,8 +585,6 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         } else {
             (T::ZERO, T::ZERO)
         };
-        // GL's `att·spot·a_cl·a_cm` (decision 20): the factor alone, no cosine.
-        let w_ambient = if to.found { f } else { T::ZERO };
         for band in 0..N {
             if O::SUMS {
                 // The binding's coefficients are 1: `id` and `is` are each light's `I`.
@@ -580,21 +594,11 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
                 if fx.specular {
                     st.spec[band][i] += is[band] * w_specular;
                 }
-                if let Some(ia) = ia {
-                    st.amb[band][i] += ia[band] * w_ambient;
-                }
             } else {
-                let lit = match (fx.diffuse, fx.specular) {
+                st.total[band][i] += match (fx.diffuse, fx.specular) {
                     (true, true) => id[band] * w_diffuse + is[band] * w_specular,
                     (true, false) => id[band] * w_diffuse,
                     (false, _) => is[band] * w_specular,
-                };
-                // The light's whole contribution first, then one addition to the total (a
-                // light's share is the same alone and among others); where the shortcut above
-                // adds the ambient part alone, `lit` is `+0`: the same bits.
-                st.total[band][i] += match ia {
-                    Some(ia) => ia[band] * w_ambient + lit,
-                    None => lit,
                 };
             }
         }
@@ -602,24 +606,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     }
 }
 
-/// A light's `I·R_d`, `I·R_w` and, if the binding adds it, its ambient part `a·R_a`.
-type Terms<'t, T, const N: usize> = (&'t [T; N], &'t [T; N], Option<&'t [T; N]>);
-
 impl<T: Real, const N: usize, const L: usize, V: View<T>> State<T, N, L, V> {
-    /// Adds a light's ambient part `a·R_a·f` alone to lane `i` (a light that gives it nothing
-    /// else): into the total, or for the light sums (where `R_a = 1`) into their ambient sum.
-    #[inline(always)]
-    fn add_ambient<O: Gather<T, N>>(&mut self, i: usize, ia: &[T; N], f: T) {
-        let sums = if O::SUMS {
-            &mut self.amb
-        } else {
-            &mut self.total
-        };
-        for (sum, &a) in sums.iter_mut().zip(ia) {
-            sum[i] += a * f;
-        }
-    }
-
     /// Finds lane `i`'s unit vector towards the viewer (decision 19: from the point to the
     /// eye, or the direction of a viewer at infinity); returns whether it needs the robust
     /// form.
@@ -633,6 +620,45 @@ impl<T: Real, const N: usize, const L: usize, V: View<T>> State<T, N, L, V> {
         self.v_ok[i] = e.found;
         e.slow
     }
+}
+
+/// The lights' ambient parts (decision 20) added to `sum` in light order: each light's
+/// `(a·R_a)·f` with its factor `f` (the normaliser `R`'s direction and distance, then the
+/// attenuation and the cone where `fx` has them: the lit kernel's factor), nothing where the
+/// light has no direction at `point` (it needs no normal). Out of line, one copy per scalar,
+/// band count and normaliser, called once per point after the kernel: the kernels are many,
+/// and the Cortex-M0's flash holds them only without a copy each (measured); one point and
+/// a batch add the same numbers in the same order.
+#[inline(never)]
+fn lamps<T: Real, const N: usize, R: Normalizer<T>>(
+    lights: &[crate::Light<T, N>],
+    ra: &Spectrum<T, N>,
+    point: Vec3<T>,
+    fx: crate::Effects,
+    mut sum: [T; N],
+) -> [T; N] {
+    for light in lights {
+        let a = light.ambient_intensity();
+        if a.is_zero() {
+            continue;
+        }
+        let (dir, f) = match *light.source() {
+            Source::Directional { towards_light } => (towards_light, T::ONE),
+            Source::Point {
+                position,
+                attenuation,
+            } => match point.direction_to_with::<R>(position) {
+                Some((dir, d)) if fx.attenuation => (dir, attenuation.factor(d)),
+                Some((dir, _)) => (dir, T::ONE),
+                None => continue,
+            },
+        };
+        let f = if fx.spot { f * light.spot(dir) } else { f };
+        for band in 0..N {
+            sum[band] += (a[band] * ra[band]) * f;
+        }
+    }
+    sum
 }
 
 /// `L` vectors as three arrays, one per component.

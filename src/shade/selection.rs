@@ -64,6 +64,16 @@ pub trait Call {
     fn call<E: EffectSet, L: Lobe>(self) -> Self::Output;
 }
 
+/// The run-time selection's kernel without a light term: the constant part. It is planned only
+/// where the lights' ambient parts cannot reach the material (decision 20), so it carries no
+/// code for them (the Cortex-M0's flash has no room for a copy in every binding).
+struct Constant;
+
+impl EffectSet for Constant {
+    const EFFECTS: Effects = Terms::<true, false, false, false, true>::EFFECTS;
+    const LAMPS: bool = false;
+}
+
 impl Selection for FromData {
     #[inline]
     fn terms(data: Effects) -> Effects {
@@ -96,7 +106,7 @@ impl Selection for FromData {
             }
         }
         match plan {
-            Plan::Unlit => call.call::<Terms<true, false, false, false, true>, PhongLobe>(),
+            Plan::Unlit => call.call::<Constant, PhongLobe>(),
             Plan::Lit {
                 specular,
                 attenuation,

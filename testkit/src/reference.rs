@@ -176,8 +176,8 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
             _ => None,
         };
         // GL 2.1 §2.14.1: the light's ambient part `att·spot·a_cl·a_cm` wherever it has a
-        // direction; decision 5 takes it away with the normal, as every light term.
-        let reaches = normal.is_some() && r.is_some();
+        // direction, with or without a normal (decision 20).
+        let reaches = r.is_some();
         out.push(Seen {
             il,
             is,
