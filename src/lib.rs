@@ -222,12 +222,13 @@
 //!     adds an ambient part `f_l(P)·a_cl·R_a` ([`Light::ambient_intensity`]) — attenuated and
 //!     spotted as GL says, with no cosine: a light behind the surface, or grazing it, still
 //!     gives it. The lecture's constructors make `a_cl = 0` and `d_cl = s_cl = I_l`, and such a
-//!     light's result is the same bits as before colours existed. The ambient part belongs to
-//!     the ambient term ([`Effects::ambient`]: a set without it leaves the lights' ambient
-//!     parts out as it leaves `I_a·R_a` out; [`AmbientOnly`], which has neither attenuation
-//!     nor cones, adds `a_cl·R_a` per light), and a binding whose lights have none (or whose
-//!     `R_a` is 0) computes nothing for it (one branch per call); with one, a light without
-//!     an ambient part costs one branch. It needs no normal: a point with a zero or
+//!     light's result is the same bits as before colours existed. The lights' ambient parts
+//!     are a term of their own ([`Effects::light_ambient`]): a binding whose lights have none
+//!     (or whose `R_a` is 0) computes nothing for them (one branch per call), and with them a
+//!     light without one costs one branch; a compile-time [`Terms`] set leaves them out unless
+//!     its seventh flag is on ([`Full`] has it), so that a set written before them keeps its
+//!     meaning and its code (a set with them and without attenuation or cones takes
+//!     `f_l = 1` or `spot` for them, as for the other terms). They need no normal: a point with a zero or
 //!     non-finite normal, which decision 5 gives no diffuse and no specular light, keeps the
 //!     lights' ambient parts (GL's zero normal keeps them too); a light that has no direction
 //!     at the point (a positional light at `P`, or seen from a non-finite point) gives none,

@@ -167,7 +167,10 @@ fn terms_report_the_selection() {
     // Every term but the emission, which the material has not.
     assert_eq!(
         s.terms(),
-        Effects::ALL.with_emission(false).with_spot(false)
+        Effects::ALL
+            .with_emission(false)
+            .with_spot(false)
+            .with_light_ambient(false)
     );
     assert_eq!(
         s.effects::<DiffuseOnly>().terms(),

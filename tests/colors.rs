@@ -67,7 +67,7 @@ fn the_ambient_part_is_attenuated_and_spotted_and_needs_no_cosine() {
     let m = material();
     let e = scene.effects(&m);
     assert!(
-        e.ambient && !e.diffuse && !e.specular && e.attenuation && e.spot,
+        e.light_ambient && !e.ambient && !e.diffuse && !e.specular && e.attenuation && e.spot,
         "{e:?}"
     );
     for (p, n) in [
@@ -155,43 +155,93 @@ fn the_specular_intensity_scales_the_specular_term_alone() {
 }
 
 #[test]
-fn the_ambient_part_belongs_to_the_ambient_term() {
+fn the_lights_ambient_parts_are_a_term_of_their_own() {
     let lights = [lamp(Some(([0.5; 3], [1.0; 3], [0.5; 3])))];
     let scene = Scene::new(Spectrum::ZERO, &lights).unwrap();
     let m = material();
     let (p, n) = (Vec3::ZERO, Vec3::Z);
+    let e = scene.effects(&m);
+    assert!(e.light_ambient && !e.ambient, "{e:?}");
     let full = scene.shader(&m).effects::<Full>().shade(p, n, EYE);
     assert_eq!(scene.shade(&m, p, n, EYE), full);
-    // Without the ambient term, the light's ambient part is gone; with the ambient term alone
-    // (and its attenuation and cone), it is all there is.
+    const { assert!(Full::EFFECTS.light_ambient) };
+    // A set written before the colours (six flags) leaves the lights' ambient parts out: the
+    // same as the scene with lights without them.
     let without = scene
         .shader(&m)
-        .effects::<Terms<false, true, true, true, true, true>>();
+        .effects::<Terms<true, true, true, true, true, true>>();
     let lights_without_ambient = [lamp(Some(([0.0; 3], [1.0; 3], [0.5; 3])))];
     let plain = Scene::new(Spectrum::ZERO, &lights_without_ambient).unwrap();
     assert_eq!(without.shade(p, n, EYE), plain.shade(&m, p, n, EYE));
-    let ambient = scene
+    for set in [
+        AmbientOnly::EFFECTS,
+        DiffuseOnly::EFFECTS,
+        DiffuseSpecular::EFFECTS,
+    ] {
+        assert!(!set.light_ambient);
+    }
+    // With them alone (and the attenuation and cone), they are all there is.
+    let alone = scene
         .shader(&m)
-        .effects::<Terms<true, false, false, true, false, true>>();
+        .effects::<Terms<false, false, false, true, false, true, true>>();
     let f = lights[0].reach(p).unwrap().factor;
     for b in 0..3 {
-        assert_eq!(ambient.shade(p, n, EYE)[b], (0.5 * m.ambient()[b]) * f);
+        assert_eq!(alone.shade(p, n, EYE)[b], (0.5 * m.ambient()[b]) * f);
     }
-    // AmbientOnly has neither attenuation nor a cone: f = 1 there.
-    let flat = scene.shader(&m).effects::<AmbientOnly>().shade(p, n, EYE);
+    // Without attenuation and cones, f = 1 for a light that has a direction.
+    let flat = scene
+        .shader(&m)
+        .effects::<Terms<false, false, false, false, false, false, true>>()
+        .shade(p, n, EYE);
     assert_eq!(<[f32; 3]>::from(flat), m.ambient().0.map(|r| 0.5 * r));
-    const { assert!(!DiffuseOnly::EFFECTS.ambient && !DiffuseSpecular::EFFECTS.ambient) };
-    assert_eq!(
-        scene.shader(&m).effects::<DiffuseSpecular>().terms(),
-        DiffuseSpecular::EFFECTS
-    );
     // A material without R_a takes no ambient part: the terms the data selects say so.
     let no_ra = Material::new(Spectrum::ZERO, m.diffuse(), m.specular(), 12.0).unwrap();
-    assert!(!scene.effects(&no_ra).ambient);
+    assert!(!scene.effects(&no_ra).light_ambient);
     let only_ambient = [lamp(Some(([0.5; 3], [0.0; 3], [0.0; 3])))];
     let dark = Scene::new(Spectrum::ZERO, &only_ambient).unwrap();
     assert_eq!(dark.effects(&no_ra), Effects::NONE);
     assert_eq!(dark.shade(&no_ra, p, n, EYE), Spectrum::ZERO);
+    // The light sums take them into A whatever the material (their R_a = 1).
+    let sums = dark.shader(&no_ra).light_sums(p, n, EYE);
+    for b in 0..3 {
+        assert_eq!(sums.ambient[b], 0.5 * f);
+    }
+}
+
+#[test]
+fn a_dark_light_calls_for_nothing() {
+    // Only lights that give something call for attenuation and cones (`Scene::effects`'
+    // docs): a dark attenuated spot light beside a lit sun leaves both out; the same light
+    // with a specular intensity alone, or an ambient part alone, emits.
+    let m = material();
+    let sun = Light::directional(Vec3::Z, Rgb::splat(1.0_f32)).unwrap();
+    let dark = lamp(Some(([0.0; 3], [0.0; 3], [0.0; 3])));
+    let e = Scene::new(Spectrum::ZERO, &[dark, sun])
+        .unwrap()
+        .effects(&m);
+    assert!(
+        e.diffuse && e.specular && !e.attenuation && !e.spot && !e.light_ambient,
+        "{e:?}"
+    );
+    for (colors, specular, light_ambient) in [
+        (([0.0; 3], [0.0; 3], [0.5; 3]), true, false),
+        (([0.5; 3], [0.0; 3], [0.0; 3]), false, true),
+    ] {
+        let lit = lamp(Some(colors));
+        let e = Scene::new(Spectrum::ZERO, &[lit, sun]).unwrap().effects(&m);
+        assert!(e.attenuation && e.spot, "{colors:?}: {e:?}");
+        assert_eq!(
+            (e.specular, e.light_ambient),
+            (true, light_ambient),
+            "{colors:?}"
+        );
+        let alone = Scene::new(Spectrum::ZERO, &[lit]).unwrap().effects(&m);
+        assert_eq!(
+            (alone.specular, alone.diffuse),
+            (specular, false),
+            "{colors:?}"
+        );
+    }
 }
 
 #[test]

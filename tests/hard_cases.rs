@@ -1073,7 +1073,7 @@ fn messages_switch_to_exponent_form_below_one_ten_thousandth() {
 #[test]
 fn effects_containment_and_compile_time_terms() {
     use phong::{AmbientOnly, DiffuseOnly, DiffuseSpecular, EffectSet, Effects, Full};
-    let all: Vec<Effects> = (0..64u8)
+    let all: Vec<Effects> = (0..128u8)
         .map(|b| {
             Effects::NONE
                 .with_ambient(b & 1 != 0)
@@ -1082,9 +1082,10 @@ fn effects_containment_and_compile_time_terms() {
                 .with_attenuation(b & 8 != 0)
                 .with_emission(b & 16 != 0)
                 .with_spot(b & 32 != 0)
+                .with_light_ambient(b & 64 != 0)
         })
         .collect();
-    assert_eq!(all[63], Effects::ALL);
+    assert_eq!(all[127], Effects::ALL);
     for a in &all {
         for b in &all {
             let implied = (!b.ambient || a.ambient)
@@ -1092,7 +1093,8 @@ fn effects_containment_and_compile_time_terms() {
                 && (!b.specular || a.specular)
                 && (!b.attenuation || a.attenuation)
                 && (!b.emission || a.emission)
-                && (!b.spot || a.spot);
+                && (!b.spot || a.spot)
+                && (!b.light_ambient || a.light_ambient);
             assert_eq!(a.contains(*b), implied, "{a:?} ⊇ {b:?}");
         }
     }

@@ -491,11 +491,11 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }
             #[allow(clippy::needless_range_loop, reason = "four arrays, one band index")]
             for b in 0..N {
-                // OpenGL's d_cl and s_cl (decision 20): the same for the lecture's light.
-                let (id, is) = (
-                    m * light.intensity()[b].to_f64(),
-                    m * light.specular_intensity()[b].to_f64(),
-                );
+                // OpenGL's d_cl and s_cl (decision 20): the same for the lecture's light, whose
+                // product is not formed twice (a soft-float multiplication on the Cortex-M0).
+                let (d, s) = (light.intensity()[b], light.specular_intensity()[b]);
+                let id = m * d.to_f64();
+                let is = if s == d { id } else { m * s.to_f64() };
                 let (kd, kw) = (
                     id * material.diffuse()[b].to_f64(),
                     is * material.specular()[b].to_f64(),

@@ -14,8 +14,7 @@
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub struct Effects {
-    /// 7.2.1: `I_a·R_a`, and the lights' ambient parts `Σ f_l·a_l·R_a` where lights have
-    /// OpenGL's colours apart ([decision 20](crate#decisions-where-the-lecture-is-silent)).
+    /// 7.2.1: `I_a·R_a`.
     pub ambient: bool,
     /// 7.2.2: `max(0, n·r_l)·I_l·R_d`.
     pub diffuse: bool,
@@ -34,6 +33,12 @@ pub struct Effects {
     /// (`spot = 1`); with it and without [`attenuation`](Self::attenuation), `f_l = spot(c)`.
     #[cfg_attr(feature = "serde", serde(default))]
     pub spot: bool,
+    /// The lights' ambient parts `Σ f_l·a_l·R_a` (OpenGL's `a_cl` of a light with its colours
+    /// apart, [decision 20](crate#decisions-where-the-lecture-is-silent)): attenuated and
+    /// spotted like the light's other terms, with no cosine. A binding whose lights have none
+    /// computes nothing for them.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub light_ambient: bool,
 }
 
 impl Effects {
@@ -45,6 +50,7 @@ impl Effects {
         attenuation: true,
         emission: true,
         spot: true,
+        light_ambient: true,
     };
     /// No term: the result is 0.
     pub const NONE: Self = Self {
@@ -54,6 +60,7 @@ impl Effects {
         attenuation: false,
         emission: false,
         spot: false,
+        light_ambient: false,
     };
 
     /// `self` with the ambient term on or off (the struct is `#[non_exhaustive]`, so that a new
@@ -115,6 +122,15 @@ impl Effects {
         Self { spot: on, ..self }
     }
 
+    /// `self` with the lights' ambient parts on or off.
+    #[must_use]
+    pub const fn with_light_ambient(self, on: bool) -> Self {
+        Self {
+            light_ambient: on,
+            ..self
+        }
+    }
+
     /// `true` when every term of `other` is also in `self`.
     #[must_use]
     pub const fn contains(self, other: Self) -> bool {
@@ -124,6 +140,7 @@ impl Effects {
             && (self.attenuation || !other.attenuation)
             && (self.emission || !other.emission)
             && (self.spot || !other.spot)
+            && (self.light_ambient || !other.light_ambient)
     }
 }
 
@@ -132,17 +149,11 @@ impl Effects {
 pub trait EffectSet {
     /// The terms.
     const EFFECTS: Effects;
-    /// Whether a kernel of this set adds the lights' ambient parts where its terms and the
-    /// binding call for them ([decision 20](crate#decisions-where-the-lecture-is-silent)):
-    /// every set but the run-time selection's kernel without a light term, which it never runs
-    /// for them (crate-internal).
-    #[doc(hidden)]
-    const LAMPS: bool = true;
 }
 
 /// The compile-time effect set with the given terms on: the lecture's four in its order,
-/// then the material's emission and spot lights' cones (each off unless named, so that a set
-/// written before it existed keeps its meaning).
+/// then the material's emission, spot lights' cones and the lights' ambient parts (each off
+/// unless named, so that a set written before it existed keeps its meaning).
 ///
 /// ```
 /// use phong::{EffectSet, Light, Material, Rgb, Scene, Spectrum, Terms, Vec3};
@@ -163,10 +174,18 @@ pub struct Terms<
     const ATTENUATION: bool,
     const EMISSION: bool = false,
     const SPOT: bool = false,
+    const LIGHT_AMBIENT: bool = false,
 >;
 
-impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool, const C: bool>
-    EffectSet for Terms<A, D, S, F, M, C>
+impl<
+    const A: bool,
+    const D: bool,
+    const S: bool,
+    const F: bool,
+    const M: bool,
+    const C: bool,
+    const LA: bool,
+> EffectSet for Terms<A, D, S, F, M, C, LA>
 {
     const EFFECTS: Effects = Effects {
         ambient: A,
@@ -175,6 +194,7 @@ impl<const A: bool, const D: bool, const S: bool, const F: bool, const M: bool, 
         attenuation: F,
         emission: M,
         spot: C,
+        light_ambient: LA,
     };
 }
 
@@ -184,5 +204,6 @@ pub type AmbientOnly = Terms<true, false, false, false>;
 pub type DiffuseOnly = Terms<false, true, false, false>;
 /// Diffuse and specular reflection (7.2.2, 7.2.3), unattenuated.
 pub type DiffuseSpecular = Terms<false, true, true, false>;
-/// Every term (7.2.1–7.2.4, the material's emission and spot lights' cones).
-pub type Full = Terms<true, true, true, true, true, true>;
+/// Every term (7.2.1–7.2.4, the material's emission, spot lights' cones and the lights'
+/// ambient parts).
+pub type Full = Terms<true, true, true, true, true, true, true>;

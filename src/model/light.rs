@@ -276,8 +276,8 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// `f_l(P)·(a_cl·R_a + d_cl·R_d·max(0, n̂·r̂_l) + s_cl·R_w·S_l)`
     ///
     /// (GL 2.1 §2.14.1): the ambient part is attenuated and spotted like the rest but needs
-    /// no cosine — a light behind the surface still gives it — and belongs to the ambient term
-    /// ([`Effects::ambient`](crate::Effects::ambient)). The lecture's light is
+    /// no cosine — a light behind the surface still gives it — and no normal; it is a term of
+    /// its own ([`Effects::light_ambient`](crate::Effects::light_ambient)). The lecture's light is
     /// `with_colors(0, I_l, I_l)`: the constructors' `intensity` is both `d_cl` and `s_cl`,
     /// and its result is the same bits as before the colours existed.
     ///

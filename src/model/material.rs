@@ -88,6 +88,7 @@ impl<T: Real, const N: usize> Material<T, N> {
             attenuation: false,
             emission: false,
             spot: false,
+            light_ambient: false,
         };
         Ok(Self {
             ambient,

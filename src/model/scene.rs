@@ -28,15 +28,13 @@ use crate::{Effects, Light, Material, Real, Spectrum};
 pub struct Scene<'a, T, const N: usize> {
     ambient: Spectrum<T, N>,
     lights: &'a [Light<T, N>],
-    /// The terms the scene's light can make non-zero: `ambient` where some ambient band or
-    /// some light's ambient part is non-zero, `diffuse` where some light's intensity has a
-    /// non-zero band, `specular` where some light's specular intensity does, `attenuation`
+    /// The terms the scene's light can make non-zero: `ambient` where some ambient band is
+    /// non-zero, `diffuse` where some light's intensity has a non-zero band, `specular` where
+    /// some light's specular intensity does, `light_ambient` where some light's ambient part
+    /// does, `attenuation`
     /// where some emitting point light has an attenuation that is not identically 1, `spot`
     /// where some emitting light has a cone.
     terms: Effects,
-    /// Whether some light has an ambient part (decision 20): the ambient term then varies
-    /// per point.
-    lamps: bool,
 }
 
 impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
@@ -90,14 +88,14 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
             ambient,
             lights,
             terms: Effects {
-                ambient: !ambient.is_zero() || lamps,
+                ambient: !ambient.is_zero(),
                 diffuse,
                 specular,
                 attenuation,
                 emission: false,
                 spot,
+                light_ambient: lamps,
             },
-            lamps,
         })
     }
 
@@ -117,38 +115,33 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
     /// not per point).
     #[must_use]
     pub fn effects(&self, material: &Material<T, N>) -> Effects {
-        reachable(self.terms, material.terms(), self.lamps).0
+        reachable(self.terms, material.terms())
     }
 
     /// The terms the scene's light can make non-zero (before any material).
     pub(crate) const fn light_terms(&self) -> Effects {
         self.terms
     }
-
-    /// Whether some light has an ambient part (decision 20).
-    pub(crate) const fn lamps(&self) -> bool {
-        self.lamps
-    }
 }
 
 /// The terms that can be non-zero where the scene's light makes the terms `s` non-zero and a
-/// material's coefficients the terms `m`, and whether the lights' ambient parts reach the
-/// material (`lamps`: some light has one, decision 20): a term needs both, attenuation and
-/// cones need a lit term or a light's ambient part, emission only the material.
+/// material's coefficients the terms `m`: a term needs both (the lights' ambient parts the
+/// material's `R_a`, decision 20), attenuation and cones need a lit term or a light's ambient
+/// part, emission only the material.
 #[inline(always)]
-pub(crate) fn reachable(s: Effects, m: Effects, lamps: bool) -> (Effects, bool) {
+pub(crate) fn reachable(s: Effects, m: Effects) -> Effects {
     // `&` and `|`, not `&&` and `||`: straight-line code (the firmware's `scene.shade` binds
     // per LED).
     let (diffuse, specular) = (s.diffuse & m.diffuse, s.specular & m.specular);
-    let lamps = lamps & m.ambient;
-    let lit = diffuse | specular | lamps;
-    let terms = Effects {
+    let light_ambient = s.light_ambient & m.ambient;
+    let lit = diffuse | specular | light_ambient;
+    Effects {
         ambient: s.ambient & m.ambient,
         diffuse,
         specular,
         attenuation: s.attenuation & lit,
         emission: m.emission,
         spot: s.spot & lit,
-    };
-    (terms, lamps)
+        light_ambient,
+    }
 }

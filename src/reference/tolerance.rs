@@ -591,7 +591,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         let band = |s: Spectrum<T, N>, used: bool| s.0.map(|x| if used { x.to_f64() } else { 0.0 });
         let (rd, rw) = (band(b.diffuse, on.diffuse), band(b.specular, on.specular));
         // The lights' ambient parts (decision 20), where the binding adds them.
-        let ra = band(b.ambient_coefficient, b.lamps);
+        let ra = b.lamps.map_or([0.0; N], |ra| band(ra, true));
         let mut budget = Budget {
             bound: band(b.ambient, on.ambient || on.emission),
             specular: [0.0; N],

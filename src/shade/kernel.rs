@@ -200,8 +200,8 @@ struct State<T, const N: usize, const L: usize, V> {
     spec: [[T; L]; N],
 }
 
-impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
-    Kernel<'_, '_, T, N, P, R, E, Lb>
+impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: Lobe>
+    Kernel<'s, '_, T, N, P, R, E, Lb>
 {
     /// One point: the direct form, redone by the robust form where needed; a point that every
     /// light certainly faces away from ([`unlit`](Self::unlit)) is its ambient part at once.
@@ -239,12 +239,15 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
         }
     }
 
-    /// Whether the lights' ambient parts are added (decision 20): a run-time flag of the
-    /// binding, `false` at compile time where `E` has no ambient term (or is the run-time
-    /// selection's constant kernel, which is never planned for them).
+    /// `R_a` where the lights' ambient parts are added (decision 20): set per binding, `None`
+    /// at compile time where `E` leaves them out.
     #[inline(always)]
-    fn lamps(self) -> bool {
-        E::EFFECTS.ambient && E::LAMPS && self.b.lamps
+    fn lamps(self) -> Option<&'s Spectrum<T, N>> {
+        if E::EFFECTS.light_ambient {
+            self.b.lamps.as_ref()
+        } else {
+            None
+        }
     }
 
     /// Whether every light is behind the surface at `point` by a margin that no rounding of
@@ -504,11 +507,19 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, Lb: L
     /// alike.
     #[inline(always)]
     fn with_lamps<O: Gather<T, N>>(self, out: O, point: Vec3<T>) -> O {
-        if self.lamps() {
-            let (b, fx) = (self.b, E::EFFECTS);
-            out.with_lamps(|sum| lamps::<T, N, R>(b.lights, &b.ambient_coefficient, point, fx, sum))
-        } else {
-            out
+        match self.lamps() {
+            Some(ra) => {
+                let lights = self.b.lights;
+                // One copy per pair of flags, so that a set without attenuation or cones
+                // carries no code for them.
+                out.with_lamps(|sum| match (E::EFFECTS.attenuation, E::EFFECTS.spot) {
+                    (true, true) => lamps::<T, N, R, true, true>(lights, ra, point, sum),
+                    (true, false) => lamps::<T, N, R, true, false>(lights, ra, point, sum),
+                    (false, true) => lamps::<T, N, R, false, true>(lights, ra, point, sum),
+                    (false, false) => lamps::<T, N, R, false, false>(lights, ra, point, sum),
+                })
+            }
+            None => out,
         }
     }
 
@@ -624,17 +635,16 @@ impl<T: Real, const N: usize, const L: usize, V: View<T>> State<T, N, L, V> {
 
 /// The lights' ambient parts (decision 20) added to `sum` in light order: each light's
 /// `(a·R_a)·f` with its factor `f` (the normaliser `R`'s direction and distance, then the
-/// attenuation and the cone where `fx` has them: the lit kernel's factor), nothing where the
+/// attenuation and the cone where `ATT` and `SPOT` say: the lit kernel's factor), nothing where the
 /// light has no direction at `point` (it needs no normal). Out of line, one copy per scalar,
 /// band count and normaliser, called once per point after the kernel: the kernels are many,
 /// and the Cortex-M0's flash holds them only without a copy each (measured); one point and
 /// a batch add the same numbers in the same order.
 #[inline(never)]
-fn lamps<T: Real, const N: usize, R: Normalizer<T>>(
+fn lamps<T: Real, const N: usize, R: Normalizer<T>, const ATT: bool, const SPOT: bool>(
     lights: &[crate::Light<T, N>],
     ra: &Spectrum<T, N>,
     point: Vec3<T>,
-    fx: crate::Effects,
     mut sum: [T; N],
 ) -> [T; N] {
     for light in lights {
@@ -642,18 +652,29 @@ fn lamps<T: Real, const N: usize, R: Normalizer<T>>(
         if a.is_zero() {
             continue;
         }
-        let (dir, f) = match *light.source() {
-            Source::Directional { towards_light } => (towards_light, T::ONE),
+        let f = match *light.source() {
+            // Neither attenuation nor a cone: f = 1 wherever the light has a direction, which
+            // `direction_to` finds exactly where the point is finite and not the light's
+            // (validated, finite) position (two distinct floats never subtract to 0).
+            Source::Point { position, .. } if !ATT && !SPOT => {
+                if !(point.is_finite() && position != point) {
+                    continue;
+                }
+                T::ONE
+            }
+            Source::Directional { towards_light } if SPOT => light.spot(towards_light),
+            Source::Directional { .. } => T::ONE,
             Source::Point {
                 position,
                 attenuation,
-            } => match point.direction_to_with::<R>(position) {
-                Some((dir, d)) if fx.attenuation => (dir, attenuation.factor(d)),
-                Some((dir, _)) => (dir, T::ONE),
-                None => continue,
-            },
+            } => {
+                let Some((dir, d)) = point.direction_to_with::<R>(position) else {
+                    continue;
+                };
+                let f = if ATT { attenuation.factor(d) } else { T::ONE };
+                if SPOT { f * light.spot(dir) } else { f }
+            }
         };
-        let f = if fx.spot { f * light.spot(dir) } else { f };
         for band in 0..N {
             sum[band] += (a[band] * ra[band]) * f;
         }

@@ -13,10 +13,9 @@ use crate::{EffectSet, Effects, Specular, Terms};
 pub trait Selection {
     /// The terms evaluated when the data can make `data` non-zero.
     fn terms(data: Effects) -> Effects;
-    /// The kernel to run, settled once per binding (`lamps`: the lights' ambient parts are
-    /// added, decision 20).
+    /// The kernel to run, settled once per binding.
     #[doc(hidden)]
-    fn plan(data: Effects, lamps: bool, model: Specular) -> Plan;
+    fn plan(data: Effects, model: Specular) -> Plan;
     /// Runs `call` with the kernel's compile-time parameters for `plan`.
     #[doc(hidden)]
     fn run<C: Call>(plan: Plan, call: C) -> C::Output;
@@ -34,9 +33,10 @@ pub trait Selection {
 /// part (the ambient product and the emission, summed once per binding) and the diffuse term
 /// cost nothing to leave on (a constant, and one product per band next to the specular one),
 /// so they are not kernel dimensions. Nor are the lights' ambient parts (OpenGL's `a_cl`,
-/// [decision 20](crate#decisions-where-the-lecture-is-silent)): a lit kernel adds them where
-/// the binding has them (a flag settled once per binding, one branch per call), and a scene
-/// whose only light term they are runs the lit kernel (its diffuse term adds exact zeros).
+/// [decision 20](crate#decisions-where-the-lecture-is-silent)): every lit kernel adds them
+/// where the binding has them (settled once per binding, one branch per call, the sum out of
+/// line), and a scene whose only light term they are runs a lit kernel (its diffuse term adds
+/// exact zeros).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct FromData;
 
@@ -64,26 +64,16 @@ pub trait Call {
     fn call<E: EffectSet, L: Lobe>(self) -> Self::Output;
 }
 
-/// The run-time selection's kernel without a light term: the constant part. It is planned only
-/// where the lights' ambient parts cannot reach the material (decision 20), so it carries no
-/// code for them (the Cortex-M0's flash has no room for a copy in every binding).
-struct Constant;
-
-impl EffectSet for Constant {
-    const EFFECTS: Effects = Terms::<true, false, false, false, true>::EFFECTS;
-    const LAMPS: bool = false;
-}
-
 impl Selection for FromData {
     #[inline]
     fn terms(data: Effects) -> Effects {
         data
     }
 
-    fn plan(data: Effects, lamps: bool, model: Specular) -> Plan {
+    fn plan(data: Effects, model: Specular) -> Plan {
         // The lights' ambient parts vary per point: a lit kernel adds them (its diffuse term
         // adds exact zeros where `R_d = 0`).
-        if data.diffuse || data.specular || lamps {
+        if data.diffuse || data.specular || data.light_ambient {
             Plan::Lit {
                 specular: data.specular.then_some(model),
                 attenuation: data.attenuation || data.spot,
@@ -100,13 +90,13 @@ impl Selection for FromData {
         #[inline(always)]
         fn lit<C: Call, const S: bool, L: Lobe>(attenuation: bool, call: C) -> C::Output {
             if attenuation {
-                call.call::<Terms<true, true, S, true, true, true>, L>()
+                call.call::<Terms<true, true, S, true, true, true, true>, L>()
             } else {
-                call.call::<Terms<true, true, S, false, true>, L>()
+                call.call::<Terms<true, true, S, false, true, false, true>, L>()
             }
         }
         match plan {
-            Plan::Unlit => call.call::<Constant, PhongLobe>(),
+            Plan::Unlit => call.call::<Terms<true, false, false, false, true>, PhongLobe>(),
             Plan::Lit {
                 specular,
                 attenuation,
@@ -125,7 +115,7 @@ impl<E: EffectSet> Selection for E {
         Self::EFFECTS
     }
 
-    fn plan(_data: Effects, _lamps: bool, model: Specular) -> Plan {
+    fn plan(_data: Effects, model: Specular) -> Plan {
         Plan::Lit {
             specular: Self::EFFECTS.specular.then_some(model),
             attenuation: Self::EFFECTS.attenuation,

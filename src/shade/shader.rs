@@ -35,11 +35,11 @@ pub(crate) struct Bound<'a, T: Real, const N: usize, P: Power<T>> {
     pub(crate) ambient: Spectrum<T, N>,
     pub(crate) diffuse: Spectrum<T, N>,
     pub(crate) specular: Spectrum<T, N>,
-    /// `R_a`, which the lights' ambient parts multiply (decision 20).
-    pub(crate) ambient_coefficient: Spectrum<T, N>,
-    /// Whether the kernel adds the lights' ambient parts: some light has one, the material's
-    /// `R_a` is not 0 and the selected terms include the ambient term.
-    pub(crate) lamps: bool,
+    /// `R_a`, which the lights' ambient parts multiply (decision 20), where the kernel adds
+    /// them: some light has one, the material's `R_a` is not 0 and the selected terms include
+    /// the ambient term. `None` otherwise, which a binding writes as one tag (the firmware's
+    /// `scene.shade` binds per LED).
+    pub(crate) lamps: Option<Spectrum<T, N>>,
     pub(crate) shininess: T,
     pub(crate) model: Specular,
     /// The terms the data can make non-zero.
@@ -63,7 +63,6 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             ambient: self.ambient,
             diffuse: self.diffuse,
             specular: self.specular,
-            ambient_coefficient: self.ambient_coefficient,
             lamps: self.lamps,
             shininess: self.shininess,
             model: self.model,
@@ -74,19 +73,19 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 
     /// The light sums' binding: the same lights, ν and lobe with every coefficient 1 (then
     /// `I·R = I` and `I_a·R_a = I_a` exactly), and the terms of that data; the lights'
-    /// ambient parts where the scene has them and `E` selects the ambient term.
+    /// ambient parts where the scene has them and `E` selects them.
     fn for_sums<E: Selection>(&self, parts: &Parts<T, N>) -> Self {
-        let (data, lamps) = crate::model::scene::reachable(
+        let data = crate::model::scene::reachable(
             parts.light_terms,
             Effects::ALL.with_attenuation(false).with_emission(false),
-            parts.scene_lamps,
         );
         Self {
             ambient: parts.light_ambient,
             diffuse: Spectrum::splat(T::ONE),
             specular: Spectrum::splat(T::ONE),
-            ambient_coefficient: Spectrum::splat(T::ONE),
-            lamps: lamps & E::terms(data).ambient,
+            lamps: E::terms(data)
+                .light_ambient
+                .then(|| Spectrum::splat(T::ONE)),
             data,
             ..*self
         }
@@ -149,10 +148,8 @@ struct Parts<T: Real, const N: usize> {
     product: Spectrum<T, N>,
     light_ambient: Spectrum<T, N>,
     light_terms: Effects,
-    /// Whether some light of the scene has an ambient part (decision 20), and whether it
-    /// reaches this material (its `R_a` is not 0).
-    scene_lamps: bool,
-    lamps: bool,
+    /// The material's `R_a` where a light's ambient part reaches it (decision 20).
+    lamps: Option<Spectrum<T, N>>,
 }
 
 impl<T: Real, const N: usize> Parts<T, N> {
@@ -251,16 +248,15 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection> Copy
 impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
     #[inline(always)]
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
-        let (data, lamps) =
-            crate::model::scene::reachable(scene.light_terms(), material.terms(), scene.lamps());
+        let data = scene.effects(material);
+        let lamps = data.light_ambient;
         let model = material.specular_model();
         let parts = Parts {
             emission: material.emission(),
             product: crate::ambient(scene.ambient(), material.ambient()),
             light_ambient: scene.ambient(),
             light_terms: scene.light_terms(),
-            scene_lamps: scene.lamps(),
-            lamps,
+            lamps: lamps.then(|| material.ambient()),
         };
         Self {
             bound: Bound {
@@ -268,14 +264,13 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 ambient: parts.constant(data, data),
                 diffuse: material.diffuse(),
                 specular: material.specular(),
-                ambient_coefficient: material.ambient(),
-                lamps,
+                lamps: lamps.then(|| material.ambient()),
                 shininess: material.shininess(),
                 model,
                 data,
                 nu: FastPow::prepare(material.shininess()),
             },
-            plan: FromData::plan(data, lamps, model),
+            plan: FromData::plan(data, model),
             parts,
             knobs: PhantomData,
         }
@@ -355,9 +350,9 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     #[inline(always)]
     pub fn effects<F: Selection>(self) -> Shader<'a, T, N, P, R, F> {
         let data = self.bound.data;
-        let lamps = self.parts.lamps & F::terms(data).ambient;
+        let lamps = self.parts.lamps.filter(|_| F::terms(data).light_ambient);
         Shader {
-            plan: F::plan(data, lamps, self.bound.model),
+            plan: F::plan(data, self.bound.model),
             bound: Bound {
                 ambient: self.parts.constant(data, F::terms(data)),
                 lamps,
@@ -458,7 +453,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: impl View<T>,
     ) -> LightSums<T, N> {
         let sums = self.bound.for_sums::<E>(&self.parts);
-        let plan = E::plan(sums.data, sums.lamps, sums.model);
+        let plan = E::plan(sums.data, sums.model);
         sums.run_one::<R, E, _, _>(plan, point, normal, eye)
     }
 
@@ -495,7 +490,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         out: &mut [LightSums<T, N>],
     ) -> Result<(), Error> {
         let sums = self.bound.for_sums::<E>(&self.parts);
-        let plan = E::plan(sums.data, sums.lamps, sums.model);
+        let plan = E::plan(sums.data, sums.model);
         sums.run_batch::<R, E, _, _>(plan, points, normals, eye, out)
     }
 }

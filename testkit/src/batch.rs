@@ -191,10 +191,16 @@ pub fn every_knob<T: Real, const N: usize>(
         points,
         normals,
         eye,
+    )?;
+    every_strategy(
+        shader.effects::<Terms<false, false, false, false, false, false, true>>(),
+        points,
+        normals,
+        eye,
     )
 }
 
-/// Each knob's every value once, the others at their defaults (17 shaders): every power
+/// Each knob's every value once, the others at their defaults (18 shaders): every power
 /// strategy with the run-time selection, the other normalisers, and every compile-time effect
 /// set. `tests/batch.rs` runs it; the pairs of non-default knobs are [`every_knob`]'s.
 pub fn each_knob<T: Real, const N: usize>(
@@ -226,6 +232,7 @@ pub fn each_knob<T: Real, const N: usize>(
         "DiffuseSpecular": shader.effects::<DiffuseSpecular>(),
         "Terms<false, false, true, true>": shader.effects::<Terms<false, false, true, true>>(),
         "cones without attenuation": shader.effects::<Terms<true, true, true, false, true, true>>(),
+        "the lights' ambient parts alone": shader.effects::<Terms<false, false, false, true, false, true, true>>(),
     );
     Ok(())
 }

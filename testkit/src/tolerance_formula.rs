@@ -92,6 +92,8 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
     );
     let e = used(c.material.emission(), on.emission);
     let mut bound: [f64; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
+    // The lights' ambient parts (decision 20) take `R_a` where their own term is on.
+    let ra_lights = used(c.material.ambient(), on.light_ambient);
     let (mut specular, mut switchable, mut amplified) = ([0.0; 3], [0.0; 3], [0.0; 3]);
     let (mut underflow, mut cones, mut windows) = ([0.0; 3], [0.0; 3], [0.0; 3]);
     let window_error = window_error::<T>(k);
@@ -189,7 +191,7 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
         );
         for i in 0..3 {
             let spec = is[i] * rw[i];
-            let share = la[i] * ra[i] + il[i] * rd[i] + spec;
+            let share = la[i] * ra_lights[i] + il[i] * rd[i] + spec;
             bound[i] += f * share;
             specular[i] += f * spec;
             switchable[i] += f * spec * switch;
