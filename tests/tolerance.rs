@@ -824,6 +824,34 @@ fn a_tolerance_in_t_is_never_below_its_f64_figure() {
     ];
     let case = phong::case::Case::<f32, 3>::arbitrary(&mut arbitrary::Unstructured::new(&bytes))
         .expect("the fuzzer's input decodes");
+    let (out, near) = f32_within_f64(&case);
+    // The case as found: the cone's edge switches band 0 between 0 and its whole term.
+    assert_eq!(out[0], 0.0, "{case:?}");
+    assert!(near[0] > 0.2, "{case:?}");
+}
+
+/// A `reference` fuzz finding (2026-12-24, `tests/data/reference-range-cone.bin`): a point at a
+/// range's boundary and at the edge of an OpenGL cone of cutoff 0, far out (10²⁵), dark in f32
+/// (beyond the range and outside the cone) and lit in f64 (inside both, the window about 10⁻⁷).
+/// The tolerance's cone term `K` had the f32 window's 0 and its window term `W` the f32 spot
+/// factor's 0; `W` now takes the spot factor at its largest (`min(spot + e_spot, 1)`). Fails
+/// with `W` as it was (checked).
+#[test]
+fn a_switched_cone_and_a_range_boundary_together_stay_within_the_tolerance() {
+    use arbitrary::Arbitrary;
+    let bytes = include_bytes!("data/reference-range-cone.bin");
+    let case = phong::case::Case::<f32, 3>::arbitrary(&mut arbitrary::Unstructured::new(bytes))
+        .expect("the fuzzer's input decodes");
+    let (out, near) = f32_within_f64(&case);
+    assert_eq!(out[0], 0.0, "{case:?}");
+    assert!(near[0] > 0.0 && near[0] < 1e-6, "{case:?}");
+}
+
+/// The `reference` fuzz target's check: `case` in f32 within f32's plus f64's tolerance of the
+/// same values in f64; returns both results.
+fn f32_within_f64(
+    case: &phong::case::Case<f32, 3>,
+) -> (phong::Spectrum<f32, 3>, phong::Spectrum<f64, 3>) {
     let m64 = Material::<f64, 3>::from(*case.material());
     let lights64: Vec<Light<f64, 3>> = case.lights().iter().map(|&l| l.into()).collect();
     let scene64 = Scene::new(case.ambient().into(), &lights64).unwrap();
@@ -834,18 +862,16 @@ fn a_tolerance_in_t_is_never_below_its_f64_figure() {
     let scene = case.scene();
     let shader = scene.shader(case.material());
     let (out, tol) = (shader.shade(p, n, e), shader.tolerance(p, n, e));
-    // The case as found: the cone's edge switches band 0 between 0 and its whole term.
-    assert_eq!(out[0], 0.0, "{case:?}");
-    assert!(near[0] > 0.2, "{case:?}");
     for i in 0..3 {
         let d = (f64::from(out[i]) - near[i]).abs();
         assert!(
             d <= f64::from(tol[i]) + tol64[i],
-            "band {i}: f32 {} vs f64 {}: {d:e} > {:e} + {:e}",
+            "band {i}: f32 {} vs f64 {}: {d:e} > {:e} + {:e} in {case:?}",
             out[i],
             near[i],
             tol[i],
             tol64[i]
         );
     }
+    (out, near)
 }

@@ -438,9 +438,10 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ///   with `s = e·δ` for `e ≥ 1`, 0 for `e = 0` and, for `0 < e < 1` where `c^e` is steep
     ///   near 0, `e·δ·(c − δ)^(e−1)` (Hölder's `δ^e` within `2δ` of 0); for
     ///   the smooth cone `e_spot = 2·(scale·δ + ε) + ε`;
-    /// - `W = Σ_l (f_l/w_l)·I_l·(R_d + R_w)·e_w` over the lights with a range ([decision
-    ///   17](crate#decisions-where-the-lecture-is-silent)), `f_l/w_l` the factor without its
-    ///   window: `e_w = (F_w + 4·(k·F_len + ½))·ε` with `F_w` the window's figure and `F_len`
+    /// - `W = Σ_l u_l·min(spot_l + e_spot, 1)·I_l·(R_d + R_w)·e_w` over the lights with a
+    ///   range ([decision 17](crate#decisions-where-the-lecture-is-silent)), `u_l` the
+    ///   attenuation without its window and the spot factor as large as its error `e_spot`
+    ///   (from `K`; 1 within `δ` of OpenGL's edge) lets it be: `e_w = (F_w + 4·(k·F_len + ½))·ε` with `F_w` the window's figure and `F_len`
     ///   the length's (the window's own rounding, and a distance off by `k·F_len + ½` ε
     ///   relative moving it by at most four times that).
     ///
@@ -683,8 +684,12 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
                 }
                 None => 0.0,
             };
-            // The factor without the window: a window error multiplies it.
-            let windowed = unwindowed.map_or(0.0, |a| a * spot);
+            // The factor without the window: a window error multiplies it, with the spot factor
+            // as large as its own error lets it be (a `reference` fuzz finding: a point at a
+            // range's boundary and at the edge of a cone of cutoff 0, dark in f32 — outside the
+            // cone and beyond the range — and lit in f64, where the cone's term `K` had the
+            // f32 window's 0 and `W` the f32 spot factor's 0).
+            let windowed = unwindowed.map_or(0.0, |a| a * (spot + spot_error).min(1.0));
             let (il, is, ia) = (
                 light.intensity(),
                 light.specular_intensity(),

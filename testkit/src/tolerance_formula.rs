@@ -141,11 +141,10 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
             }
             _ => 1.0,
         };
-        let window = bare.map_or(0.0, |bare| bare * spot * window_error);
         // f = att·spot (decision 16), each where it is on: `reach` gives the product, and the
         // cone's `factor` of `T`'s cosine the spot factor alone, as the kernel finds it; the
-        // cone's error K.
-        let (f, cone) = match light.cone() {
+        // cone's error K, of which the spot factor's own error `e_spot`.
+        let (f, cone, e_spot) = match light.cone() {
             Some(cone) if on.spot => {
                 let cos = -dot64(r, v64(cone.axis()));
                 let seen = light.reach(c.point).expect("reaches");
@@ -154,10 +153,13 @@ fn stated<T: Real, P: Power<T>, R: Normalizer<T>>(c: &Parts<T>, on: Effects) -> 
                 } else {
                     cone.factor(-seen.direction.dot(cone.axis()))
                 };
-                (spotted.to_f64(), att * spot_error::<T>(cone, cos, grazing))
+                let e = spot_error::<T>(cone, cos, grazing);
+                (spotted.to_f64(), att * e, e)
             }
-            _ => (att, 0.0),
+            _ => (att, 0.0, 0.0),
         };
+        // W takes the spot factor at its largest, `min(spot + e_spot, 1)`.
+        let window = bare.map_or(0.0, |bare| bare * (spot + e_spot).min(1.0) * window_error);
         // Blinn–Phong's half vector: its length, for the switch below 0.1 and the
         // amplification 2/‖r̂ + v̂‖ − 1 above.
         let blinn = c.material.specular_model() == Specular::BlinnPhong;
