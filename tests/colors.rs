@@ -194,6 +194,27 @@ fn the_lights_ambient_parts_are_a_term_of_their_own() {
         .effects::<Terms<false, false, false, false, false, false, true>>()
         .shade(p, n, EYE);
     assert_eq!(<[f32; 3]>::from(flat), m.ambient().0.map(|r| 0.5 * r));
+    // A set without cones ignores a directional light's cone for its ambient part too (f = 1),
+    // one with them takes its spot factor (0 here: the point is outside the cone).
+    let sun = Light::directional(Vec3::Z, Rgb::splat(1.0_f32))
+        .unwrap()
+        .with_colors(Rgb::splat(0.5), Spectrum::ZERO, Spectrum::ZERO)
+        .unwrap()
+        .with_cone(Cone::gl(Vec3::X, 0.0, 10.0).unwrap());
+    let suns = [sun];
+    let coned = Scene::new(Spectrum::ZERO, &suns).unwrap();
+    let uncone = coned
+        .shader(&m)
+        .effects::<Terms<false, false, false, false, false, false, true>>();
+    assert_eq!(
+        <[f32; 3]>::from(uncone.shade(p, n, EYE)),
+        m.ambient().0.map(|r| 0.5 * r)
+    );
+    let spotted = coned
+        .shader(&m)
+        .effects::<Terms<false, false, false, false, false, true, true>>();
+    assert_eq!(spotted.shade(p, n, EYE), Spectrum::ZERO);
+    assert_eq!(coned.shade(&m, p, n, EYE), Spectrum::ZERO);
     // A material without R_a takes no ambient part: the terms the data selects say so.
     let no_ra = Material::new(Spectrum::ZERO, m.diffuse(), m.specular(), 12.0).unwrap();
     assert!(!scene.effects(&no_ra).light_ambient);
