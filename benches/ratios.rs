@@ -20,7 +20,8 @@
 //! light with its body written out (only for one light).
 
 use phong::{
-    Attenuation, Coefficients, Light, LightSums, Material, Normalizer, Power, Scene, Spectrum, Vec3,
+    Attenuation, Coefficients, Light, LightSums, Material, Normalizer, Power, Scene, Separate,
+    Spectrum, Vec3,
 };
 use phong_testkit::workloads::*;
 use std::hint::black_box;
@@ -209,6 +210,34 @@ fn sums_passes<'a, T: phong::Real>(
     ]
 }
 
+/// OpenGL's separate colours (decision 21) of `shader`: per call, in a plain loop and batched
+/// (`shade_separate…`), beside the single-colour passes of the same shader.
+fn separate_passes<'a, T: phong::Real>(
+    shader: phong::Shader<'a, T, 3>,
+    pts: Vec<Vec3<T>>,
+    nrm: Vec<Vec3<T>>,
+    eye: Vec3<T>,
+) -> Vec<Pass<'a>> {
+    let mut passes = Vec::from(two_forms!(
+        "shade_separate",
+        pts,
+        nrm,
+        Separate::ZERO,
+        |p, n| shader.shade_separate(p, n, eye)
+    ));
+    let mut out = vec![Separate::ZERO; pts.len()];
+    passes.push((
+        "shade_separate_batch".to_owned(),
+        Box::new(move || {
+            shader
+                .shade_separate_batch(black_box(&pts), black_box(&nrm), eye, &mut out)
+                .unwrap();
+            black_box(&mut out);
+        }),
+    ));
+    passes
+}
+
 /// The peer passes every ratio is taken against (the single-light ones only for one light).
 const PEERS: [&str; 4] = [
     "peer slice, per call",
@@ -229,6 +258,7 @@ fn group(name: &str, w: &Workload, count: usize, strategies: bool) {
     let shader = scene.shader(&s.material);
     passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
     passes.extend(sums_passes(shader, m, pts.clone(), nrm.clone(), eye));
+    passes.extend(separate_passes(shader, pts.clone(), nrm.clone(), eye));
     let reference = shader.reference();
     passes.extend(shader_passes(
         "reference: ",
@@ -303,6 +333,7 @@ fn group_f64(w: &Workload) {
     let eye = d3(EYE);
     passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
     passes.extend(sums_passes(shader, &m, pts.clone(), nrm.clone(), eye));
+    passes.extend(separate_passes(shader, pts.clone(), nrm.clone(), eye));
     passes.extend(shader_passes(
         "reference: ",
         shader.reference(),

@@ -77,6 +77,10 @@
 //! them by each pixel's [`Coefficients`] (`E + R_a·A + R_d·D + R_w·S`): checked once with
 //! [`Coefficients::new`], or trusted as decoded ([`Coefficients::trusted`]), with no
 //! validation per pixel. Their error is in the precision table too.
+//! A renderer that textures its surfaces as OpenGL does with `GL_SEPARATE_SPECULAR_COLOR`
+//! takes the light as two parts instead ([`Shader::shade_separate_batch`], [`Separate`]):
+//! the primary colour that the texture multiplies and the specular colour added after it
+//! ([decision 21](#decisions-where-the-lecture-is-silent)).
 //!
 //! ## Decisions where the lecture is silent
 //!
@@ -242,6 +246,18 @@
 //!     `Σ max(f_l)·I_l` for the lecture's lights). The fixed-point path binds `s_cl` into its
 //!     products (no cost per point) and refuses an ambient part by name
 //!     ([`Field::LightAmbient`], [`Problem::Unsupported`]).
+//! 21. **OpenGL's separate specular colour** ([`Shader::shade_separate`], [`Separate`]):
+//!     `GL_SEPARATE_SPECULAR_COLOR` gives a point's light as a primary colour (emission,
+//!     ambient — the lights' ambient parts included — and diffuse light) and a secondary one
+//!     (the specular light), which GL adds after texturing. phong gives the same two parts,
+//!     from the same kernel and terms as [`Shader::shade`], the diffuse and the specular
+//!     products summed apart (as the light sums sum them): so `primary + secondary` is not
+//!     bit-identical to `shade`, which adds each light's two products before its total, and
+//!     each part has its own rows in the precision table. GL's single-colour light model
+//!     (`GL_SINGLE_COLOR`, its default) is [`Shader::shade`]. The parts are not clamped
+//!     (decision 8); [`Separate::saturate`] clamps each, as GL does where its output is
+//!     clamped. The fixed-point path has no separate colours (an LED has no texture to put
+//!     between them).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -426,7 +442,7 @@ pub use reference::case;
 #[cfg(feature = "proptest")]
 pub use reference::strategy;
 pub use reference::tolerance::Mismatch;
-pub use shade::{Coefficients, FromData, LightSums, Reference, Selection, Shader};
+pub use shade::{Coefficients, FromData, LightSums, Reference, Selection, Separate, Shader};
 
 /// Unstable internals for the repository's own test kit (feature `unstable-internals`): the
 /// constants it shares with the crate, so that it keeps no second copy. Not for users, and

@@ -420,6 +420,25 @@ fn evaluator_error<T: Real>(case: &Case, reference: bool) -> f64 {
         case.shade::<T>()
     };
     let (want, bound) = reference::shade::<T>(case);
+    against_b::<T>(case, got, want, bound)
+}
+
+/// The separate colours' error on one case (decision 21): each part per band relative to B,
+/// in ε, the default knobs.
+fn separate_error<T: Real>(case: &Case) -> f64 {
+    let [primary, secondary] = case.shade_separate::<T>();
+    let [want_primary, want_secondary, bound] = reference::separate::<T>(case);
+    against_b::<T>(case, primary, want_primary, bound).max(against_b::<T>(
+        case,
+        secondary,
+        want_secondary,
+        bound,
+    ))
+}
+
+/// The largest error of `got` per band relative to that band's bound, in ε (0 where B = 0,
+/// which must then be the result too).
+fn against_b<T: Real>(case: &Case, got: [f64; 3], want: [Dd; 3], bound: [Dd; 3]) -> f64 {
     (0..3)
         .map(|i| {
             let b = bound[i].to_f64();
@@ -502,31 +521,32 @@ fn measure_light_sums<T: Real>(rng: &mut Rng) -> [Worst; 4] {
     w
 }
 
-/// The default's and the reference grade's worst error on the same random scenes, each
-/// shaded as drawn and again emitting.
-fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 2] {
-    let mut w = [Worst::default(), Worst::default()];
+/// The default's, the reference grade's and the separate colours' worst error on the same
+/// random scenes, each shaded as drawn, emitting and with OpenGL's colours.
+fn measure_evaluator<T: Real>(rng: &mut Rng) -> [Worst; 3] {
+    let mut w: [Worst; 3] = Default::default();
     each_random_scene(rng, |case| {
-        for (w, reference) in w.iter_mut().zip([false, true]) {
-            w.see(evaluator_error::<T>(case, reference), || {
-                format!("{case:?}")
-            });
-        }
+        see_evaluator::<T>(&mut w, case, || format!("{case:?}"))
     });
     w
 }
 
 /// The same on the hard-case catalogue.
-fn measure_catalogue<T: Real>() -> [Worst; 2] {
-    let mut w = [Worst::default(), Worst::default()];
+fn measure_catalogue<T: Real>() -> [Worst; 3] {
+    let mut w: [Worst; 3] = Default::default();
     for (name, case) in support::hard_catalogue() {
         if case.fits::<T>() {
-            for (w, reference) in w.iter_mut().zip([false, true]) {
-                w.see(evaluator_error::<T>(&case, reference), || name.to_owned());
-            }
+            see_evaluator::<T>(&mut w, &case, || name.to_owned());
         }
     }
     w
+}
+
+/// One case's errors into `[default, reference grade, separate colours]`.
+fn see_evaluator<T: Real>(w: &mut [Worst; 3], case: &Case, at: impl Fn() -> String) {
+    w[0].see(evaluator_error::<T>(case, false), &at);
+    w[1].see(evaluator_error::<T>(case, true), &at);
+    w[2].see(separate_error::<T>(case), &at);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -594,7 +614,7 @@ fn table<T: Real>(column: usize, name: &str) {
         name,
         &measure_spot::<T>(&mut rng, true),
     );
-    let [default, reference] = measure_evaluator::<T>(&mut rng);
+    let [default, reference, separate] = measure_evaluator::<T>(&mut rng);
     enforce("`Scene::shade`, random scenes", column, name, &default);
     enforce(
         "`Shader::reference`, random scenes",
@@ -602,9 +622,21 @@ fn table<T: Real>(column: usize, name: &str) {
         name,
         &reference,
     );
-    let [default, reference] = measure_catalogue::<T>();
+    enforce(
+        "`Shader::shade_separate`, random scenes",
+        column,
+        name,
+        &separate,
+    );
+    let [default, reference, separate] = measure_catalogue::<T>();
     enforce("`Scene::shade`, hard cases", column, name, &default);
     enforce("`Shader::reference`, hard cases", column, name, &reference);
+    enforce(
+        "`Shader::shade_separate`, hard cases",
+        column,
+        name,
+        &separate,
+    );
     let [sums, apply, sums_hard, apply_hard] = measure_light_sums::<T>(&mut rng);
     enforce("`LightSums`, random scenes", column, name, &sums);
     enforce("`LightSums::apply`, random scenes", column, name, &apply);

@@ -1,5 +1,6 @@
-//! `Shader::shade_batch` against per-point `Shader::shade`, and `Shader::light_sums_batch`
-//! against `Shader::light_sums`, bit for bit, on decoded scenes and buffers of up to 255
+//! `Shader::shade_batch` against per-point `Shader::shade`, `Shader::light_sums_batch`
+//! against `Shader::light_sums` and `Shader::shade_separate_batch` against
+//! `Shader::shade_separate`, bit for bit, on decoded scenes and buffers of up to 255
 //! points (raw bit patterns among ordinary ones), for several knobs.
 #![no_main]
 

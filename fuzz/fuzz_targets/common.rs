@@ -315,6 +315,17 @@ fn batch_matches<T: Real, P: Power<T>, R: phong::Normalizer<T>, E: phong::Select
             "{what}: point {i}: light_sums {one:?}, light_sums_batch {o:?} (p {p:?}, n {n:?})"
         );
     }
+    // OpenGL's separate colours (decision 21), from the same kernel again.
+    let mut parts = vec![phong::Separate::ZERO; points.len()];
+    s.shade_separate_batch(points, normals, eye, &mut parts)
+        .expect("equal lengths");
+    for (i, ((&p, &n), o)) in points.iter().zip(normals).zip(&parts).enumerate() {
+        let one = s.shade_separate(p, n, eye);
+        assert!(
+            bits(one.primary) == bits(o.primary) && bits(one.secondary) == bits(o.secondary),
+            "{what}: point {i}: shade_separate {one:?}, shade_separate_batch {o:?} (p {p:?}, n {n:?})"
+        );
+    }
     out
 }
 
@@ -337,6 +348,13 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .zip(&points)
     {
         check_bound("batch", *o, s.bound(p), scene.lights(), &m, 0.0);
+    }
+    // Each separate colour is a share of the total: within the same bound.
+    for (&p, &n) in points.iter().zip(&normals) {
+        let parts = s.shade_separate(p, n, eye);
+        for part in [parts.primary, parts.secondary] {
+            check_bound("separate", part, s.bound(p), scene.lights(), &m, 0.0);
+        }
     }
     macro_rules! with_both {
         ($p:ty, $pname:expr, $r:ty, $rname:expr) => {

@@ -102,24 +102,19 @@ impl<T: Real, const N: usize> Light<T, N> {
         intensity: Spectrum<T, N>,
         attenuation: Attenuation<T>,
     ) -> Result<Self, Error> {
-        Ok(Self {
-            source: Source::Point {
-                position: check_point(Field::LightPosition, position)?,
-                attenuation,
-            },
-            ..Self::lecture(intensity)?
-        })
+        let source = Source::Point {
+            position: check_point(Field::LightPosition, position)?,
+            attenuation,
+        };
+        Self::lecture(source, intensity)
     }
 
-    /// The lecture's light with intensity `intensity` (checked): the same `I_l` for the
-    /// diffuse and the specular term, no ambient part; its source a placeholder that the
-    /// constructors replace.
-    fn lecture(intensity: Spectrum<T, N>) -> Result<Self, Error> {
+    /// The lecture's light from `source` (checked by the caller) with intensity `intensity`
+    /// (checked here): the same `I_l` for the diffuse and the specular term, no ambient part.
+    fn lecture(source: Source<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
         let intensity = check_spectrum(Field::LightIntensity, intensity)?;
         Ok(Self {
-            source: Source::Directional {
-                towards_light: Vec3::Z,
-            },
+            source,
             intensity,
             specular: intensity,
             ambient: Spectrum::ZERO,
@@ -163,10 +158,7 @@ impl<T: Real, const N: usize> Light<T, N> {
             0.0,
             Problem::ZeroLength,
         ))?;
-        Ok(Self {
-            source: Source::Directional { towards_light: dir },
-            ..Self::lecture(intensity)?
-        })
+        Self::lecture(Source::Directional { towards_light: dir }, intensity)
     }
 
     /// A light of any kind from a stored [`Source`], with the validation of the constructor
@@ -337,11 +329,6 @@ impl<T: Real, const N: usize> Light<T, N> {
     /// (`I_l` for the lecture's light), which [`Scene::new`](crate::Scene::new) limits.
     pub(crate) fn peak(&self, band: usize) -> T {
         self.intensity[band].max(self.specular[band]) + self.ambient[band]
-    }
-
-    /// Whether the light gives any band anything (its ambient part included).
-    pub(crate) fn emits(&self) -> bool {
-        !(self.intensity.is_zero() && self.specular.is_zero() && self.ambient.is_zero())
     }
 
     /// The light as the point `point` sees it: the unit vector `r_l` towards it, the distance

@@ -77,12 +77,16 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
         // What the emitting lights call for, in one pass.
         let (mut diffuse, mut specular, mut lamps) = (false, false, false);
         let (mut attenuation, mut spot) = (false, false);
-        for light in lights.iter().filter(|l| l.emits()) {
-            diffuse |= !light.intensity().is_zero();
-            specular |= !light.specular_intensity().is_zero();
-            lamps |= !light.ambient_intensity().is_zero();
-            attenuation |= light.attenuates();
-            spot |= light.cone().is_some();
+        for light in lights {
+            // Each colour tested once; a dark light (all three 0) calls for nothing.
+            let d = !light.intensity().is_zero();
+            let s = !light.specular_intensity().is_zero();
+            let a = !light.ambient_intensity().is_zero();
+            if d | s | a {
+                (diffuse, specular, lamps) = (diffuse | d, specular | s, lamps | a);
+                attenuation |= light.attenuates();
+                spot |= light.cone().is_some();
+            }
         }
         Ok(Self {
             ambient,

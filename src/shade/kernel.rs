@@ -9,16 +9,20 @@ use crate::model::attenuation::window;
 use crate::model::lambert::cosine_factor;
 use crate::model::light::Source;
 use crate::model::specular::Lobe;
-use crate::{EffectSet, LightSums, Real, Spectrum, Vec3, View, Viewer};
+use crate::{EffectSet, LightSums, Real, Separate, Spectrum, Vec3, View, Viewer};
 use core::marker::PhantomData;
 
-/// What the kernel gives per point: the model's total ([`Spectrum`]), or the light sums
+/// What the kernel gives per point: the model's total ([`Spectrum`]), the light sums
 /// ([`LightSums`]), which add each light's diffuse and specular light apart and without
-/// coefficients (the binding's coefficients are then 1, so `I·R = I` exactly).
+/// coefficients (the binding's coefficients are then 1, so `I·R = I` exactly), or the total
+/// as OpenGL's primary and secondary colours ([`Separate`], decision 21).
 pub(super) trait Gather<T: Real, const N: usize>: Copy {
-    /// Diffuse and specular light summed apart, from 0 (the light sums), or into one total
-    /// that starts at the ambient part.
-    const SUMS: bool;
+    /// Diffuse and specular light summed apart (the light sums, the separate colours), or into
+    /// one total.
+    const APART: bool;
+    /// The diffuse sum (or the total) starts at the constant part, not at 0 (the light sums
+    /// keep `I_a` apart).
+    const FROM_AMBIENT: bool;
     /// A placeholder.
     const ZERO: Self;
     /// A point that no light reaches: its ambient part only (`ambient`, or 0 without the term).
@@ -31,7 +35,8 @@ pub(super) trait Gather<T: Real, const N: usize>: Copy {
 }
 
 impl<T: Real, const N: usize> Gather<T, N> for Spectrum<T, N> {
-    const SUMS: bool = false;
+    const APART: bool = false;
+    const FROM_AMBIENT: bool = true;
     const ZERO: Self = Spectrum::ZERO;
 
     #[inline(always)]
@@ -51,7 +56,8 @@ impl<T: Real, const N: usize> Gather<T, N> for Spectrum<T, N> {
 }
 
 impl<T: Real, const N: usize> Gather<T, N> for LightSums<T, N> {
-    const SUMS: bool = true;
+    const APART: bool = true;
+    const FROM_AMBIENT: bool = false;
     const ZERO: Self = LightSums::ZERO;
 
     #[inline(always)]
@@ -76,6 +82,37 @@ impl<T: Real, const N: usize> Gather<T, N> for LightSums<T, N> {
         let lamps = add([T::ZERO; N]);
         Self {
             ambient: Spectrum(core::array::from_fn(|b| self.ambient[b] + lamps[b])),
+            ..self
+        }
+    }
+}
+
+impl<T: Real, const N: usize> Gather<T, N> for Separate<T, N> {
+    const APART: bool = true;
+    const FROM_AMBIENT: bool = true;
+    const ZERO: Self = Separate::ZERO;
+
+    #[inline(always)]
+    fn unlit(ambient: Spectrum<T, N>) -> Self {
+        Self {
+            primary: ambient,
+            secondary: Spectrum::ZERO,
+        }
+    }
+
+    #[inline(always)]
+    fn lit(_: Spectrum<T, N>, primary: [T; N], secondary: [T; N]) -> Self {
+        Self {
+            primary: Spectrum(primary),
+            secondary: Spectrum(secondary),
+        }
+    }
+
+    /// The lights' ambient parts are primary light (GL 2.1 §2.14.1).
+    #[inline(always)]
+    fn with_lamps(self, add: impl FnOnce([T; N]) -> [T; N]) -> Self {
+        Self {
+            primary: Spectrum(add(self.primary.0)),
             ..self
         }
     }
@@ -400,7 +437,7 @@ impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, L
                 slow[i] = st.eye_direction::<R, ROBUST>(i);
             }
         }
-        if !O::SUMS {
+        if O::FROM_AMBIENT {
             for band in 0..N {
                 st.total[band] = [ambient[band]; L];
             }
@@ -604,8 +641,9 @@ impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, L
             (T::ZERO, T::ZERO)
         };
         for band in 0..N {
-            if O::SUMS {
-                // The binding's coefficients are 1: `id` and `is` are each light's `I`.
+            if O::APART {
+                // For the light sums the binding's coefficients are 1: `id` and `is` are each
+                // light's `I`.
                 if fx.diffuse {
                     st.total[band][i] += id[band] * w_diffuse;
                 }

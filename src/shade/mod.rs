@@ -17,10 +17,12 @@
 
 mod kernel;
 mod selection;
+mod separate;
 mod shader;
 mod sums;
 
 pub use selection::{FromData, Selection};
+pub use separate::Separate;
 pub(crate) use shader::Bound;
 pub use shader::{Reference, Shader};
 pub use sums::{Coefficients, LightSums};

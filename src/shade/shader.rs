@@ -5,7 +5,9 @@ use super::selection::{FromData, Plan, Selection};
 use crate::math::normalizer::{ExactSqrt, Normalizer};
 use crate::math::power::{Exact, FastPow, Power};
 use crate::model::error::{Error, Field, Problem};
-use crate::{Effects, Light, LightSums, Material, Real, Scene, Spectrum, Specular, Vec3, View};
+use crate::{
+    Effects, Light, LightSums, Material, Real, Scene, Separate, Spectrum, Specular, Vec3, View,
+};
 use core::marker::PhantomData;
 
 /// A batch's three lengths, equal, or [`Problem::LengthMismatch`] with all three.
@@ -249,14 +251,14 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
     #[inline(always)]
     pub(crate) fn new(scene: &Scene<'a, T, N>, material: &Material<T, N>) -> Self {
         let data = scene.effects(material);
-        let lamps = data.light_ambient;
+        let lamps = data.light_ambient.then(|| material.ambient());
         let model = material.specular_model();
         let parts = Parts {
             emission: material.emission(),
             product: crate::ambient(scene.ambient(), material.ambient()),
             light_ambient: scene.ambient(),
             light_terms: scene.light_terms(),
-            lamps: lamps.then(|| material.ambient()),
+            lamps,
         };
         Self {
             bound: Bound {
@@ -264,7 +266,7 @@ impl<'a, T: Real, const N: usize> Shader<'a, T, N> {
                 ambient: parts.constant(data, data),
                 diffuse: material.diffuse(),
                 specular: material.specular(),
-                lamps: lamps.then(|| material.ambient()),
+                lamps,
                 shininess: material.shininess(),
                 model,
                 data,
@@ -418,6 +420,75 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         normals: &[Vec3<T>],
         eye: impl View<T>,
         out: &mut [Spectrum<T, N>],
+    ) -> Result<(), Error> {
+        self.bound
+            .run_batch::<R, E, _, _>(self.plan, points, normals, eye, out)
+    }
+
+    /// The light leaving `point` towards `eye` as OpenGL's primary and secondary colours
+    /// ([`Separate`], `GL_SEPARATE_SPECULAR_COLOR`, [decision
+    /// 21](crate#decisions-where-the-lecture-is-silent)): emission, ambient and diffuse light
+    /// in `primary`, specular light in `secondary`, for the same terms, knobs and degenerate
+    /// cases as [`shade`](Self::shade) (each part is 0 where the terms leave it nothing: a
+    /// material with `R_w = 0` has no secondary colour, and computes none).
+    ///
+    /// Accuracy: the precision table's `Shader::shade_separate` rows, each part against `B`.
+    /// The parts' sum agrees with `shade` within the two rows' figures, not bit for bit (the
+    /// parts are summed apart). Never panics, allocates or returns NaN for finite geometry;
+    /// each part is then in `[0, B]`.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f32, 3.0, 4.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let m = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.25), 20.0)?;
+    /// let shader = scene.shader(&m);
+    /// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, -3.0, 4.0));
+    /// let parts = shader.shade_separate(p, n, eye);
+    /// assert!((parts.primary[0] - 0.4).abs() < 1e-6); // 0.5·cos φ, cos φ = 4/5
+    /// assert!((parts.secondary[0] - 0.25).abs() < 1e-6); // the eye on the mirror direction
+    /// assert!((parts.sum()[0] - shader.shade(p, n, eye)[0]).abs() < 1e-6);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn shade_separate(
+        &self,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: impl View<T>,
+    ) -> Separate<T, N> {
+        self.bound
+            .run_one::<R, E, _, _>(self.plan, point, normal, eye)
+    }
+
+    /// [`shade_separate`](Self::shade_separate) for a buffer, with exactly those bits, at the
+    /// speed of [`shade_batch`](Self::shade_batch) (the same kernel, 64 points at a time).
+    ///
+    /// # Errors
+    /// The three slices differ in length: [`Problem::LengthMismatch`]; `out` is then left
+    /// untouched.
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Separate, Vec3};
+    /// let lights = [Light::directional(Vec3::new(1.0_f32, 1.0, 1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.05), &lights)?;
+    /// let m = Material::new(Rgb::splat(1.0), Rgb::from([0.8, 0.2, 0.2]), Rgb::splat(0.4), 20.0)?;
+    /// let shader = scene.shader(&m);
+    /// let points: Vec<Vec3<f32>> = (0..100).map(|i| Vec3::new(i as f32 * 0.01, 0.0, 0.0)).collect();
+    /// let normals = vec![Vec3::new(0.0, 0.3, 1.0); 100];
+    /// let eye = Vec3::new(0.0, 0.0, 4.0);
+    /// let mut out = vec![Separate::ZERO; 100];
+    /// shader.shade_separate_batch(&points, &normals, eye, &mut out)?;
+    /// assert!(out.iter().zip(&points).all(|(o, &p)| *o == shader.shade_separate(p, normals[0], eye)));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_separate_batch(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: impl View<T>,
+        out: &mut [Separate<T, N>],
     ) -> Result<(), Error> {
         self.bound
             .run_batch::<R, E, _, _>(self.plan, points, normals, eye, out)

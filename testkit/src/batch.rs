@@ -8,7 +8,7 @@ use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
     IntegerPower, Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal,
-    Scene, Schlick, Selection, Shader, Spectrum, Table, Terms, Vec3, View, Viewer,
+    Scene, Schlick, Selection, Separate, Shader, Spectrum, Table, Terms, Vec3, View, Viewer,
 };
 use proptest::prelude::*;
 
@@ -47,7 +47,8 @@ pub fn same_bits<T: Real, const N: usize>(a: Spectrum<T, N>, b: Spectrum<T, N>) 
     (0..N).all(|k| a[k].to_f64().to_bits() == b[k].to_f64().to_bits())
 }
 
-/// `shade_batch` against `shade`, bit for bit, for one shader.
+/// `shade_batch` against `shade`, bit for bit, for one shader; and the light sums, which run
+/// the same kernel: `light_sums_batch` against `light_sums`.
 pub fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     what: &str,
     shader: &Shader<'_, T, N, P, R, E>,
@@ -55,33 +56,64 @@ pub fn batch_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: 
     normals: &[Vec3<T>],
     eye: impl View<T>,
 ) -> Result<(), TestCaseError> {
-    let mut out = vec![Spectrum::splat(T::from_f64(-1.0)); points.len()];
-    shader
-        .shade_batch(points, normals, eye, &mut out)
-        .map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
-    for (i, ((&p, &n), &o)) in points.iter().zip(normals).zip(&out).enumerate() {
-        let one = shader.shade(p, n, eye);
+    gathered(
+        (what, "shade"),
+        (points, normals),
+        Spectrum::splat(T::from_f64(-1.0)),
+        |out| shader.shade_batch(points, normals, eye, out),
+        |p, n| shader.shade(p, n, eye),
+        |a, b| same_bits(*a, *b),
+    )?;
+    gathered(
+        (what, "light_sums"),
+        (points, normals),
+        LightSums::ZERO,
+        |out| shader.light_sums_batch(points, normals, eye, out),
+        |p, n| shader.light_sums(p, n, eye),
+        |a, b| {
+            same_bits(a.ambient, b.ambient)
+                && same_bits(a.diffuse, b.diffuse)
+                && same_bits(a.specular, b.specular)
+        },
+    )
+}
+
+/// `shade_separate_batch` against `shade_separate` (decision 21), bit for bit, for one
+/// shader: the same kernel as [`batch_matches`]' two, gathering a third way.
+pub fn separate_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
+    what: &str,
+    shader: &Shader<'_, T, N, P, R, E>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: impl View<T>,
+) -> Result<(), TestCaseError> {
+    gathered(
+        (what, "shade_separate"),
+        (points, normals),
+        Separate::ZERO,
+        |out| shader.shade_separate_batch(points, normals, eye, out),
+        |p, n| shader.shade_separate(p, n, eye),
+        |a, b| same_bits(a.primary, b.primary) && same_bits(a.secondary, b.secondary),
+    )
+}
+
+/// One gathering's batch (`batch`, into a buffer filled with `fill`) against `one` point at a
+/// time, compared by `same`; `name` = (the shader's, the call's).
+fn gathered<T: Real, O: Copy + core::fmt::Debug>(
+    (what, call): (&str, &str),
+    (points, normals): (&[Vec3<T>], &[Vec3<T>]),
+    fill: O,
+    batch: impl FnOnce(&mut [O]) -> Result<(), phong::Error>,
+    one: impl Fn(Vec3<T>, Vec3<T>) -> O,
+    same: impl Fn(&O, &O) -> bool,
+) -> Result<(), TestCaseError> {
+    let mut out = vec![fill; points.len()];
+    batch(&mut out).map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
+    for (i, ((&p, &n), o)) in points.iter().zip(normals).zip(&out).enumerate() {
+        let one = one(p, n);
         prop_assert!(
-            same_bits(one, o),
-            "{what}: point {i} of {}: shade {one:?} but shade_batch {o:?} (p = {p:?}, n = {n:?})",
-            points.len()
-        );
-    }
-    // The light sums run the same kernel: light_sums_batch against light_sums.
-    let mut sums = vec![LightSums::ZERO; points.len()];
-    shader
-        .light_sums_batch(points, normals, eye, &mut sums)
-        .map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
-    for (i, ((&p, &n), s)) in points.iter().zip(normals).zip(&sums).enumerate() {
-        let one = shader.light_sums(p, n, eye);
-        let same = [
-            (one.ambient, s.ambient),
-            (one.diffuse, s.diffuse),
-            (one.specular, s.specular),
-        ];
-        prop_assert!(
-            same.into_iter().all(|(a, b)| same_bits(a, b)),
-            "{what}: point {i} of {}: light_sums {one:?} but light_sums_batch {s:?} (p = {p:?}, n = {n:?})",
+            same(&one, o),
+            "{what}: point {i} of {}: {call} {one:?} but {call}_batch {o:?} (p = {p:?}, n = {n:?})",
             points.len()
         );
     }
@@ -139,9 +171,16 @@ pub fn batch_case<T: Real, const N: usize>(
             let three = l.build::<T>();
             let i: [f64; 3] = sp64(three.intensity());
             let light = Light::from_source(*three.source(), widen(i)).unwrap();
-            match three.cone() {
+            let light = match three.cone() {
                 Some(&cone) => light.with_cone(cone),
                 None => light,
+            };
+            // OpenGL's colours (decision 20), where the case's light has them.
+            if l.colors.is_some() {
+                let [a, s] = [three.ambient_intensity(), three.specular_intensity()].map(sp64);
+                light.with_colors(widen(a), widen(i), widen(s)).unwrap()
+            } else {
+                light
             }
         })
         .collect();
@@ -214,6 +253,21 @@ pub fn each_knob<T: Real, const N: usize>(
             batch_matches($name, &$s, points, normals, eye)?;
         )*};
     }
+    // The separate colours (decision 21) with each effect set: what they gather apart
+    // depends on the terms, not on the power or the normaliser.
+    macro_rules! separate {
+        ($($name:literal: $s:expr),* $(,)?) => {$(
+            separate_matches($name, &$s, points, normals, eye)?;
+        )*};
+    }
+    separate!(
+        "separate, FastPow (the default)": shader,
+        "separate, Full": shader.effects::<Full>(),
+        "separate, AmbientOnly": shader.effects::<AmbientOnly>(),
+        "separate, DiffuseOnly": shader.effects::<DiffuseOnly>(),
+        "separate, specular and attenuation": shader.effects::<Terms<false, false, true, true>>(),
+        "separate, the lights' ambient parts alone": shader.effects::<Terms<false, false, false, true, false, true, true>>(),
+    );
     each!(
         "FastPow (the default)": shader,
         "Exact": shader.power::<Exact>(),
@@ -244,7 +298,8 @@ pub fn default_knobs<T: Real, const N: usize>(
     normals: &[Vec3<T>],
     eye: Viewer<T>,
 ) -> Result<(), TestCaseError> {
-    batch_matches("default", &shader, points, normals, eye)
+    batch_matches("default", &shader, points, normals, eye)?;
+    separate_matches("default, separate", &shader, points, normals, eye)
 }
 
 /// The property tests of one scalar type for the knob set `$knobs` (one of this module's

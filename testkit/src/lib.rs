@@ -364,6 +364,17 @@ impl Case {
         )
     }
 
+    /// Shades the case in `T` with the default knobs as OpenGL's primary and secondary
+    /// colours (`Shader::shade_separate`).
+    pub fn shade_separate<T: Real>(&self) -> [[f64; 3]; 2] {
+        let lights = self.lights::<T>();
+        let scene = Scene::new(sp(self.ambient), &lights).unwrap();
+        let material = self.material.build();
+        let (p, n, e) = (v(self.point), v(self.normal), self.viewer::<T>());
+        let parts = scene.shader(&material).shade_separate(p, n, e);
+        [sp64(parts.primary), sp64(parts.secondary)]
+    }
+
     fn shade_by<T: Real>(&self, reference: bool) -> [f64; 3] {
         let lights = self.lights::<T>();
         let scene = Scene::new(sp(self.ambient), &lights).unwrap();

@@ -192,6 +192,14 @@ fn seen<T: Real>(case: &Case) -> Vec<Seen> {
 
 /// The model's output and the crate docs' decision 9's bound B per band, in dd, for `case` as `T` sees it.
 pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
+    let [primary, secondary, bound] = separate::<T>(case);
+    (core::array::from_fn(|i| primary[i] + secondary[i]), bound)
+}
+
+/// OpenGL's primary colour (emission, ambient, the lights' ambient parts and diffuse light)
+/// and secondary colour (specular light) per band (the crate docs' decision 21), and the bound
+/// B, in dd, for `case` as `T` sees it.
+pub fn separate<T: Real>(case: &Case) -> [[Dd; 3]; 3] {
     let ia = case.ambient.map(exact::<T>);
     let m = &case.material;
     let (e, ra, rd, rw) = (
@@ -201,8 +209,9 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
         m.specular.map(exact::<T>),
     );
     // Decision 15: the emission E, added unchanged.
-    let mut out: [Dd; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
-    let mut bound = out;
+    let mut primary: [Dd; 3] = core::array::from_fn(|i| e[i] + ia[i] * ra[i]);
+    let mut secondary = [Dd::ZERO; 3];
+    let mut bound = primary;
     for l in seen::<T>(case) {
         let f = l.f;
         for i in 0..3 {
@@ -210,16 +219,17 @@ pub fn shade<T: Real>(case: &Case) -> ([Dd; 3], [Dd; 3]) {
             // where the whole product does not.
             bound[i] = bound[i] + (l.ia[i] * ra[i] + l.il[i] * rd[i] + l.is[i] * rw[i]) * f;
             if l.reaches {
-                out[i] = out[i] + l.ia[i] * ra[i] * f;
+                primary[i] = primary[i] + l.ia[i] * ra[i] * f;
             }
         }
         if let Some((lambert, s)) = l.lit {
             for i in 0..3 {
-                out[i] = out[i] + (l.il[i] * rd[i] * lambert + l.is[i] * rw[i] * s) * f;
+                primary[i] = primary[i] + l.il[i] * rd[i] * lambert * f;
+                secondary[i] = secondary[i] + l.is[i] * rw[i] * s * f;
             }
         }
     }
-    (out, bound)
+    [primary, secondary, bound]
 }
 
 /// The light sums `A = I_a + Σ f·a_cl`, `D = Σ f·I·λ`, `S = Σ f·s_cl·S` per band, in dd, for

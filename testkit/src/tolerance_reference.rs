@@ -1,5 +1,6 @@
 //! `Shader::tolerance` against the double-double reference on drawn cases (10⁵ per scalar
-//! with `PHONG_FULL`, a tenth without), and `Shader::bound` against the reference's `B`:
+//! with `PHONG_FULL`, a tenth without; OpenGL's separate colours too), and `Shader::bound`
+//! against the reference's `B`:
 //! shared by `tests/tolerance.rs` (each knob's every value) and `tests/tolerance_matrix.rs`
 //! (every knob pair).
 
@@ -7,7 +8,7 @@ use crate::dd::Dd;
 use crate::for_each_power_and_normalizer;
 use crate::{ConeSpec, LightSpec, MaterialSpec, SourceSpec, draw, reference, runner, v64};
 use phong::case::Case;
-use phong::{Falloff, Normalizer, Power, Real, Source, strategy};
+use phong::{Falloff, Normalizer, Power, Real, Source, Spectrum, strategy};
 
 /// The f64 descriptor of a drawn case, for the double-double reference (every value of `T`
 /// converts to f64 exactly).
@@ -78,8 +79,37 @@ pub fn measure<T: Real, P: Power<T>, R: Normalizer<T>>(
     let scene = case.scene();
     let shader = scene.shader(case.material()).power::<P>().normalizer::<R>();
     let (p, n, e) = (case.point(), case.normal(), case.eye());
-    let out = shader.shade(p, n, e);
     let tol = shader.tolerance(p, n, e);
+    see(case, shader.shade(p, n, e), exact, tol, well_posed, t);
+}
+
+/// The same for OpenGL's separate colours (decision 21) with the default knobs: each part
+/// against the reference's part, within the point's tolerance (`exact` = `[primary,
+/// secondary]`).
+pub fn measure_separate<T: Real>(
+    case: &Case<T, 3>,
+    exact: &[[Dd; 3]; 2],
+    well_posed: bool,
+    t: &mut Tightness,
+) {
+    let scene = case.scene();
+    let shader = scene.shader(case.material());
+    let (p, n, e) = (case.point(), case.normal(), case.eye());
+    let tol = shader.tolerance(p, n, e);
+    let parts = shader.shade_separate(p, n, e);
+    see(case, parts.primary, &exact[0], tol, well_posed, t);
+    see(case, parts.secondary, &exact[1], tol, well_posed, t);
+}
+
+/// One result's `|phong − exact| / tolerance` per band into `t`.
+fn see<T: Real>(
+    case: &Case<T, 3>,
+    out: Spectrum<T, 3>,
+    exact: &[Dd; 3],
+    tol: Spectrum<T, 3>,
+    well_posed: bool,
+    t: &mut Tightness,
+) {
     for i in 0..3 {
         let diff = (Dd::from(out[i].to_f64()) - exact[i]).to_f64().abs();
         let ratio = if diff == 0.0 {
@@ -208,7 +238,14 @@ pub fn tolerance_holds<T: Real>(every_pair: bool) {
             crate::for_each_power!(with_power);
             with_both!(::phong::Exact, "Exact", ::phong::FastInvSqrt, "FastInvSqrt");
         }
-        let _ = k; // the last increment is not read
+        if seen.len() == k {
+            seen.push((
+                "separate colours, FastPow + ExactSqrt",
+                Tightness::default(),
+            ));
+        }
+        let [primary, secondary, _] = reference::separate::<T>(&d);
+        measure_separate::<T>(&case, &[primary, secondary], well_posed, &mut seen[k].1);
     }
     for (name, t) in &seen {
         println!(

@@ -7,9 +7,12 @@
 //!
 //! `cargo build --release --target thumbv6m-none-eabi` succeeds ⇔ no panic is reachable.
 //!
-//! `--features self-test` adds one reachable panic; then the build must fail.
+//! `--features self-test` builds one reachable panic (and one shading call) instead of the
+//! evaluation path; then the build must fail: the check can fail at all.
 #![no_std]
 #![no_main]
+// The self-test builds only its own few lines.
+#![cfg_attr(feature = "self-test", allow(dead_code, unused_imports))]
 
 #[macro_use]
 #[path = "../../../testkit/src/knobs.rs"]
@@ -19,7 +22,8 @@ use core::hint::black_box;
 use core::panic::PanicInfo;
 use phong::{
     AmbientOnly, Attenuation, Coefficients, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full,
-    Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Scene, Selection, Shader,
+    Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Scene, Selection, Separate,
+    Shader,
     Spectrum, Specular, Vec3, Viewer, attenuation, blinn_phong, lambert, mirror, phong,
 };
 
@@ -126,6 +130,8 @@ fn exercise<T: Real, const N: usize>() -> T {
         };
     }
     for_each_effect_set!(with_effects);
+    // OpenGL's separate colours (decision 21): the same kernels, gathered apart.
+    acc += separate(&s0) + separate(&s1.effects::<Full>());
     acc += led::<T, N>(outs[0]);
     acc += T::from_f64(f64::from(
         fixed_point(&scene, &m) + fixed_point(&scene, &blinn),
@@ -248,14 +254,41 @@ fn batch<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
     out.iter().fold(T::ZERO, |a, o| a + o.max_band()) + sums[1].apply(&texel).max_band()
 }
 
+/// `shade_separate` on one point, and `shade_separate_batch` on 70 points and on slices that
+/// disagree.
+fn separate<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
+    shader: &Shader<'_, T, N, P, R, E>,
+) -> T {
+    let points = black_box([v::<T>(); 70]);
+    let short = black_box([v::<T>(); 69]);
+    let mut out = [Separate::ZERO; 70];
+    let ok = shader
+        .shade_separate_batch(&points, &points, viewer(), &mut out)
+        .is_ok();
+    let err = shader
+        .shade_separate_batch(&points, &short, viewer(), &mut out)
+        .is_err();
+    black_box((ok, err));
+    out[0] = shader.shade_separate(v(), v(), viewer());
+    out.iter().fold(T::ZERO, |a, o| a + o.sum().max_band()) + out[1].saturate().primary[0]
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn _start() -> ! {
     loop {
-        black_box(exercise::<f32, 3>());
-        black_box(exercise::<f32, 1>());
-        black_box(exercise::<f32, 4>());
-        black_box(exercise::<f64, 3>());
+        #[cfg(not(feature = "self-test"))]
+        {
+            black_box(exercise::<f32, 3>());
+            black_box(exercise::<f32, 1>());
+            black_box(exercise::<f32, 4>());
+            black_box(exercise::<f64, 3>());
+        }
+        // The self-test: one shading call and one reachable panic (a bounds check), without
+        // the whole evaluation path, whose build is what takes this check's time.
         #[cfg(feature = "self-test")]
-        black_box([1u8, 2, 3][black_box(7usize)]);
+        {
+            black_box(v::<f32>().normalize());
+            black_box([1u8, 2, 3][black_box(7usize)]);
+        }
     }
 }
