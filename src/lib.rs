@@ -258,6 +258,17 @@
 //!     (decision 8); [`Separate::saturate`] clamps each, as GL does where its output is
 //!     clamped. The fixed-point path has no separate colours (an LED has no texture to put
 //!     between them).
+//! 22. **OpenGL's parameters** ([`gl`]): `glLight*`, `glMaterial*` and `glLightModel*`
+//!     values with GL's defaults map onto lights with OpenGL's colours (decision 20), a
+//!     Blinn–Phong material with emission, the scene's `I_a` and a viewer (decision 19), and
+//!     the single or separate colours (decision 21), each checked against GL's range and
+//!     named by its GL parameter in an error. Where phong's range is narrower than GL's it
+//!     says so by name: colours must be `≥ 0` (GL takes any float), and a positional light's
+//!     `GL_CONSTANT_ATTENUATION` at least `1/value_limit` (GL's factor is unbounded at the
+//!     light with `k_0 = 0`). Alpha is not shaded (GL's lit alpha is the material's diffuse
+//!     alpha); positions, directions and normals are in eye coordinates, the normal
+//!     normalised as under `GL_NORMALIZE`. `GL_LIGHT_MODEL_TWO_SIDE` is refused
+//!     ([`Problem::Unsupported`]) until phong has a back material.
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -410,7 +421,7 @@ pub mod precision;
 mod reference;
 mod shade;
 
-pub use formats::{gltf, mtl};
+pub use formats::{gl, gltf, mtl};
 pub use math::normalizer::{ExactSqrt, FastInvSqrt, Normalizer, Reciprocal};
 pub use math::power::{
     Base, Exact, FastPow, Highlight, IntegerPower, Naive, Power, Powf, Schlick, Table, TableValues,

@@ -1,7 +1,8 @@
 //! Layer `formats`: the model's data in other people's formats — Wavefront material files
-//! ([`mtl`](crate::mtl)), glTF's punctual lights ([`gltf`](crate::gltf)), `serde`, and conversions to `mint` and `approx`. Everything read goes
+//! ([`mtl`](crate::mtl)), OpenGL's lighting parameters ([`gl`](crate::gl)), glTF's punctual lights ([`gltf`](crate::gltf)), `serde`, and conversions to `mint` and `approx`. Everything read goes
 //! through the `model` constructors.
 
+pub mod gl;
 pub mod gltf;
 #[cfg(any(feature = "mint", feature = "approx"))]
 mod interop;

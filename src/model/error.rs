@@ -183,6 +183,58 @@ fields! {
     /// or lux for a directional light; at least 0).
     GltfIntensity => "gltf::PunctualLight::intensity",
         "the glTF light's intensity";
+    /// [`gl::LightParams::ambient`](crate::gl::LightParams::ambient), a light's `a_cl`.
+    GlLightAmbient => "glLight(GL_AMBIENT)",
+        "glLight(GL_AMBIENT)";
+    /// [`gl::LightParams::diffuse`](crate::gl::LightParams::diffuse), a light's `d_cl`.
+    GlLightDiffuse => "glLight(GL_DIFFUSE)",
+        "glLight(GL_DIFFUSE)";
+    /// [`gl::LightParams::specular`](crate::gl::LightParams::specular), a light's `s_cl`.
+    GlLightSpecular => "glLight(GL_SPECULAR)",
+        "glLight(GL_SPECULAR)";
+    /// [`gl::LightParams::position`](crate::gl::LightParams::position), `P_pli` with its `w`
+    /// (index 3 is `w`).
+    GlPosition => "glLight(GL_POSITION)",
+        "glLight(GL_POSITION)";
+    /// [`gl::LightParams::spot_direction`](crate::gl::LightParams::spot_direction).
+    GlSpotDirection => "glLight(GL_SPOT_DIRECTION)",
+        "glLight(GL_SPOT_DIRECTION)";
+    /// [`gl::LightParams::spot_exponent`](crate::gl::LightParams::spot_exponent), `[0, 128]`.
+    GlSpotExponent => "glLight(GL_SPOT_EXPONENT)",
+        "glLight(GL_SPOT_EXPONENT)";
+    /// [`gl::LightParams::spot_cutoff`](crate::gl::LightParams::spot_cutoff), `[0, 90]` or 180.
+    GlSpotCutoff => "glLight(GL_SPOT_CUTOFF)",
+        "glLight(GL_SPOT_CUTOFF)";
+    /// [`gl::LightParams::constant_attenuation`](crate::gl::LightParams::constant_attenuation).
+    GlConstantAttenuation => "glLight(GL_CONSTANT_ATTENUATION)",
+        "glLight(GL_CONSTANT_ATTENUATION)";
+    /// [`gl::LightParams::linear_attenuation`](crate::gl::LightParams::linear_attenuation).
+    GlLinearAttenuation => "glLight(GL_LINEAR_ATTENUATION)",
+        "glLight(GL_LINEAR_ATTENUATION)";
+    /// [`gl::LightParams::quadratic_attenuation`](crate::gl::LightParams::quadratic_attenuation).
+    GlQuadraticAttenuation => "glLight(GL_QUADRATIC_ATTENUATION)",
+        "glLight(GL_QUADRATIC_ATTENUATION)";
+    /// [`gl::MaterialParams::ambient`](crate::gl::MaterialParams::ambient), `a_cm`.
+    GlMaterialAmbient => "glMaterial(GL_AMBIENT)",
+        "glMaterial(GL_AMBIENT)";
+    /// [`gl::MaterialParams::diffuse`](crate::gl::MaterialParams::diffuse), `d_cm`.
+    GlMaterialDiffuse => "glMaterial(GL_DIFFUSE)",
+        "glMaterial(GL_DIFFUSE)";
+    /// [`gl::MaterialParams::specular`](crate::gl::MaterialParams::specular), `s_cm`.
+    GlMaterialSpecular => "glMaterial(GL_SPECULAR)",
+        "glMaterial(GL_SPECULAR)";
+    /// [`gl::MaterialParams::emission`](crate::gl::MaterialParams::emission), `e_cm`.
+    GlMaterialEmission => "glMaterial(GL_EMISSION)",
+        "glMaterial(GL_EMISSION)";
+    /// [`gl::MaterialParams::shininess`](crate::gl::MaterialParams::shininess), `[0, 128]`.
+    GlShininess => "glMaterial(GL_SHININESS)",
+        "glMaterial(GL_SHININESS)";
+    /// [`gl::LightModel::ambient`](crate::gl::LightModel::ambient), `a_cs`.
+    GlLightModelAmbient => "glLightModel(GL_LIGHT_MODEL_AMBIENT)",
+        "glLightModel(GL_LIGHT_MODEL_AMBIENT)";
+    /// [`gl::LightModel::two_side`](crate::gl::LightModel::two_side) (not supported yet).
+    GlLightModelTwoSide => "glLightModel(GL_LIGHT_MODEL_TWO_SIDE)",
+        "glLightModel(GL_LIGHT_MODEL_TWO_SIDE)";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
     SceneAmbient => "Scene::ambient",
         "the scene's ambient light I_a";
@@ -268,6 +320,16 @@ impl Error {
         }
     }
 
+    /// The same error about `to` where it is about `from` (a front end's parameter for the
+    /// constructor's).
+    pub(crate) fn renamed(self, from: Field, to: Field) -> Self {
+        if self.field == from {
+            Self { field: to, ..self }
+        } else {
+            self
+        }
+    }
+
     /// The rejected field.
     #[must_use]
     pub const fn field(&self) -> Field {
@@ -321,13 +383,15 @@ impl fmt::Display for Error {
                 Field::LightPosition
                 | Field::LightDirection
                 | Field::FixedPoint
-                | Field::FixedDirection,
+                | Field::FixedDirection
+                | Field::GlPosition
+                | Field::GlSpotDirection,
                 Some(i),
             ) => {
                 write!(
                     f,
                     " has {} = ",
-                    ["x", "y", "z"].get(i).copied().unwrap_or("?")
+                    ["x", "y", "z", "w"].get(i).copied().unwrap_or("?")
                 )?;
             }
             (_, Some(i)) => write!(f, " in band {i} is ")?,

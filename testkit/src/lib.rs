@@ -11,6 +11,7 @@
 pub mod batch;
 pub mod dd;
 pub mod fixed_oracle;
+pub mod gl_reference;
 pub mod gltf_reference;
 pub mod knobs;
 pub mod reference;
