@@ -267,8 +267,17 @@
 //!     `GL_CONSTANT_ATTENUATION` at least `1/value_limit` (GL's factor is unbounded at the
 //!     light with `k_0 = 0`). Alpha is not shaded (GL's lit alpha is the material's diffuse
 //!     alpha); positions, directions and normals are in eye coordinates, the normal
-//!     normalised as under `GL_NORMALIZE`. `GL_LIGHT_MODEL_TWO_SIDE` is refused
-//!     ([`Problem::Unsupported`]) until phong has a back material.
+//!     normalised as under `GL_NORMALIZE`; `GL_LIGHT_MODEL_TWO_SIDE` is decision 23.
+//! 23. **Two-sided lighting** ([`Scene::two_sided`], [`TwoSided`], [`Side`]): OpenGL's
+//!     `GL_LIGHT_MODEL_TWO_SIDE` shades a back face with the back material and `−n`. phong
+//!     binds a front and a back material to one scene; the caller says which side it sees
+//!     ([`Side`], as its rasteriser decides the facing: phong does not guess it from `n` and
+//!     the eye), and a back face is exactly the back material's [`Shader`] with the negated
+//!     normal (negation is exact, so every figure, bound and tolerance of that shader holds;
+//!     a batch negates each normal as it reads it, copying nothing). Without two-sided
+//!     lighting GL lights a back face with the front material and `n`
+//!     ([`gl::LightModel::shade_sided`]). A scene of front faces only binds one [`Shader`] and
+//!     runs nothing of this; the fixed-point path has no back material (an LED has one side).
 //!
 //! Also decided here: the model does not test `n·v` (an eye behind the surface still sees the
 //! specular lobe wherever `v·s_l > 0`; visibility is the renderer's business), and
@@ -453,7 +462,9 @@ pub use reference::case;
 #[cfg(feature = "proptest")]
 pub use reference::strategy;
 pub use reference::tolerance::Mismatch;
-pub use shade::{Coefficients, FromData, LightSums, Reference, Selection, Separate, Shader};
+pub use shade::{
+    Coefficients, FromData, LightSums, Reference, Selection, Separate, Shader, Side, TwoSided,
+};
 
 /// Unstable internals for the repository's own test kit (feature `unstable-internals`): the
 /// constants it shares with the crate, so that it keeps no second copy. Not for users, and

@@ -620,21 +620,6 @@ fn errors_name_the_gl_parameter_and_the_value() {
         "glMaterial(GL_EMISSION) in band 1",
     );
     let lm = LightModel::<f64>::default();
-    let two = LightModel {
-        two_side: true,
-        ..lm
-    }
-    .scene_ambient()
-    .unwrap_err();
-    assert_eq!(
-        (two.field(), two.problem()),
-        (Field::GlLightModelTwoSide, Problem::Unsupported)
-    );
-    assert!(
-        two.to_string()
-            .starts_with("glLightModel(GL_LIGHT_MODEL_TWO_SIDE)"),
-        "{two}"
-    );
     let neg = LightModel {
         ambient: [0.2, -0.1, 0.2, 1.0],
         ..lm

@@ -15,7 +15,7 @@
 //! | `GL_LIGHT_MODEL_AMBIENT` | the scene's `I_a` ([`LightModel::scene_ambient`]) |
 //! | `GL_LIGHT_MODEL_LOCAL_VIEWER` | [`Viewer::Local`] at the eye, `(0, 0, 0)`, or [`Viewer::GL_INFINITE`] (GL's default, decision 19) |
 //! | `GL_LIGHT_MODEL_COLOR_CONTROL` | [`Shader::shade`] (`GL_SINGLE_COLOR`) or [`Shader::shade_separate`] (`GL_SEPARATE_SPECULAR_COLOR`, decision 21); [`LightModel::shade`] picks one and clamps as GL does |
-//! | `GL_LIGHT_MODEL_TWO_SIDE` | `false` only, for now: `true` is [`Problem::Unsupported`] |
+//! | `GL_LIGHT_MODEL_TWO_SIDE` | [`Scene::two_sided`](crate::Scene::two_sided) with the front and back materials, and [`LightModel::shade_sided`] for the side the caller's rasteriser sees (decision 23) |
 //!
 //! Where phong's range is narrower than GL's (**decision 22** of the crate docs): a colour band
 //! below 0 or above [`value_limit`](crate::value_limit) (GL takes any float; phong's terms are
@@ -44,8 +44,8 @@
 
 use crate::model::error::{Error, Field, Problem};
 use crate::{
-    Attenuation, Cone, Light, Material, Normalizer, Power, Real, Selection, Separate, Shader,
-    Spectrum, Specular, Vec3, Viewer,
+    Attenuation, Cone, Light, Material, Normalizer, Power, Real, Selection, Separate, Shader, Side,
+    Spectrum, Specular, TwoSided, Vec3, Viewer,
 };
 
 /// One light's `glLight*` parameters, as `glGetLightfv` would return them (GL 2.1 table 6.10),
@@ -305,7 +305,8 @@ pub struct LightModel<T> {
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER` (`v_bs`); default `false` (the viewer at infinity along
     /// `+z`).
     pub local_viewer: bool,
-    /// `GL_LIGHT_MODEL_TWO_SIDE` (`t_bs`); default `false`. `true` is not supported yet.
+    /// `GL_LIGHT_MODEL_TWO_SIDE` (`t_bs`); default `false`: read by
+    /// [`shade_sided`](LightModel::shade_sided).
     pub two_side: bool,
     /// `GL_LIGHT_MODEL_COLOR_CONTROL`; default [`ColorControl::SingleColor`].
     pub color_control: ColorControl,
@@ -328,18 +329,8 @@ impl<T: Real> LightModel<T> {
     /// The scene's ambient light `I_a` = `a_cs` (RGB), for [`Scene::new`](crate::Scene::new).
     ///
     /// # Errors
-    /// A band not finite, negative or too large ([`Field::GlLightModelAmbient`]);
-    /// `two_side` set ([`Field::GlLightModelTwoSide`], [`Problem::Unsupported`]: phong has no
-    /// back material yet).
+    /// A band not finite, negative or too large ([`Field::GlLightModelAmbient`]).
     pub fn scene_ambient(&self) -> Result<Spectrum<T, 3>, Error> {
-        if self.two_side {
-            return Err(Error::new(
-                Field::GlLightModelTwoSide,
-                None,
-                1.0,
-                Problem::Unsupported,
-            ));
-        }
         let [r, g, b, _] = self.ambient;
         crate::model::error::check_spectrum(Field::GlLightModelAmbient, Spectrum::from([r, g, b]))
     }
@@ -364,6 +355,52 @@ impl<T: Real> LightModel<T> {
     /// [`scene_ambient`](Self::scene_ambient).
     #[must_use]
     pub fn shade<P: Power<T>, R: Normalizer<T>, E: Selection>(
+        &self,
+        shader: &Shader<'_, T, 3, P, R, E>,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+    ) -> Separate<T, 3> {
+        self.colors(shader, point, normal)
+    }
+
+    /// A vertex's colours on the side `side` of a surface with a front and a back material
+    /// ([`TwoSided`], decision 23): with `two_side` set, as GL's two-sided lighting gives them
+    /// (the back material and `−n` for a back face); without it GL lights both sides with the
+    /// front material and `n` (the back material is not read). Clamped as
+    /// [`shade`](Self::shade).
+    ///
+    /// ```
+    /// use phong::gl::{LightModel, LightParams, MaterialParams};
+    /// use phong::{Scene, Side, Vec3};
+    /// // GL_LIGHT0 towards +z, looking at the back of a surface whose normal is −z.
+    /// let lights = [LightParams::light0().light()?];
+    /// let model = LightModel { two_side: true, ..LightModel::default() };
+    /// let scene = Scene::new(model.scene_ambient()?, &lights)?;
+    /// let front = MaterialParams::default().material()?;
+    /// let back = MaterialParams { diffuse: [0.0, 0.5, 0.0, 1.0], ..MaterialParams::default() }.material()?;
+    /// let sides = scene.two_sided(&front, &back);
+    /// let c = model.shade_sided(&sides, Side::Back, Vec3::ZERO, -Vec3::Z);
+    /// assert_eq!(c.primary[1], 0.2 * 0.2 + 0.5); // the back's a_cm·a_cs + d_cm·d_cl·(−n·VP)
+    /// let one_sided = LightModel { two_side: false, ..model }.shade_sided(&sides, Side::Back, Vec3::ZERO, -Vec3::Z);
+    /// assert_eq!(one_sided.primary[1], 0.2_f32 * 0.2); // the front material, n facing away
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    #[must_use]
+    pub fn shade_sided<P: Power<T>, R: Normalizer<T>, E: Selection>(
+        &self,
+        sides: &TwoSided<'_, T, 3, P, R, E>,
+        side: Side,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+    ) -> Separate<T, 3> {
+        match (self.two_side, side) {
+            (true, Side::Back) => self.colors(sides.back(), point, -normal),
+            _ => self.colors(sides.front(), point, normal),
+        }
+    }
+
+    /// GL's colours from one binding, clamped.
+    fn colors<P: Power<T>, R: Normalizer<T>, E: Selection>(
         &self,
         shader: &Shader<'_, T, 3, P, R, E>,
         point: Vec3<T>,

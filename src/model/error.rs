@@ -232,9 +232,6 @@ fields! {
     /// [`gl::LightModel::ambient`](crate::gl::LightModel::ambient), `a_cs`.
     GlLightModelAmbient => "glLightModel(GL_LIGHT_MODEL_AMBIENT)",
         "glLightModel(GL_LIGHT_MODEL_AMBIENT)";
-    /// [`gl::LightModel::two_side`](crate::gl::LightModel::two_side) (not supported yet).
-    GlLightModelTwoSide => "glLightModel(GL_LIGHT_MODEL_TWO_SIDE)",
-        "glLightModel(GL_LIGHT_MODEL_TWO_SIDE)";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
     SceneAmbient => "Scene::ambient",
         "the scene's ambient light I_a";

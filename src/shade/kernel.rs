@@ -155,6 +155,9 @@ pub(super) struct Batch<'s, 'a, T: Real, const N: usize, P: Power<T>, R, O, V> {
     pub(super) normals: &'s [Vec3<T>],
     pub(super) eye: V,
     pub(super) out: &'s mut [O],
+    /// Shade with `−normals[i]` (two-sided lighting's back faces, decision 23): exact, a
+    /// sign per component, so the bits of one point at a time with the negated normal.
+    pub(super) flip: bool,
     pub(super) knob: PhantomData<R>,
 }
 
@@ -168,7 +171,7 @@ impl<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, O: Gather<T, N>, V:
             b: self.bound,
             knobs: PhantomData,
         };
-        kernel.batch(self.points, self.normals, self.eye, self.out);
+        kernel.batch(self.points, self.normals, self.flip, self.eye, self.out);
     }
 }
 
@@ -334,13 +337,16 @@ impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, L
     }
 
     /// A buffer, in blocks of [`LANES`] points; lanes that need it are redone one by one.
+    /// With `flip` every normal is negated as it is read.
     fn batch<O: Gather<T, N>, V: View<T>>(
         self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
+        flip: bool,
         eye: V,
         out: &mut [O],
     ) {
+        let side = |n: Vec3<T>| if flip { -n } else { n };
         let mut start = 0;
         while start < points.len() {
             // A full block, or the tail padded with copies of its last point (each lane is
@@ -358,7 +364,7 @@ impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, L
             let mut block = [O::ZERO; LANES];
             let slow = self.lanes::<LANES, false, O, V>(
                 |i| points[at(i)],
-                |i| normals[at(i)],
+                |i| side(normals[at(i)]),
                 eye,
                 &mut block,
             );
@@ -366,7 +372,7 @@ impl<'s, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: EffectSet, L
             let lanes = o.iter_mut().zip(block).zip(slow).zip(p.iter().zip(n));
             for (((o, r), slow), (&p, &n)) in lanes {
                 *o = if slow {
-                    self.robust::<O, V>(&Inputs::new(p, n, eye))
+                    self.robust::<O, V>(&Inputs::new(p, side(n), eye))
                 } else {
                     r
                 };

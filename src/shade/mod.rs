@@ -20,9 +20,11 @@ mod selection;
 mod separate;
 mod shader;
 mod sums;
+mod two_sided;
 
 pub use selection::{FromData, Selection};
 pub use separate::Separate;
 pub(crate) use shader::Bound;
 pub use shader::{Reference, Shader};
 pub use sums::{Coefficients, LightSums};
+pub use two_sided::{Side, TwoSided};

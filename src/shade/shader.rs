@@ -112,12 +112,15 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
         E::run(plan, call)
     }
 
-    /// A buffer through the kernel that `plan` names, after the lengths' check.
+    /// A buffer through the kernel that `plan` names, after the lengths' check; with `flip`
+    /// each normal negated (a back face, decision 23).
+    #[allow(clippy::too_many_arguments, reason = "the kernel's inputs, passed through")]
     fn run_batch<R: Normalizer<T>, E: Selection, O: Gather<T, N>, V: View<T>>(
         &self,
         plan: Plan,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
+        flip: bool,
         eye: V,
         out: &mut [O],
     ) -> Result<(), Error> {
@@ -128,6 +131,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
             normals,
             eye,
             out,
+            flip,
             knob: PhantomData,
         };
         E::run(plan, call);
@@ -422,7 +426,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
         self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, eye, out)
+            .run_batch::<R, E, _, _>(self.plan, points, normals, false, eye, out)
     }
 
     /// The light leaving `point` towards `eye` as OpenGL's primary and secondary colours
@@ -491,7 +495,32 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         out: &mut [Separate<T, N>],
     ) -> Result<(), Error> {
         self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, eye, out)
+            .run_batch::<R, E, _, _>(self.plan, points, normals, false, eye, out)
+    }
+
+    /// [`shade_batch`](Self::shade_batch) with every normal negated (a back face,
+    /// [`TwoSided`](crate::TwoSided)).
+    pub(crate) fn shade_batch_flipped(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: impl View<T>,
+        out: &mut [Spectrum<T, N>],
+    ) -> Result<(), Error> {
+        self.bound
+            .run_batch::<R, E, _, _>(self.plan, points, normals, true, eye, out)
+    }
+
+    /// [`shade_separate_batch`](Self::shade_separate_batch) with every normal negated.
+    pub(crate) fn shade_separate_batch_flipped(
+        &self,
+        points: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        eye: impl View<T>,
+        out: &mut [Separate<T, N>],
+    ) -> Result<(), Error> {
+        self.bound
+            .run_batch::<R, E, _, _>(self.plan, points, normals, true, eye, out)
     }
 
     /// The light that reaches `point` ([`LightSums`]): `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`
@@ -562,7 +591,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
     ) -> Result<(), Error> {
         let sums = self.bound.for_sums::<E>(&self.parts);
         let plan = E::plan(sums.data, sums.model);
-        sums.run_batch::<R, E, _, _>(plan, points, normals, eye, out)
+        sums.run_batch::<R, E, _, _>(plan, points, normals, false, eye, out)
     }
 }
 
