@@ -4,7 +4,7 @@
 //! `Shader::tolerance`, GL's defaults and ranges, and errors that name the GL parameter.
 
 use phong::gl::{ColorControl, LightModel, LightParams, MaterialParams};
-use phong::{Field, Light, Problem, Real, Scene, Separate, Spectrum, Vec3};
+use phong::{Field, Light, Problem, Real, Scene, Separate, Side, Spectrum, Vec3};
 use phong_testkit::dd::Dd;
 use phong_testkit::gl_reference::{self, GlLight, GlMaterial, GlScene};
 use phong_testkit::{Rng, documented, eps, err_eps, samples, v};
@@ -66,19 +66,29 @@ fn shade<T: Real>(s: &GlScene) -> Shaded<T> {
         .iter()
         .map(|l| light_params::<T>(l).light().unwrap())
         .collect();
-    let single = model::<T>(s, ColorControl::SingleColor);
-    let separate = model::<T>(s, ColorControl::SeparateSpecularColor);
+    let single = LightModel {
+        two_side: s.two_side,
+        ..model::<T>(s, ColorControl::SingleColor)
+    };
+    let separate = LightModel {
+        color_control: ColorControl::SeparateSpecularColor,
+        ..single
+    };
     let scene = Scene::new(single.scene_ambient().unwrap(), &lights).unwrap();
-    let m = material_params::<T>(&s.material).material().unwrap();
-    let shader = scene.shader(&m);
+    let front = material_params::<T>(&s.material).material().unwrap();
+    let back = material_params::<T>(&s.back_material).material().unwrap();
+    let sides = scene.two_sided(&front, &back);
+    let side = if s.back_face { Side::Back } else { Side::Front };
+    // GL's side: the back material and −n only with two-sided lighting (decision 23).
+    let lit = if s.two_side { side } else { Side::Front };
     let (p, n): (Vec3<T>, Vec3<T>) = (v(s.vertex), v(s.normal));
     let eye = single.viewer();
     Shaded {
-        parts: shader.shade_separate(p, n, eye),
-        single: shader.shade(p, n, eye),
-        tolerance: shader.tolerance(p, n, eye),
-        gl_single: single.shade(&shader, p, n),
-        gl_separate: separate.shade(&shader, p, n),
+        parts: sides.shade_separate(lit, p, n, eye),
+        single: sides.shade(lit, p, n, eye),
+        tolerance: sides.tolerance(lit, p, n, eye),
+        gl_single: single.shade_sided(&sides, side, p, n),
+        gl_separate: separate.shade_sided(&sides, side, p, n),
     }
 }
 
@@ -190,6 +200,15 @@ fn one_light(light: GlLight, nu: f64, local: bool) -> GlScene {
             emission: [0.0; 3],
             shininess: nu,
         },
+        two_side: false,
+        back_material: GlMaterial {
+            ambient: [0.1, 0.2, 0.3],
+            diffuse: [0.3, 0.2, 0.1],
+            specular: [0.5; 3],
+            emission: [0.0; 3],
+            shininess: 8.0,
+        },
+        back_face: false,
         vertex: [0.0; 3],
         normal: [0.0, 0.0, 1.0],
     }
@@ -319,6 +338,26 @@ fn hard_cases<T: Real>() {
             &one_light(sun.clone(), 40.0, local),
         );
     }
+    // Two-sided lighting: a light behind the front face lights the back face (the back
+    // material, −n), and only with two-sided lighting; one-sided, the back face is the front.
+    let behind = spot_light([0.0, 0.0, -4.0], [0.0; 3], 2.0, 60.0);
+    let mut s = one_light(behind, 10.0, true);
+    s.vertex = [1.0, 0.0, -1.0]; // the eye at the origin sees the vertex from the back's side
+    s.back_face = true;
+    let one_sided = within_tolerance::<T>("a back face, one-sided", &s);
+    s.two_side = true;
+    let two_sided = within_tolerance::<T>("a back face, two-sided", &s);
+    // One-sided: the light is behind n, so only the ambient parts; two-sided: lit from the
+    // back's side with the back material.
+    assert_eq!(one_sided.parts.secondary, Spectrum::ZERO);
+    assert!(two_sided.parts.primary[0] > one_sided.parts.primary[0]);
+    assert!(two_sided.parts.secondary[0] > T::ZERO);
+    s.back_face = false;
+    let front = within_tolerance::<T>("a front face, two-sided", &s);
+    assert_eq!(
+        front.parts, one_sided.parts,
+        "a front face ignores the back material"
+    );
 }
 
 #[test]

@@ -307,9 +307,13 @@ fn batch_matches<T: Real, P: Power<T>, R: phong::Normalizer<T>, E: phong::Select
     let bits = |x: Spectrum<T, 3>| x.0.map(|v| v.to_f64().to_bits());
     for (i, ((&p, &n), o)) in points.iter().zip(normals).zip(&sums).enumerate() {
         let one = s.light_sums(p, n, eye);
-        let same = [(one.ambient, o.ambient), (one.diffuse, o.diffuse), (one.specular, o.specular)]
-            .into_iter()
-            .all(|(a, b)| bits(a) == bits(b));
+        let same = [
+            (one.ambient, o.ambient),
+            (one.diffuse, o.diffuse),
+            (one.specular, o.specular),
+        ]
+        .into_iter()
+        .all(|(a, b)| bits(a) == bits(b));
         assert!(
             same,
             "{what}: point {i}: light_sums {one:?}, light_sums_batch {o:?} (p {p:?}, n {n:?})"
@@ -348,6 +352,24 @@ pub fn batch_all<T: FromBits>(b: &mut Bytes<'_>) {
         .zip(&points)
     {
         check_bound("batch", *o, s.bound(p), scene.lights(), &m, 0.0);
+    }
+    // Two-sided lighting (decision 23): the back face's batch against one point at a time,
+    // and against the back material's shader with −n; the material's coefficients rotated
+    // behind.
+    if let Ok(back) = phong::Material::new(m.diffuse(), m.specular(), m.ambient(), m.shininess()) {
+        let sides = scene.two_sided(&m, &back);
+        let mut out = vec![Spectrum::ZERO; points.len()];
+        sides
+            .shade_batch(phong::Side::Back, &points, &normals, eye, &mut out)
+            .expect("equal lengths");
+        for (i, ((&p, &n), o)) in points.iter().zip(&normals).zip(&out).enumerate() {
+            let one = sides.back().shade(p, -n, eye);
+            let same = (0..3).all(|k| one[k].to_f64().to_bits() == o[k].to_f64().to_bits());
+            assert!(
+                same,
+                "back face {i}: shade {one:?}, shade_batch {o:?} (p {p:?}, n {n:?})"
+            );
+        }
     }
     // Each separate colour is a share of the total: within the same bound.
     for (&p, &n) in points.iter().zip(&normals) {

@@ -80,7 +80,10 @@ fn gl<T: FromBits>(b: &mut Bytes<'_>) {
         return;
     };
     let nu = m.shininess();
-    assert!(nu >= T::ZERO && nu <= T::from_f64(128.0), "accepted GL_SHININESS {nu}");
+    assert!(
+        nu >= T::ZERO && nu <= T::from_f64(128.0),
+        "accepted GL_SHININESS {nu}"
+    );
     let lights = [light];
     let Ok(scene) = phong::Scene::new(ambient, &lights) else {
         return;

@@ -216,7 +216,9 @@ impl<T: Real> Checked for phong::Cone<T> {
             phong::ConeShape::Gl {
                 exponent, cutoff, ..
             } => phong::Cone::gl(axis, exponent, cutoff),
-            phong::ConeShape::Smooth { inner, outer, .. } => phong::Cone::smooth(axis, inner, outer),
+            phong::ConeShape::Smooth { inner, outer, .. } => {
+                phong::Cone::smooth(axis, inner, outer)
+            }
             _ => unreachable!("a cone kind this target does not know"),
         }
         .expect("an accepted cone passes again")

@@ -195,7 +195,10 @@ fn round_trips<T: Real + std::fmt::Debug>(entries: &[Entry<'_, T>]) {
 /// texture option's number that is ∞ in f32.
 fn above_f32_limit(e: &MtlError<'_>) -> bool {
     let limit = value_limit::<f32>().to_f64();
-    let infinite = |w: Option<&str>| w.and_then(|w| w.parse::<f32>().ok()).is_some_and(f32::is_infinite);
+    let infinite = |w: Option<&str>| {
+        w.and_then(|w| w.parse::<f32>().ok())
+            .is_some_and(f32::is_infinite)
+    };
     match e.problem {
         MtlProblem::Invalid(i) => {
             matches!(i.problem(), Problem::TooLarge { limit: l } if l == limit) && i.value() > limit
@@ -221,7 +224,12 @@ fn narrowed_options<'a>(o: &TextureOptions<'a, f64>) -> TextureOptions<'a, f32> 
 
 fn narrowed(m: &Material<f64, 3>) -> [[f32; 3]; 4] {
     let s = |x: Spectrum<f64, 3>| x.0.map(|v| v as f32);
-    [s(m.ambient()), s(m.diffuse()), s(m.specular()), s(m.emission())]
+    [
+        s(m.ambient()),
+        s(m.diffuse()),
+        s(m.specular()),
+        s(m.emission()),
+    ]
 }
 
 fn check(text: &str) {
@@ -246,7 +254,11 @@ fn check(text: &str) {
                 );
                 assert_eq!(m.shininess(), b.material.shininess() as f32);
                 assert!(a.textures.map(place).eq(b.textures.map(place)));
-                assert!(a.textures.map(|t| t.options).eq(b.textures.map(|t| narrowed_options(&t.options))));
+                assert!(
+                    a.textures
+                        .map(|t| t.options)
+                        .eq(b.textures.map(|t| narrowed_options(&t.options)))
+                );
                 assert_eq!(a.dissolve, b.dissolve.map(|d| d as f32));
                 ok32.push(a);
                 ok64.push(b);

@@ -114,7 +114,10 @@ impl<'a, T: Real, const N: usize, P: Power<T>> Bound<'a, T, N, P> {
 
     /// A buffer through the kernel that `plan` names, after the lengths' check; with `flip`
     /// each normal negated (a back face, decision 23).
-    #[allow(clippy::too_many_arguments, reason = "the kernel's inputs, passed through")]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the kernel's inputs, passed through"
+    )]
     fn run_batch<R: Normalizer<T>, E: Selection, O: Gather<T, N>, V: View<T>>(
         &self,
         plan: Plan,

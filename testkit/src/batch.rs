@@ -8,7 +8,8 @@ use crate::{Case, SourceSpec, sp64, v, vec_in};
 use phong::{
     AmbientOnly, DiffuseOnly, DiffuseSpecular, Exact, ExactSqrt, FastInvSqrt, FastPow, Full,
     IntegerPower, Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Reciprocal,
-    Scene, Schlick, Selection, Separate, Shader, Spectrum, Table, Terms, Vec3, View, Viewer,
+    Scene, Schlick, Selection, Separate, Shader, Side, Spectrum, Table, Terms, TwoSided, Vec3,
+    View, Viewer,
 };
 use proptest::prelude::*;
 
@@ -95,6 +96,55 @@ pub fn separate_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, 
         |p, n| shader.shade_separate(p, n, eye),
         |a, b| same_bits(a.primary, b.primary) && same_bits(a.secondary, b.secondary),
     )
+}
+
+/// Two-sided lighting (decision 23): each side's `shade_batch` and `shade_separate_batch`
+/// against its `shade` and `shade_separate`, bit for bit, and the back side against the back
+/// material's shader with every normal negated.
+pub fn two_sided_matches<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>(
+    what: &str,
+    sides: &TwoSided<'_, T, N, P, R, E>,
+    points: &[Vec3<T>],
+    normals: &[Vec3<T>],
+    eye: impl View<T>,
+) -> Result<(), TestCaseError> {
+    for side in [Side::Front, Side::Back] {
+        gathered(
+            (what, "two-sided shade"),
+            (points, normals),
+            Spectrum::splat(T::from_f64(-1.0)),
+            |out| sides.shade_batch(side, points, normals, eye, out),
+            |p, n| sides.shade(side, p, n, eye),
+            |a, b| same_bits(*a, *b),
+        )?;
+        gathered(
+            (what, "two-sided shade_separate"),
+            (points, normals),
+            Separate::ZERO,
+            |out| sides.shade_separate_batch(side, points, normals, eye, out),
+            |p, n| sides.shade_separate(side, p, n, eye),
+            |a, b| same_bits(a.primary, b.primary) && same_bits(a.secondary, b.secondary),
+        )?;
+    }
+    for (&p, &n) in points.iter().zip(normals) {
+        let (two, back) = (
+            sides.shade(Side::Back, p, n, eye),
+            sides.back().shade(p, -n, eye),
+        );
+        prop_assert!(
+            same_bits(two, back),
+            "{what}: back face {two:?} but the back shader with −n {back:?}"
+        );
+        let (two, front) = (
+            sides.shade(Side::Front, p, n, eye),
+            sides.front().shade(p, n, eye),
+        );
+        prop_assert!(
+            same_bits(two, front),
+            "{what}: front face {two:?} but the front shader {front:?}"
+        );
+    }
+    Ok(())
 }
 
 /// One gathering's batch (`batch`, into a buffer filled with `fill`) against `one` point at a
@@ -209,7 +259,21 @@ pub fn batch_case<T: Real, const N: usize>(
         .iter()
         .map(|i| geometry::<T>(i, case.eye, first_light))
         .unzip();
-    knobs(scene.shader(&m), &points, &normals, case.viewer::<T>())
+    knobs(scene.shader(&m), &points, &normals, case.viewer::<T>())?;
+    // Two-sided lighting: the case's material in front, its coefficients rotated behind.
+    let back = Material::new(m.diffuse(), m.specular(), m.ambient(), m.shininess())
+        .unwrap()
+        .with_specular_model(model);
+    let sides = scene.two_sided(&m, &back);
+    let eye = case.viewer::<T>();
+    two_sided_matches("two-sided", &sides, &points, &normals, eye)?;
+    two_sided_matches(
+        "two-sided, Full",
+        &sides.effects::<Full>(),
+        &points,
+        &normals,
+        eye,
+    )
 }
 
 /// Every effect selection × every power strategy × both normalisers (84 shaders): the matrix

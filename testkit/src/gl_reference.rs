@@ -19,7 +19,8 @@
 //!          (P_pli V the unit vector from the light to V; −VP_pli for a light at infinity)
 //! ```
 //!
-//! The normal is normalised (`GL_NORMALIZE`); colours are RGB (alpha is the material's diffuse
+//! With `GL_LIGHT_MODEL_TWO_SIDE` a back-facing vertex is lit with the back material and
+//! `−n`. The normal is normalised (`GL_NORMALIZE`); colours are RGB (alpha is the material's diffuse
 //! alpha, not lit). The bound is GL's largest value for the same lights,
 //! `B = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·(a_cm·a_cli + d_cm·d_cli + s_cm·s_cli)` per band.
 
@@ -58,8 +59,26 @@ pub struct GlScene {
     pub local_viewer: bool,
     pub lights: Vec<GlLight>,
     pub material: GlMaterial,
+    /// `GL_LIGHT_MODEL_TWO_SIDE`, and the back material it reads.
+    pub two_side: bool,
+    pub back_material: GlMaterial,
+    /// The vertex belongs to a back-facing polygon (the rasteriser's facing).
+    pub back_face: bool,
     pub vertex: [f64; 3],
     pub normal: [f64; 3],
+}
+
+impl GlScene {
+    /// The material and the normal GL lights the vertex with: "If two-sided lighting is in
+    /// effect, … the back color is computed using back material parameters and −n" (the
+    /// front colour otherwise, for both facings).
+    pub fn lit_side(&self) -> (&GlMaterial, [f64; 3]) {
+        if self.two_side && self.back_face {
+            (&self.back_material, self.normal.map(|c| -c))
+        } else {
+            (&self.material, self.normal)
+        }
+    }
 }
 
 /// `x ⊙ y` of unit vectors.
@@ -79,12 +98,12 @@ fn cos_degrees(degrees: f64) -> Dd {
 
 /// GL's lighting of `s`: `[c_pri, c_sec, B]` per band, unclamped.
 pub fn lighting(s: &GlScene) -> [[Dd; 3]; 3] {
-    let m = &s.material;
+    let (m, normal) = s.lit_side();
     let d3 = |a: [f64; 3]| a.map(Dd::from);
     let (e, a_cm, d_cm, s_cm) = (d3(m.emission), d3(m.ambient), d3(m.diffuse), d3(m.specular));
     let a_cs = d3(s.ambient);
     let v = dd::vdd(s.vertex);
-    let n = dd::normalize(dd::vdd(s.normal)).map(|(n, _)| n);
+    let n = dd::normalize(dd::vdd(normal)).map(|(n, _)| n);
     let vp_e = if s.local_viewer {
         dd::normalize(dd::vsub(dd::vdd([0.0; 3]), v)).map(|(u, _)| u)
     } else {
@@ -161,7 +180,7 @@ pub fn lighting(s: &GlScene) -> [[Dd; 3]; 3] {
 /// ill-conditioned), and no vertex within `margin` of a light.
 pub fn well_posed(s: &GlScene, margin: f64) -> bool {
     let v = dd::vdd(s.vertex);
-    let Some((n, _)) = dd::normalize(dd::vdd(s.normal)) else {
+    let Some((n, _)) = dd::normalize(dd::vdd(s.lit_side().1)) else {
         return false;
     };
     let e = if s.local_viewer {
@@ -196,8 +215,9 @@ pub fn well_posed(s: &GlScene, margin: f64) -> bool {
 /// time each, its axis towards the vertices' region), GL-style colours (a light's specular
 /// colour its diffuse one half of the time, an ambient colour half of the time), attenuation
 /// `(1, 0, 0)` two times in five, shininess 0 or 128 a tenth of the time each and otherwise in
-/// `[1, 128]`, an emission a third of the time, a local viewer half of the time; the vertex in
-/// `[−1, 1]³`, the normal any direction.
+/// `[1, 128]`, an emission a third of the time, a local viewer half of the time, two-sided
+/// lighting half of the time and a back face half of the time (each side's material drawn);
+/// the vertex in `[−1, 1]³`, the normal any direction.
 pub fn draw(rng: &mut Rng) -> GlScene {
     let lights = (0..1 + rng.next_u64() % 4)
         .map(|_| {
@@ -261,23 +281,34 @@ pub fn draw(rng: &mut Rng) -> GlScene {
         1 => 128.0,
         _ => rng.range(1.0, 128.0),
     };
+    let material = material(rng, shininess);
+    let back_shininess = rng.range(1.0, 128.0);
     GlScene {
         ambient: rng.bands(0.5),
         local_viewer: rng.coin(0.5),
         lights,
-        material: GlMaterial {
-            ambient: rng.bands(1.0),
-            diffuse: rng.bands(1.0),
-            specular: rng.bands(1.0),
-            emission: if rng.coin(1.0 / 3.0) {
-                rng.bands(0.5)
-            } else {
-                [0.0; 3]
-            },
-            shininess,
-        },
+        material,
+        two_side: rng.coin(0.5),
+        back_material: self::material(rng, back_shininess),
+        back_face: rng.coin(0.5),
         vertex: rng.vec_in(1.0),
         normal: rng.unit_vec(),
+    }
+}
+
+/// A random material with shininess `shininess`: coefficients in `[0, 1]`, an emission a
+/// third of the time.
+fn material(rng: &mut Rng, shininess: f64) -> GlMaterial {
+    GlMaterial {
+        ambient: rng.bands(1.0),
+        diffuse: rng.bands(1.0),
+        specular: rng.bands(1.0),
+        emission: if rng.coin(1.0 / 3.0) {
+            rng.bands(0.5)
+        } else {
+            [0.0; 3]
+        },
+        shininess,
     }
 }
 
@@ -302,14 +333,23 @@ pub fn rounded<T: phong::Real>(s: &GlScene) -> GlScene {
                 attenuation: l.attenuation.map(r),
             })
             .collect(),
-        material: GlMaterial {
-            ambient: r3(s.material.ambient),
-            diffuse: r3(s.material.diffuse),
-            specular: r3(s.material.specular),
-            emission: r3(s.material.emission),
-            shininess: r(s.material.shininess),
-        },
+        material: rounded_material::<T>(&s.material),
+        two_side: s.two_side,
+        back_material: rounded_material::<T>(&s.back_material),
+        back_face: s.back_face,
         vertex: r3(s.vertex),
         normal: r3(s.normal),
+    }
+}
+
+/// `m` with every value rounded to `T`.
+fn rounded_material<T: phong::Real>(m: &GlMaterial) -> GlMaterial {
+    let r = |x: f64| T::from_f64(x).to_f64();
+    GlMaterial {
+        ambient: m.ambient.map(r),
+        diffuse: m.diffuse.map(r),
+        specular: m.specular.map(r),
+        emission: m.emission.map(r),
+        shininess: r(m.shininess),
     }
 }

@@ -23,8 +23,8 @@ use core::panic::PanicInfo;
 use phong::{
     AmbientOnly, Attenuation, Coefficients, DiffuseOnly, DiffuseSpecular, Exact, FastPow, Full,
     Light, LightSums, Material, Naive, Normalizer, Power, Powf, Real, Scene, Selection, Separate,
-    Shader,
-    Spectrum, Specular, Vec3, Viewer, attenuation, blinn_phong, lambert, mirror, phong,
+    Shader, Side, Spectrum, Specular, TwoSided, Vec3, Viewer, attenuation, blinn_phong, lambert,
+    mirror, phong,
 };
 
 unsafe extern "C" {
@@ -132,6 +132,8 @@ fn exercise<T: Real, const N: usize>() -> T {
     for_each_effect_set!(with_effects);
     // OpenGL's separate colours (decision 21): the same kernels, gathered apart.
     acc += separate(&s0) + separate(&s1.effects::<Full>());
+    // Two-sided lighting (decision 23): a back face, one point and a batch.
+    acc += two_sided(&scene.two_sided(&m, &blinn));
     acc += led::<T, N>(outs[0]);
     acc += T::from_f64(f64::from(
         fixed_point(&scene, &m) + fixed_point(&scene, &blinn),
@@ -271,6 +273,36 @@ fn separate<T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection
     black_box((ok, err));
     out[0] = shader.shade_separate(v(), v(), viewer());
     out.iter().fold(T::ZERO, |a, o| a + o.sum().max_band()) + out[1].saturate().primary[0]
+}
+
+/// Both sides of a [`TwoSided`], one point and 70 (and slices that disagree).
+fn two_sided<T: Real, const N: usize>(sides: &TwoSided<'_, T, N>) -> T {
+    let points = black_box([v::<T>(); 70]);
+    let short = black_box([v::<T>(); 69]);
+    let mut out = [Spectrum::ZERO; 70];
+    let mut parts = [Separate::ZERO; 70];
+    let mut acc = T::ZERO;
+    for side in [Side::Front, Side::Back] {
+        let side = black_box(side);
+        let ok = sides
+            .shade_batch(side, &points, &points, viewer(), &mut out)
+            .is_ok();
+        let err = sides
+            .shade_batch(side, &points, &short, viewer(), &mut out)
+            .is_err();
+        let sep = sides
+            .shade_separate_batch(side, &points, &points, viewer(), &mut parts)
+            .is_ok();
+        black_box((ok, err, sep));
+        acc += sides.shade(side, v(), v(), viewer()).max_band()
+            + sides
+                .shade_separate(side, v(), v(), viewer())
+                .sum()
+                .max_band()
+            + sides.tolerance(side, v(), v(), viewer()).max_band()
+            + sides.bound(side, v()).max_band();
+    }
+    acc + out[0].max_band() + parts[1].primary.max_band()
 }
 
 #[unsafe(no_mangle)]
