@@ -669,7 +669,7 @@ fn errors_name_the_gl_parameter_and_the_value() {
         (neg.field(), neg.index(), neg.value()),
         (Field::GlLightModelAmbient, Some(1), -0.1)
     );
-    // The names are GL's, and unique.
+    // The names are paths, and unique.
     for f in Field::ALL {
         assert_eq!(
             Field::ALL.iter().filter(|g| g.name() == f.name()).count(),

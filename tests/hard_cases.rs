@@ -1032,7 +1032,8 @@ fn is_none_is_exactly_a_constant_factor_of_one() {
 }
 
 /// Every `Field`'s name is a distinct path as code spells it (`Type::parameter`, from the
-/// crate root: `fixed::…` for the fixed-point types, `gltf::…` for glTF's).
+/// crate root: `fixed::…` for the fixed-point types, `gltf::…` for glTF's, `gl::…` for
+/// OpenGL's parameters, whose words are GL's names).
 #[test]
 fn field_names_are_distinct_paths() {
     let fields = phong::Field::ALL;
@@ -1042,7 +1043,7 @@ fn field_names_are_distinct_paths() {
     let words: std::collections::BTreeSet<String> = fields.iter().map(|f| f.to_string()).collect();
     assert_eq!(words.len(), fields.len(), "{words:?}");
     for n in names {
-        let path = ["fixed::", "gltf::"]
+        let path = ["fixed::", "gltf::", "gl::"]
             .iter()
             .find_map(|m| n.strip_prefix(m))
             .unwrap_or(n);

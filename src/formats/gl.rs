@@ -2,7 +2,7 @@
 //! scene ambient and viewer: a port of `glLight*`/`glMaterial*`/`glLightModel*` code is
 //! mechanical. Every parameter has GL's default value and is checked against GL's range (or
 //! phong's, where phong's is narrower: each such case is a line of the table below); an error
-//! names the GL parameter ([`Field::GlSpotCutoff`] is `glLight(GL_SPOT_CUTOFF)`) and the value.
+//! names the GL parameter ([`Field::GlSpotCutoff`] reads `glLight(GL_SPOT_CUTOFF)`) and the value.
 //!
 //! | GL | phong |
 //! | --- | --- |

@@ -184,53 +184,53 @@ fields! {
     GltfIntensity => "gltf::PunctualLight::intensity",
         "the glTF light's intensity";
     /// [`gl::LightParams::ambient`](crate::gl::LightParams::ambient), a light's `a_cl`.
-    GlLightAmbient => "glLight(GL_AMBIENT)",
+    GlLightAmbient => "gl::LightParams::ambient",
         "glLight(GL_AMBIENT)";
     /// [`gl::LightParams::diffuse`](crate::gl::LightParams::diffuse), a light's `d_cl`.
-    GlLightDiffuse => "glLight(GL_DIFFUSE)",
+    GlLightDiffuse => "gl::LightParams::diffuse",
         "glLight(GL_DIFFUSE)";
     /// [`gl::LightParams::specular`](crate::gl::LightParams::specular), a light's `s_cl`.
-    GlLightSpecular => "glLight(GL_SPECULAR)",
+    GlLightSpecular => "gl::LightParams::specular",
         "glLight(GL_SPECULAR)";
     /// [`gl::LightParams::position`](crate::gl::LightParams::position), `P_pli` with its `w`
     /// (index 3 is `w`).
-    GlPosition => "glLight(GL_POSITION)",
+    GlPosition => "gl::LightParams::position",
         "glLight(GL_POSITION)";
     /// [`gl::LightParams::spot_direction`](crate::gl::LightParams::spot_direction).
-    GlSpotDirection => "glLight(GL_SPOT_DIRECTION)",
+    GlSpotDirection => "gl::LightParams::spot_direction",
         "glLight(GL_SPOT_DIRECTION)";
     /// [`gl::LightParams::spot_exponent`](crate::gl::LightParams::spot_exponent), `[0, 128]`.
-    GlSpotExponent => "glLight(GL_SPOT_EXPONENT)",
+    GlSpotExponent => "gl::LightParams::spot_exponent",
         "glLight(GL_SPOT_EXPONENT)";
     /// [`gl::LightParams::spot_cutoff`](crate::gl::LightParams::spot_cutoff), `[0, 90]` or 180.
-    GlSpotCutoff => "glLight(GL_SPOT_CUTOFF)",
+    GlSpotCutoff => "gl::LightParams::spot_cutoff",
         "glLight(GL_SPOT_CUTOFF)";
     /// [`gl::LightParams::constant_attenuation`](crate::gl::LightParams::constant_attenuation).
-    GlConstantAttenuation => "glLight(GL_CONSTANT_ATTENUATION)",
+    GlConstantAttenuation => "gl::LightParams::constant_attenuation",
         "glLight(GL_CONSTANT_ATTENUATION)";
     /// [`gl::LightParams::linear_attenuation`](crate::gl::LightParams::linear_attenuation).
-    GlLinearAttenuation => "glLight(GL_LINEAR_ATTENUATION)",
+    GlLinearAttenuation => "gl::LightParams::linear_attenuation",
         "glLight(GL_LINEAR_ATTENUATION)";
     /// [`gl::LightParams::quadratic_attenuation`](crate::gl::LightParams::quadratic_attenuation).
-    GlQuadraticAttenuation => "glLight(GL_QUADRATIC_ATTENUATION)",
+    GlQuadraticAttenuation => "gl::LightParams::quadratic_attenuation",
         "glLight(GL_QUADRATIC_ATTENUATION)";
     /// [`gl::MaterialParams::ambient`](crate::gl::MaterialParams::ambient), `a_cm`.
-    GlMaterialAmbient => "glMaterial(GL_AMBIENT)",
+    GlMaterialAmbient => "gl::MaterialParams::ambient",
         "glMaterial(GL_AMBIENT)";
     /// [`gl::MaterialParams::diffuse`](crate::gl::MaterialParams::diffuse), `d_cm`.
-    GlMaterialDiffuse => "glMaterial(GL_DIFFUSE)",
+    GlMaterialDiffuse => "gl::MaterialParams::diffuse",
         "glMaterial(GL_DIFFUSE)";
     /// [`gl::MaterialParams::specular`](crate::gl::MaterialParams::specular), `s_cm`.
-    GlMaterialSpecular => "glMaterial(GL_SPECULAR)",
+    GlMaterialSpecular => "gl::MaterialParams::specular",
         "glMaterial(GL_SPECULAR)";
     /// [`gl::MaterialParams::emission`](crate::gl::MaterialParams::emission), `e_cm`.
-    GlMaterialEmission => "glMaterial(GL_EMISSION)",
+    GlMaterialEmission => "gl::MaterialParams::emission",
         "glMaterial(GL_EMISSION)";
     /// [`gl::MaterialParams::shininess`](crate::gl::MaterialParams::shininess), `[0, 128]`.
-    GlShininess => "glMaterial(GL_SHININESS)",
+    GlShininess => "gl::MaterialParams::shininess",
         "glMaterial(GL_SHININESS)";
     /// [`gl::LightModel::ambient`](crate::gl::LightModel::ambient), `a_cs`.
-    GlLightModelAmbient => "glLightModel(GL_LIGHT_MODEL_AMBIENT)",
+    GlLightModelAmbient => "gl::LightModel::ambient",
         "glLightModel(GL_LIGHT_MODEL_AMBIENT)";
     /// [`Scene::new`](crate::Scene::new)'s `ambient`, `I_a`.
     SceneAmbient => "Scene::ambient",
