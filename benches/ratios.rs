@@ -21,7 +21,7 @@
 
 use phong::{
     Attenuation, Coefficients, Light, LightSums, Material, Normalizer, Power, Scene, Separate,
-    Spectrum, Vec3,
+    Side, Spectrum, Vec3,
 };
 use phong_testkit::workloads::*;
 use std::hint::black_box;
@@ -238,6 +238,42 @@ fn separate_passes<'a, T: phong::Real>(
     passes
 }
 
+/// Two-sided lighting's back faces (decision 23) of `scene` with `material` on both sides:
+/// per call and batched (`back: …`), beside the front's passes of the same binding.
+fn back_passes<'a, T: phong::Real>(
+    scene: &Scene<'a, T, 3>,
+    material: &Material<T, 3>,
+    pts: Vec<Vec3<T>>,
+    nrm: Vec<Vec3<T>>,
+    eye: Vec3<T>,
+) -> Vec<Pass<'a>> {
+    let sides = scene.two_sided(material, material);
+    // The back faces of the workload's own surface: its normals negated, so that the back
+    // material sees the same cosines as the front does.
+    let flipped: Vec<Vec3<T>> = nrm.iter().map(|&n| -n).collect();
+    let [per_call, _] = two_forms!("back: shade", pts, flipped, Spectrum::ZERO, |p, n| sides
+        .shade(Side::Back, p, n, eye));
+    let mut out = vec![Spectrum::ZERO; pts.len()];
+    vec![
+        per_call,
+        (
+            "back: shade_batch".to_owned(),
+            Box::new(move || {
+                sides
+                    .shade_batch(
+                        Side::Back,
+                        black_box(&pts),
+                        black_box(&flipped),
+                        eye,
+                        &mut out,
+                    )
+                    .unwrap();
+                black_box(&mut out);
+            }),
+        ),
+    ]
+}
+
 /// The peer passes every ratio is taken against (the single-light ones only for one light).
 const PEERS: [&str; 4] = [
     "peer slice, per call",
@@ -259,6 +295,7 @@ fn group(name: &str, w: &Workload, count: usize, strategies: bool) {
     passes.extend(shader_passes("", shader, pts.clone(), nrm.clone(), eye));
     passes.extend(sums_passes(shader, m, pts.clone(), nrm.clone(), eye));
     passes.extend(separate_passes(shader, pts.clone(), nrm.clone(), eye));
+    passes.extend(back_passes(&scene, m, pts.clone(), nrm.clone(), eye));
     let reference = shader.reference();
     passes.extend(shader_passes(
         "reference: ",
