@@ -111,15 +111,17 @@ proptest! {
     /// normal; a front face is the front shader.
     #[test]
     fn a_back_face_is_the_back_material_with_the_negated_normal(
-        case in strategy::case::<f32, 3>(),
-        back in strategy::material::<f32, 3>(),
+        (case, back, side) in strategy::two_sided_case::<f32, 3>(),
     ) {
         let scene = case.scene();
         let sides = scene.two_sided(case.material(), &back);
         let (p, n, e) = (case.point(), case.normal(), case.eye());
+        prop_assert_eq!(sides.shade(Side::Front, p, n, e), scene.shade(case.material(), p, n, e));
+        if side == Side::Front {
+            return Ok(());
+        }
         let got = sides.shade(Side::Back, p, n, e);
         prop_assert_eq!(got, sides.back().shade(p, -n, e));
-        prop_assert_eq!(sides.shade(Side::Front, p, n, e), scene.shade(case.material(), p, n, e));
         // The reference: the case with the back material and −n.
         let mut d = descriptor(&case);
         d.normal = d.normal.map(|c| -c);
@@ -138,4 +140,49 @@ proptest! {
             prop_assert!(off <= f64::from(tol[b]), "band {b}: off by {off:e} > {:e}", tol[b]);
         }
     }
+}
+
+/// The strategy reaches the hard region on purpose: back faces whose first light is behind
+/// the front's normal (so that the back face is the lit side). Half the draws are back faces;
+/// a third of those are turned so, and half of the rest are so by chance (random normals):
+/// `½·(⅓ + ⅔·½)` = ⅓ of the draws that have a light (about 92 % do), ≈ 0.31 (measured 0.307).
+/// 6 000 draws: the share's standard error is 0.6 %, so the bounds below are 5σ wide.
+#[test]
+fn two_sided_cases_reach_lit_back_faces() {
+    let cases = strategy::two_sided_case::<f32, 3>();
+    let mut runner = phong_testkit::runner();
+    let (mut lit_back, mut front) = (0, 0);
+    const DRAWS: usize = 6000;
+    for _ in 0..DRAWS {
+        let (case, _, side) = phong_testkit::draw(&cases, &mut runner);
+        let Some(light) = case.lights().first() else {
+            continue;
+        };
+        let towards = match *light.source() {
+            phong::Source::Directional { towards_light } => towards_light,
+            phong::Source::Point { position, .. } => position - case.point(),
+            _ => unreachable!(),
+        };
+        match side {
+            Side::Back if case.normal().dot(towards) < 0.0 => lit_back += 1,
+            Side::Back => {}
+            Side::Front => front += 1,
+        }
+    }
+    let share = |k: usize| k as f64 / DRAWS as f64;
+    println!(
+        "lit back faces {:.3}, front faces {:.3}",
+        share(lit_back),
+        share(front)
+    );
+    assert!(
+        share(lit_back) >= 1.0 / 6.0 - 0.02,
+        "lit back faces: {}",
+        share(lit_back)
+    );
+    assert!(
+        (share(front) - 0.5).abs() <= 0.02,
+        "front faces: {}",
+        share(front)
+    );
 }

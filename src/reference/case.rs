@@ -226,6 +226,11 @@ impl<T: Real, const N: usize> Case<T, N> {
         })
     }
 
+    /// The same case with the normal `normal` (the strategies' two-sided cases).
+    pub(crate) fn with_normal(self, normal: Vec3<T>) -> Self {
+        Self { normal, ..self }
+    }
+
     /// The scene's ambient light `I_a`.
     #[must_use]
     pub const fn ambient(&self) -> Spectrum<T, N> {

@@ -44,6 +44,39 @@ pub fn case<T: Real, const N: usize>() -> impl Strategy<Value = Case<T, N>> {
     from_words(CASE_WORDS, |s| Case::draw(s))
 }
 
+/// Two-sided cases (decision 23): a [`case`], a back material drawn as [`material`] draws
+/// one, and the side the viewer sees — [`Side::Back`](crate::Side::Back) half of the time, and
+/// then a third of the time with the case's normal turned away from its first light, so that
+/// the back face is the lit one (the front's light behind it, the back's in front of it).
+/// Shade with `scene.two_sided(case.material(), &back).shade(side, …)`.
+pub fn two_sided_case<T: Real, const N: usize>()
+-> impl Strategy<Value = (Case<T, N>, Material<T, N>, crate::Side)> {
+    (case::<T, N>(), material::<T, N>(), any::<u8>()).prop_map(|(case, back, pick)| {
+        let side = if pick % 2 == 0 {
+            crate::Side::Front
+        } else {
+            crate::Side::Back
+        };
+        let case = match (side, pick % 3, case.scene().lights().first()) {
+            (crate::Side::Back, 0, Some(light)) => {
+                let n = case.normal();
+                let towards = match *light.source() {
+                    crate::Source::Directional { towards_light } => towards_light,
+                    crate::Source::Point { position, .. } => position - case.point(),
+                };
+                // The normal turned so that the light is behind it (n·l < 0).
+                if n.dot(towards) > T::ZERO {
+                    case.with_normal(-n)
+                } else {
+                    case
+                }
+            }
+            _ => case,
+        };
+        (case, back, side)
+    })
+}
+
 /// Vectors of any length: a direction times `10^k`, `k` in `[−1, 1]` (80 %) or across the
 /// type's range (`±35` decades for f32, `±305` for f64).
 pub fn vector<T: Real>() -> impl Strategy<Value = Vec3<T>> {
