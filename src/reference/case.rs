@@ -227,6 +227,7 @@ impl<T: Real, const N: usize> Case<T, N> {
     }
 
     /// The same case with the normal `normal` (the strategies' two-sided cases).
+    #[cfg(feature = "proptest")]
     pub(crate) fn with_normal(self, normal: Vec3<T>) -> Self {
         Self { normal, ..self }
     }
