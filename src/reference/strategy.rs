@@ -44,7 +44,7 @@ pub fn case<T: Real, const N: usize>() -> impl Strategy<Value = Case<T, N>> {
     from_words(CASE_WORDS, |s| Case::draw(s))
 }
 
-/// Two-sided cases (decision 23): a [`case`], a back material drawn as [`material`] draws
+/// Two-sided cases (decision 23): a [`case()`], a back material drawn as [`material()`] draws
 /// one, and the side the viewer sees — [`Side::Back`](crate::Side::Back) half of the time, and
 /// then a third of the time with the case's normal turned away from its first light, so that
 /// the back face is the lit one (the front's light behind it, the back's in front of it).
