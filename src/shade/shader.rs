@@ -428,8 +428,7 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: impl View<T>,
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
-        self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, false, eye, out)
+        self.gather_batch(points, normals, false, eye, out)
     }
 
     /// The light leaving `point` towards `eye` as OpenGL's primary and secondary colours
@@ -497,33 +496,22 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: impl View<T>,
         out: &mut [Separate<T, N>],
     ) -> Result<(), Error> {
-        self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, false, eye, out)
+        self.gather_batch(points, normals, false, eye, out)
     }
 
-    /// [`shade_batch`](Self::shade_batch) with every normal negated (a back face,
-    /// [`TwoSided`](crate::TwoSided)).
-    pub(crate) fn shade_batch_flipped(
+    /// The model's per-point output `O` (the total, or the separate colours) for a buffer,
+    /// with every normal negated where `flip` (a back face, [`TwoSided`](crate::TwoSided)):
+    /// what the public batches of this binding call.
+    pub(super) fn gather_batch<O: Gather<T, N>>(
         &self,
         points: &[Vec3<T>],
         normals: &[Vec3<T>],
+        flip: bool,
         eye: impl View<T>,
-        out: &mut [Spectrum<T, N>],
+        out: &mut [O],
     ) -> Result<(), Error> {
         self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, true, eye, out)
-    }
-
-    /// [`shade_separate_batch`](Self::shade_separate_batch) with every normal negated.
-    pub(crate) fn shade_separate_batch_flipped(
-        &self,
-        points: &[Vec3<T>],
-        normals: &[Vec3<T>],
-        eye: impl View<T>,
-        out: &mut [Separate<T, N>],
-    ) -> Result<(), Error> {
-        self.bound
-            .run_batch::<R, E, _, _>(self.plan, points, normals, true, eye, out)
+            .run_batch::<R, E, _, _>(self.plan, points, normals, flip, eye, out)
     }
 
     /// The light that reaches `point` ([`LightSums`]): `A = I_a`, `D = Σ f_l·I_l·max(0, n̂·r̂_l)`

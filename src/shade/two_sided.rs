@@ -117,13 +117,20 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         &self.back
     }
 
+    /// The side's binding.
+    #[inline(always)]
+    const fn binding(&self, side: Side) -> &Shader<'a, T, N, P, R, E> {
+        match side {
+            Side::Front => &self.front,
+            Side::Back => &self.back,
+        }
+    }
+
     /// The side's binding and the normal it takes.
     #[inline(always)]
     fn at(&self, side: Side, normal: Vec3<T>) -> (&Shader<'a, T, N, P, R, E>, Vec3<T>) {
-        match side {
-            Side::Front => (&self.front, normal),
-            Side::Back => (&self.back, -normal),
-        }
+        let n = if side == Side::Back { -normal } else { normal };
+        (self.binding(side), n)
     }
 
     /// The light leaving `point` of the side `side` towards `eye`: [`Shader::shade`] of that
@@ -171,10 +178,8 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: impl View<T>,
         out: &mut [Spectrum<T, N>],
     ) -> Result<(), Error> {
-        match side {
-            Side::Front => self.front.shade_batch(points, normals, eye, out),
-            Side::Back => self.back.shade_batch_flipped(points, normals, eye, out),
-        }
+        self.binding(side)
+            .gather_batch(points, normals, side == Side::Back, eye, out)
     }
 
     /// [`shade_separate`](Self::shade_separate) for a buffer of one side's points, with
@@ -190,18 +195,14 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         eye: impl View<T>,
         out: &mut [Separate<T, N>],
     ) -> Result<(), Error> {
-        match side {
-            Side::Front => self.front.shade_separate_batch(points, normals, eye, out),
-            Side::Back => self
-                .back
-                .shade_separate_batch_flipped(points, normals, eye, out),
-        }
+        self.binding(side)
+            .gather_batch(points, normals, side == Side::Back, eye, out)
     }
 
     /// Decision 9's bound at `point` for the side's material ([`Shader::bound`]).
     #[must_use]
     pub fn bound(&self, side: Side, point: Vec3<T>) -> Spectrum<T, N> {
-        self.at(side, Vec3::ZERO).0.bound(point)
+        self.binding(side).bound(point)
     }
 
     /// The error bound of [`shade`](Self::shade) for the side ([`Shader::tolerance`] of its
