@@ -49,10 +49,12 @@ COST_ROWS = {
 SIZE_ROWS = {
     "f32, ambient only (`AmbientOnly`)": "ambient-only",
     "f32, diffuse only (`DiffuseOnly`)": "diffuse-only",
+    "f32, the lecture's terms (`Terms<true, true, true, true>`: ambient, diffuse, specular, attenuation)": "lecture",
     "f32, every term but spot lights' cones (`Terms<true, true, true, true, true>`)": "no-cones",
     "f32, every term (`Full`)": "full",
     "fixed point, ambient only": "fixed-ambient-only",
     "fixed point, diffuse only": "fixed-diffuse-only",
+    "fixed point, the lecture's terms": "fixed-lecture",
     "fixed point, every term but spot lights' cones": "fixed-no-cones",
     "fixed point, every term": "fixed-full",
 }

@@ -117,7 +117,10 @@
 //!     validated ranges — points in Q8.24 with every coordinate below 64 in magnitude, ν an
 //!     integer up to 65 535, every band's `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)` at most 63,
 //!     `c_i·max(f_l)` below 256 — so that no integer operation can overflow; outside them
-//!     [`fixed::Shader::new`] refuses with an [`Error`]. Decisions 1–5 and 9 hold.
+//!     [`fixed::Shader::new`] refuses with an [`Error`]. Decisions 1–5 and 9 hold. A
+//!     shader bound for a compile-time set (`fixed::Shader::<N, L, E>`) converts and checks
+//!     only `E`'s terms: the sum is of those terms, and a light's range, cone or ambient part
+//!     is looked at only where `E` has attenuation, cones or the lights' ambient term.
 //! 11. **Numbers from files** ([`mtl`], `serde`) are checked as written, before they are
 //!     rounded to `T`: `-1e-50` is a negative coefficient in f32 too (not the 0 it rounds to),
 //!     `Ns 1e300` is "1e300, above the limit" in f32 (not "∞"), and a position that rounds to

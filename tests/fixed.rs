@@ -325,9 +325,7 @@ fn compile_time_effect_sets_match_the_float_path() {
             let mut counts = Counts::default();
             let mut lit = false;
             for (scene, m) in b.scenes().iter().zip(&b.materials) {
-                let shader = fixed::Shader::<3, 4>::new(scene, m)
-                    .unwrap()
-                    .effects::<$e>();
+                let shader = fixed::Shader::<3, 4, $e>::new(scene, m).unwrap();
                 let float = scene.shader(m).effects::<$e>();
                 for &p in &b.points {
                     let n = Direction::new(p).unwrap();
@@ -449,15 +447,20 @@ fn emission_is_the_constant_part_of_every_set_that_names_it() {
     // 0.25 ambient product (0.5·0.5), plus the emission.
     assert_eq!(shader.shade(p, back, p), [q(0.375), q(0.25), q(1.25)]);
     assert_eq!(
-        shader.effects::<Full>().shade(p, back, p),
+        fixed::Shader::<3, 1, Full>::new(&scene, &m)
+            .unwrap()
+            .shade(p, back, p),
         [q(0.375), q(0.25), q(1.25)]
     );
     assert_eq!(
-        shader.effects::<AmbientOnly>().shade(p, back, p),
+        fixed::Shader::<3, 1, AmbientOnly>::new(&scene, &m)
+            .unwrap()
+            .shade(p, back, p),
         [q(0.25); 3]
     );
     type EmissionOnly = Terms<false, false, false, false, true>;
-    let glow = shader.effects::<EmissionOnly>().shade(p, back, p);
+    let glow = fixed::Shader::<3, 1, EmissionOnly>::new(&scene, &m).unwrap();
+    let glow = glow.shade(p, back, p);
     assert_eq!(glow, [q(0.125), 0, q(1.0)]);
     // Facing the light: + R_d·cos 0° = 0.5, and the same in f64.
     let front = shader.shade(p, Direction::from_raw([0, 0, 1]), p);
@@ -468,4 +471,121 @@ fn emission_is_the_constant_part_of_every_set_that_names_it() {
     let hot = m.with_emission(Spectrum::splat(63.0)).unwrap();
     let e = fixed::Shader::<3, 1>::new(&scene, &hot).unwrap_err();
     assert_eq!(e.field(), phong::Field::FixedLight);
+}
+
+/// A set without attenuation shades every light at `f = 1`, as the float path does, also a
+/// light whose largest factor is not 1: OpenGL's `c0 = 1/2` (`max f = 2`) and the lecture's
+/// `c0 = 4` (`max f = 1/4`). The binding scales each light's products by its largest factor
+/// only where the set attenuates.
+#[test]
+fn a_set_without_attenuation_shades_at_a_factor_of_one() {
+    use phong::{Attenuation, DiffuseOnly, DiffuseSpecular};
+    let m = Material::new(
+        Spectrum::splat(0.0),
+        Spectrum::splat(0.25),
+        Spectrum::splat(0.25),
+        4.0,
+    )
+    .unwrap();
+    let (p, eye64) = (Vec3::new(0.0_f64, 0.0, 0.0), Vec3::new(0.0, 0.5, 2.0));
+    let (point, eye) = (Point::new(p).unwrap(), Point::new(eye64).unwrap());
+    let n = Vec3::new(0.0, 0.0, 1.0);
+    for att in [
+        Attenuation::opengl(0.5, 0.0, 0.0).unwrap(),
+        Attenuation::clamped(4.0, 0.0, 0.0).unwrap(),
+    ] {
+        let lights = [Light::point(Vec3::new(1.0, 0.5, 2.0), Spectrum::splat(1.0), att).unwrap()];
+        let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
+        macro_rules! compare {
+            ($e:ty) => {{
+                let fixed = fixed::Shader::<3, 1, $e>::new(&scene, &m).unwrap();
+                let got = fixed.shade(point, Direction::new(n).unwrap(), eye);
+                let want = scene.shader(&m).effects::<$e>().shade(p, n, eye64);
+                for b in 0..3 {
+                    let got = f64::from(got[b]) / f64::from(fixed::ONE);
+                    // Well inside the documented bound (a few units of 2⁻²⁰ here), and far
+                    // below the factor's 2 or 1/4 that a scaled product would show.
+                    assert!(
+                        (got - want[b]).abs() < 1e-5,
+                        "{att:?}: {got} against {}",
+                        want[b]
+                    );
+                }
+            }};
+        }
+        compare!(DiffuseOnly);
+        compare!(DiffuseSpecular);
+    }
+}
+
+/// A binding for a compile-time set converts and checks only that set's terms: what `Full`
+/// refuses for a term the set leaves out binds (ν that is not an integer without specular
+/// light, glTF's range without attenuation, a cone's fractional exponent without cones, a
+/// light's ambient part without the lights' ambient term, any light at all without light
+/// terms), and shades as the float path does with the same set; a term the set keeps is
+/// still refused by name.
+#[test]
+fn each_set_binds_and_checks_only_its_terms() {
+    use phong::{AmbientOnly, Cone, DiffuseOnly, Field, Problem, Terms};
+    let att = phong::Attenuation::clamped(1.0, 0.0, 0.5)
+        .unwrap()
+        .with_range(8.0)
+        .unwrap();
+    let lights = [
+        Light::point(Vec3::new(0.5_f64, 0.5, 2.0), Spectrum::splat(1.0), att)
+            .unwrap()
+            .with_cone(Cone::gl(Vec3::new(0.0, 0.0, -1.0), 2.5, 60.0).unwrap())
+            .with_colors(
+                Spectrum::splat(0.25),
+                Spectrum::splat(1.0),
+                Spectrum::splat(1.0),
+            )
+            .unwrap(),
+    ];
+    let scene = Scene::new(Spectrum::splat(0.125), &lights).unwrap();
+    let m = Material::new(
+        Spectrum::splat(0.5),
+        Spectrum::splat(0.5),
+        Spectrum::splat(0.25),
+        10.5,
+    )
+    .unwrap();
+    let refused = |e: phong::Error| (e.field(), e.problem());
+    let full = fixed::Shader::<3, 1>::new(&scene, &m).unwrap_err();
+    assert_eq!(
+        refused(full),
+        (Field::MaterialShininess, Problem::NotInteger)
+    );
+    // Each term the set keeps, refused by name.
+    type NoSpecular = Terms<true, true, false, true, false, true, true>;
+    let e = fixed::Shader::<3, 1, NoSpecular>::new(&scene, &m).unwrap_err();
+    assert_eq!(refused(e), (Field::SpotExponent, Problem::NotInteger));
+    type Lamps = Terms<true, true, false, true, false, false, true>;
+    let e = fixed::Shader::<3, 1, Lamps>::new(&scene, &m).unwrap_err();
+    assert_eq!(refused(e), (Field::LightAmbient, Problem::Unsupported));
+    type Falloff = Terms<true, true, false, true>;
+    let e = fixed::Shader::<3, 1, Falloff>::new(&scene, &m).unwrap_err();
+    assert_eq!(refused(e), (Field::AttenuationRange, Problem::Unsupported));
+    // The sets without them bind, and shade as the float path with the same set.
+    let (p, eye64) = (Vec3::new(0.0_f64, 0.0, 0.0), Vec3::new(0.0, 0.5, 2.0));
+    let (point, eye) = (Point::new(p).unwrap(), Point::new(eye64).unwrap());
+    let n = Vec3::new(0.0, 0.0, 1.0);
+    macro_rules! binds {
+        ($e:ty, $l:literal) => {{
+            let got = fixed::Shader::<3, $l, $e>::new(&scene, &m).unwrap().shade(
+                point,
+                Direction::new(n).unwrap(),
+                eye,
+            );
+            let want = scene.shader(&m).effects::<$e>().shade(p, n, eye64);
+            for b in 0..3 {
+                let got = f64::from(got[b]) / f64::from(fixed::ONE);
+                // Within the documented bound (a few units of 2⁻²⁰ here).
+                assert!((got - want[b]).abs() < 1e-5, "{got} against {}", want[b]);
+            }
+            want[0]
+        }};
+    }
+    assert_eq!(binds!(AmbientOnly, 0), 0.0625); // no room for a light needed: none bound
+    assert!(binds!(DiffuseOnly, 1) > 0.1); // the light reaches the point
 }

@@ -343,9 +343,7 @@ fn the_fixed_point_path_shades_cones() {
     // A set without cones ignores them: the scene without the cone, bit for bit.
     let bare = [plain];
     let bare = Shader::<3, 1>::new(&Scene::new(Rgb::splat(0.5), &bare).unwrap(), &m).unwrap();
-    let coned = Shader::<3, 1>::new(&scene, &m)
-        .unwrap()
-        .effects::<Terms<true, true, true, true, true>>();
+    let coned = Shader::<3, 1, Terms<true, true, true, true, true>>::new(&scene, &m).unwrap();
     for c in [0.3, 0.4999, 0.7] {
         let p = Point::new(at_cosine(c)).unwrap();
         assert_eq!(coned.shade(p, up, fixed_eye), bare.shade(p, up, fixed_eye));
@@ -393,7 +391,8 @@ fn the_cone_test_includes_its_edge_and_a_set_without_cones_ignores_every_cone() 
     assert_eq!(bare, Spectrum::splat(0.5));
     let fixed = Shader::<3, 1>::new(&coned, &m).unwrap();
     assert_eq!(fixed.shade(o, up, o), [0; 3]);
-    assert_eq!(fixed.effects::<NoCones>().shade(o, up, o), [1 << 23; 3]);
+    let bare = Shader::<3, 1, NoCones>::new(&coned, &m).unwrap();
+    assert_eq!(bare.shade(o, up, o), [1 << 23; 3]);
 }
 
 /// Decision 18: with ν = 0 an attenuated spot light adds `f·I·R_w` of specular light wherever

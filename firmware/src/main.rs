@@ -218,8 +218,10 @@ mod check {
         report("(the same in f64)", t);
 
         // The same scene in fixed point: bound once (as per frame), then integers per LED.
+        // (The cost of binding every term; the LEDs are shaded by the set's own binding.)
         let (t_bind, bound) = bind_cost(&counter, &cost_scene, &m);
-        let shader = bound.unwrap().effects::<DiffuseSpecular>();
+        bound.unwrap();
+        let shader = fixed::Shader::<3, 1, DiffuseSpecular>::new(&cost_scene, &m).unwrap();
         let eye = fixed::Point::new(scene::EYE).unwrap();
         // The same LEDs in the same order (facing first), in fixed point.
         let fixed_leds: [_; LEDS] = core::array::from_fn(|i| {
@@ -432,19 +434,34 @@ mod probe {
 
     pub fn run() -> ! {
         let mut frame: scene::Frame = [[0; 3]; scene::LEDS];
+        // One set in f32 and in fixed point, each under its own feature.
+        macro_rules! set_probes {
+            ($set:ty, $f32:literal, $fixed:literal) => {
+                #[cfg(feature = $f32)]
+                {
+                    let leds = black_box(scene::leds());
+                    scene::shade_leds::<$set>(black_box(1), &leds, &mut frame);
+                }
+                #[cfg(feature = $fixed)]
+                {
+                    let leds = black_box(scene::fixed_leds());
+                    scene::shade_leds_fixed::<$set>(black_box(1), &leds, &mut frame);
+                }
+            };
+        }
         // Firmware without spot lights: every term but the cones (which `Full` has).
-        #[cfg(any(feature = "size-no-cones", feature = "size-fixed-no-cones"))]
-        type NoCones = phong::Terms<true, true, true, true, true>;
-        #[cfg(feature = "size-no-cones")]
-        {
-            let leds = black_box(scene::leds());
-            scene::shade_leds::<NoCones>(black_box(1), &leds, &mut frame);
-        }
-        #[cfg(feature = "size-fixed-no-cones")]
-        {
-            let leds = black_box(scene::fixed_leds());
-            scene::shade_leds_fixed::<NoCones>(black_box(1), &leds, &mut frame);
-        }
+        set_probes!(
+            phong::Terms<true, true, true, true, true>,
+            "size-no-cones",
+            "size-fixed-no-cones"
+        );
+        // Firmware with the lecture's terms only (ambient, diffuse, specular, attenuation):
+        // what `Full` was before OpenGL's and glTF's terms, to hold its size against.
+        set_probes!(
+            phong::Terms<true, true, true, true>,
+            "size-lecture",
+            "size-fixed-lecture"
+        );
         probes!(
             frame,
             scene::leds(),

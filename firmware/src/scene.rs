@@ -122,9 +122,7 @@ pub fn shade_leds_fixed<E: EffectSet>(
 ) {
     let lights = lights(frame);
     let scene = Scene::new(Spectrum::splat(AMBIENT), &lights).unwrap();
-    let shader = fixed::Shader::<3, 2>::new(&scene, &material())
-        .unwrap()
-        .effects::<E>();
+    let shader = fixed::Shader::<3, 2, E>::new(&scene, &material()).unwrap();
     let o = fixed::Output::new(&output()).unwrap();
     let eye = fixed::Point::new(EYE).unwrap();
     for (px, &(p, n)) in out.iter_mut().zip(leds) {

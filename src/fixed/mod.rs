@@ -99,7 +99,7 @@ pub use output::Output;
 
 use crate::model::error::{Error, Field, Problem};
 use crate::model::light::Source;
-use crate::{EffectSet, Effects, Full};
+use crate::{EffectSet, Full};
 use crate::{Material, Real, Scene, Specular, Vec3};
 use arith::{
     Coefficient, dot, falloff, mul_ss, mul_su, mul_uu, normalise, normalise_inline, power,
@@ -326,18 +326,19 @@ struct Lamp<const N: usize> {
 
 /// A scene and a material bound in fixed point: per point, [`shade`](Self::shade) runs
 /// integer arithmetic only. `N` bands, room for `L` lights, and the compile-time effect set
-/// `E` (default [`Full`]: every term the data calls for), as [`crate::Shader::effects`].
+/// `E` (default [`Full`]: every term the data calls for), as [`crate::Shader::effects`]:
+/// `Shader::<N, L, E>::new` binds only `E`'s terms, so that a firmware built for a smaller
+/// set carries neither their conversion nor their validation.
 ///
 /// Build it once per frame (or whenever a light moves) with [`new`](Self::new): the
 /// conversion is floating point (soft float on an FPU-less chip: a few thousand instructions
 /// per light, once), the shading is not.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shader<const N: usize, const L: usize, E = Full> {
-    /// The constant part for `E`'s terms: `E + I_a·R_a`, `I_a·R_a`, `E` or 0, from `parts`.
+    /// The constant part for `E`'s terms: `E + I_a·R_a`, `I_a·R_a`, `E` or 0, each part
+    /// rounded to Q8.24 apart (so that without emission it is the very bits of `I_a·R_a`
+    /// alone, whichever set).
     ambient: [i32; N],
-    /// `I_a·R_a` and the emission `E`, each rounded to Q8.24 (so that the constant of every
-    /// effect set is exact, and without emission the very bits of `I_a·R_a` alone).
-    parts: [[i32; N]; 2],
     lamps: [Lamp<N>; L],
     count: usize,
     nu: u32,
@@ -347,8 +348,16 @@ pub struct Shader<const N: usize, const L: usize, E = Full> {
     effects: PhantomData<E>,
 }
 
-impl<const N: usize, const L: usize> Shader<N, L> {
-    /// Binds `scene` and `material` ([decision 10](crate#decisions-where-the-lecture-is-silent)'s formats and ranges).
+impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
+    /// Binds `scene` and `material` for the terms of `E` ([decision 10](crate#decisions-where-the-lecture-is-silent)'s formats and ranges);
+    /// `Shader::<N, L>::new` binds every term ([`Full`]).
+    ///
+    /// Only `E`'s terms are converted and checked, as a compile-time set shades only its
+    /// terms ([`crate::Shader::effects`]): without diffuse and specular light no light is
+    /// bound (the count is not checked either), without attenuation every light shades at
+    /// `f_l = 1` (its coefficients and range are not looked at), without cones none is
+    /// bound, without specular light ν is not, without [`Effects::light_ambient`](crate::Effects::light_ambient) a light's
+    /// ambient part is ignored.
     ///
     /// # Errors
     /// More than `L` lights ([`Field::SceneLights`], [`Problem::TooLarge`] with the count); a
@@ -356,7 +365,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// ([`Problem::NotInteger`]) or above [`SHININESS_LIMIT`]; an attenuation coefficient
     /// whose `c_i·max(f_l)` reaches 256 ([`Field::AttenuationLinear`] and its siblings); a
     /// band whose most reflected light exceeds [`LIGHT_LIMIT`] ([`Field::FixedLight`], with the
-    /// band and the light that took it over); a positional spot light whose OpenGL cone has an
+    /// band and the light that took it over; the sum of `E`'s terms); a positional spot light whose OpenGL cone has an
     /// exponent that is not an integer ([`Field::SpotExponent`], [`Problem::NotInteger`], with
     /// the light: the kernel's power is repeated squaring, as for ν); a light with glTF's range
     /// ([`Field::AttenuationRange`], [`Problem::Unsupported`], with the light: the window has
@@ -364,11 +373,11 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// [`Field::LightAmbient`], [`Problem::Unsupported`], with the light and the first non-zero
     /// band: it would be one more attenuated term per light and point, which the chips' flash
     /// has no room for). A light's separate specular intensity is supported: it only changes
-    /// the products bound here.
+    /// the products bound here. Each only where `E` has the term it belongs to (above).
     ///
     /// ```
     /// use phong::fixed::Shader;
-    /// use phong::{Field, Light, Material, Problem, Rgb, Scene, Vec3};
+    /// use phong::{AmbientOnly, Field, Light, Material, Problem, Rgb, Scene, Vec3};
     /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(40.0))?];
     /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
     /// let m = Material::new(Rgb::splat(0.0), Rgb::splat(1.0), Rgb::splat(1.0), 10.5)?;
@@ -380,10 +389,17 @@ impl<const N: usize, const L: usize> Shader<N, L> {
     /// assert_eq!(e.to_string(), "the most light the fixed-point path can return, \
     ///     E + I_a·R_a + Σ max(f_l)·I_l·(R_d + R_w), in band 0 is 80 with light 0, but it must be at most 63");
     /// assert!(Shader::<3, 0>::new(&scene, &m).is_err()); // no room for the light
+    /// // The ambient term alone binds no light: none is too bright, none needs room.
+    /// assert!(Shader::<3, 0, AmbientOnly>::new(&scene, &m).is_ok());
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn new<T: Real>(scene: &Scene<'_, T, N>, material: &Material<T, N>) -> Result<Self, Error> {
-        let lights = scene.lights();
+        let fx = E::EFFECTS;
+        let lights = if fx.diffuse || fx.specular {
+            scene.lights()
+        } else {
+            &[]
+        };
         if lights.len() > L {
             #[expect(
                 clippy::cast_precision_loss,
@@ -396,19 +412,30 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                 Problem::TooLarge { limit: L as f64 },
             ));
         }
-        let nu = shininess(material.shininess())?;
+        let nu = if fx.specular {
+            shininess(material.shininess())?
+        } else {
+            0
+        };
         let mut sums = [0.0f64; N];
-        let mut parts = [[0i32; N]; 2];
+        let mut ambient = [0i32; N];
         for b in 0..N {
-            let product = scene.ambient()[b].to_f64() * material.ambient()[b].to_f64();
-            let emission = material.emission()[b].to_f64();
+            let product = if fx.ambient {
+                scene.ambient()[b].to_f64() * material.ambient()[b].to_f64()
+            } else {
+                0.0
+            };
+            let emission = if fx.emission {
+                material.emission()[b].to_f64()
+            } else {
+                0.0
+            };
             sums[b] = product + emission;
             checked_q(sums[b], 24, b, None)?;
-            // Each at most the checked sum (both ≥ 0): in range.
+            // Each at most the checked sum (both ≥ 0): in range, and so is their sum.
             #[expect(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q24")]
             let q = |x: f64| to_q(x, 24) as i32;
-            parts[0][b] = q(product);
-            parts[1][b] = q(emission);
+            ambient[b] = q(product) + q(emission);
         }
         let dark = Lamp {
             at: [0; 3],
@@ -427,10 +454,12 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             // A directional light's cone too is evaluated per point (its factor is the same
             // everywhere): found here, its code would be in every binding, also of the sets
             // without cones, and the spot factor of a cone is one call per lit light.
-            lamp.spot = Spot::of(light.cone()).map_err(|e| e.of_light(l))?;
+            if fx.spot {
+                lamp.spot = Spot::of(light.cone()).map_err(|e| e.of_light(l))?;
+            }
             // A light's ambient part (decision 20) has no term here.
             let a = light.ambient_intensity();
-            if let Some(b) = (0..N).find(|&b| a[b] != T::ZERO) {
+            if let Some(b) = (0..N).find(|&b| fx.light_ambient && a[b] != T::ZERO) {
                 return Err(Error::new(
                     Field::LightAmbient,
                     Some(b),
@@ -448,41 +477,43 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                     lamp.at = Point::in_field(position, Field::LightPosition)
                         .map_err(|e| e.of_light(l))?
                         .raw();
-                    // glTF's range window (decision 17) has no integer form here.
-                    if let Some(r) = attenuation.range() {
-                        return Err(Error::new(
-                            Field::AttenuationRange,
-                            None,
-                            r.to_f64(),
-                            Problem::Unsupported,
-                        )
-                        .of_light(l));
-                    }
                     lamp.positional = true;
-                    lamp.falls = !attenuation.is_none();
-                    m = attenuation.max_factor().to_f64();
-                    let c = [
-                        attenuation.constant(),
-                        attenuation.linear(),
-                        attenuation.quadratic(),
-                    ];
-                    let fields = [
-                        Field::AttenuationConstant,
-                        Field::AttenuationLinear,
-                        Field::AttenuationQuadratic,
-                    ];
-                    for i in 0..3 {
-                        let v = c[i].to_f64() * m;
-                        if !(v < 256.0) {
+                    if fx.attenuation {
+                        // glTF's range window (decision 17) has no integer form here.
+                        if let Some(r) = attenuation.range() {
                             return Err(Error::new(
-                                fields[i],
+                                Field::AttenuationRange,
                                 None,
-                                c[i].to_f64(),
-                                Problem::NotBelow { limit: 256.0 / m },
+                                r.to_f64(),
+                                Problem::Unsupported,
                             )
                             .of_light(l));
                         }
-                        lamp.c[i] = coefficient(v);
+                        lamp.falls = !attenuation.is_none();
+                        m = attenuation.max_factor().to_f64();
+                        let c = [
+                            attenuation.constant(),
+                            attenuation.linear(),
+                            attenuation.quadratic(),
+                        ];
+                        let fields = [
+                            Field::AttenuationConstant,
+                            Field::AttenuationLinear,
+                            Field::AttenuationQuadratic,
+                        ];
+                        for i in 0..3 {
+                            let v = c[i].to_f64() * m;
+                            if !(v < 256.0) {
+                                return Err(Error::new(
+                                    fields[i],
+                                    None,
+                                    c[i].to_f64(),
+                                    Problem::NotBelow { limit: 256.0 / m },
+                                )
+                                .of_light(l));
+                            }
+                            lamp.c[i] = coefficient(v);
+                        }
                     }
                 }
                 Source::Directional { towards_light } => {
@@ -496,10 +527,16 @@ impl<const N: usize, const L: usize> Shader<N, L> {
                 let (d, s) = (light.intensity()[b], light.specular_intensity()[b]);
                 let id = m * d.to_f64();
                 let is = if s == d { id } else { m * s.to_f64() };
-                let (kd, kw) = (
-                    id * material.diffuse()[b].to_f64(),
-                    is * material.specular()[b].to_f64(),
-                );
+                let kd = if fx.diffuse {
+                    id * material.diffuse()[b].to_f64()
+                } else {
+                    0.0
+                };
+                let kw = if fx.specular {
+                    is * material.specular()[b].to_f64()
+                } else {
+                    0.0
+                };
                 sums[b] += kd + kw;
                 checked_q(sums[b], 24, b, Some(l))?;
                 lamp.diffuse[b] = checked_q(kd, 25, b, Some(l))?;
@@ -507,8 +544,7 @@ impl<const N: usize, const L: usize> Shader<N, L> {
             }
         }
         Ok(Self {
-            ambient: constant(&parts, Full::EFFECTS),
-            parts,
+            ambient,
             specular: lamps.iter().any(|l| l.specular.iter().any(|&k| k != 0)),
             lamps,
             count: lights.len(),
@@ -571,23 +607,6 @@ fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
 /// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (a band's running sum, or one
 /// product of it).
 #[inline(never)]
-/// The constant part for the terms `on`: `I_a·R_a` and `E` (`parts`), those `on` keeps,
-/// summed exactly (each at most their checked sum, so below 2³¹ in Q8.24).
-const fn constant<const N: usize>(parts: &[[i32; N]; 2], on: Effects) -> [i32; N] {
-    let mut out = [0; N];
-    let mut b = 0;
-    while b < N {
-        if on.ambient {
-            out[b] += parts[0][b];
-        }
-        if on.emission {
-            out[b] += parts[1][b];
-        }
-        b += 1;
-    }
-    out
-}
-
 fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32, Error> {
     if !(x <= LIGHT_LIMIT) {
         let e = Error::new(
@@ -603,34 +622,6 @@ fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32
 }
 
 impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
-    /// The same binding with the compile-time effect set `F` (terms outside it are not
-    /// compiled in), as [`crate::Shader::effects`].
-    ///
-    /// ```
-    /// use phong::fixed::{Direction, Point, Shader};
-    /// use phong::{AmbientOnly, Light, Material, Rgb, Scene, Vec3};
-    /// let lights = [Light::directional(Vec3::new(0.0_f32, 0.0, 1.0), Rgb::splat(1.0))?];
-    /// let scene = Scene::new(Rgb::splat(0.5), &lights)?;
-    /// let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.0), 1.0)?;
-    /// let ambient = Shader::<3, 1>::new(&scene, &m)?.effects::<AmbientOnly>();
-    /// let p = Point::new(Vec3::<f32>::ZERO)?;
-    /// assert_eq!(ambient.shade(p, Direction::from_raw([0, 0, 1]), p), [1 << 22; 3]); // 0.25
-    /// # Ok::<(), phong::Error>(())
-    /// ```
-    #[must_use]
-    pub const fn effects<F: EffectSet>(self) -> Shader<N, L, F> {
-        Shader {
-            ambient: constant(&self.parts, F::EFFECTS),
-            parts: self.parts,
-            lamps: self.lamps,
-            count: self.count,
-            nu: self.nu,
-            blinn: self.blinn,
-            specular: self.specular,
-            effects: PhantomData,
-        }
-    }
-
     /// The light leaving `point` towards `eye` per band, in Q8.24 (`ONE = 2²⁴` is 1.0): the
     /// model of the crate docs, integer arithmetic only.
     ///

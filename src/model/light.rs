@@ -111,6 +111,7 @@ impl<T: Real, const N: usize> Light<T, N> {
 
     /// The lecture's light from `source` (checked by the caller) with intensity `intensity`
     /// (checked here): the same `I_l` for the diffuse and the specular term, no ambient part.
+    #[inline(always)]
     fn lecture(source: Source<T>, intensity: Spectrum<T, N>) -> Result<Self, Error> {
         let intensity = check_spectrum(Field::LightIntensity, intensity)?;
         Ok(Self {
@@ -327,6 +328,9 @@ impl<T: Real, const N: usize> Light<T, N> {
 
     /// The most light any one band can carry to a term, per band: `max(I_l, s_cl) + a_cl`
     /// (`I_l` for the lecture's light), which [`Scene::new`](crate::Scene::new) limits.
+    /// Always inlined into its loop over `band < N`, so that no bounds check is left to
+    /// prove away (the no-panic link check must not depend on the optimiser's mood).
+    #[inline(always)]
     pub(crate) fn peak(&self, band: usize) -> T {
         self.intensity[band].max(self.specular[band]) + self.ambient[band]
     }

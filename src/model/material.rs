@@ -28,10 +28,10 @@ pub struct Material<T, const N: usize> {
     shininess: T,
     model: Specular,
     emission: Spectrum<T, N>,
-    /// Which of the three coefficients have a non-zero band, settled in [`new`](Self::new) so
-    /// that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a scan of
-    /// the spectra per shaded point.
-    /// The terms its coefficients can make non-zero (never attenuation or cones: those are the lights').
+    /// The terms its coefficients can make non-zero (never attenuation or cones: those are
+    /// the lights'), settled in [`new`](Self::new) and [`with_emission`](Self::with_emission)
+    /// so that [`Scene::effects`](crate::Scene::effects) costs a few ANDs per call, not a
+    /// scan of the spectra per shaded point.
     terms: Effects,
 }
 

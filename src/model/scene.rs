@@ -74,18 +74,22 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
                 }
             }
         }
-        // What the emitting lights call for, in one pass.
-        let (mut diffuse, mut specular, mut lamps) = (false, false, false);
-        let (mut attenuation, mut spot) = (false, false);
+        // What the emitting lights call for, in one pass, as bits of one integer (five
+        // `bool`s are cleared by a `memclr` call on a Cortex-M0, which pulls in the routine).
+        const D: u8 = 1;
+        const S: u8 = 2;
+        const A: u8 = 4;
+        const F: u8 = 8;
+        const C: u8 = 16;
+        let flag = |on: bool, bit: u8| u8::from(on) * bit;
+        let mut seen = 0u8;
         for light in lights {
             // Each colour tested once; a dark light (all three 0) calls for nothing.
-            let d = !light.intensity().is_zero();
-            let s = !light.specular_intensity().is_zero();
-            let a = !light.ambient_intensity().is_zero();
-            if d | s | a {
-                (diffuse, specular, lamps) = (diffuse | d, specular | s, lamps | a);
-                attenuation |= light.attenuates();
-                spot |= light.cone().is_some();
+            let colours = flag(!light.intensity().is_zero(), D)
+                | flag(!light.specular_intensity().is_zero(), S)
+                | flag(!light.ambient_intensity().is_zero(), A);
+            if colours != 0 {
+                seen |= colours | flag(light.attenuates(), F) | flag(light.cone().is_some(), C);
             }
         }
         Ok(Self {
@@ -93,12 +97,12 @@ impl<'a, T: Real, const N: usize> Scene<'a, T, N> {
             lights,
             terms: Effects {
                 ambient: !ambient.is_zero(),
-                diffuse,
-                specular,
-                attenuation,
+                diffuse: seen & D != 0,
+                specular: seen & S != 0,
+                attenuation: seen & F != 0,
                 emission: false,
-                spot,
-                light_ambient: lamps,
+                spot: seen & C != 0,
+                light_ambient: seen & A != 0,
             },
         })
     }

@@ -18,8 +18,11 @@ use crate::{Real, Vec3};
 #[non_exhaustive]
 pub enum Specular {
     /// The lecture's model, around the mirror direction.
+    // (Discriminant 1, not 0: a new material's model sits beside its four `false` effect
+    // flags, and five zero bytes in a row become a `memclr` call on a Cortex-M0, whose
+    // routine is 192 bytes a fixed-point firmware otherwise does without.)
     #[default]
-    Phong,
+    Phong = 1,
     /// Around the half vector between light and eye.
     BlinnPhong,
 }

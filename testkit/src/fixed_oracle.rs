@@ -184,7 +184,11 @@ pub fn run(u: &mut Unstructured<'_>) -> arbitrary::Result<bool> {
     let n = Direction::from_raw([i32::arbitrary(u)?, i32::arbitrary(u)?, i32::arbitrary(u)?]);
     macro_rules! every_set {
         ($e:ty, $name:expr) => {
-            let _ = shader.effects::<$e>().shade(p, n, e);
+            // Each set checks a subset of what Full checked: it binds too.
+            let set = fixed::Shader::<3, 4, $e>::new(&scene, &m);
+            let _ = set
+                .expect("a set's binding checks less than Full's")
+                .shade(p, n, e);
         };
     }
     crate::for_each_compile_time_effect_set!(every_set);

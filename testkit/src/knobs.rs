@@ -43,7 +43,7 @@ macro_rules! for_each_effect_set {
     };
 }
 
-/// The named compile-time effect sets (the `EffectSet`s: what `fixed::Shader::effects` takes).
+/// The named compile-time effect sets (the `EffectSet`s: what `fixed::Shader`'s third parameter takes).
 #[macro_export]
 macro_rules! for_each_compile_time_effect_set {
     ($m:ident $(, $extra:tt)*) => {

@@ -205,9 +205,12 @@ fn fixed_point<T: Real, const N: usize>(scene: &Scene<'_, T, N>, m: &Material<T,
             for n in normals {
                 macro_rules! with_set {
                     ($e:ty, $name:expr) => {
-                        let light = shader.effects::<$e>().shade(p, n, e);
-                        acc += out.encode(light).iter().map(|&q| u32::from(q)).sum::<u32>();
-                        acc += u32::from(out.encode_band(black_box(light[0])));
+                        // Each set's own binding (it converts and checks only its terms).
+                        if let Ok(set) = Shader::<N, 4, $e>::new(black_box(scene), black_box(m)) {
+                            let light = set.shade(p, n, e);
+                            acc += out.encode(light).iter().map(|&q| u32::from(q)).sum::<u32>();
+                            acc += u32::from(out.encode_band(black_box(light[0])));
+                        }
                     };
                 }
                 for_each_compile_time_effect_set!(with_set);
