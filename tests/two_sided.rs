@@ -117,6 +117,14 @@ proptest! {
         let sides = scene.two_sided(case.material(), &back);
         let (p, n, e) = (case.point(), case.normal(), case.eye());
         prop_assert_eq!(sides.shade(Side::Front, p, n, e), scene.shade(case.material(), p, n, e));
+        // check is the side's shader's: its own result passes, and a result off by twice
+        // the side's tolerance does not (the tolerance is a few ε of B ≥ the result, so the
+        // sum moves; MIN_POSITIVE where both are 0).
+        let (ours, tol) = (sides.shade(side, p, n, e), sides.tolerance(side, p, n, e));
+        prop_assert!(sides.check(side, p, n, e, ours, 0.0).is_ok());
+        let off = Spectrum(core::array::from_fn(|b| ours[b] + 2.0 * tol[b] + f32::MIN_POSITIVE));
+        let caught = sides.check(side, p, n, e, off, 0.0).unwrap_err();
+        prop_assert_eq!(caught.normal, if side == Side::Back { -n } else { n });
         if side == Side::Front {
             return Ok(());
         }

@@ -431,11 +431,11 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
                 0.0
             };
             sums[b] = product + emission;
-            checked_q(sums[b], 24, b, None)?;
+            within_limit(sums[b], b, None)?;
             // Each at most the checked sum (both ≥ 0): in range, and so is their sum.
             #[expect(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q24")]
-            let q = |x: f64| to_q(x, 24) as i32;
-            ambient[b] = q(product) + q(emission);
+            let q = |on: bool, x: f64| if on { to_q(x, 24) as i32 } else { 0 };
+            ambient[b] = q(fx.ambient, product) + q(fx.emission, emission);
         }
         let dark = Lamp {
             at: [0; 3],
@@ -538,7 +538,7 @@ impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {
                     0.0
                 };
                 sums[b] += kd + kw;
-                checked_q(sums[b], 24, b, Some(l))?;
+                within_limit(sums[b], b, Some(l))?;
                 lamp.diffuse[b] = checked_q(kd, 25, b, Some(l))?;
                 lamp.specular[b] = checked_q(kw, 25, b, Some(l))?;
             }
@@ -604,21 +604,28 @@ fn shininess<T: Real>(nu: T) -> Result<u32, Error> {
     }
 }
 
-/// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (a band's running sum, or one
-/// product of it).
+/// `x ≥ 0` in Q`bits`, if it is at most [`LIGHT_LIMIT`] (one product of a band's sum).
 #[inline(never)]
 fn checked_q(x: f64, bits: i32, band: usize, light: Option<usize>) -> Result<i32, Error> {
-    if !(x <= LIGHT_LIMIT) {
-        let e = Error::new(
-            Field::FixedLight,
-            Some(band),
-            x,
-            Problem::TooLarge { limit: LIGHT_LIMIT },
-        );
-        return Err(light.map_or(e, |l| e.of_light(l)));
-    }
+    within_limit(x, band, light)?;
     #[expect(clippy::cast_possible_truncation, reason = "x ≤ 63: below 2³¹ in Q25")]
     Ok(to_q(x, bits) as i32)
+}
+
+/// `Ok` if `x` (a band's running sum, or one product of it) is at most [`LIGHT_LIMIT`]. Apart
+/// from the conversion: a sum is only checked, and a soft-float conversion whose result is
+/// dropped costs the Cortex-M0 some 600 instructions.
+fn within_limit(x: f64, band: usize, light: Option<usize>) -> Result<(), Error> {
+    if x <= LIGHT_LIMIT {
+        return Ok(());
+    }
+    let e = Error::new(
+        Field::FixedLight,
+        Some(band),
+        x,
+        Problem::TooLarge { limit: LIGHT_LIMIT },
+    );
+    Err(light.map_or(e, |l| e.of_light(l)))
 }
 
 impl<const N: usize, const L: usize, E: EffectSet> Shader<N, L, E> {

@@ -218,4 +218,40 @@ impl<'a, T: Real, const N: usize, P: Power<T>, R: Normalizer<T>, E: Selection>
         let (shader, n) = self.at(side, normal);
         shader.tolerance(point, n, eye)
     }
+
+    /// Compares another implementation's result for the side with [`shade`](Self::shade)'s:
+    /// [`Shader::check`] of the side's binding at its normal, so within `their_error·ε·B` plus
+    /// [`tolerance`](Self::tolerance).
+    ///
+    /// # Errors
+    /// The first band outside, as a [`Mismatch`](crate::Mismatch); for a back face its
+    /// `normal` is `−normal`, the one shaded, so that the case replays on
+    /// [`back()`](Self::back).
+    ///
+    /// ```
+    /// use phong::{Light, Material, Rgb, Scene, Side, Vec3};
+    /// let lights = [Light::directional(Vec3::new(0.0_f64, 0.0, -1.0), Rgb::splat(1.0))?];
+    /// let scene = Scene::new(Rgb::splat(0.0), &lights)?;
+    /// let outside = Material::new(Rgb::splat(0.0), Rgb::splat(0.5), Rgb::splat(0.0), 1.0)?;
+    /// let inside = Material::new(Rgb::splat(0.0), Rgb::splat(0.25), Rgb::splat(0.0), 1.0)?;
+    /// let sides = scene.two_sided(&outside, &inside);
+    /// let (p, n, eye) = (Vec3::ZERO, Vec3::Z, Vec3::new(0.0, 0.0, -3.0));
+    /// // The back face, lit from below: 0.25, and a port that lit the front's 0 is caught.
+    /// assert!(sides.check(Side::Back, p, n, eye, Rgb::splat(0.25), 4.0).is_ok());
+    /// let wrong = sides.check(Side::Back, p, n, eye, Rgb::splat(0.0), 4.0).unwrap_err();
+    /// assert_eq!((wrong.band, wrong.normal), (0, -n));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn check(
+        &self,
+        side: Side,
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        eye: impl View<T>,
+        theirs: Spectrum<T, N>,
+        their_error: f64,
+    ) -> Result<(), crate::Mismatch<'a, T, N>> {
+        let (shader, n) = self.at(side, normal);
+        shader.check(point, n, eye, theirs, their_error)
+    }
 }
