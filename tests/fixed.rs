@@ -589,3 +589,41 @@ fn each_set_binds_and_checks_only_its_terms() {
     assert_eq!(binds!(AmbientOnly, 0), 0.0625); // no room for a light needed: none bound
     assert!(binds!(DiffuseOnly, 1) > 0.1); // the light reaches the point
 }
+
+/// A float direction's length does not matter, at any magnitude: `Direction::new` of `v`
+/// scaled by a power of two (up to 2⁹⁰⁰, far past `i32`, and down to 2⁻⁹⁰⁰) is the very
+/// direction of `v` — the conversion first brings the largest component into `[2²⁹, 2³⁰)`
+/// by powers of two, which scale exactly — and it points where `v` points. A float vector
+/// with small integer components is the integer vector's direction (`from_raw`), negative
+/// components too (each rounded half away from zero: here exactly).
+#[test]
+fn a_float_direction_is_the_same_at_every_scale() {
+    for v in [
+        Vec3::new(0.3_f64, -0.7, 0.2),
+        Vec3::new(-3.0, 4.0, 0.0),
+        Vec3::new(5.0, -12.0, -7.0),
+        Vec3::new(1e-3, 1.0, -1e-3),
+    ] {
+        let unit = Direction::new(v).unwrap();
+        for k in [-900, -40, -1, 1, 31, 40, 900] {
+            assert_eq!(
+                Direction::new(v * 2f64.powi(k)).unwrap(),
+                unit,
+                "{v:?}·2^{k}"
+            );
+        }
+        if v.x.fract() == 0.0 {
+            #[allow(clippy::cast_possible_truncation, reason = "small integers")]
+            let raw = <[f64; 3]>::from(v).map(|c| c as i32);
+            assert_eq!(unit, Direction::from_raw(raw), "{v:?}");
+        }
+        // Within the documented 29 units of 2⁻³⁰ per component of the exact unit vector.
+        let exact = v.normalize();
+        for (got, want) in unit.raw().into_iter().zip(<[f64; 3]>::from(exact)) {
+            assert!(
+                (f64::from(got) - want * 2f64.powi(30)).abs() <= 29.0,
+                "{v:?}"
+            );
+        }
+    }
+}
