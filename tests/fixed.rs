@@ -627,3 +627,56 @@ fn a_float_direction_is_the_same_at_every_scale() {
         }
     }
 }
+
+/// An attenuation coefficient binds while `c_i·max(f_l)` is below 256 (decision 10: its
+/// 32-bit mantissa with an exponent of its own) and is refused from 256 on, naming the
+/// coefficient, the light and the largest value it may have, `256/max(f_l)`: the lecture's
+/// `c0 = 1` (`max f = 1`) and OpenGL's `c0 = 1/2` (`max f = 2`, so the limit halves). The
+/// constant term never gets there: `c0·max(f) = min(c0, 1)`, or 1 in OpenGL's form.
+#[test]
+fn attenuation_coefficients_are_limited_where_the_fixed_format_ends() {
+    use phong::{Attenuation, Field, Problem};
+    let m = Material::new(
+        Spectrum::splat(0.0),
+        Spectrum::splat(0.25),
+        Spectrum::splat(0.25),
+        8.0,
+    )
+    .unwrap();
+    let lamp = |att| {
+        [
+            Light::directional(Vec3::new(0.0_f64, 0.0, 1.0), Spectrum::splat(0.5)).unwrap(),
+            Light::point(Vec3::new(0.0, 1.0, 1.0), Spectrum::splat(1.0), att).unwrap(),
+        ]
+    };
+    let bind = |att| {
+        let lights = lamp(att);
+        let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
+        fixed::Shader::<3, 2>::new(&scene, &m).map(|_| ())
+    };
+    for (c0, limit, with) in [
+        (1.0, 256.0, Attenuation::clamped as fn(f64, f64, f64) -> _),
+        (0.5, 128.0, Attenuation::opengl),
+    ] {
+        let below = limit - 1.0 / 64.0;
+        for (field, at) in [
+            (Field::AttenuationLinear, [c0, limit, 0.0]),
+            (Field::AttenuationQuadratic, [c0, 0.0, limit]),
+        ] {
+            let att = with(at[0], at[1], at[2]).unwrap();
+            let e = bind(att).unwrap_err();
+            assert_eq!(
+                (e.field(), e.problem(), e.light(), e.value()),
+                (field, Problem::NotBelow { limit }, Some(1), limit),
+                "c0 = {c0}"
+            );
+            let just = at.map(|c| if c == limit { below } else { c });
+            assert!(
+                bind(with(just[0], just[1], just[2]).unwrap()).is_ok(),
+                "{field:?} {just:?}"
+            );
+        }
+        // The constant term at its largest: 10⁶ (the lecture's min(c0, 1) = 1).
+        assert!(bind(with(1e6, 0.0, 0.0).unwrap()).is_ok());
+    }
+}
