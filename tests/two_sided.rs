@@ -152,40 +152,45 @@ proptest! {
 
 /// The strategy reaches the hard region on purpose: back faces whose first light is behind
 /// the front's normal (so that the back face is the lit side). Half the draws are back faces;
-/// a third of those are turned so, and half of the rest are so by chance (random normals):
-/// `½·(⅓ + ⅔·½)` = ⅓ of the draws that have a light (about 92 % do), ≈ 0.31 (measured 0.307).
-/// 6 000 draws: the share's standard error is 0.6 %, so the bounds below are 5σ wide.
+/// a third of those are turned so, and the rest are so by chance, as often as a front face's
+/// normal has its light behind it. 6 000 draws: the bounds below are 5σ wide (3σ for the
+/// front faces' 0.02).
 #[test]
 fn two_sided_cases_reach_lit_back_faces() {
     let cases = strategy::two_sided_case::<f32, 3>();
     let mut runner = phong_testkit::runner();
-    let (mut lit_back, mut front) = (0, 0);
+    let (mut lit_back, mut front, mut front_behind) = (0, 0, 0);
     const DRAWS: usize = 6000;
     for _ in 0..DRAWS {
         let (case, _, side) = phong_testkit::draw(&cases, &mut runner);
-        let Some(light) = case.lights().first() else {
-            continue;
-        };
+        let light = case.lights().first().expect("every drawn case has a light");
         let towards = match *light.source() {
             phong::Source::Directional { towards_light } => towards_light,
             phong::Source::Point { position, .. } => position - case.point(),
             _ => unreachable!(),
         };
+        let behind = case.normal().dot(towards) < 0.0;
         match side {
-            Side::Back if case.normal().dot(towards) < 0.0 => lit_back += 1,
-            Side::Back => {}
-            Side::Front => front += 1,
+            Side::Back => lit_back += usize::from(behind),
+            Side::Front => (front, front_behind) = (front + 1, front_behind + usize::from(behind)),
         }
     }
     let share = |k: usize| k as f64 / DRAWS as f64;
+    // q: how often a drawn normal has its first light behind it, measured on the untouched
+    // front faces (0.433 here: the case strategy's normals lean towards the light). The back
+    // faces are then lit with ½·(⅓ + ⅔·q); without the turned third it would be ½·q.
+    let q = front_behind as f64 / front as f64;
+    let expected = 0.5 * (1.0 / 3.0 + 2.0 / 3.0 * q);
     println!(
-        "lit back faces {:.3}, front faces {:.3}",
+        "lit back faces {:.3} (expected {expected:.3}, q = {q:.3}), front faces {:.3}",
         share(lit_back),
         share(front)
     );
+    // The share's standard error over 6 000 draws is 0.6 %, q's over 3 000 adds 0.3 % of a
+    // third: 5σ of both is 0.034.
     assert!(
-        share(lit_back) >= 1.0 / 6.0 - 0.02,
-        "lit back faces: {}",
+        (share(lit_back) - expected).abs() <= 0.034,
+        "lit back faces: {} against {expected}",
         share(lit_back)
     );
     assert!(
