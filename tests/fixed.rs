@@ -680,3 +680,42 @@ fn attenuation_coefficients_are_limited_where_the_fixed_format_ends() {
         assert!(bind(with(1e6, 0.0, 0.0).unwrap()).is_ok());
     }
 }
+
+/// The fixed binding's limit is on a band's whole sum, `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d
+/// + R_w)`, each light's diffuse and specular products together and the lights in turn: a
+/// light whose two products are each within 63 but not together is refused, and so are two
+/// lights that are each within it but not together, naming the band and the light that took
+/// the sum over; the same scene binds with one light less.
+#[test]
+fn the_fixed_limit_is_on_the_whole_sum_of_a_band() {
+    use phong::{Field, Problem};
+    let sun = |i: f64| {
+        Light::directional(Vec3::new(0.0_f64, 0.0, 1.0), Spectrum::from([1.0, i, 1.0])).unwrap()
+    };
+    let m = |rd: f64, rw: f64| {
+        Material::new(
+            Spectrum::splat(0.0),
+            Spectrum::splat(rd),
+            Spectrum::splat(rw),
+            4.0,
+        )
+        .unwrap()
+    };
+    let over = |e: phong::Error| (e.field(), e.index(), e.light(), e.problem(), e.value());
+    let limit = Problem::TooLarge {
+        limit: fixed::LIGHT_LIMIT,
+    };
+    // One light, band 1: 40·(1 + 0.75) = 70 > 63, each product alone at most 40.
+    let one = [sun(40.0)];
+    let scene = Scene::new(Spectrum::splat(0.0), &one).unwrap();
+    let e = fixed::Shader::<3, 2>::new(&scene, &m(1.0, 0.75)).unwrap_err();
+    assert_eq!(over(e), (Field::FixedLight, Some(1), Some(0), limit, 70.0));
+    assert!(fixed::Shader::<3, 2>::new(&scene, &m(1.0, 0.5)).is_ok()); // 60
+    // Two lights, band 1: 40 + 30 = 70 with the second.
+    let two = [sun(40.0), sun(30.0)];
+    let scene = Scene::new(Spectrum::splat(0.0), &two).unwrap();
+    let e = fixed::Shader::<3, 2>::new(&scene, &m(1.0, 0.0)).unwrap_err();
+    assert_eq!(over(e), (Field::FixedLight, Some(1), Some(1), limit, 70.0));
+    let scene = Scene::new(Spectrum::splat(0.0), &two[..1]).unwrap();
+    assert!(fixed::Shader::<3, 2>::new(&scene, &m(1.0, 0.0)).is_ok());
+}
