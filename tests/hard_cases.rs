@@ -586,6 +586,16 @@ fn construction_errors<T: Real>() {
         e.to_string().contains("in band 2") && e.to_string().contains("with light 2"),
         "{e}"
     );
+    // A light counts with its largest factor: OpenGL's c0 = 1/2 doubles it (1.5·limit from
+    // 0.75·limit, refused), the lecture's c0 = 4 quarters it (accepted).
+    let three_quarters = Spectrum::<T, 3>::splat(limit * f(0.75));
+    let gl = Attenuation::opengl(f(0.5), f(0.0), f(0.0)).unwrap();
+    let doubled = [Light::point(Vec3::Z, three_quarters, gl).unwrap()];
+    let e = Scene::new(Spectrum::ZERO, &doubled).unwrap_err();
+    assert_eq!((e.field(), e.light(), e.value()), (phong::Field::SceneLights, Some(0), 1.5 * limit.to_f64()));
+    let quartered = Attenuation::clamped(f(4.0), f(0.0), f(0.0)).unwrap();
+    let quartered = [Light::point(Vec3::Z, three_quarters, quartered).unwrap(); 5];
+    assert!(Scene::new(Spectrum::ZERO, &quartered).is_ok()); // 5·0.1875 < 1
     // The largest accepted values still shade to finite light.
     let max_light = [Light::directional(Vec3::Z, Spectrum::splat(limit)).unwrap()];
     let scene = Scene::new(Spectrum::ZERO, &max_light).unwrap();

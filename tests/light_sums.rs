@@ -110,4 +110,8 @@ fn coefficients_are_checked_or_trusted() {
         Spectrum::ZERO,
     );
     assert_eq!(LightSums::<f32, 3>::ZERO.apply(&glow).0, [0.25; 3]);
+    // The checked constructor keeps the emission it checked, as `trusted` does.
+    let zero = Spectrum::ZERO;
+    let checked = Coefficients::<f32, 3>::new(Rgb::splat(0.25), zero, zero, zero).unwrap();
+    assert_eq!(LightSums::<f32, 3>::ZERO.apply(&checked).0, [0.25; 3]);
 }
