@@ -592,7 +592,10 @@ fn construction_errors<T: Real>() {
     let gl = Attenuation::opengl(f(0.5), f(0.0), f(0.0)).unwrap();
     let doubled = [Light::point(Vec3::Z, three_quarters, gl).unwrap()];
     let e = Scene::new(Spectrum::ZERO, &doubled).unwrap_err();
-    assert_eq!((e.field(), e.light(), e.value()), (phong::Field::SceneLights, Some(0), 1.5 * limit.to_f64()));
+    assert_eq!(
+        (e.field(), e.light(), e.value()),
+        (phong::Field::SceneLights, Some(0), 1.5 * limit.to_f64())
+    );
     let quartered = Attenuation::clamped(f(4.0), f(0.0), f(0.0)).unwrap();
     let quartered = [Light::point(Vec3::Z, three_quarters, quartered).unwrap(); 5];
     assert!(Scene::new(Spectrum::ZERO, &quartered).is_ok()); // 5·0.1875 < 1
