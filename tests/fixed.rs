@@ -473,6 +473,32 @@ fn emission_is_the_constant_part_of_every_set_that_names_it() {
     assert_eq!(e.field(), phong::Field::FixedLight);
 }
 
+/// Shades the origin (normal `+z`, eye at `(0, 0.5, 2)`) with `scene` and `m` bound for the
+/// set `E` in fixed point and in f64, asserts that every band agrees within 10⁻⁵ — well inside
+/// the documented bound (a few units of 2⁻²⁰ here) and far below what a wrongly scaled or
+/// missing term would show — and returns band 0 of the f64 result.
+fn matches_float<E: phong::EffectSet, const L: usize>(
+    scene: &Scene<'_, f64, 3>,
+    m: &Material<f64, 3>,
+) -> f64 {
+    let (p, eye64, n) = (Vec3::ZERO, Vec3::new(0.0, 0.5, 2.0), Vec3::Z);
+    let got = fixed::Shader::<3, L, E>::new(scene, m).unwrap().shade(
+        Point::new(p).unwrap(),
+        Direction::new(n).unwrap(),
+        Point::new(eye64).unwrap(),
+    );
+    let want = scene.shader(m).effects::<E>().shade(p, n, eye64);
+    for b in 0..3 {
+        let got = f64::from(got[b]) / f64::from(fixed::ONE);
+        assert!(
+            (got - want[b]).abs() < 1e-5,
+            "band {b}: {got} against {}",
+            want[b]
+        );
+    }
+    want[0]
+}
+
 /// A set without attenuation shades every light at `f = 1`, as the float path does, also a
 /// light whose largest factor is not 1: OpenGL's `c0 = 1/2` (`max f = 2`) and the lecture's
 /// `c0 = 4` (`max f = 1/4`). The binding scales each light's products by its largest factor
@@ -487,34 +513,14 @@ fn a_set_without_attenuation_shades_at_a_factor_of_one() {
         4.0,
     )
     .unwrap();
-    let (p, eye64) = (Vec3::new(0.0_f64, 0.0, 0.0), Vec3::new(0.0, 0.5, 2.0));
-    let (point, eye) = (Point::new(p).unwrap(), Point::new(eye64).unwrap());
-    let n = Vec3::new(0.0, 0.0, 1.0);
     for att in [
         Attenuation::opengl(0.5, 0.0, 0.0).unwrap(),
         Attenuation::clamped(4.0, 0.0, 0.0).unwrap(),
     ] {
         let lights = [Light::point(Vec3::new(1.0, 0.5, 2.0), Spectrum::splat(1.0), att).unwrap()];
         let scene = Scene::new(Spectrum::splat(0.0), &lights).unwrap();
-        macro_rules! compare {
-            ($e:ty) => {{
-                let fixed = fixed::Shader::<3, 1, $e>::new(&scene, &m).unwrap();
-                let got = fixed.shade(point, Direction::new(n).unwrap(), eye);
-                let want = scene.shader(&m).effects::<$e>().shade(p, n, eye64);
-                for b in 0..3 {
-                    let got = f64::from(got[b]) / f64::from(fixed::ONE);
-                    // Well inside the documented bound (a few units of 2⁻²⁰ here), and far
-                    // below the factor's 2 or 1/4 that a scaled product would show.
-                    assert!(
-                        (got - want[b]).abs() < 1e-5,
-                        "{att:?}: {got} against {}",
-                        want[b]
-                    );
-                }
-            }};
-        }
-        compare!(DiffuseOnly);
-        compare!(DiffuseSpecular);
+        matches_float::<DiffuseOnly, 1>(&scene, &m);
+        matches_float::<DiffuseSpecular, 1>(&scene, &m);
     }
 }
 
@@ -567,27 +573,8 @@ fn each_set_binds_and_checks_only_its_terms() {
     let e = fixed::Shader::<3, 1, Falloff>::new(&scene, &m).unwrap_err();
     assert_eq!(refused(e), (Field::AttenuationRange, Problem::Unsupported));
     // The sets without them bind, and shade as the float path with the same set.
-    let (p, eye64) = (Vec3::new(0.0_f64, 0.0, 0.0), Vec3::new(0.0, 0.5, 2.0));
-    let (point, eye) = (Point::new(p).unwrap(), Point::new(eye64).unwrap());
-    let n = Vec3::new(0.0, 0.0, 1.0);
-    macro_rules! binds {
-        ($e:ty, $l:literal) => {{
-            let got = fixed::Shader::<3, $l, $e>::new(&scene, &m).unwrap().shade(
-                point,
-                Direction::new(n).unwrap(),
-                eye,
-            );
-            let want = scene.shader(&m).effects::<$e>().shade(p, n, eye64);
-            for b in 0..3 {
-                let got = f64::from(got[b]) / f64::from(fixed::ONE);
-                // Within the documented bound (a few units of 2⁻²⁰ here).
-                assert!((got - want[b]).abs() < 1e-5, "{got} against {}", want[b]);
-            }
-            want[0]
-        }};
-    }
-    assert_eq!(binds!(AmbientOnly, 0), 0.0625); // no room for a light needed: none bound
-    assert!(binds!(DiffuseOnly, 1) > 0.1); // the light reaches the point
+    assert_eq!(matches_float::<AmbientOnly, 0>(&scene, &m), 0.0625); // no light bound: no room needed
+    assert!(matches_float::<DiffuseOnly, 1>(&scene, &m) > 0.1); // the light reaches the point
 }
 
 /// A float direction's length does not matter, at any magnitude: `Direction::new` of `v`
