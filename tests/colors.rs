@@ -173,6 +173,20 @@ fn the_lights_ambient_parts_are_a_term_of_their_own() {
     let lights_without_ambient = [lamp(Some(([0.0; 3], [1.0; 3], [0.5; 3])))];
     let plain = Scene::new(Spectrum::ZERO, &lights_without_ambient).unwrap();
     assert_eq!(without.shade(p, n, EYE), plain.shade(&m, p, n, EYE));
+    // Its known error too: narrowing the binding drops the parts' R_a with the term, so the
+    // bound and the tolerance are those of the scene without them (not a larger, still valid
+    // bound that counts light the set does not add).
+    let plain_set = plain
+        .shader(&m)
+        .effects::<Terms<true, true, true, true, true, true>>();
+    assert_eq!(without.bound(p), plain_set.bound(p));
+    assert_eq!(without.tolerance(p, n, EYE), plain_set.tolerance(p, n, EYE));
+    let full_bound = scene.shader(&m).effects::<Full>().bound(p);
+    assert_ne!(
+        full_bound,
+        plain_set.bound(p),
+        "the parts count where they are added"
+    );
     for set in [
         AmbientOnly::EFFECTS,
         DiffuseOnly::EFFECTS,
