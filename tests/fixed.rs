@@ -670,10 +670,9 @@ fn attenuation_coefficients_are_limited_where_the_fixed_format_ends() {
 
 /// The fixed binding's limit is on a band's whole sum,
 /// `E + I_a·R_a + Σ_l max(f_l)·I_l·(R_d + R_w)`, each light's two products together and the
-/// lights in turn: a
-/// light whose two products are each within 63 but not together is refused, and so are two
-/// lights that are each within it but not together, naming the band and the light that took
-/// the sum over; the same scene binds with one light less.
+/// lights in turn: a light whose two products are each within 63 but not together is
+/// refused, and so are two lights that are each within it but not together, naming the band
+/// and the light that took the sum over; the same scene binds with one light less.
 #[test]
 fn the_fixed_limit_is_on_the_whole_sum_of_a_band() {
     use phong::{Field, Problem};
